@@ -19,6 +19,7 @@ pub mod dataset;
 mod dummy;
 mod error;
 pub mod estimate;
+pub mod evaluate;
 pub mod export;
 pub mod layout;
 pub mod linalg;
@@ -35,4 +36,6 @@ pub use error::TrainError;
 pub use estimate::{EstimateError, Estimates, estimate};
 pub use export::{OnnxError, to_onnx};
 pub use model::{FitConfig, FitDetail, FitReport, Model, ModelKind, Trained};
-pub use pipeline::{NamedRecording, PipelineError, TrainConfig, Training, train};
+pub use pipeline::{
+    Framed, NamedRecording, PipelineError, TrainConfig, Training, train, train_framed,
+};

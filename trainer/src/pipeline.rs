@@ -10,7 +10,7 @@ use std::collections::BTreeSet;
 use handscope_domain::features::{FeatureError, FeatureMatrix, FeatureSet, Normaliser, targets};
 use handscope_domain::recording::Recording;
 use handscope_domain::stream::StreamKind;
-use handscope_domain::sync::{SyncConfig, synchronise};
+use handscope_domain::sync::{Frames, SyncConfig, synchronise};
 use handscope_model_runtime::ModelMetadata;
 
 use crate::export::{OnnxError, to_onnx};
@@ -117,6 +117,44 @@ pub fn has_ground_truth(recording: &Recording) -> bool {
         && !recording.segments.is_empty()
 }
 
+/// A recording's synchronised frames, with the names that messages and the model file need.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Framed {
+    /// The recording's name, e.g. its path.
+    pub name: String,
+    /// The patient's pseudonym.
+    pub patient: String,
+    /// The frames.
+    pub frames: Frames,
+}
+
+impl Framed {
+    /// Synchronises `named` into frames.
+    ///
+    /// Errors when its streams do not overlap, so that it has no frames.
+    pub fn new(named: &NamedRecording, sync: &SyncConfig) -> Result<Framed, PipelineError> {
+        let frames =
+            synchronise(&named.recording, sync).ok_or_else(|| PipelineError::NoFrames {
+                name: named.name.clone(),
+            })?;
+        Ok(Framed {
+            name: named.name.clone(),
+            patient: named.recording.metadata.patient.clone(),
+            frames,
+        })
+    }
+
+    /// The features of `set` for every frame, unnormalised.
+    ///
+    /// Errors, naming the recording, when it lacks a stream the set needs.
+    pub fn features(&self, set: FeatureSet) -> Result<FeatureMatrix, PipelineError> {
+        FeatureMatrix::from_frames(&self.frames, set).map_err(|error| PipelineError::Features {
+            error,
+            name: self.name.clone(),
+        })
+    }
+}
+
 /// Trains `config.fit.kind` on the recordings of the selected patients that have ground truth.
 ///
 /// Errors when there is no recording, a selected patient has none (listing those there are), no
@@ -135,32 +173,41 @@ pub fn train(
             n_selected: unlabelled.len(),
         });
     }
-    let mut matrices = Vec::with_capacity(labelled.len());
-    let mut all_targets = Vec::with_capacity(labelled.len());
-    for named in &labelled {
-        let frames =
-            synchronise(&named.recording, &config.sync).ok_or_else(|| PipelineError::NoFrames {
-                name: named.name.clone(),
-            })?;
-        let matrix = FeatureMatrix::from_frames(&frames, config.features).map_err(|error| {
-            PipelineError::Features {
-                error,
-                name: named.name.clone(),
-            }
-        })?;
-        matrices.push(matrix);
-        all_targets.push(targets(&frames));
+    let framed = labelled
+        .iter()
+        .map(|named| Framed::new(named, &config.sync))
+        .collect::<Result<Vec<_>, _>>()?;
+    let framed: Vec<&Framed> = framed.iter().collect();
+    let mut training = train_framed(&framed, config)?;
+    training.n_without_ground_truth = unlabelled.len();
+    Ok(training)
+}
+
+/// Trains `config.fit.kind` on exactly the given framed recordings (`config.patients` and
+/// `config.sync` are not consulted: the frames are made already).
+///
+/// Errors when there is no recording, one lacks a stream the feature set needs, a feature is
+/// constant, or the fit fails.
+pub fn train_framed(framed: &[&Framed], config: &TrainConfig) -> Result<Training, PipelineError> {
+    if framed.is_empty() {
+        return Err(PipelineError::NoRecordings);
     }
+    let matrices = framed
+        .iter()
+        .map(|recording| recording.features(config.features))
+        .collect::<Result<Vec<_>, _>>()?;
     let normaliser = Normaliser::fit(&matrices).map_err(PipelineError::Normaliser)?;
     let sequences = matrices
         .iter()
-        .zip(all_targets)
-        .map(|(matrix, targets)| Sequence::from_matrix(matrix, &normaliser, targets))
+        .zip(framed)
+        .map(|(matrix, recording)| {
+            Sequence::from_matrix(matrix, &normaliser, targets(&recording.frames))
+        })
         .collect::<Result<Vec<_>, _>>()?;
     let (model, report) = Model::fit(&config.fit, &sequences, config.seed)?;
-    let patients: BTreeSet<&str> = labelled
+    let patients: BTreeSet<&str> = framed
         .iter()
-        .map(|named| named.recording.metadata.patient.as_str())
+        .map(|recording| recording.patient.as_str())
         .collect();
     Ok(Training {
         model,
@@ -171,12 +218,24 @@ pub fn train(
         rate_hz: config.sync.rate_hz,
         seed: config.seed,
         patients: patients.into_iter().map(str::to_owned).collect(),
-        n_recordings: labelled.len(),
-        n_without_ground_truth: unlabelled.len(),
+        n_recordings: framed.len(),
+        n_without_ground_truth: 0,
     })
 }
 
 impl Training {
+    /// The estimate `[y_o, y_c]` for every frame of `framed`, normalised as in training; the LSTM
+    /// starts from zero state.
+    ///
+    /// Errors when the recording lacks a stream of the model's feature set.
+    pub fn predict(&self, framed: &Framed) -> Result<Vec<[f32; 2]>, PipelineError> {
+        let matrix = framed.features(self.features)?;
+        let n_frames = matrix.n_frames();
+        let sequence =
+            Sequence::from_matrix(&matrix, &self.normaliser, vec![[f32::NAN; 2]; n_frames])?;
+        Ok(self.model.predict(&sequence)?)
+    }
+
     /// What the model file says about the model's inputs and outputs.
     pub fn metadata(&self) -> ModelMetadata {
         ModelMetadata {

@@ -1,6 +1,8 @@
 //! The trainer's public behaviour, one module per concern.
 #![expect(clippy::unwrap_used, reason = "tests fail loudly on unexpected errors")]
 
+/// The paper's protocols: roles, folds, pooled scores, skips, determinism.
+mod evaluate;
 /// Every exportable model written as ONNX and run back through model-runtime.
 mod export;
 /// Least squares against scikit-learn's `LinearRegression` (fixture `data/linear.json`).

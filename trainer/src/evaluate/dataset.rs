@@ -1,0 +1,230 @@
+//! Which part of the paper's protocol each recording plays, read from the recordings themselves.
+//!
+//! - **Patient:** the recording's pseudonym (`metadata.patient`).
+//! - **Sequence or online run:** a recording whose modality segments all have one modality is a
+//!   sequence of that modality; one that switches modality is an online run.
+//! - **Calibration day:** the earliest date among a patient's sequences. Sequences of later dates
+//!   are the later-day test set ("another day" in the paper).
+//! - **Order:** within a patient, recordings sort by date, then name, which is the recording order
+//!   of the simulator's files and of any naming that numbers sessions.
+//!
+//! Recordings without ground truth (a tracker stream and modality segments) or without frames
+//! are left out with the reason, so a directory of mixed files can be evaluated as it is.
+
+use std::collections::BTreeMap;
+
+use handscope_domain::recording::Modality;
+use handscope_domain::sync::SyncConfig;
+
+use crate::pipeline::{Framed, NamedRecording, has_ground_truth};
+
+/// The part a recording plays in the evaluation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Role {
+    /// A sequence of one modality on the patient's first day: training and cross-validation.
+    Calibration(Modality),
+    /// A sequence of one modality on a later day: tests models trained on the first day.
+    LaterDay(Modality),
+    /// A recording that switches modality: the online run.
+    Online,
+}
+
+/// One recording prepared for the evaluation.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EvalRecording {
+    /// Its frames, name and patient.
+    pub framed: Framed,
+    /// Its session date as recorded (may be empty).
+    pub date: String,
+    /// Its part in the protocol.
+    pub role: Role,
+}
+
+/// A patient's recordings by role, as indices into [`EvalDataset::recordings`] in order.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Patient {
+    /// The pseudonym.
+    pub id: String,
+    /// First-day sequences.
+    pub calibration: Vec<usize>,
+    /// Later-day sequences.
+    pub later_day: Vec<usize>,
+    /// Online runs.
+    pub online: Vec<usize>,
+}
+
+/// A recording that takes no part, and why.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LeftOut {
+    /// The recording's name.
+    pub name: String,
+    /// Why it was left out.
+    pub reason: String,
+}
+
+/// Recordings sorted into patients and roles.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EvalDataset {
+    /// Every recording that takes part.
+    pub recordings: Vec<EvalRecording>,
+    /// The patients, sorted by pseudonym.
+    pub patients: Vec<Patient>,
+    /// Recordings that take no part, with the reason.
+    pub left_out: Vec<LeftOut>,
+}
+
+impl EvalDataset {
+    /// Sorts `recordings` into patients and roles, synchronising each at `sync`'s rate.
+    pub fn new(recordings: &[NamedRecording], sync: &SyncConfig) -> EvalDataset {
+        let mut left_out = Vec::new();
+        let mut candidates = Vec::new();
+        for named in recordings {
+            if !has_ground_truth(&named.recording) {
+                left_out.push(LeftOut {
+                    name: named.name.clone(),
+                    reason: "no ground truth (a tracker stream and modality segments)".to_owned(),
+                });
+                continue;
+            }
+            match Framed::new(named, sync) {
+                Ok(framed) => candidates.push((named, framed)),
+                Err(error) => left_out.push(LeftOut {
+                    name: named.name.clone(),
+                    reason: error.to_string(),
+                }),
+            }
+        }
+        candidates.sort_by(|(a, _), (b, _)| {
+            let key = |named: &NamedRecording| {
+                let metadata = &named.recording.metadata;
+                (
+                    metadata.patient.clone(),
+                    metadata.date.clone(),
+                    named.name.clone(),
+                )
+            };
+            key(a).cmp(&key(b))
+        });
+        let first_days = first_days(&candidates);
+        let mut patients: BTreeMap<String, Patient> = BTreeMap::new();
+        let mut prepared = Vec::with_capacity(candidates.len());
+        for (named, framed) in candidates {
+            let metadata = &named.recording.metadata;
+            let modalities: Vec<Modality> = {
+                let mut modalities: Vec<Modality> = named
+                    .recording
+                    .segments
+                    .iter()
+                    .map(|s| s.modality)
+                    .collect();
+                modalities.sort();
+                modalities.dedup();
+                modalities
+            };
+            let role = match modalities.as_slice() {
+                [modality] if first_days.get(&metadata.patient) == Some(&metadata.date) => {
+                    Role::Calibration(*modality)
+                }
+                [modality] => Role::LaterDay(*modality),
+                _ => Role::Online,
+            };
+            let patient = patients
+                .entry(metadata.patient.clone())
+                .or_insert_with(|| Patient {
+                    id: metadata.patient.clone(),
+                    ..Patient::default()
+                });
+            let idx = prepared.len();
+            match role {
+                Role::Calibration(_) => patient.calibration.push(idx),
+                Role::LaterDay(_) => patient.later_day.push(idx),
+                Role::Online => patient.online.push(idx),
+            }
+            prepared.push(EvalRecording {
+                framed,
+                date: metadata.date.clone(),
+                role,
+            });
+        }
+        EvalDataset {
+            recordings: prepared,
+            patients: patients.into_values().collect(),
+            left_out,
+        }
+    }
+
+    /// The modality of a sequence, `None` for an online run.
+    pub fn modality(&self, recording_idx: usize) -> Option<Modality> {
+        match self.recordings[recording_idx].role {
+            Role::Calibration(modality) | Role::LaterDay(modality) => Some(modality),
+            Role::Online => None,
+        }
+    }
+
+    /// The cross-validation folds of a patient: fold `i` holds out the `i`-th, `(i + k)`-th, …
+    /// calibration sequence of each modality, `k = min(n_folds, fewest sequences of a modality)`,
+    /// so every fold tests each modality the patient has (the paper: 3 folds of one sequence per
+    /// modality). Returns the held-out recordings of each fold.
+    ///
+    /// Errors, saying what is missing, when a modality has fewer than 2 calibration sequences
+    /// or the patient has none.
+    pub fn folds(&self, patient: &Patient, n_folds: usize) -> Result<Vec<Vec<usize>>, String> {
+        let mut by_modality: BTreeMap<Modality, Vec<usize>> = BTreeMap::new();
+        for &idx in &patient.calibration {
+            if let Some(modality) = self.modality(idx) {
+                by_modality.entry(modality).or_default().push(idx);
+            }
+        }
+        let fewest = by_modality.iter().min_by_key(|(_, indices)| indices.len());
+        let Some((&modality, fewest)) = fewest else {
+            return Err(format!(
+                "{} has no calibration sequences to cross-validate",
+                patient.id
+            ));
+        };
+        if fewest.len() < 2 {
+            return Err(format!(
+                "{} has {} {} calibration sequence: cross-validation needs at least 2 of each modality",
+                patient.id,
+                fewest.len(),
+                modality.name()
+            ));
+        }
+        let k = n_folds.min(fewest.len());
+        Ok((0..k)
+            .map(|fold_idx| {
+                let mut held_out: Vec<usize> = by_modality
+                    .values()
+                    .flat_map(|indices| indices.iter().skip(fold_idx).step_by(k).copied())
+                    .collect();
+                held_out.sort_unstable();
+                held_out
+            })
+            .collect())
+    }
+}
+
+/// The earliest date among each patient's single-modality recordings.
+fn first_days(candidates: &[(&NamedRecording, Framed)]) -> BTreeMap<String, String> {
+    let mut first: BTreeMap<String, String> = BTreeMap::new();
+    for (named, _) in candidates {
+        let recording = &named.recording;
+        let single = recording
+            .segments
+            .windows(2)
+            .all(|pair| pair[0].modality == pair[1].modality);
+        if !single {
+            continue;
+        }
+        let date = &recording.metadata.date;
+        first
+            .entry(recording.metadata.patient.clone())
+            .and_modify(|earliest| {
+                if date < earliest {
+                    earliest.clone_from(date);
+                }
+            })
+            .or_insert_with(|| date.clone());
+    }
+    first
+}

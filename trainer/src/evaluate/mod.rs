@@ -23,5 +23,5 @@ mod plan;
 mod results;
 
 pub use dataset::{EvalDataset, EvalRecording, LeftOut, Patient, Role};
-pub use plan::{EvalConfig, Job, JobOutput, Plan, Protocol, Skip, plan};
+pub use plan::{EvalConfig, Job, JobOutput, Plan, Protocol, RecordingEstimates, Skip, plan};
 pub use results::{Evaluation, Row, Spread, TARGETS, Table, Traces, assemble};

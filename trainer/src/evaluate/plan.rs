@@ -112,11 +112,15 @@ pub struct Job {
     pub predict: Vec<usize>,
 }
 
+/// Estimates of one recording: its index in [`EvalDataset::recordings`] and `[y_o, y_c]` per
+/// frame.
+pub type RecordingEstimates = (usize, Vec<[f32; 2]>);
+
 /// What a job produced: the estimates of each predicted recording, or why it could not run.
 #[derive(Clone, Debug, PartialEq)]
 pub struct JobOutput {
     /// `(recording index, estimate per frame)`, or the reason the fit or a prediction failed.
-    pub result: Result<Vec<(usize, Vec<[f32; 2]>)>, String>,
+    pub result: Result<Vec<RecordingEstimates>, String>,
     /// One line on the fit, e.g. `svr trained on 3000 of 18000 frames`.
     pub fit_summary: String,
 }

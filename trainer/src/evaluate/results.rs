@@ -130,6 +130,12 @@ impl Evaluation {
     }
 }
 
+/// Per row key, per patient index: the pooled frames, or why the patient has none.
+type Pools = BTreeMap<RowKey, BTreeMap<usize, Result<Pool, String>>>;
+
+/// A row's identity.
+type RowKey = (Table, ModelKind, FeatureSet);
+
 /// Pooled truth and estimates of one patient for one row, scored on demand.
 #[derive(Default)]
 struct Pool {
@@ -173,8 +179,7 @@ pub fn assemble(
         .map(|recording| targets(&recording.framed.frames))
         .collect();
     // Per (table, kind, features), per patient: the pool, or why there is none.
-    let mut pools: BTreeMap<(Table, ModelKind, FeatureSet), BTreeMap<usize, Result<Pool, String>>> =
-        BTreeMap::new();
+    let mut pools = Pools::new();
     let mut later_day_sums: BTreeMap<(ModelKind, FeatureSet, usize), Vec<[f32; 2]>> =
         BTreeMap::new();
     for (job, output) in plan.jobs.iter().zip(outputs) {
@@ -302,21 +307,22 @@ fn add_later_day_pools(
     dataset: &EvalDataset,
     means: &BTreeMap<(ModelKind, FeatureSet, usize), Vec<[f32; 2]>>,
     truth: &[Vec<[f32; 2]>],
-    pools: &mut BTreeMap<(Table, ModelKind, FeatureSet), BTreeMap<usize, Result<Pool, String>>>,
+    pools: &mut Pools,
     skips: &mut Vec<Skip>,
 ) {
-    let cross_validated: Vec<((ModelKind, FeatureSet), Vec<(usize, bool)>)> = pools
+    // Per cross-validated kind and feature set, per patient: whether every fold ran.
+    let cross_validated: Vec<(RowKey, Vec<(usize, bool)>)> = pools
         .iter()
         .filter(|((table, ..), _)| *table == Table::CrossValidation)
-        .map(|(&(_, kind, features), per_patient)| {
+        .map(|(&key, per_patient)| {
             let patients = per_patient
                 .iter()
                 .map(|(&patient_idx, pool)| (patient_idx, pool.is_ok()))
                 .collect();
-            ((kind, features), patients)
+            (key, patients)
         })
         .collect();
-    for ((kind, features), patients) in cross_validated {
+    for ((_, kind, features), patients) in cross_validated {
         for (patient_idx, folds_ran) in patients {
             let patient = &dataset.patients[patient_idx];
             if patient.later_day.is_empty() {

@@ -7,6 +7,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::theme;
+use crate::features::FeatureSet;
 
 /// What a trace stands for; it decides the trace's colour.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -15,6 +16,19 @@ pub enum TraceRole {
     Truth,
     /// A model's estimate.
     Estimate,
+    /// One of several models' estimates, told apart by the feature set they use (the paper's
+    /// colours: f_exo green, f_emg red, f black).
+    Features(FeatureSet),
+}
+
+impl TraceRole {
+    fn color(self) -> RGBColor {
+        match self {
+            TraceRole::Truth => theme::TRUTH,
+            TraceRole::Estimate => theme::ESTIMATE,
+            TraceRole::Features(set) => theme::feature_set_color(set),
+        }
+    }
 }
 
 /// One line on a panel: `(time_secs, value)` points in time order.
@@ -85,19 +99,38 @@ fn draw_panel<DB: DrawingBackend>(
         .y_labels(5)
         .draw()?;
     for trace in traces {
-        let color = match trace.role {
-            TraceRole::Truth => theme::TRUTH,
-            TraceRole::Estimate => theme::ESTIMATE,
-        };
-        let visible = trace
+        let color = trace.role.color();
+        let visible: Vec<(f64, f64)> = trace
             .points
             .iter()
             .copied()
-            .filter(|(t, _)| view.window_secs.contains(t));
-        chart.draw_series(LineSeries::new(
-            visible,
-            color.stroke_width(theme::LINE_WIDTH),
-        ))?;
+            .filter(|(t, _)| view.window_secs.contains(t))
+            .collect();
+        // A missing value (NaN: tracking lost, a stream gap) breaks the line rather than
+        // bridging it.
+        let runs = visible.split(|(_, value)| !value.is_finite());
+        let mut labelled = false;
+        for run in runs.filter(|run| !run.is_empty()) {
+            let series = chart.draw_series(LineSeries::new(
+                run.iter().copied(),
+                color.stroke_width(theme::LINE_WIDTH),
+            ))?;
+            if !labelled {
+                series.label(trace.label).legend(move |(x, y)| {
+                    Rectangle::new([(x, y - 2), (x + 14, y + 2)], color.filled())
+                });
+                labelled = true;
+            }
+        }
+    }
+    if traces.len() > 1 {
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(theme::BACKGROUND.mix(0.85))
+            .border_style(theme::GRID)
+            .label_font((theme::FONT, 12).into_font().color(&theme::AXIS))
+            .draw()?;
     }
     Ok(())
 }
@@ -168,6 +201,25 @@ mod tests {
             .map(|(stroke, _)| stroke)
             .collect();
         assert_eq!(strokes, ["#969696", "#141820", "#969696"]);
+    }
+
+    #[test]
+    fn a_missing_value_breaks_the_line_and_estimates_take_their_feature_set_colour() {
+        let points = [(0.0, 0.2), (0.5, f64::NAN), (1.0, 0.4), (1.5, 0.5)];
+        let svg = render(&HandStateView {
+            window_secs: 0.0..2.0,
+            opening: vec![Trace {
+                label: "lstm f_emg",
+                role: TraceRole::Features(FeatureSet::Emg),
+                points: &points,
+            }],
+            compliance: vec![],
+        });
+        let lines = data_lines(&svg);
+        assert_eq!(lines.len(), 2, "{lines:?}");
+        assert!(lines.iter().all(|(stroke, _)| stroke == "#D62728"), "{lines:?}");
+        assert_eq!(lines[1].1.split_whitespace().count(), 2);
+        assert!(!svg.contains("NaN"));
     }
 
     #[test]

@@ -2,6 +2,7 @@
 
 use plotters::style::{RGBAColor, RGBColor};
 
+use crate::features::FeatureSet;
 use crate::recording::Modality;
 
 /// The chart's background, also the colour an empty canvas is cleared to.
@@ -44,5 +45,15 @@ pub fn modality_fill(modality: Modality) -> RGBAColor {
         Modality::Helping => RGBAColor(46, 160, 67, 0.12),
         Modality::Passive => RGBAColor(120, 120, 120, 0.10),
         Modality::Opposing => RGBAColor(214, 39, 40, 0.12),
+    }
+}
+
+/// The colour of a model using `set`, as in the paper's figures: f_exo green, f_emg red, f
+/// black.
+pub fn feature_set_color(set: FeatureSet) -> RGBColor {
+    match set {
+        FeatureSet::Exo => RGBColor(44, 160, 44),
+        FeatureSet::Emg => RGBColor(214, 39, 40),
+        FeatureSet::All => ESTIMATE,
     }
 }

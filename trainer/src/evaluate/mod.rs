@@ -24,4 +24,4 @@ mod results;
 
 pub use dataset::{EvalDataset, EvalRecording, LeftOut, Patient, Role};
 pub use plan::{EvalConfig, Job, JobOutput, Plan, Protocol, RecordingEstimates, Skip, plan};
-pub use results::{Evaluation, Row, Spread, TARGETS, Table, Traces, assemble};
+pub use results::{Evaluation, Row, Spread, TARGETS, Table, TraceEstimate, Traces, assemble};

@@ -96,8 +96,19 @@ pub struct Traces {
     pub times: Vec<f64>,
     /// Ground truth `[y_o, y_c]` per frame, NaN where absent.
     pub truth: Vec<[f32; 2]>,
-    /// `(label, estimate per frame)` of each model drawn.
-    pub estimates: Vec<(String, Vec<[f32; 2]>)>,
+    /// The estimates of each model drawn.
+    pub estimates: Vec<TraceEstimate>,
+}
+
+/// One model's estimates of a recording.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TraceEstimate {
+    /// The model kind.
+    pub kind: ModelKind,
+    /// Its feature set.
+    pub features: FeatureSet,
+    /// `[y_o, y_c]` per frame.
+    pub values: Vec<[f32; 2]>,
 }
 
 /// Everything the evaluation found.
@@ -411,7 +422,11 @@ fn later_day_traces(
             .iter()
             .filter_map(|&features| {
                 let mean = means.get(&(kind, features, idx))?;
-                Some((format!("{} {features}", kind.name()), mean.clone()))
+                Some(TraceEstimate {
+                    kind,
+                    features,
+                    values: mean.clone(),
+                })
             })
             .collect();
         traces.push(trace(dataset, &patient.id, idx, &truth[idx], estimates));
@@ -432,14 +447,18 @@ fn online_traces(
         .filter(|(job, _)| job.protocol == Protocol::Online)
         .find_map(|(job, output)| {
             let (idx, estimate) = output.result.as_ref().ok()?.first()?;
-            let label = format!("{} {}", job.kind.name(), job.features);
+            let estimate = TraceEstimate {
+                kind: job.kind,
+                features: job.features,
+                values: estimate.clone(),
+            };
             let patient = &dataset.patients[job.patient_idx].id;
             Some(vec![trace(
                 dataset,
                 patient,
                 *idx,
                 &truth[*idx],
-                vec![(label, estimate.clone())],
+                vec![estimate],
             )])
         })
         .unwrap_or_default()
@@ -450,7 +469,7 @@ fn trace(
     patient: &str,
     recording_idx: usize,
     truth: &[[f32; 2]],
-    estimates: Vec<(String, Vec<[f32; 2]>)>,
+    estimates: Vec<TraceEstimate>,
 ) -> Traces {
     let recording = &dataset.recordings[recording_idx];
     let frames = &recording.framed.frames;

@@ -6,13 +6,14 @@
 
 use std::fs::File;
 use std::io::BufReader;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context as _, Result, bail};
 use handscope_domain::format::native::{self, Limits};
 use handscope_domain::format::xdf::{XdfMapping, read_xdf};
 use handscope_domain::format::{ImportWarning, Imported, csv};
 use handscope_domain::stream::StreamKind;
+use handscope_trainer::NamedRecording;
 
 /// The largest file the tool reads: far above a day of sessions, far below this machine's memory.
 const MAX_FILE_BYTES: u64 = 4 << 30;
@@ -24,6 +25,65 @@ pub fn recording(path: &Path) -> Result<Imported> {
         eprintln!("warning: {warning} in {}", path.display());
     }
     Ok(imported)
+}
+
+/// Every recording under `dir`, recursively, sorted by path: `.hsrec`, `.xdf` and long-table
+/// `.csv` files, and directories of per-stream CSV files (those holding `emg.csv`, `exo.csv` or
+/// `tracker.csv`). Each is named by its path relative to `dir`.
+///
+/// Errors, naming the file, when one cannot be read; and when there is none.
+pub fn recordings_under(dir: &Path) -> Result<Vec<NamedRecording>> {
+    let paths = recording_paths(dir)?;
+    if paths.is_empty() {
+        bail!(
+            "no recordings (.hsrec, .xdf, .csv or a directory of per-stream CSV files) under {}",
+            dir.display()
+        );
+    }
+    paths
+        .iter()
+        .map(|path| {
+            let name = path.strip_prefix(dir).unwrap_or(path).display().to_string();
+            Ok(NamedRecording {
+                name,
+                recording: recording(path)?.recording,
+            })
+        })
+        .collect()
+}
+
+fn recording_paths(dir: &Path) -> Result<Vec<PathBuf>> {
+    let mut paths = Vec::new();
+    let mut dirs = vec![dir.to_path_buf()];
+    while let Some(dir) = dirs.pop() {
+        if is_csv_dir(&dir) {
+            paths.push(dir);
+            continue;
+        }
+        let entries =
+            std::fs::read_dir(&dir).with_context(|| format!("reading {}", dir.display()))?;
+        for entry in entries {
+            let path = entry
+                .with_context(|| format!("reading {}", dir.display()))?
+                .path();
+            let is_recording = path
+                .extension()
+                .is_some_and(|ext| ext == "hsrec" || ext == "xdf" || ext == "csv");
+            if path.is_dir() {
+                dirs.push(path);
+            } else if is_recording {
+                paths.push(path);
+            }
+        }
+    }
+    paths.sort();
+    Ok(paths)
+}
+
+fn is_csv_dir(dir: &Path) -> bool {
+    StreamKind::ALL
+        .iter()
+        .any(|kind| dir.join(format!("{}.csv", kind.name())).is_file())
 }
 
 fn read(path: &Path) -> Result<Imported> {

@@ -2,6 +2,7 @@
 
 mod commands;
 mod load;
+mod report;
 
 use std::process::ExitCode;
 
@@ -29,6 +30,8 @@ enum Command {
     Train(commands::train::Args),
     /// Run a model file over a recording: estimates per frame as CSV, and R² and RMSE.
     Predict(commands::predict::Args),
+    /// Run the paper's evaluation on every recording under a directory and write a report.
+    Evaluate(commands::evaluate::Args),
 }
 
 fn main() -> ExitCode {
@@ -40,6 +43,7 @@ fn main() -> ExitCode {
         Command::Frames(args) => commands::frames::run(&args),
         Command::Train(args) => commands::train::run(&args),
         Command::Predict(args) => commands::predict::run(&args),
+        Command::Evaluate(args) => commands::evaluate::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -354,11 +354,202 @@ fn train_and_predict_name_what_is_wrong() {
 
 /// Copies the recording at `from` to `to` without its EMG stream.
 fn strip_emg(from: &Path, to: &Path) {
+    strip(from, to, handscope_domain::stream::StreamKind::Emg);
+}
+
+/// Copies the recording at `from` to `to` without its `kind` stream.
+fn strip(from: &Path, to: &Path, kind: handscope_domain::stream::StreamKind) {
     use handscope_domain::format::native::{Limits, read_recording, write_recording};
-    use handscope_domain::stream::StreamKind;
 
     let file = std::fs::File::open(from).unwrap();
     let mut recording = read_recording(file, &Limits::default()).unwrap().recording;
-    recording.streams.remove(&StreamKind::Emg);
+    recording.streams.remove(&kind);
     write_recording(&recording, std::fs::File::create(to).unwrap()).unwrap();
+}
+
+/// The paper's protocols on two simulated users, quick: every table, figure and file of the
+/// report, consistent with each other and free of NaN.
+#[test]
+fn evaluate_writes_the_report_of_every_protocol() {
+    let dir = scratch("evaluate");
+    let data = dir.join("data");
+    let args = [
+        "simulate",
+        "--out",
+        data.to_str().unwrap(),
+        "--users",
+        "2",
+        "--sequences",
+        "2",
+        "--secs",
+        "12",
+        "--online-secs",
+        "90",
+    ];
+    stdout(&handscope(&args));
+    let report = dir.join("report");
+    let printed = stdout(&handscope(&[
+        "evaluate",
+        "--data",
+        data.to_str().unwrap(),
+        "--out",
+        report.to_str().unwrap(),
+        "--quick",
+        "--seed",
+        "3",
+    ]));
+    for stage in [
+        "cross-validation: 60 fits in",
+        "across users: 6 fits in",
+        "online: 2 fits in",
+    ] {
+        assert!(printed.contains(stage), "no {stage:?} in {printed}");
+    }
+    assert!(
+        printed.contains("cross-validation lstm f: ours y_o R²"),
+        "{printed}"
+    );
+
+    let scores = std::fs::read_to_string(report.join("scores.csv")).unwrap();
+    let mut lines = scores.lines();
+    assert_eq!(
+        lines.next(),
+        Some("table,model,features,target,metric,mean,low,high,n_patients")
+    );
+    let rows: Vec<Vec<&str>> = lines.map(|line| line.split(',').collect()).collect();
+    // 5 models × 3 feature sets × 2 targets × 2 metrics for cross-validation and the later day,
+    // the LSTM's 3 feature sets across users, the LSTM on f online.
+    let count = |table: &str| rows.iter().filter(|row| row[0] == table).count();
+    assert_eq!(
+        [
+            count("cross-validation"),
+            count("later day"),
+            count("across users"),
+            count("online")
+        ],
+        [60, 60, 12, 4]
+    );
+    for row in &rows {
+        let mean: f64 = row[5].parse().unwrap();
+        assert!(mean.is_finite(), "{row:?}");
+        assert_eq!(row[8], "2", "both patients scored: {row:?}");
+    }
+    // The Markdown table shows the CSV's numbers, rounded.
+    let lstm_r2 = rows
+        .iter()
+        .find(|r| r[..5] == ["cross-validation", "lstm", "f", "y_o", "r2"])
+        .unwrap();
+    let markdown = std::fs::read_to_string(report.join("report.md")).unwrap();
+    let shown = format!("| lstm | f | {:.2} [", lstm_r2[5].parse::<f64>().unwrap());
+    assert!(markdown.contains(&shown), "no {shown:?} in the Markdown");
+    assert!(
+        markdown.contains("simulated recordings"),
+        "the data is named as simulated"
+    );
+    assert!(markdown.contains("| cross-validation (paper) | f | 0.74 | 0.12 | 0.72 | 0.40 | - |"));
+
+    let html = std::fs::read_to_string(report.join("index.html")).unwrap();
+    let figures = [
+        "cross-validation.svg",
+        "later-day.svg",
+        "across-users.svg",
+        "later-day-helping.svg",
+        "later-day-passive.svg",
+        "later-day-opposing.svg",
+        "online.svg",
+    ];
+    for figure in figures {
+        assert!(
+            html.contains(&format!("src=\"figures/{figure}\"")),
+            "{figure} not in the page"
+        );
+        let svg = std::fs::read_to_string(report.join("figures").join(figure)).unwrap();
+        assert_eq!(
+            svg.matches("<svg").count(),
+            1,
+            "{figure} is one SVG document"
+        );
+        assert!(
+            svg.matches("<rect").count() + svg.matches("<polyline").count() > 10,
+            "{figure} draws data"
+        );
+        assert!(!svg.contains("NaN"), "{figure} has a NaN coordinate");
+    }
+    for file in ["index.html", "report.md", "scores.csv", "per_patient.csv"] {
+        let text = std::fs::read_to_string(report.join(file)).unwrap();
+        assert!(!text.contains("NaN"), "{file} has a NaN");
+    }
+    let per_patient = std::fs::read_to_string(report.join("per_patient.csv")).unwrap();
+    assert!(
+        per_patient.contains("online,lstm,f,sim-user-2,y_c,"),
+        "{per_patient}"
+    );
+}
+
+#[test]
+fn evaluate_says_what_is_missing() {
+    use handscope_domain::stream::StreamKind;
+
+    let dir = scratch("evaluate-missing");
+    let data = dir.join("data");
+    let args = [
+        "simulate",
+        "--out",
+        data.to_str().unwrap(),
+        "--users",
+        "2",
+        "--sequences",
+        "1",
+        "--secs",
+        "12",
+        "--online-secs",
+        "90",
+    ];
+    stdout(&handscope(&args));
+    // Without the tracker there is no ground truth to evaluate against.
+    let bare = dir.join("bare");
+    std::fs::create_dir_all(&bare).unwrap();
+    strip(
+        &data.join("user1/online.hsrec"),
+        &bare.join("online.hsrec"),
+        StreamKind::Tracker,
+    );
+    let report = dir.join("report");
+    let output = handscope(&[
+        "evaluate",
+        "--data",
+        bare.to_str().unwrap(),
+        "--out",
+        report.to_str().unwrap(),
+        "--quick",
+    ]);
+    assert!(!output.status.success());
+    let message = stderr(&output);
+    assert!(
+        message.contains("online.hsrec: no ground truth"),
+        "{message}"
+    );
+    assert!(
+        message.contains("none of the recordings under"),
+        "{message}"
+    );
+
+    // One sequence per modality is too few to cross-validate: a skip with its reason, and the
+    // protocols that can run still do.
+    let printed = stdout(&handscope(&[
+        "evaluate",
+        "--data",
+        data.to_str().unwrap(),
+        "--out",
+        report.to_str().unwrap(),
+        "--quick",
+    ]));
+    assert!(printed.contains("online: 2 fits"), "{printed}");
+    let markdown = std::fs::read_to_string(report.join("report.md")).unwrap();
+    assert!(
+        markdown.contains(
+            "cross-validation: sim-user-1 left out: sim-user-1 has 1 helping calibration sequence"
+        ),
+        "{markdown}"
+    );
 }

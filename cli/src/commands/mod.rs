@@ -1,5 +1,6 @@
 //! One module per subcommand: its arguments and its `run`.
 
+pub mod evaluate;
 pub mod frames;
 pub mod info;
 pub mod plot;

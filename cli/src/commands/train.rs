@@ -1,12 +1,12 @@
 //! `handscope train`: a model trained on every recording under a directory, written as ONNX.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::Instant;
 
-use anyhow::{Context as _, Result, bail};
+use anyhow::{Context as _, Result};
 use handscope_domain::features::FeatureSet;
 use handscope_domain::sync::SyncConfig;
-use handscope_trainer::{FitConfig, ModelKind, NamedRecording, TrainConfig, train};
+use handscope_trainer::{FitConfig, ModelKind, TrainConfig, train};
 
 use crate::load;
 
@@ -26,7 +26,8 @@ enum Arch {
 /// Arguments of `handscope train`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// The directory to read every `.hsrec` recording under, recursively.
+    /// The directory to read every recording under, recursively (.hsrec, .xdf, .csv, or a
+    /// directory of per-stream CSV files).
     #[arg(long)]
     data: PathBuf,
     /// The model.
@@ -63,19 +64,7 @@ pub struct Args {
 
 /// Trains the model and writes it with its metadata.
 pub fn run(args: &Args) -> Result<()> {
-    let paths = recording_paths(&args.data)?;
-    if paths.is_empty() {
-        bail!("no .hsrec recordings under {}", args.data.display());
-    }
-    let recordings = paths
-        .iter()
-        .map(|path| {
-            Ok(NamedRecording {
-                name: path.display().to_string(),
-                recording: load::recording(path)?.recording,
-            })
-        })
-        .collect::<Result<Vec<_>>>()?;
+    let recordings = load::recordings_under(&args.data)?;
     let config = TrainConfig {
         fit: fit_config(args),
         features: args.features,
@@ -135,26 +124,4 @@ fn fit_config(args: &Args) -> FitConfig {
 
 fn parse_feature_set(name: &str) -> Result<FeatureSet, String> {
     FeatureSet::from_name(name).ok_or_else(|| format!("{name:?} is not one of f, f_exo, f_emg"))
-}
-
-/// Every `.hsrec` file under `dir`, sorted.
-fn recording_paths(dir: &Path) -> Result<Vec<PathBuf>> {
-    let mut paths = Vec::new();
-    let mut dirs = vec![dir.to_path_buf()];
-    while let Some(dir) = dirs.pop() {
-        let entries =
-            std::fs::read_dir(&dir).with_context(|| format!("reading {}", dir.display()))?;
-        for entry in entries {
-            let path = entry
-                .with_context(|| format!("reading {}", dir.display()))?
-                .path();
-            if path.is_dir() {
-                dirs.push(path);
-            } else if path.extension().is_some_and(|ext| ext == "hsrec") {
-                paths.push(path);
-            }
-        }
-    }
-    paths.sort();
-    Ok(paths)
 }

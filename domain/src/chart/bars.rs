@@ -6,6 +6,7 @@ use std::ops::Range;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use super::legend::with_legend;
 use super::theme;
 use crate::features::FeatureSet;
 
@@ -40,7 +41,8 @@ pub struct BarsView<'a> {
     pub value_range: Range<f64>,
 }
 
-/// Draws `view` on `area`.
+/// Draws `view` on `area`, with the feature sets' legend on its right; the caller presents the
+/// area (several charts may share one document).
 ///
 /// Returns the backend's error if drawing fails.
 pub fn draw_bars<DB: DrawingBackend>(
@@ -48,9 +50,15 @@ pub fn draw_bars<DB: DrawingBackend>(
     view: &BarsView<'_>,
 ) -> DrawResult<(), DB> {
     area.fill(&theme::BACKGROUND)?;
+    let entries: Vec<(&str, RGBColor)> = view
+        .series
+        .iter()
+        .map(|s| (s.features.name(), theme::feature_set_color(s.features)))
+        .collect();
+    let area = with_legend(area, &entries)?;
     let n_groups = view.groups.len().max(1);
     let font = (theme::FONT, 13).into_font().color(&theme::AXIS);
-    let mut chart = ChartBuilder::on(area)
+    let mut chart = ChartBuilder::on(&area)
         .margin(8)
         .caption(view.title, font.clone())
         .x_label_area_size(28)
@@ -72,7 +80,9 @@ pub fn draw_bars<DB: DrawingBackend>(
             }
             // Group 0 is drawn at the top.
             let from_top = n_groups - 1 - idx as usize;
-            groups.get(from_top).map_or(String::new(), |g| (*g).to_owned())
+            groups
+                .get(from_top)
+                .map_or(String::new(), |g| (*g).to_owned())
         })
         .draw()?;
     let n_series = view.series.len().max(1) as f64;
@@ -99,20 +109,10 @@ pub fn draw_bars<DB: DrawingBackend>(
                 ));
             }
         }
-        chart
-            .draw_series(bars)?
-            .label(series.features.name())
-            .legend(move |(x, y)| Rectangle::new([(x, y - 4), (x + 12, y + 4)], color.filled()));
+        chart.draw_series(bars)?;
         chart.draw_series(whiskers)?;
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::LowerRight)
-        .background_style(theme::BACKGROUND.mix(0.85))
-        .border_style(theme::GRID)
-        .label_font((theme::FONT, 12).into_font().color(&theme::AXIS))
-        .draw()?;
-    area.present()
+    Ok(())
 }
 
 #[cfg(test)]
@@ -126,6 +126,7 @@ mod tests {
         {
             let area = SVGBackend::with_string(&mut svg, (400, 300)).into_drawing_area();
             draw_bars(&area, view).unwrap();
+            area.present().unwrap();
         }
         svg
     }
@@ -166,15 +167,22 @@ mod tests {
                 },
                 BarSeries {
                     features: FeatureSet::All,
-                    bars: vec![None, Some(Bar { mean: 0.4, interval: Some((0.3, 0.5)) })],
+                    bars: vec![
+                        None,
+                        Some(Bar {
+                            mean: 0.4,
+                            interval: Some((0.3, 0.5)),
+                        }),
+                    ],
                 },
             ],
             value_range: 0.0..1.0,
         });
-        // Two green bars and the legend's swatch; the longer bar is four times the shorter.
+        // The legend's swatch, then two green bars: the longer four times the shorter.
         let green = rects(&svg, "#2CA02C");
         assert_eq!(green.len(), 3, "{green:?}");
-        let (short, long) = (green[0].1, green[1].1);
+        assert_eq!(green[0].1, 14.0, "the swatch comes first");
+        let (short, long) = (green[1].1, green[2].1);
         assert!((long / short - 4.0).abs() < 0.1, "{short} {long}");
         assert_eq!(rects(&svg, "#141820").len(), 2, "one f bar and its swatch");
         let texts: Vec<&str> = svg

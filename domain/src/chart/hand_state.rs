@@ -6,6 +6,7 @@ use std::ops::Range;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use super::legend::with_legend;
 use super::theme;
 use crate::features::FeatureSet;
 
@@ -61,15 +62,27 @@ pub fn draw_hand_state<DB: DrawingBackend>(
     view: &HandStateView<'_>,
 ) -> DrawResult<(), DB> {
     area.fill(&theme::BACKGROUND)?;
+    // One legend for both panels when there is more than one trace to tell apart.
+    let mut entries: Vec<(&str, RGBColor)> = Vec::new();
+    for trace in view.opening.iter().chain(&view.compliance) {
+        if !entries.iter().any(|(label, _)| *label == trace.label) {
+            entries.push((trace.label, trace.role.color()));
+        }
+    }
+    if entries.len() < 2 {
+        entries.clear();
+    }
+    let area = with_legend(area, &entries)?;
     let (top, bottom) = area.split_vertically(area.dim_in_pixel().1 / 2);
+    // A little room beyond the targets' ranges, so that a trace at a limit stays visible.
     draw_panel(
         &top,
         view,
         "opening y_o (rad)",
-        0.0..FRAC_PI_2,
+        -0.05..FRAC_PI_2 + 0.05,
         &view.opening,
     )?;
-    draw_panel(&bottom, view, "compliance y_c", -1.0..1.0, &view.compliance)?;
+    draw_panel(&bottom, view, "compliance y_c", -1.1..1.1, &view.compliance)?;
     area.present()
 }
 
@@ -83,7 +96,7 @@ fn draw_panel<DB: DrawingBackend>(
     let font = (theme::FONT, 13).into_font().color(&theme::AXIS);
     let mut chart = ChartBuilder::on(area)
         .margin(8)
-        .x_label_area_size(28)
+        .x_label_area_size(40)
         .y_label_area_size(44)
         .build_cartesian_2d(view.window_secs.clone(), y_range)?;
     chart
@@ -109,28 +122,12 @@ fn draw_panel<DB: DrawingBackend>(
         // A missing value (NaN: tracking lost, a stream gap) breaks the line rather than
         // bridging it.
         let runs = visible.split(|(_, value)| !value.is_finite());
-        let mut labelled = false;
         for run in runs.filter(|run| !run.is_empty()) {
-            let series = chart.draw_series(LineSeries::new(
+            chart.draw_series(LineSeries::new(
                 run.iter().copied(),
                 color.stroke_width(theme::LINE_WIDTH),
             ))?;
-            if !labelled {
-                series.label(trace.label).legend(move |(x, y)| {
-                    Rectangle::new([(x, y - 2), (x + 14, y + 2)], color.filled())
-                });
-                labelled = true;
-            }
         }
-    }
-    if traces.len() > 1 {
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(theme::BACKGROUND.mix(0.85))
-            .border_style(theme::GRID)
-            .label_font((theme::FONT, 12).into_font().color(&theme::AXIS))
-            .draw()?;
     }
     Ok(())
 }
@@ -217,7 +214,10 @@ mod tests {
         });
         let lines = data_lines(&svg);
         assert_eq!(lines.len(), 2, "{lines:?}");
-        assert!(lines.iter().all(|(stroke, _)| stroke == "#D62728"), "{lines:?}");
+        assert!(
+            lines.iter().all(|(stroke, _)| stroke == "#D62728"),
+            "{lines:?}"
+        );
         assert_eq!(lines[1].1.split_whitespace().count(), 2);
         assert!(!svg.contains("NaN"));
     }

@@ -6,6 +6,7 @@
 mod bars;
 mod decimate;
 mod hand_state;
+mod legend;
 mod recording;
 pub mod theme;
 

@@ -1,6 +1,12 @@
-//! The few f32 kernels the models need, written so that LLVM vectorises them (native SIMD, and
-//! wasm32's simd128, which the workspace enables): independent accumulators in `dot`, contiguous
-//! `axpy`. A framework would bring no more than this for networks of this size.
+//! The few f32 kernels the models need. The vector ones are written so that LLVM vectorises them
+//! (native SIMD, and wasm32's simd128, which the workspace enables): independent accumulators in
+//! `dot`, contiguous `axpy`. Matrix–matrix products go to matrixmultiply through ndarray
+//! ([`gemm`]): its packed micro-kernels pick AVX2/FMA at run time natively and simd128 in wasm32,
+//! which loops of `axpy` cannot. A framework would bring no more than this for networks of this
+//! size.
+
+use ndarray::ArrayView2;
+use ndarray::ShapeBuilder as _;
 
 /// Lanes of independent partial sums in [`dot`]: float addition is not associative, so LLVM
 /// vectorises a reduction only when the code itself keeps separate sums.
@@ -29,6 +35,38 @@ pub fn axpy(alpha: f32, x: &[f32], y: &mut [f32]) {
     for (y, x) in y.iter_mut().zip(x) {
         *y += alpha * x;
     }
+}
+
+/// A matrix borrowed from a slice: row-major, or the transpose of a row-major one.
+#[derive(Clone, Copy, Debug)]
+pub struct Mat<'a>(ArrayView2<'a, f32>);
+
+impl<'a> Mat<'a> {
+    /// The row-major `n_rows × n_cols` matrix in `data`.
+    ///
+    /// Panics (a bug in the caller) unless `data` holds exactly `n_rows · n_cols` values.
+    pub fn new(data: &'a [f32], n_rows: usize, n_cols: usize) -> Mat<'a> {
+        assert_eq!(data.len(), n_rows * n_cols, "a {n_rows} × {n_cols} matrix");
+        Mat(
+            ArrayView2::from_shape((n_rows, n_cols).strides((n_cols, 1)), data)
+                .expect("the length is checked above"),
+        )
+    }
+
+    /// The transpose, without copying.
+    pub fn t(self) -> Mat<'a> {
+        Mat(self.0.reversed_axes())
+    }
+}
+
+/// `c = alpha · a · b + beta · c` for row-major `c`; with `beta` 0, `c` need not be initialised.
+///
+/// Panics (a bug in the caller) when the shapes do not agree.
+pub fn gemm(alpha: f32, a: Mat<'_>, b: Mat<'_>, beta: f32, c: &mut [f32]) {
+    let (n_rows, n_cols) = (a.0.nrows(), b.0.ncols());
+    let mut c = ndarray::ArrayViewMut2::from_shape((n_rows, n_cols), c)
+        .expect("c holds a.n_rows × b.n_cols values");
+    ndarray::linalg::general_mat_mul(alpha, &a.0, &b.0, beta, &mut c);
 }
 
 /// `out[r, :] = a[r, :] · Wᵀ + bias` for row-major `a` (`rows × n_in`) and `w` (`n_out × n_in`).
@@ -103,5 +141,17 @@ mod tests {
             (gw, gb, ga),
             ([1.0, 2.0, 2.0, 4.0], [1.0, 2.0], [7.0, -2.0])
         );
+    }
+
+    #[test]
+    fn gemm_agrees_with_hand_sums_through_transposes() {
+        // a = [[1, 2, 3], [4, 5, 6]], b = aᵀ.
+        let a = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
+        let mut c = [1.0; 4];
+        gemm(1.0, Mat::new(&a, 2, 3), Mat::new(&a, 2, 3).t(), 1.0, &mut c);
+        assert_eq!(c, [15.0, 33.0, 33.0, 78.0]);
+        let mut c = [f32::NAN; 9];
+        gemm(2.0, Mat::new(&a, 2, 3).t(), Mat::new(&a, 2, 3), 0.0, &mut c);
+        assert_eq!(c, [34.0, 44.0, 54.0, 44.0, 58.0, 72.0, 54.0, 72.0, 90.0]);
     }
 }

@@ -1,16 +1,18 @@
-//! The stacked LSTM's arithmetic: forward over a window of frames for a batch of lanes, keeping
-//! what back-propagation needs, and the backward pass through that window.
+//! The stacked LSTM's forward arithmetic over a window of frames for a batch of lanes, keeping
+//! what back-propagation ([`super::backward`]) needs.
 //!
 //! Parameters live in one flat vector (for Adam and the gradient check). Per layer: the input
 //! weights transposed, `n_in × 4h`; the recurrent weights transposed, `h × 4h`; the input biases
 //! and the recurrent biases, `4h` each; gates in PyTorch's order i, f, g, o. Then the head's
-//! weights transposed, `h × 2`, and its 2 biases. Transposed, every product is an `axpy` over the
-//! 4h gate pre-activations (contiguous, vectorised) or a `dot` along them.
+//! weights transposed, `h × 2`, and its 2 biases. Transposed, the gate pre-activations of a block
+//! of rows are one row-major product: inputs (`rows × n_in`) times weights (`n_in × 4h`).
 //!
-//! Buffers are time-major: `[t][lane][unit]`.
+//! Buffers are time-major, `[t][lane][unit]`, so one time step of all lanes is one block of rows:
+//! a layer projects the inputs of the whole window in one product, then adds each step's
+//! recurrent product over all lanes at once, the one part that must wait for the step before.
 
-use crate::linalg::{axpy, dot};
-
+use super::activation::{gate_scales, gates_in_place, tanh_in_place};
+use crate::linalg::{Mat, gemm};
 /// The network's sizes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Shape {
@@ -94,19 +96,15 @@ pub(crate) struct Trace {
     pub n_steps: usize,
     pub n_lanes: usize,
     /// Per layer: the states before the window (`lane × h`).
-    h0: Vec<Vec<f32>>,
-    c0: Vec<Vec<f32>>,
+    pub(super) h0: Vec<Vec<f32>>,
+    pub(super) c0: Vec<Vec<f32>>,
     /// Per layer: activated gates (`t × lane × 4h`), cell states, their tanh and the outputs.
-    gates: Vec<Vec<f32>>,
-    c: Vec<Vec<f32>>,
-    tanh_c: Vec<Vec<f32>>,
-    h: Vec<Vec<f32>>,
+    pub(super) gates: Vec<Vec<f32>>,
+    pub(super) c: Vec<Vec<f32>>,
+    pub(super) tanh_c: Vec<Vec<f32>>,
+    pub(super) h: Vec<Vec<f32>>,
     /// The head's outputs, `t × lane × 2`.
     pub y: Vec<f32>,
-}
-
-fn sigmoid(x: f32) -> f32 {
-    1.0 / (1.0 + (-x).exp())
 }
 
 /// Runs the window `x` (`n_steps × n_lanes × n_in`) from `state`, leaving the final states in
@@ -133,8 +131,8 @@ pub(crate) fn forward(
     }
     for layer in 0..shape.n_layers {
         let span = layer * n_lanes * shape.hidden..(layer + 1) * n_lanes * shape.hidden;
-        trace.h0[layer].clone_from(&state.h[span.clone()].to_vec());
-        trace.c0[layer].clone_from(&state.c[span.clone()].to_vec());
+        copy_into(&mut trace.h0[layer], &state.h[span.clone()]);
+        copy_into(&mut trace.c0[layer], &state.c[span.clone()]);
         let (below, rest) = trace.h.split_at_mut(layer);
         let input: &[f32] = if layer == 0 { x } else { &below[layer - 1] };
         let out = LayerTrace {
@@ -147,6 +145,29 @@ pub(crate) fn forward(
         layer_forward(shape, params, layer, input, states, out);
     }
     head_forward(shape, params, &trace.h[shape.n_layers - 1], &mut trace.y);
+}
+
+/// Steps per window when only the outputs are wanted ([`outputs`]): long enough for large
+/// products, short enough that the trace stays in cache.
+const OUTPUT_WINDOW: usize = 100;
+
+/// The head's outputs (`n_steps × n_lanes × 2`) for `x` (`n_steps × n_lanes × n_in`) from zero
+/// state, run window by window through one reused trace.
+pub(crate) fn outputs(shape: &Shape, params: &[f32], x: &[f32], n_lanes: usize) -> Vec<f32> {
+    let mut state = State::zeros(shape, n_lanes);
+    let mut trace = Trace::default();
+    let mut y = Vec::with_capacity(x.len() / shape.n_in.max(1) * 2);
+    for window in x.chunks(OUTPUT_WINDOW * n_lanes * shape.n_in) {
+        forward(shape, params, window, n_lanes, &mut state, &mut trace);
+        y.extend_from_slice(&trace.y);
+    }
+    y
+}
+
+/// Copies `from` into a reused buffer, reallocating only when it grows.
+fn copy_into(buffer: &mut Vec<f32>, from: &[f32]) {
+    buffer.clear();
+    buffer.extend_from_slice(from);
 }
 
 /// One layer's buffers in a [`Trace`].
@@ -177,47 +198,71 @@ fn layer_forward(
     }
     let (w, r) = (&params[off.w..off.r], &params[off.r..off.b_ih]);
     let (b_ih, b_hh) = (&params[off.b_ih..off.b_hh], &params[off.b_hh..off.b_hh + g]);
-    for row in 0..n_rows {
-        let lane = row % n_lanes;
-        let lane_units = lane * h_units..(lane + 1) * h_units;
-        let units = row * h_units..(row + 1) * h_units;
-        let z = &mut out.gates[row * g..(row + 1) * g];
+    for z in out.gates.chunks_exact_mut(g) {
         for ((z, bi), bh) in z.iter_mut().zip(b_ih).zip(b_hh) {
             *z = bi + bh;
         }
-        let x_row = &input[row * off.n_in..(row + 1) * off.n_in];
-        for (&xi, w_row) in x_row.iter().zip(w.chunks_exact(g)) {
-            axpy(xi, w_row, z);
-        }
-        for (&hj, r_row) in h_state[lane_units.clone()].iter().zip(r.chunks_exact(g)) {
-            axpy(hj, r_row, z);
-        }
-        cell_row(
-            z,
-            &mut c_state[lane_units.clone()],
+    }
+    gemm(
+        1.0,
+        Mat::new(input, n_rows, off.n_in),
+        Mat::new(w, off.n_in, g),
+        1.0,
+        out.gates,
+    );
+    let r = Mat::new(r, h_units, g);
+    let scales = gate_scales(h_units);
+    let step_units = n_lanes * h_units;
+    for (t, z) in out.gates.chunks_exact_mut(n_lanes * g).enumerate() {
+        gemm(1.0, Mat::new(h_state, n_lanes, h_units), r, 1.0, z);
+        let units = t * step_units..(t + 1) * step_units;
+        let step_out = (
             &mut out.c[units.clone()],
             &mut out.tanh_c[units.clone()],
+            &mut out.h[units.clone()],
         );
-        for k in 0..h_units {
-            out.h[units.start + k] = z[3 * h_units + k] * out.tanh_c[units.start + k];
-        }
-        h_state[lane_units].copy_from_slice(&out.h[units]);
+        cell_step(&scales, z, c_state, step_out);
+        h_state.copy_from_slice(&out.h[units]);
     }
 }
 
-/// Activates the pre-activations `z` in place (σ, σ, tanh, σ for i, f, g, o) and updates the cell
-/// state `c_state`, copying it and its tanh out.
-fn cell_row(z: &mut [f32], c_state: &mut [f32], c: &mut [f32], tanh_c: &mut [f32]) {
-    let h_units = c_state.len();
-    for k in 0..h_units {
-        let i = sigmoid(z[k]);
-        let f = sigmoid(z[h_units + k]);
-        let gg = z[2 * h_units + k].tanh();
-        let o = sigmoid(z[3 * h_units + k]);
-        (z[k], z[h_units + k], z[2 * h_units + k], z[3 * h_units + k]) = (i, f, gg, o);
-        c_state[k] = f * c_state[k] + i * gg;
-        c[k] = c_state[k];
-        tanh_c[k] = c[k].tanh();
+/// One time step of every lane: activates the pre-activations `z` (`lane × 4h`) in place (σ, σ,
+/// tanh, σ for i, f, g, o, as `scales` says), updates the cell states `c_state` (`lane × h`) and
+/// writes the new cell states, their tanh and the outputs.
+fn cell_step(
+    scales: &[f32],
+    z: &mut [f32],
+    c_state: &mut [f32],
+    out: (&mut [f32], &mut [f32], &mut [f32]),
+) {
+    let (c, tanh_c, h) = out;
+    let h_units = scales.len() / 4;
+    for (lane, z) in z.chunks_exact_mut(4 * h_units).enumerate() {
+        gates_in_place(z, scales);
+        let (i, rest) = z.split_at(h_units);
+        let (f, rest) = rest.split_at(h_units);
+        let gg = &rest[..h_units];
+        for (((c, &i), &f), &gg) in c_state[lane * h_units..(lane + 1) * h_units]
+            .iter_mut()
+            .zip(i)
+            .zip(f)
+            .zip(gg)
+        {
+            *c = f * *c + i * gg;
+        }
+    }
+    c.copy_from_slice(c_state);
+    tanh_c.copy_from_slice(c_state);
+    tanh_in_place(tanh_c);
+    for (lane, (h, tanh_c)) in h
+        .chunks_exact_mut(h_units)
+        .zip(tanh_c.chunks_exact(h_units))
+        .enumerate()
+    {
+        let o = &z[lane * 4 * h_units + 3 * h_units..(lane + 1) * 4 * h_units];
+        for ((h, &o), &tc) in h.iter_mut().zip(o).zip(tanh_c) {
+            *h = o * tc;
+        }
     }
 }
 
@@ -235,111 +280,5 @@ fn head_forward(shape: &Shape, params: &[f32], top: &[f32], y: &mut Vec<f32>) {
             out[1] += hj * w_row[1];
         }
         y.extend_from_slice(&out);
-    }
-}
-
-/// Adds to `grads` the gradient of the loss whose gradient with respect to the head's outputs is
-/// `dy` (`t × lane × 2`), through the window `trace` recorded from input `x`. Gradients stop at
-/// the window's start: the states carried in are constants (truncated back-propagation).
-pub(crate) fn backward(
-    shape: &Shape,
-    params: &[f32],
-    x: &[f32],
-    trace: &Trace,
-    dy: &[f32],
-    grads: &mut [f32],
-) {
-    let (h_units, g, n_lanes) = (shape.hidden, 4 * shape.hidden, trace.n_lanes);
-    let top = shape.n_layers - 1;
-    let head = shape.head();
-    let head_w = &params[head..head + 2 * h_units];
-    // Gradient with respect to the top layer's outputs, and the head's own gradients.
-    let mut dh_out = vec![0.0; trace.n_steps * n_lanes * h_units];
-    {
-        let (gw, gb) = grads[head..head + 2 * h_units + 2].split_at_mut(2 * h_units);
-        for ((d, h_row), dh_row) in dy
-            .chunks_exact(2)
-            .zip(trace.h[top].chunks_exact(h_units))
-            .zip(dh_out.chunks_exact_mut(h_units))
-        {
-            gb[0] += d[0];
-            gb[1] += d[1];
-            for ((gw_row, w_row), (&hj, dh)) in gw
-                .chunks_exact_mut(2)
-                .zip(head_w.chunks_exact(2))
-                .zip(h_row.iter().zip(dh_row.iter_mut()))
-            {
-                gw_row[0] += d[0] * hj;
-                gw_row[1] += d[1] * hj;
-                *dh = d[0] * w_row[0] + d[1] * w_row[1];
-            }
-        }
-    }
-    let mut dz = vec![0.0; g];
-    for layer in (0..shape.n_layers).rev() {
-        let off = shape.layer(layer);
-        let input: &[f32] = if layer == 0 { x } else { &trace.h[layer - 1] };
-        let (gates, c, tanh_c) = (&trace.gates[layer], &trace.c[layer], &trace.tanh_c[layer]);
-        let mut dx = vec![0.0; if layer > 0 { input.len() } else { 0 }];
-        let (w, r) = (&params[off.w..off.r], &params[off.r..off.b_ih]);
-        let (mut dh_next, mut dc_next) =
-            (vec![0.0; n_lanes * h_units], vec![0.0; n_lanes * h_units]);
-        for t in (0..trace.n_steps).rev() {
-            for lane in 0..n_lanes {
-                let row = t * n_lanes + lane;
-                let units = row * h_units..(row + 1) * h_units;
-                let lane_units = lane * h_units..(lane + 1) * h_units;
-                let z = &gates[row * g..(row + 1) * g];
-                let (c_prev, h_prev) = if t == 0 {
-                    (
-                        &trace.c0[layer][lane_units.clone()],
-                        &trace.h0[layer][lane_units.clone()],
-                    )
-                } else {
-                    let prev = (row - n_lanes) * h_units..(row - n_lanes + 1) * h_units;
-                    (&c[prev.clone()], &trace.h[layer][prev])
-                };
-                for k in 0..h_units {
-                    let (i, f, gg, o) =
-                        (z[k], z[h_units + k], z[2 * h_units + k], z[3 * h_units + k]);
-                    let dh = dh_out[units.start + k] + dh_next[lane_units.start + k];
-                    let tc = tanh_c[units.start + k];
-                    let dc = dc_next[lane_units.start + k] + dh * o * (1.0 - tc * tc);
-                    dz[k] = dc * gg * i * (1.0 - i);
-                    dz[h_units + k] = dc * c_prev[k] * f * (1.0 - f);
-                    dz[2 * h_units + k] = dc * i * (1.0 - gg * gg);
-                    dz[3 * h_units + k] = dh * tc * o * (1.0 - o);
-                    dc_next[lane_units.start + k] = dc * f;
-                }
-                let (gw, rest) = grads[off.w..].split_at_mut(off.r - off.w);
-                let (gr, rest) = rest.split_at_mut(off.b_ih - off.r);
-                let (gb_ih, rest) = rest.split_at_mut(g);
-                let gb_hh = &mut rest[..g];
-                for ((a, b), d) in gb_ih.iter_mut().zip(gb_hh.iter_mut()).zip(&dz) {
-                    *a += d;
-                    *b += d;
-                }
-                let x_row = &input[row * off.n_in..(row + 1) * off.n_in];
-                for (&xi, gw_row) in x_row.iter().zip(gw.chunks_exact_mut(g)) {
-                    axpy(xi, &dz, gw_row);
-                }
-                for ((&hj, gr_row), (r_row, dh)) in h_prev.iter().zip(gr.chunks_exact_mut(g)).zip(
-                    r.chunks_exact(g)
-                        .zip(dh_next[lane_units.clone()].iter_mut()),
-                ) {
-                    axpy(hj, &dz, gr_row);
-                    *dh = dot(r_row, &dz);
-                }
-                if layer > 0 {
-                    for (w_row, dxi) in w
-                        .chunks_exact(g)
-                        .zip(dx[row * off.n_in..(row + 1) * off.n_in].iter_mut())
-                    {
-                        *dxi = dot(w_row, &dz);
-                    }
-                }
-            }
-        }
-        dh_out = dx;
     }
 }

@@ -2,14 +2,18 @@
 //!
 //! Written here rather than with burn or candle: no Rust framework exports ONNX (DESIGN §6), and
 //! both are large to build for wasm32 and slow to compile on 2 cores. The network is small
-//! (14,146 parameters), so a compact f32 implementation with contiguous loops ([`cell`]) trains
-//! it at a speed comparable to single-threaded PyTorch (`cargo bench -p handscope-trainer`).
+//! (14,146 parameters), so a compact f32 implementation ([`cell`] forward, [`backward`]) trains
+//! it about as fast as single-threaded PyTorch (`cargo bench -p handscope-trainer`): each time step's
+//! products run over all lanes at once, and everything that need not wait for the step before
+//! is one product over the whole window.
 //!
 //! Weights are stored in PyTorch's gate order (i, f, g, o), transposed for the inner loops;
 //! [`Lstm::to_onnx_layout`] gives them in the ONNX operator's layout (i, o, f, c) and
 //! [`LstmStream`] runs that layout one frame at a time, as the exported model streams.
 //! Training is in [`train`].
 
+mod activation;
+mod backward;
 mod cell;
 mod stream;
 mod train;
@@ -61,17 +65,10 @@ impl Lstm {
     /// The estimates for a whole sequence (row-major features, `n_in` per frame, missing values
     /// already imputed), starting from zero state.
     pub fn predict(&self, features: &[f32]) -> Vec<[f32; 2]> {
-        let mut state = State::zeros(&self.shape, 1);
-        let mut trace = cell::Trace::default();
-        cell::forward(
-            &self.shape,
-            &self.params,
-            features,
-            1,
-            &mut state,
-            &mut trace,
-        );
-        trace.y.chunks_exact(2).map(|y| [y[0], y[1]]).collect()
+        cell::outputs(&self.shape, &self.params, features, 1)
+            .chunks_exact(2)
+            .map(|y| [y[0], y[1]])
+            .collect()
     }
 
     /// A streaming runner over the ONNX layout, starting from zero state.

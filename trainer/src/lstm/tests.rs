@@ -5,6 +5,7 @@ use rand::Rng as _;
 use rand::SeedableRng as _;
 use rand_chacha::ChaCha8Rng;
 
+use super::backward::backward;
 use super::cell::{self, Trace};
 use super::train::masked_mse;
 use super::*;
@@ -51,7 +52,7 @@ fn loss_and_gradient(
     );
     let loss = masked_mse(&trace.y, y, Some(&mut dy)).unwrap();
     let mut grads = vec![0.0; model.params.len()];
-    cell::backward(&model.shape, &model.params, x, &trace, &dy, &mut grads);
+    backward(&model.shape, &model.params, x, &trace, &dy, &mut grads);
     (loss, grads)
 }
 

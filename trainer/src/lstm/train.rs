@@ -18,6 +18,7 @@
 //!   loss, and keep the weights of the best epoch.
 
 use super::Lstm;
+use super::backward::backward;
 use super::cell::{self, Shape, State, Trace};
 use crate::TrainError;
 use crate::adam::{Adam, AdamConfig};
@@ -261,7 +262,7 @@ impl Lstm {
                     continue;
                 };
                 grads.fill(0.0);
-                cell::backward(&self.shape, &self.params, &batch.x, &trace, &dy, &mut grads);
+                backward(&self.shape, &self.params, &batch.x, &trace, &dy, &mut grads);
                 adam.step(&mut self.params, &grads);
                 sum += loss;
                 n_batches += 1;
@@ -283,17 +284,8 @@ impl Lstm {
 
 /// The masked mean squared error of `model` over `batch`, from zero state.
 pub(crate) fn batch_loss(model: &Lstm, batch: &Batch) -> f64 {
-    let mut state = State::zeros(&model.shape, batch.n_lanes);
-    let mut trace = Trace::default();
-    cell::forward(
-        &model.shape,
-        &model.params,
-        &batch.x,
-        batch.n_lanes,
-        &mut state,
-        &mut trace,
-    );
-    masked_mse(&trace.y, &batch.y, None).unwrap_or(f64::NAN)
+    let y = cell::outputs(&model.shape, &model.params, &batch.x, batch.n_lanes);
+    masked_mse(&y, &batch.y, None).unwrap_or(f64::NAN)
 }
 
 /// The mean of `(ŷ - y)²` over the targets that are numbers, and if asked its gradient with

@@ -1,0 +1,238 @@
+//! Back-propagation through one window recorded by [`super::cell::forward`].
+//!
+//! Per layer, from the top: a backward sweep over time turns the gradient with respect to the
+//! layer's outputs into the gradients of its gate pre-activations for every frame
+//! ([`gate_gradients`]); the one product in that sweep is each step's recurrent one over all
+//! lanes. The weight gradients and the gradient passed to the layer below are then one product
+//! each over the whole window ([`weight_gradients`]), e.g. `dW += Xᵀ · dZ`. Buffers are
+//! time-major, `[t][lane][unit]`, as in the forward pass.
+
+use super::cell::{LayerOffsets, Shape, Trace};
+use crate::linalg::{Mat, gemm};
+
+/// Adds to `grads` the gradient of the loss whose gradient with respect to the head's outputs is
+/// `dy` (`t × lane × 2`), through the window `trace` recorded from input `x`. Gradients stop at
+/// the window's start: the states carried in are constants (truncated back-propagation).
+pub(crate) fn backward(
+    shape: &Shape,
+    params: &[f32],
+    x: &[f32],
+    trace: &Trace,
+    dy: &[f32],
+    grads: &mut [f32],
+) {
+    let n_rows = trace.n_steps * trace.n_lanes;
+    if n_rows == 0 {
+        return;
+    }
+    let mut dh_out = head_backward(shape, params, &trace.h[shape.n_layers - 1], dy, grads);
+    let mut dz = vec![0.0; n_rows * 4 * shape.hidden];
+    for layer in (0..shape.n_layers).rev() {
+        let off = shape.layer(layer);
+        gate_gradients(
+            shape,
+            &params[off.r..off.b_ih],
+            trace,
+            layer,
+            &dh_out,
+            &mut dz,
+        );
+        let input: &[f32] = if layer == 0 { x } else { &trace.h[layer - 1] };
+        // The layer below's output gradient replaces this layer's, in the same buffer.
+        let dx = if layer > 0 {
+            dh_out.resize(n_rows * off.n_in, 0.0);
+            Some(&mut dh_out[..])
+        } else {
+            None
+        };
+        weight_gradients(shape, params, &off, (input, trace, layer), &dz, grads, dx);
+    }
+}
+
+/// Adds the head's gradients to `grads` and returns the gradient with respect to the top layer's
+/// outputs `top` (`t × lane × h`).
+fn head_backward(
+    shape: &Shape,
+    params: &[f32],
+    top: &[f32],
+    dy: &[f32],
+    grads: &mut [f32],
+) -> Vec<f32> {
+    let h_units = shape.hidden;
+    let head = shape.head();
+    let head_w = &params[head..head + 2 * h_units];
+    let mut dh_out = vec![0.0; top.len()];
+    let (gw, gb) = grads[head..head + 2 * h_units + 2].split_at_mut(2 * h_units);
+    for ((d, h_row), dh_row) in dy
+        .chunks_exact(2)
+        .zip(top.chunks_exact(h_units))
+        .zip(dh_out.chunks_exact_mut(h_units))
+    {
+        gb[0] += d[0];
+        gb[1] += d[1];
+        for ((gw_row, w_row), (&hj, dh)) in gw
+            .chunks_exact_mut(2)
+            .zip(head_w.chunks_exact(2))
+            .zip(h_row.iter().zip(dh_row.iter_mut()))
+        {
+            gw_row[0] += d[0] * hj;
+            gw_row[1] += d[1] * hj;
+            *dh = d[0] * w_row[0] + d[1] * w_row[1];
+        }
+    }
+    dh_out
+}
+
+/// The backward sweep over time of one layer: from the gradient with respect to its outputs
+/// `dh_out` (`t × lane × h`), the gradients of its gate pre-activations `dz` (`t × lane × 4h`).
+/// `r` is the layer's transposed recurrent weights (`h × 4h`).
+fn gate_gradients(
+    shape: &Shape,
+    r: &[f32],
+    trace: &Trace,
+    layer: usize,
+    dh_out: &[f32],
+    dz: &mut [f32],
+) {
+    let (h_units, g, n_lanes) = (shape.hidden, 4 * shape.hidden, trace.n_lanes);
+    let step_units = n_lanes * h_units;
+    let c = &trace.c[layer];
+    // The recurrent weights untransposed (`4h × h`), so the product of every step reads them
+    // contiguously.
+    let r_rows: Vec<f32> = (0..g)
+        .flat_map(|gate| r.chunks_exact(g).map(move |row| row[gate]))
+        .collect();
+    let r = Mat::new(&r_rows, g, h_units);
+    // The gradients flowing back into the step before, through h and through c.
+    let (mut dh_next, mut dc_next) = (vec![0.0; step_units], vec![0.0; step_units]);
+    for t in (0..trace.n_steps).rev() {
+        let units = t * step_units..(t + 1) * step_units;
+        let c_prev = if t == 0 {
+            &trace.c0[layer][..]
+        } else {
+            &c[units.start - step_units..units.start]
+        };
+        let dz_t = &mut dz[t * n_lanes * g..(t + 1) * n_lanes * g];
+        let step = StepTrace {
+            gates: &trace.gates[layer][t * n_lanes * g..(t + 1) * n_lanes * g],
+            c_prev,
+            tanh_c: &trace.tanh_c[layer][units.clone()],
+        };
+        step_gradients(
+            h_units,
+            &step,
+            &dh_out[units],
+            (&dh_next, &mut dc_next),
+            dz_t,
+        );
+        if t > 0 {
+            gemm(1.0, Mat::new(dz_t, n_lanes, g), r, 0.0, &mut dh_next);
+        }
+    }
+}
+
+/// What [`step_gradients`] reads of one time step's forward pass, for all lanes.
+struct StepTrace<'a> {
+    /// Activated gates, `lane × 4h`.
+    gates: &'a [f32],
+    /// The cell states entering the step, `lane × h`.
+    c_prev: &'a [f32],
+    /// tanh of the cell states leaving it, `lane × h`.
+    tanh_c: &'a [f32],
+}
+
+/// The gate pre-activations' gradients `dz` (`lane × 4h`) of one step, from the gradient with
+/// respect to its outputs (`dh_out` from above plus `dh_next` from the step after) and `dc_next`
+/// (`lane × h`), which comes in as the cell-state gradient from the step after and leaves as the
+/// one for the step before.
+fn step_gradients(
+    h_units: usize,
+    step: &StepTrace<'_>,
+    dh_out: &[f32],
+    next: (&[f32], &mut [f32]),
+    dz: &mut [f32],
+) {
+    let (dh_next, dc_next) = next;
+    for (lane, (z, dz)) in step
+        .gates
+        .chunks_exact(4 * h_units)
+        .zip(dz.chunks_exact_mut(4 * h_units))
+        .enumerate()
+    {
+        let units = lane * h_units..(lane + 1) * h_units;
+        let (c_prev, tanh_c) = (&step.c_prev[units.clone()], &step.tanh_c[units.clone()]);
+        let (dh_out, dh_next) = (&dh_out[units.clone()], &dh_next[units.clone()]);
+        let dc_next = &mut dc_next[units];
+        for k in 0..h_units {
+            let (i, f, gg, o) = (z[k], z[h_units + k], z[2 * h_units + k], z[3 * h_units + k]);
+            let dh = dh_out[k] + dh_next[k];
+            let tc = tanh_c[k];
+            let dc = dc_next[k] + dh * o * (1.0 - tc * tc);
+            dz[k] = dc * gg * i * (1.0 - i);
+            dz[h_units + k] = dc * c_prev[k] * f * (1.0 - f);
+            dz[2 * h_units + k] = dc * i * (1.0 - gg * gg);
+            dz[3 * h_units + k] = dh * tc * o * (1.0 - o);
+            dc_next[k] = dc * f;
+        }
+    }
+}
+
+/// Adds one layer's weight and bias gradients to `grads`, each one product over the window, and
+/// if asked sets `dx` (`t × lane × n_in`) to the gradient with respect to the layer's input.
+/// `inputs` is the layer's input (`t × lane × n_in`), the trace and the layer's index.
+fn weight_gradients(
+    shape: &Shape,
+    params: &[f32],
+    off: &LayerOffsets,
+    inputs: (&[f32], &Trace, usize),
+    dz: &[f32],
+    grads: &mut [f32],
+    dx: Option<&mut [f32]>,
+) {
+    let (input, trace, layer) = inputs;
+    let (h_units, g) = (shape.hidden, 4 * shape.hidden);
+    let (n_rows, step_rows) = (trace.n_steps * trace.n_lanes, trace.n_lanes);
+    let (gw, rest) = grads[off.w..].split_at_mut(off.r - off.w);
+    let (gr, rest) = rest.split_at_mut(off.b_ih - off.r);
+    let (gb_ih, rest) = rest.split_at_mut(g);
+    let gb_hh = &mut rest[..g];
+    for dz_row in dz.chunks_exact(g) {
+        for ((a, b), d) in gb_ih.iter_mut().zip(gb_hh.iter_mut()).zip(dz_row) {
+            *a += d;
+            *b += d;
+        }
+    }
+    gemm(
+        1.0,
+        Mat::new(input, n_rows, off.n_in).t(),
+        Mat::new(dz, n_rows, g),
+        1.0,
+        gw,
+    );
+    // The recurrent weights saw the states before each step: h0, then the layer's own outputs.
+    let (dz_first, dz_rest) = dz.split_at(step_rows * g);
+    let h = &trace.h[layer];
+    gemm(
+        1.0,
+        Mat::new(&trace.h0[layer], step_rows, h_units).t(),
+        Mat::new(dz_first, step_rows, g),
+        1.0,
+        gr,
+    );
+    gemm(
+        1.0,
+        Mat::new(
+            &h[..h.len() - step_rows * h_units],
+            n_rows - step_rows,
+            h_units,
+        )
+        .t(),
+        Mat::new(dz_rest, n_rows - step_rows, g),
+        1.0,
+        gr,
+    );
+    if let Some(dx) = dx {
+        let w = Mat::new(&params[off.w..off.r], off.n_in, g);
+        gemm(1.0, Mat::new(dz, n_rows, g), w.t(), 0.0, dx);
+    }
+}

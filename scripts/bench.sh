@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Every benchmark, each printing its figures beside a peer in the same run:
 # reading and synchronising a one-hour recording, inference natively (vs Python onnxruntime when
-# installed) and in headless Chromium (vs onnxruntime-web in the same page).
+# installed) and in headless Chromium (vs onnxruntime-web in the same page), and LSTM training
+# natively and in wasm32 under Node (vs PyTorch when installed).
 . "$(dirname "$0")/lib.sh"
 scripts/setup.sh test
 RETRY="make bench"
@@ -20,10 +21,15 @@ step "cargo build wasm bench (release, wasm32)" \
   cargo build --locked --release --target wasm32-unknown-unknown -p handscope-wasm-bench
 step "wasm-bindgen (bench)" wasm-bindgen --target web --no-typescript --out-dir "$page" \
   target/wasm32-unknown-unknown/release/handscope_wasm_bench.wasm
+step "wasm-bindgen (training bench, Node)" wasm-bindgen --target nodejs --no-typescript \
+  --out-dir target/bench-node target/wasm32-unknown-unknown/release/handscope_wasm_bench.wasm
 step "copy the bench page" cp tests/bench/bench.html model-runtime/tests/data/lstm_states.onnx \
   "$ort_dir"/node_modules/onnxruntime-web/dist/ort.wasm.min.mjs \
   "$ort_dir"/node_modules/onnxruntime-web/dist/ort-wasm-simd-threaded.wasm \
   "$ort_dir"/node_modules/onnxruntime-web/dist/ort-wasm-simd-threaded.mjs "$page"/
 step "bench: read and synchronise one hour" cargo bench --locked -p handscope-domain
 step "bench: inference natively" cargo bench --locked -p handscope-model-runtime
+HANDSCOPE_WASM_TRAINER="$PWD/target/bench-node/handscope_wasm_bench.js" \
+  step "bench: LSTM training natively, in wasm32 (Node) and in PyTorch" \
+  cargo bench --locked -p handscope-trainer
 HANDSCOPE_BENCH_DIST="$PWD/$page" step "bench: inference in headless Chromium" cargo bench --locked -p handscope-e2e

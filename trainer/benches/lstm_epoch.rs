@@ -1,21 +1,27 @@
 //! Trains the paper's LSTM on one simulated user's 6 training sequences (feature set f) and prints
-//! seconds per epoch, seconds to early stop and the validation loss; then, when `python3` has
-//! torch, trains the same architecture in PyTorch (1 thread) from the same initial weights on the
-//! same windows, batches and optimiser, and prints the ratios. The MLP is timed too.
+//! seconds per epoch, seconds to early stop and the validation loss. Beside it, in the same run:
+//! the same training compiled to wasm32 and run in Node, when `$HANDSCOPE_WASM_TRAINER` names
+//! the `wasm-bindgen --target nodejs` build of `tests/wasm-bench`; and, when `python3` has torch,
+//! the same architecture in PyTorch (1 thread) from the same initial weights on the same windows,
+//! batches and optimiser. It prints the ratios. The MLP is timed too.
 //!
-//! Run: `cargo bench -p handscope-trainer`.
+//! Run: `make bench` (builds the wasm), or `cargo bench -p handscope-trainer` for native and
+//! PyTorch only.
 
+mod shared {
+    pub mod simulated_user;
+}
+
+use std::path::Path;
 use std::process::Command;
 use std::time::Instant;
 
-use handscope_domain::features::{FeatureMatrix, FeatureSet, Normaliser, targets};
-use handscope_domain::sim::{SessionKind, SimConfig, simulate_dataset};
-use handscope_domain::sync::{SyncConfig, synchronise};
 use handscope_trainer::Sequence;
 use handscope_trainer::dataset::labelled_rows;
-use handscope_trainer::lstm::{Batch, Lstm, LstmConfig, Shape, TbpttPlan};
+use handscope_trainer::lstm::{Batch, Lstm, LstmConfig, TbpttPlan};
 use handscope_trainer::mlp::{Mlp, MlpConfig};
 use serde_json::json;
+use shared::simulated_user::{paper_lstm, simulated_user};
 
 /// One row of the printed table.
 struct Row {
@@ -25,6 +31,8 @@ struct Row {
     total_secs: f64,
     val_loss: f64,
     test_mse: f64,
+    /// Validation loss after each of the first epochs, to see where runs part.
+    first_val: Vec<f64>,
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -34,14 +42,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "one simulated user: {} training sequences, {n_frames} frames",
         train.len()
     );
-    let config = LstmConfig::default();
-    let plan = TbpttPlan::new(&config, &train)?;
-    let shape = Shape {
-        n_in: train[0].n_features(),
-        hidden: config.hidden,
-        n_layers: config.n_layers,
-    };
-    let initial = Lstm::init(shape, 0);
+    let (config, plan, initial) = paper_lstm(&train)?;
     let mut rows = Vec::new();
 
     let start = Instant::now();
@@ -53,7 +54,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         total_secs: start.elapsed().as_secs_f64(),
         val_loss: report.best_val_loss(),
         test_mse: lstm.loss(&test),
+        first_val: report.val_loss.iter().copied().take(FIRST_EPOCHS).collect(),
     });
+    if let Some(wasm) = wasm_in_node()? {
+        rows.push(wasm);
+    }
     if let Some(torch) = pytorch(&config, &plan, &initial, &test)? {
         rows.push(torch);
     }
@@ -68,34 +73,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         total_secs: start.elapsed().as_secs_f64(),
         val_loss: *mlp_report.loss_curve.last().unwrap_or(&f64::NAN),
         test_mse,
+        first_val: Vec::new(),
     });
     print_table(&rows);
     Ok(())
-}
-
-/// The first user's 9 first-day sequences: 6 to train on (two per modality), 3 to test on.
-fn simulated_user() -> Result<(Vec<Sequence>, Vec<Sequence>), Box<dyn std::error::Error>> {
-    let sessions = simulate_dataset(&SimConfig {
-        n_users: 1,
-        ..SimConfig::default()
-    });
-    let frames: Vec<_> = sessions
-        .iter()
-        .filter(|s| s.kind == SessionKind::Calibration)
-        .filter_map(|s| synchronise(&s.recording, &SyncConfig::default()))
-        .collect();
-    let matrices = frames
-        .iter()
-        .map(|f| FeatureMatrix::from_frames(f, FeatureSet::All))
-        .collect::<Result<Vec<_>, _>>()?;
-    let normaliser = Normaliser::fit(&matrices[..6])?;
-    let mut sequences = matrices
-        .iter()
-        .zip(&frames)
-        .map(|(m, f)| Sequence::from_matrix(m, &normaliser, targets(f)))
-        .collect::<Result<Vec<_>, _>>()?;
-    let test = sequences.split_off(6);
-    Ok((sequences, test))
 }
 
 /// Mean squared error over both targets of every labelled frame.
@@ -112,6 +93,64 @@ fn mse(sequences: &[Sequence], predict: impl Fn(&Sequence) -> Vec<[f32; 2]>) -> 
         }
     }
     sum / n as f64
+}
+
+/// How many epochs' validation losses the table's footnote compares.
+const FIRST_EPOCHS: usize = 5;
+
+/// The first validation losses of a run's JSON (`val_loss`, a list).
+fn first_val(result: &serde_json::Value) -> Vec<f64> {
+    result["val_loss"]
+        .as_array()
+        .map(|losses| {
+            losses
+                .iter()
+                .take(FIRST_EPOCHS)
+                .map(|v| v.as_f64().unwrap_or(f64::NAN))
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
+/// The same training in wasm32 under Node, or `None` when `$HANDSCOPE_WASM_TRAINER` is unset.
+fn wasm_in_node() -> Result<Option<Row>, Box<dyn std::error::Error>> {
+    let Some(module) = std::env::var_os("HANDSCOPE_WASM_TRAINER") else {
+        println!("HANDSCOPE_WASM_TRAINER unset: wasm run skipped (make bench sets it)");
+        return Ok(None);
+    };
+    if !Path::new(&module).is_file() {
+        return Err(format!("no wasm-bindgen module at HANDSCOPE_WASM_TRAINER={module:?}").into());
+    }
+    let output = Command::new("node")
+        .args([
+            "-e",
+            "console.log(require(process.argv[1]).bench_lstm_training())",
+        ])
+        .arg(&module)
+        .output()?;
+    if !output.status.success() {
+        return Err(format!(
+            "the wasm run failed: {}",
+            String::from_utf8_lossy(&output.stderr)
+        )
+        .into());
+    }
+    let version = Command::new("node").arg("--version").output()?;
+    let result: serde_json::Value = serde_json::from_slice(&output.stdout)?;
+    let number = |key: &str| result[key].as_f64().unwrap_or(f64::NAN);
+    println!(
+        "wasm32 in Node {}",
+        String::from_utf8_lossy(&version.stdout).trim()
+    );
+    Ok(Some(Row {
+        model: "LSTM 2×32",
+        implementation: "handscope in wasm32 (Node, simd128)",
+        epochs: number("epochs") as usize,
+        total_secs: number("secs"),
+        val_loss: number("best_val"),
+        test_mse: number("test_mse"),
+        first_val: first_val(&result),
+    }))
 }
 
 fn batch_json(batch: &Batch) -> serde_json::Value {
@@ -183,6 +222,7 @@ fn pytorch(
         total_secs: number("secs"),
         val_loss: number("best_val"),
         test_mse: number("test_mse"),
+        first_val: first_val(&result),
     }))
 }
 
@@ -204,15 +244,36 @@ fn print_table(rows: &[Row]) {
             row.test_mse
         );
     }
-    if let [ours, torch, ..] = rows
-        && torch.implementation.starts_with("PyTorch")
-    {
-        let per_epoch = |r: &Row| r.total_secs / r.epochs.max(1) as f64;
+    let per_epoch = |r: &Row| r.total_secs / r.epochs.max(1) as f64;
+    let find = |prefix: &str| rows.iter().find(|r| r.implementation.starts_with(prefix));
+    if let Some(ours) = find("handscope (Rust") {
         println!();
+        if let Some(wasm) = find("handscope in wasm32") {
+            println!(
+                "wasm32 / native: {:.2}× the time per epoch, {:.2}× the time to stop, {:.2}× the \
+                 best validation loss",
+                per_epoch(wasm) / per_epoch(ours),
+                wasm.total_secs / ours.total_secs,
+                wasm.val_loss / ours.val_loss
+            );
+        }
+        if let Some(torch) = find("PyTorch") {
+            println!(
+                "Rust / PyTorch: {:.2}× the time per epoch, {:.2}× the time to stop, {:.2}× the \
+                 best validation loss",
+                per_epoch(ours) / per_epoch(torch),
+                ours.total_secs / torch.total_secs,
+                ours.val_loss / torch.val_loss
+            );
+        }
+    }
+    println!();
+    for row in rows.iter().filter(|r| !r.first_val.is_empty()) {
+        let losses: Vec<String> = row.first_val.iter().map(|v| format!("{v:.5}")).collect();
         println!(
-            "Rust / PyTorch: {:.2}× the time per epoch, {:.2}× the best validation loss",
-            per_epoch(ours) / per_epoch(torch),
-            ours.val_loss / torch.val_loss
+            "validation loss after epochs 1–{FIRST_EPOCHS}, {}: {}",
+            row.implementation,
+            losses.join(", ")
         );
     }
     println!("(MLP: the val column is scikit-learn's final training loss, 0.5·MSE + penalty)");
@@ -258,7 +319,7 @@ def loss_of(x, y, m, lanes):
         pred, _ = net(x, (zeros, zeros.clone()))
         return float((((pred - y) ** 2) * m).sum() / m.sum())
 
-best, best_epoch, best_state, epochs = float("inf"), 0, None, 0
+best, best_epoch, best_state, epochs, val_losses = float("inf"), 0, None, 0, []
 start = time.perf_counter()
 for epoch in range(d["max_epochs"]):
     lanes = batches[0][3]
@@ -274,6 +335,7 @@ for epoch in range(d["max_epochs"]):
         state = (state[0].detach(), state[1].detach())
     epochs += 1
     v = loss_of(*val)
+    val_losses.append(v)
     if v < best or epoch == 0:
         best, best_epoch = v, epoch
         best_state = {k: t.clone() for k, t in net.state_dict().items()}
@@ -282,5 +344,5 @@ for epoch in range(d["max_epochs"]):
 secs = time.perf_counter() - start
 net.load_state_dict(best_state)
 print(json.dumps({"secs": secs, "epochs": epochs, "best_val": best, "best_epoch": best_epoch,
-                  "test_mse": loss_of(*test)}))
+                  "test_mse": loss_of(*test), "val_loss": val_losses}))
 "#;

@@ -1,8 +1,42 @@
 //! The model runtime timed inside a browser page, beside onnxruntime-web in the same page
-//! (`tests/bench/bench.html`, driven by `cargo bench -p handscope-e2e`).
+//! (`tests/bench/bench.html`, driven by `cargo bench -p handscope-e2e`), and the LSTM's training
+//! timed in wasm32 (`bench_lstm_training`, run in Node by `cargo bench -p handscope-trainer`).
+
+// The native training benchmark's data and network, so that both train the same.
+#[path = "../../../trainer/benches/shared/simulated_user.rs"]
+mod simulated_user;
 
 use handscope_model_runtime::{HandStateModel, ModelMetadata};
 use wasm_bindgen::prelude::*;
+
+#[wasm_bindgen]
+extern "C" {
+    /// `performance.now()` of whatever global scope runs the module: page, worker or Node.
+    #[wasm_bindgen(js_namespace = performance, js_name = now)]
+    fn performance_now() -> f64;
+}
+
+/// Trains the paper's LSTM on one simulated user's 6 training sequences to early stop, exactly as
+/// the native benchmark does (`trainer/benches/shared/simulated_user.rs`). Returns JSON: `epochs`,
+/// `secs` (training only, data set-up excluded), `best_val`, `test_mse`, and `val_loss` after
+/// each epoch.
+#[wasm_bindgen]
+pub fn bench_lstm_training() -> Result<String, JsError> {
+    let error = |e: Box<dyn std::error::Error>| JsError::new(&format!("{e:#}"));
+    let (train, test) = simulated_user::simulated_user().map_err(error)?;
+    let (config, plan, initial) = simulated_user::paper_lstm(&train).map_err(error)?;
+    let started = performance_now();
+    let (lstm, report) = initial.train(&config, &plan);
+    let secs = (performance_now() - started) / 1e3;
+    let val_loss: Vec<String> = report.val_loss.iter().map(f64::to_string).collect();
+    Ok(format!(
+        r#"{{"epochs":{},"secs":{secs},"best_val":{},"test_mse":{},"val_loss":[{}]}}"#,
+        report.val_loss.len(),
+        report.best_val_loss(),
+        lstm.loss(&test),
+        val_loss.join(",")
+    ))
+}
 
 /// Loads `model` (an LSTM with h/c state inputs taking `n_features` features), then times
 /// `n_frames` streaming steps and one batch run over `n_frames` frames of the same input the page

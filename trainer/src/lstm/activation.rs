@@ -8,11 +8,12 @@
 //! error is absolute, about 1e-7, as `1 - 2 / (e²ˣ + 1)` has near 0. The tests hold both to
 //! `f32::exp` and `f32::tanh`.
 
-/// Activates one row of gate pre-activations in place, `z ← t · σ(t · z) + 1 - t`, where `t` is
-/// [`gate_scales`]: 1 gives σ (gates i, f, o), 2 gives tanh (gate g).
-pub(super) fn gates_in_place(z: &mut [f32], scales: &[f32]) {
-    for (z, &t) in z.iter_mut().zip(scales) {
-        *z = t * sigmoid(t * *z) + (1.0 - t);
+/// Adds the biases to one row of gate pre-activations and activates it in place,
+/// `z ← t · σ(t · (z + b)) + 1 - t`, where `t` is [`gate_scales`]: 1 gives σ (gates i, f, o), 2
+/// gives tanh (gate g).
+pub(super) fn gates_in_place(z: &mut [f32], bias: &[f32], scales: &[f32]) {
+    for ((z, &b), &t) in z.iter_mut().zip(bias).zip(scales) {
+        *z = t * sigmoid(t * (*z + b)) + (1.0 - t);
     }
 }
 
@@ -70,7 +71,7 @@ mod tests {
         for step in -40_000..=40_000 {
             let x = step as f32 * 1e-3;
             let mut gates = [x; 4];
-            gates_in_place(&mut gates, &scales);
+            gates_in_place(&mut gates, &[0.0; 4], &scales);
             let mut tanh = [x];
             tanh_in_place(&mut tanh);
             let sigmoid = 1.0 / (1.0 + (-x).exp());
@@ -87,7 +88,7 @@ mod tests {
         tanh_in_place(&mut extremes);
         assert_eq!(extremes, [-1.0, -1.0, 1.0, 1.0, 0.0]);
         let mut extremes = [-1e4, 1e4, -1e4, 1e4];
-        gates_in_place(&mut extremes, &scales);
+        gates_in_place(&mut extremes, &[0.0; 4], &scales);
         assert!(extremes[0] < 1e-37 && extremes[1] == 1.0, "{extremes:?}");
         assert_eq!(extremes[2..], [-1.0, 1.0]);
     }

@@ -198,16 +198,13 @@ fn layer_forward(
     }
     let (w, r) = (&params[off.w..off.r], &params[off.r..off.b_ih]);
     let (b_ih, b_hh) = (&params[off.b_ih..off.b_hh], &params[off.b_hh..off.b_hh + g]);
-    for z in out.gates.chunks_exact_mut(g) {
-        for ((z, bi), bh) in z.iter_mut().zip(b_ih).zip(b_hh) {
-            *z = bi + bh;
-        }
-    }
+    // The biases join in the activation pass, which reads every pre-activation anyway.
+    let bias: Vec<f32> = b_ih.iter().zip(b_hh).map(|(bi, bh)| bi + bh).collect();
     gemm(
         1.0,
         Mat::new(input, n_rows, off.n_in),
         Mat::new(w, off.n_in, g),
-        1.0,
+        0.0,
         out.gates,
     );
     let r = Mat::new(r, h_units, g);
@@ -221,16 +218,16 @@ fn layer_forward(
             &mut out.tanh_c[units.clone()],
             &mut out.h[units.clone()],
         );
-        cell_step(&scales, z, c_state, step_out);
+        cell_step((&bias, &scales), z, c_state, step_out);
         h_state.copy_from_slice(&out.h[units]);
     }
 }
 
-/// One time step of every lane: activates the pre-activations `z` (`lane × 4h`) in place (σ, σ,
-/// tanh, σ for i, f, g, o, as `scales` says), updates the cell states `c_state` (`lane × h`) and
-/// writes the new cell states, their tanh and the outputs.
+/// One time step of every lane: adds the summed biases to the pre-activations `z` (`lane × 4h`)
+/// and activates them in place (σ, σ, tanh, σ for i, f, g, o, as `scales` says), updates the cell
+/// states `c_state` (`lane × h`) and writes the new cell states, their tanh and the outputs.
 fn cell_step(
-    scales: &[f32],
+    (bias, scales): (&[f32], &[f32]),
     z: &mut [f32],
     c_state: &mut [f32],
     out: (&mut [f32], &mut [f32], &mut [f32]),
@@ -238,7 +235,7 @@ fn cell_step(
     let (c, tanh_c, h) = out;
     let h_units = scales.len() / 4;
     for (lane, z) in z.chunks_exact_mut(4 * h_units).enumerate() {
-        gates_in_place(z, scales);
+        gates_in_place(z, bias, scales);
         let (i, rest) = z.split_at(h_units);
         let (f, rest) = rest.split_at(h_units);
         let gg = &rest[..h_units];

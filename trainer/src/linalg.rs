@@ -57,6 +57,11 @@ impl<'a> Mat<'a> {
     pub fn t(self) -> Mat<'a> {
         Mat(self.0.reversed_axes())
     }
+
+    /// The rows, in order.
+    pub fn rows(self) -> impl Iterator<Item = ndarray::ArrayView1<'a, f32>> {
+        self.0.into_outer_iter()
+    }
 }
 
 /// `c = alpha · a · b + beta · c` for row-major `c`; with `beta` 0, `c` need not be initialised.
@@ -72,11 +77,17 @@ pub fn gemm(alpha: f32, a: Mat<'_>, b: Mat<'_>, beta: f32, c: &mut [f32]) {
 /// `out[r, :] = a[r, :] · Wᵀ + bias` for row-major `a` (`rows × n_in`) and `w` (`n_out × n_in`).
 pub fn dense_forward(a: &[f32], n_in: usize, w: &[f32], bias: &[f32], out: &mut [f32]) {
     let n_out = bias.len();
-    for (a_row, out_row) in a.chunks_exact(n_in).zip(out.chunks_exact_mut(n_out)) {
-        for ((out, w_row), b) in out_row.iter_mut().zip(w.chunks_exact(n_in)).zip(bias) {
-            *out = b + dot(w_row, a_row);
-        }
+    let n_rows = a.len() / n_in;
+    for out_row in out.chunks_exact_mut(n_out) {
+        out_row.copy_from_slice(bias);
     }
+    gemm(
+        1.0,
+        Mat::new(a, n_rows, n_in),
+        Mat::new(w, n_out, n_in).t(),
+        1.0,
+        out,
+    );
 }
 
 /// Gradients of [`dense_forward`]: adds `deltaᵀ · a` to `grad_w` and the column sums of `delta`
@@ -91,23 +102,16 @@ pub fn dense_backward(
     let (grad_w, grad_b) = grads;
     let n_out = grad_b.len();
     let n_in = w.len() / n_out;
-    for (a_row, d_row) in a.chunks_exact(n_in).zip(delta.chunks_exact(n_out)) {
-        for ((gw_row, gb), &d) in grad_w
-            .chunks_exact_mut(n_in)
-            .zip(grad_b.iter_mut())
-            .zip(d_row)
-        {
-            axpy(d, a_row, gw_row);
+    let n_rows = delta.len() / n_out;
+    let delta = Mat::new(delta, n_rows, n_out);
+    gemm(1.0, delta.t(), Mat::new(a, n_rows, n_in), 1.0, grad_w);
+    for d_row in delta.rows() {
+        for (gb, d) in grad_b.iter_mut().zip(d_row) {
             *gb += d;
         }
     }
     if let Some(grad_a) = grad_a {
-        grad_a.fill(0.0);
-        for (ga_row, d_row) in grad_a.chunks_exact_mut(n_in).zip(delta.chunks_exact(n_out)) {
-            for (w_row, &d) in w.chunks_exact(n_in).zip(d_row) {
-                axpy(d, w_row, ga_row);
-            }
-        }
+        gemm(1.0, delta, Mat::new(w, n_out, n_in), 0.0, grad_a);
     }
 }
 

@@ -367,26 +367,33 @@ fn strip(from: &Path, to: &Path, kind: handscope_domain::stream::StreamKind) {
     write_recording(&recording, std::fs::File::create(to).unwrap()).unwrap();
 }
 
-/// The paper's protocols on two simulated users, quick: every table, figure and file of the
-/// report, consistent with each other and free of NaN.
-#[test]
-fn evaluate_writes_the_report_of_every_protocol() {
-    let dir = scratch("evaluate");
-    let data = dir.join("data");
+/// Two simulated users with `sequences` first-day sequences per modality of 12 s, one second-day
+/// sequence per modality and a 90 s online run that switches modality every 30 s.
+fn simulate_for_evaluation(dir: &Path, sequences: usize) {
+    let sequences = sequences.to_string();
     let args = [
         "simulate",
         "--out",
-        data.to_str().unwrap(),
+        dir.to_str().unwrap(),
         "--users",
         "2",
         "--sequences",
-        "2",
+        &sequences,
         "--secs",
         "12",
         "--online-secs",
         "90",
     ];
     stdout(&handscope(&args));
+}
+
+/// The paper's protocols on two simulated users, quick: every table, figure and file of the
+/// report, consistent with each other and free of NaN.
+#[test]
+fn evaluate_writes_the_report_of_every_protocol() {
+    let dir = scratch("evaluate");
+    let data = dir.join("data");
+    simulate_for_evaluation(&data, 2);
     let report = dir.join("report");
     let printed = stdout(&handscope(&[
         "evaluate",
@@ -492,20 +499,7 @@ fn evaluate_says_what_is_missing() {
 
     let dir = scratch("evaluate-missing");
     let data = dir.join("data");
-    let args = [
-        "simulate",
-        "--out",
-        data.to_str().unwrap(),
-        "--users",
-        "2",
-        "--sequences",
-        "1",
-        "--secs",
-        "12",
-        "--online-secs",
-        "90",
-    ];
-    stdout(&handscope(&args));
+    simulate_for_evaluation(&data, 1);
     // Without the tracker there is no ground truth to evaluate against.
     let bare = dir.join("bare");
     std::fs::create_dir_all(&bare).unwrap();

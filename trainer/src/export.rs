@@ -1,15 +1,14 @@
 //! A trained [`Model`] as the bytes of an ONNX model file, written by model-runtime.
 //!
-//! The trainer's layout structs ([`crate::layout`]) have the same fields as model-runtime's export
-//! types, so this module only moves them across; the file format itself has one owner,
-//! model-runtime ([`export_onnx`]). The SVR has no ONNX form the app could run (its kernel
+//! The models hand over their weights in model-runtime's export types ([`Dense`],
+//! [`LstmLayer`]), so this module only names the architecture; the file format itself has one
+//! owner, model-runtime ([`export_onnx`]). The SVR has no ONNX form the app could run (its kernel
 //! expansion over thousands of support vectors is not one of the runtime's architectures).
 
-use handscope_model_runtime::{
-    Architecture, Dense, ExportError, ExportInfo, LstmLayer, ModelMetadata, export_onnx,
-};
+use handscope_model_runtime::{Architecture, ExportError, ExportInfo, ModelMetadata, export_onnx};
+#[cfg(doc)]
+use handscope_model_runtime::{Dense, LstmLayer};
 
-use crate::layout;
 use crate::{Model, Trained};
 
 /// Why a trained model could not be written as ONNX.
@@ -46,16 +45,11 @@ pub fn to_onnx(
 pub fn architecture(model: &Model) -> Result<Architecture, OnnxError> {
     Ok(match model.trained() {
         Trained::Dummy(dummy) => Architecture::Constant(dummy.predict().map(|v| v as f32)),
-        Trained::Linear(linear) => Architecture::Linear(dense(linear.to_onnx_layout())),
-        Trained::Mlp(mlp) => {
-            Architecture::Mlp(mlp.to_onnx_layout().into_iter().map(dense).collect())
-        }
+        Trained::Linear(linear) => Architecture::Linear(linear.to_onnx_layout()),
+        Trained::Mlp(mlp) => Architecture::Mlp(mlp.to_onnx_layout()),
         Trained::Lstm(lstm) => {
             let (layers, head) = lstm.to_onnx_layout();
-            Architecture::Lstm {
-                layers: layers.into_iter().map(lstm_layer).collect(),
-                head: dense(head),
-            }
+            Architecture::Lstm { layers, head }
         }
         Trained::Svr(_) => return Err(OnnxError::Svr),
     })
@@ -68,37 +62,5 @@ fn kind_name(model: &Model) -> &'static str {
         Trained::Mlp(_) => "mlp",
         Trained::Svr(_) => "svr",
         Trained::Lstm(_) => "lstm",
-    }
-}
-
-fn dense(layer: layout::Dense) -> Dense {
-    let layout::Dense {
-        n_in,
-        n_out,
-        weights,
-        bias,
-    } = layer;
-    Dense {
-        n_in,
-        n_out,
-        weights,
-        bias,
-    }
-}
-
-fn lstm_layer(layer: layout::LstmLayer) -> LstmLayer {
-    let layout::LstmLayer {
-        n_in,
-        hidden,
-        w,
-        r,
-        bias,
-    } = layer;
-    LstmLayer {
-        n_in,
-        hidden,
-        w,
-        r,
-        bias,
     }
 }

@@ -21,7 +21,6 @@ mod error;
 pub mod estimate;
 pub mod evaluate;
 pub mod export;
-pub mod layout;
 pub mod linalg;
 pub mod linear;
 pub mod lstm;

@@ -5,6 +5,7 @@
 //! which loops of `axpy` cannot. A framework would bring no more than this for networks of this
 //! size.
 
+use handscope_model_runtime::Dense;
 use ndarray::ArrayView2;
 use ndarray::ShapeBuilder as _;
 
@@ -72,6 +73,17 @@ pub fn gemm(alpha: f32, a: Mat<'_>, b: Mat<'_>, beta: f32, c: &mut [f32]) {
     let mut c = ndarray::ArrayViewMut2::from_shape((n_rows, n_cols), c)
         .expect("c holds a.n_rows × b.n_cols values");
     ndarray::linalg::general_mat_mul(alpha, &a.0, &b.0, beta, &mut c);
+}
+
+/// `out = W x + b` for one input row `x` of `layer`.
+pub fn apply_dense(layer: &Dense, x: &[f32], out: &mut [f32]) {
+    for ((out, row), bias) in out
+        .iter_mut()
+        .zip(layer.weights.chunks_exact(layer.n_in))
+        .zip(&layer.bias)
+    {
+        *out = bias + dot(row, x);
+    }
 }
 
 /// `out[r, :] = a[r, :] · Wᵀ + bias` for row-major `a` (`rows × n_in`) and `w` (`n_out × n_in`).

@@ -8,7 +8,7 @@
 
 use crate::TrainError;
 use crate::dataset::Rows;
-use crate::layout::Dense;
+use handscope_model_runtime::Dense;
 
 /// A fitted linear model `y = coef · x + intercept`, one row of coefficients per target.
 #[derive(Clone, Debug, PartialEq)]

@@ -17,8 +17,8 @@ use rand_chacha::ChaCha8Rng;
 use crate::TrainError;
 use crate::adam::{Adam, AdamConfig, AdamFlavour};
 use crate::dataset::Rows;
-use crate::layout::Dense;
 use crate::linalg::{dense_backward, dense_forward};
+use handscope_model_runtime::Dense;
 
 /// How an MLP is built and trained; the default is the paper's (scikit-learn's defaults).
 #[derive(Clone, Debug, PartialEq)]

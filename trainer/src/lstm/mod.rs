@@ -27,7 +27,7 @@ pub use stream::LstmStream;
 pub use train::{Batch, LstmConfig, LstmReport, TbpttPlan};
 
 use crate::dataset::Sequence;
-use crate::layout::{Dense, LstmLayer};
+use handscope_model_runtime::{Dense, LstmLayer};
 
 /// A stateful LSTM regressor.
 #[derive(Clone, Debug, PartialEq)]

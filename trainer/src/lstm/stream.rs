@@ -3,8 +3,8 @@
 //! equations, independently of the training code, so the two checking each other also checks the
 //! layout conversion.
 
-use crate::layout::{Dense, LstmLayer};
 use crate::linalg::dot;
+use handscope_model_runtime::{Dense, LstmLayer};
 
 /// A streaming LSTM: the ONNX-layout weights and the current state.
 #[derive(Clone, Debug, PartialEq)]
@@ -60,7 +60,7 @@ impl LstmStream {
             input.clone_from(h);
         }
         let mut out = [0.0; 2];
-        self.head.apply(&input, &mut out);
+        crate::linalg::apply_dense(&self.head, &input, &mut out);
         out
     }
 

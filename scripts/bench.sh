@@ -7,7 +7,7 @@
 scripts/setup.sh test
 RETRY="make bench"
 ORT_WEB_VERSION=1.31.1
-page=target/bench-dist
+page="$TARGET_DIR"/bench-dist
 ort_dir="$TOOLS_DIR/onnxruntime-web-$ORT_WEB_VERSION"
 
 ort_web() {
@@ -20,16 +20,16 @@ step "onnxruntime-web $ORT_WEB_VERSION from npm" ort_web
 step "cargo build wasm bench (release, wasm32)" \
   cargo build --locked --release --target wasm32-unknown-unknown -p handscope-wasm-bench
 step "wasm-bindgen (bench)" wasm-bindgen --target web --no-typescript --out-dir "$page" \
-  target/wasm32-unknown-unknown/release/handscope_wasm_bench.wasm
+  "$TARGET_DIR"/wasm32-unknown-unknown/release/handscope_wasm_bench.wasm
 step "wasm-bindgen (training bench, Node)" wasm-bindgen --target nodejs --no-typescript \
-  --out-dir target/bench-node target/wasm32-unknown-unknown/release/handscope_wasm_bench.wasm
+  --out-dir "$TARGET_DIR"/bench-node "$TARGET_DIR"/wasm32-unknown-unknown/release/handscope_wasm_bench.wasm
 step "copy the bench page" cp tests/bench/bench.html model-runtime/tests/data/lstm_states.onnx \
   "$ort_dir"/node_modules/onnxruntime-web/dist/ort.wasm.min.mjs \
   "$ort_dir"/node_modules/onnxruntime-web/dist/ort-wasm-simd-threaded.wasm \
   "$ort_dir"/node_modules/onnxruntime-web/dist/ort-wasm-simd-threaded.mjs "$page"/
 step "bench: read and synchronise one hour" cargo bench --locked -p handscope-domain
 step "bench: inference natively" cargo bench --locked -p handscope-model-runtime
-HANDSCOPE_WASM_TRAINER="$PWD/target/bench-node/handscope_wasm_bench.js" \
+HANDSCOPE_WASM_TRAINER="$(realpath "$TARGET_DIR")/bench-node/handscope_wasm_bench.js" \
   step "bench: LSTM training natively, in wasm32 (Node) and in PyTorch" \
   cargo bench --locked -p handscope-trainer
-HANDSCOPE_BENCH_DIST="$PWD/$page" step "bench: inference in headless Chromium" cargo bench --locked -p handscope-e2e
+HANDSCOPE_BENCH_DIST="$(realpath "$page")" step "bench: inference in headless Chromium" cargo bench --locked -p handscope-e2e

@@ -3,6 +3,8 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 . scripts/versions.sh
 export PATH="$HOME/.cargo/bin:$PATH"
+# Where cargo puts what it builds: target/ unless CARGO_TARGET_DIR says otherwise.
+TARGET_DIR=${CARGO_TARGET_DIR:-target}
 
 # step NAME COMMAND...: runs COMMAND, and on failure names the step and how to retry it.
 step() {

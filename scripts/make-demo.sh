@@ -4,10 +4,10 @@
 . "$(dirname "$0")/lib.sh"
 work=$(mktemp -d)
 cargo build --locked --release -p handscope-cli
-target/release/handscope simulate --out "$work" --users 1 --seed 1
+"$TARGET_DIR"/release/handscope simulate --out "$work" --users 1 --seed 1
 mkdir -p "$work/day1"
 cp "$work"/user1/day1-*.hsrec "$work/day1/"
-target/release/handscope train --data "$work/day1" --arch lstm --features f --seed 1 --out assets/demo/model.onnx
+"$TARGET_DIR"/release/handscope train --data "$work/day1" --arch lstm --features f --seed 1 --out assets/demo/model.onnx
 cp "$work/user1/online.hsrec" assets/demo/online.hsrec
-target/release/handscope predict --model assets/demo/model.onnx assets/demo/online.hsrec --out "$work/estimates.csv"
+"$TARGET_DIR"/release/handscope predict --model assets/demo/model.onnx assets/demo/online.hsrec --out "$work/estimates.csv"
 rm -rf "$work"

@@ -67,6 +67,9 @@ impl HandStateModel {
                 reason: "the file has no graph".to_owned(),
             });
         };
+        if let Some(problem) = dangling_output(graph) {
+            return Err(ModelError::Layout { problem });
+        }
         let unsupported = unsupported_ops(&onnx, graph);
         if !unsupported.is_empty() {
             return Err(ModelError::Unsupported {
@@ -349,6 +352,39 @@ fn describe(shape: &[Option<usize>]) -> String {
         .map(|d| d.map_or("?".to_owned(), |d| d.to_string()))
         .collect();
     format!("[{}]", dims.join(", "))
+}
+
+/// A graph output (in the graph or any subgraph) that no input, initializer or node produces:
+/// tract indexes its names without checking, so such a file would panic instead of failing.
+fn dangling_output(graph: &pb::GraphProto) -> Option<String> {
+    let produced: std::collections::HashSet<&str> = graph
+        .input
+        .iter()
+        .map(|input| input.name.as_str())
+        .chain(graph.initializer.iter().map(|t| t.name.as_str()))
+        .chain(
+            graph
+                .node
+                .iter()
+                .flat_map(|n| n.output.iter().map(String::as_str)),
+        )
+        .collect();
+    if let Some(output) = graph
+        .output
+        .iter()
+        .find(|output| !produced.contains(output.name.as_str()))
+    {
+        return Some(format!(
+            "graph output {:?} is produced by no node, input or initializer",
+            output.name
+        ));
+    }
+    graph
+        .node
+        .iter()
+        .flat_map(|node| &node.attribute)
+        .flat_map(|attribute| attribute.g.iter().chain(&attribute.graphs))
+        .find_map(dangling_output)
 }
 
 fn unsupported_ops(onnx: &tract_onnx::Onnx, graph: &pb::GraphProto) -> Vec<String> {

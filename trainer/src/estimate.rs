@@ -5,12 +5,20 @@
 //! (each a channel of one stream) and their normalisation. A frame with a gap (a NaN feature) gets
 //! no estimate; a streaming model skips it with its state kept, as it would live, and a stateless
 //! one runs in batch over the other frames.
+//!
+//! A streaming model runs each stretch of complete frames in chunks of [`CHUNK_FRAMES`] through
+//! the batch plan, carrying the LSTM state from chunk to chunk: the same recurrence as one frame at
+//! a time, with one model call per chunk instead of per frame (three times faster in the browser,
+//! README "Benchmarks"), and a natural point to report progress.
+//!
+//! Scoring lives here too, so that `handscope predict` and the app's Review page compute R² and
+//! RMSE, whole and per modality segment, with one function ([`Estimates::segment_scores`]).
 
 use std::io::{self, Write};
 
 use handscope_domain::features::targets;
 use handscope_domain::metrics::{Scores, scores};
-use handscope_domain::recording::Recording;
+use handscope_domain::recording::{Recording, Segment};
 use handscope_domain::stream::StreamKind;
 use handscope_domain::sync::{SyncConfig, synchronise};
 use handscope_model_runtime::{HandStateModel, ModelError};
@@ -59,11 +67,36 @@ pub struct Estimates {
     pub truth: Option<Vec<[f32; 2]>>,
 }
 
+/// Frames per model call when a streaming model runs over a recording.
+pub const CHUNK_FRAMES: usize = 4096;
+
+/// R² and RMSE of both targets over one modality segment.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SegmentScores {
+    /// The segment.
+    pub segment: Segment,
+    /// Frames inside the segment (estimated or not).
+    pub n_frames: usize,
+    /// Per target, as [`Estimates::scores`], over the segment's frames only.
+    pub scores: [Option<Scores>; 2],
+}
+
 /// Runs `model` over `recording` at the model's frame rate.
 ///
 /// Errors when a feature of the model is no stream's channel or comes from a stream the recording
 /// lacks, when the streams do not overlap, or when the model fails.
 pub fn estimate(model: &HandStateModel, recording: &Recording) -> Result<Estimates, EstimateError> {
+    estimate_with_progress(model, recording, &mut |_, _| {})
+}
+
+/// [`estimate`], calling `progress(frames_done, n_frames)` after each model call.
+///
+/// Errors as [`estimate`] does.
+pub fn estimate_with_progress(
+    model: &HandStateModel,
+    recording: &Recording,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<Estimates, EstimateError> {
     let metadata = model.metadata();
     let columns = metadata
         .features
@@ -86,7 +119,7 @@ pub fn estimate(model: &HandStateModel, recording: &Recording) -> Result<Estimat
             raw.push(value);
         }
     }
-    let estimates = run(model, &raw)?;
+    let estimates = run(model, &raw, progress)?;
     let mut inputs = raw;
     for row in inputs.chunks_exact_mut(model.width()) {
         model.normalise(row);
@@ -118,18 +151,76 @@ impl Estimates {
     /// R² and RMSE of each target over the frames with both an estimate and ground truth; `None`
     /// for a target without such frames.
     pub fn scores(&self) -> [Option<Scores>; 2] {
+        self.scores_over(0..self.n_frames())
+    }
+
+    /// [`Estimates::scores`] over the frames inside each of `segments` (start inclusive, end
+    /// exclusive), in the order given.
+    pub fn segment_scores(&self, segments: &[Segment]) -> Vec<SegmentScores> {
+        segments
+            .iter()
+            .map(|segment| {
+                let first = self.times.partition_point(|&t| t < segment.start);
+                let last = self.times.partition_point(|&t| t < segment.end);
+                let frames = first..last.max(first);
+                SegmentScores {
+                    segment: *segment,
+                    n_frames: frames.len(),
+                    scores: self.scores_over(frames),
+                }
+            })
+            .collect()
+    }
+
+    fn scores_over(&self, frames: std::ops::Range<usize>) -> [Option<Scores>; 2] {
         let Some(truth) = &self.truth else {
+            return [None, None];
+        };
+        let (Some(truth), Some(estimates)) = (
+            truth.get(frames.clone()),
+            self.estimates.get(frames.clone()),
+        ) else {
             return [None, None];
         };
         [0, 1].map(|target| {
             let (y_true, y_pred): (Vec<f64>, Vec<f64>) = truth
                 .iter()
-                .zip(&self.estimates)
+                .zip(estimates)
                 .map(|(t, p)| (f64::from(t[target]), f64::from(p[target])))
                 .filter(|(t, p)| t.is_finite() && p.is_finite())
                 .unzip();
             scores(&y_true, &y_pred).ok()
         })
+    }
+
+    /// Writes R² and RMSE per target at full precision, for the whole recording (`scope`
+    /// `recording`) then for each of `segments` (`scope` `segment`), one row per target:
+    /// `scope,start_s,end_s,modality,target,n_frames,r2,rmse`; a target without ground truth has
+    /// empty scores.
+    pub fn write_scores_csv(&self, segments: &[Segment], mut writer: impl Write) -> io::Result<()> {
+        writeln!(
+            writer,
+            "scope,start_s,end_s,modality,target,n_frames,r2,rmse"
+        )?;
+        let (start, end) = (
+            self.times.first().copied().unwrap_or(0.0),
+            self.times.last().copied().unwrap_or(0.0),
+        );
+        let whole = ("recording", start, end, "", self.n_frames(), self.scores());
+        let per_segment = self.segment_scores(segments);
+        let rows = segment_rows(&per_segment);
+        for (scope, start, end, modality, n_frames, scores) in std::iter::once(whole).chain(rows) {
+            for (target, scores) in self.targets.iter().zip(scores) {
+                let (r2, rmse) = scores.map_or((String::new(), String::new()), |s| {
+                    (s.r2.to_string(), s.rmse.to_string())
+                });
+                writeln!(
+                    writer,
+                    "{scope},{start},{end},{modality},{target},{n_frames},{r2},{rmse}"
+                )?;
+            }
+        }
+        writer.flush()
     }
 
     /// Writes one CSV row per frame: `time_s`, the inputs under the features' names, the
@@ -161,6 +252,28 @@ impl Estimates {
     }
 }
 
+type ScoreRow = (
+    &'static str,
+    f64,
+    f64,
+    &'static str,
+    usize,
+    [Option<Scores>; 2],
+);
+
+fn segment_rows(scores: &[SegmentScores]) -> impl Iterator<Item = ScoreRow> + '_ {
+    scores.iter().map(|s| {
+        (
+            "segment",
+            s.segment.start,
+            s.segment.end,
+            s.segment.modality.name(),
+            s.n_frames,
+            s.scores,
+        )
+    })
+}
+
 /// The stream and channel index a feature comes from.
 fn column(feature: &str, recording: &Recording) -> Result<(StreamKind, usize), EstimateError> {
     let Some((kind, channel)) = StreamKind::ALL.into_iter().find_map(|kind| {
@@ -181,21 +294,39 @@ fn column(feature: &str, recording: &Recording) -> Result<(StreamKind, usize), E
 }
 
 /// The model's estimate for every complete row of `raw`, NaN for the others.
-fn run(model: &HandStateModel, raw: &[f32]) -> Result<Vec<[f32; 2]>, ModelError> {
+fn run(
+    model: &HandStateModel,
+    raw: &[f32],
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<Vec<[f32; 2]>, ModelError> {
     let width = model.width();
+    let n_frames = raw.len() / width;
     let complete = |row: &[f32]| row.iter().all(|x| x.is_finite());
     let rows = raw.chunks_exact(width);
     if model.can_stream() {
-        let mut streamer = model.streamer()?;
-        return rows
-            .map(|row| {
-                if complete(row) {
-                    streamer.step(row)
-                } else {
-                    Ok([f32::NAN; 2])
-                }
-            })
-            .collect();
+        let mut out = Vec::with_capacity(n_frames);
+        let mut state = model.zero_state();
+        let mut frame_idx = 0;
+        while frame_idx < n_frames {
+            // A stretch of complete rows, at most one chunk long, or one incomplete row.
+            let stretch = raw[frame_idx * width..]
+                .chunks_exact(width)
+                .take(CHUNK_FRAMES)
+                .take_while(|row| complete(row))
+                .count();
+            if stretch == 0 {
+                out.push([f32::NAN; 2]);
+                frame_idx += 1;
+                continue;
+            }
+            let chunk = &raw[frame_idx * width..(frame_idx + stretch) * width];
+            let (estimates, after) = model.run_batch_from(chunk, &state)?;
+            out.extend(estimates);
+            state = after;
+            frame_idx += stretch;
+            progress(frame_idx, n_frames);
+        }
+        return Ok(out);
     }
     let valid: Vec<f32> = rows
         .clone()
@@ -204,9 +335,11 @@ fn run(model: &HandStateModel, raw: &[f32]) -> Result<Vec<[f32; 2]>, ModelError>
         .copied()
         .collect();
     if valid.is_empty() {
-        return Ok(vec![[f32::NAN; 2]; raw.len() / width]);
+        progress(n_frames, n_frames);
+        return Ok(vec![[f32::NAN; 2]; n_frames]);
     }
     let mut batch = model.run_batch(&valid)?.into_iter();
+    progress(n_frames, n_frames);
     Ok(rows
         .map(|row| {
             if complete(row) {
@@ -231,5 +364,131 @@ fn cell(value: f32) -> String {
         value.to_string()
     } else {
         String::new()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use handscope_domain::features::FeatureSet;
+    use handscope_domain::recording::Modality;
+    use handscope_domain::stream::Stream;
+    use handscope_model_runtime::ModelMetadata;
+
+    use super::*;
+
+    /// PyTorch's LSTM(10, 32, 2) with explicit states, fed the features of f.
+    fn lstm() -> HandStateModel {
+        let bytes = include_bytes!("../../model-runtime/tests/data/lstm_states.onnx");
+        let metadata = ModelMetadata {
+            features: FeatureSet::All
+                .feature_names()
+                .into_iter()
+                .map(str::to_owned)
+                .collect(),
+            ..ModelMetadata::identity(10, 50.0)
+        };
+        HandStateModel::from_bytes_with(bytes, metadata).unwrap()
+    }
+
+    /// `secs` of EMG and exoskeleton signal at 50 Hz, with the exoskeleton silent in `gap`.
+    fn recording(secs: f64, gap: std::ops::Range<f64>) -> Recording {
+        let mut emg = Stream::new(StreamKind::Emg);
+        let mut exo = Stream::new(StreamKind::Exo);
+        for idx in 0..(secs * 50.0) as usize {
+            let t = idx as f64 / 50.0;
+            let x = (t * 0.7).sin() as f32;
+            emg.push(t, &[x * 100.0 + 200.0; 8]).unwrap();
+            if !gap.contains(&t) {
+                exo.push(t, &[x, 0.3 * x]).unwrap();
+            }
+        }
+        Recording {
+            streams: [(StreamKind::Emg, emg), (StreamKind::Exo, exo)].into(),
+            ..Recording::default()
+        }
+    }
+
+    #[test]
+    fn chunks_through_the_batch_plan_give_the_streamers_numbers_and_report_progress() {
+        let model = lstm();
+        let recording = recording(200.0, 90.0..91.0);
+        let mut calls = Vec::new();
+        let estimates = estimate_with_progress(&model, &recording, &mut |done, total| {
+            calls.push((done, total))
+        })
+        .unwrap();
+        let n_frames = estimates.n_frames();
+        assert_eq!(n_frames, 10_000);
+        assert!(
+            estimates.n_estimated() < n_frames,
+            "the gap has no estimates"
+        );
+        assert_eq!(calls.last(), Some(&(n_frames, n_frames)));
+        assert!(calls.len() >= 4, "{calls:?}");
+
+        let mut streamer = model.streamer().unwrap();
+        let width = model.width();
+        let mut raw = estimates.inputs.clone();
+        for row in raw.chunks_exact_mut(width) {
+            for ((x, mean), std) in row
+                .iter_mut()
+                .zip(&model.metadata().feature_mean)
+                .zip(&model.metadata().feature_std)
+            {
+                *x = (f64::from(*x) * std + mean) as f32;
+            }
+        }
+        for (row, got) in raw.chunks_exact(width).zip(&estimates.estimates) {
+            if row.iter().all(|x| x.is_finite()) {
+                let expected = streamer.step(row).unwrap();
+                for (a, b) in got.iter().zip(expected) {
+                    assert!((a - b).abs() < 1e-5, "{a} vs {b}");
+                }
+            } else {
+                assert!(got.iter().all(|y| y.is_nan()));
+            }
+        }
+    }
+
+    #[test]
+    fn segment_scores_take_the_frames_inside_each_segment() {
+        let estimates = Estimates {
+            features: vec![],
+            targets: vec!["y_o".into(), "y_c".into()],
+            times: vec![0.0, 1.0, 2.0, 3.0, 4.0],
+            inputs: vec![],
+            estimates: vec![
+                [1.0, 0.0],
+                [2.0, 0.0],
+                [3.0, 1.0],
+                [5.0, f32::NAN],
+                [4.0, 1.0],
+            ],
+            truth: Some(vec![
+                [1.0, 0.0],
+                [2.0, 0.0],
+                [4.0, 1.0],
+                [4.0, 1.0],
+                [6.0, 1.0],
+            ]),
+        };
+        let segment = |start, end| Segment {
+            start,
+            end,
+            modality: Modality::Helping,
+        };
+        let scores =
+            estimates.segment_scores(&[segment(0.0, 2.0), segment(2.0, 5.0), segment(9.0, 10.0)]);
+        let n: Vec<usize> = scores.iter().map(|s| s.n_frames).collect();
+        assert_eq!(n, [2, 3, 0]);
+        let first = scores[0].scores[0].unwrap();
+        assert_eq!((first.r2, first.rmse), (1.0, 0.0));
+        // Truth 4, 4, 6 (mean 14/3) against 3, 5, 4: residuals 1 + 1 + 4 = 6, total 8/3.
+        let second = scores[1].scores[0].unwrap();
+        assert!((second.r2 - (1.0 - 6.0 / (8.0 / 3.0))).abs() < 1e-12);
+        assert!((second.rmse - 2.0f64.sqrt()).abs() < 1e-12);
+        // Compliance: the NaN estimate is left out, truth constant 1, predictions perfect.
+        assert_eq!(scores[1].scores[1].unwrap().r2, 1.0);
+        assert_eq!(scores[2].scores, [None, None]);
     }
 }

@@ -1,5 +1,6 @@
 //! `handscope predict`: a model file's estimates over a recording, as a CSV table, with R² and
-//! RMSE where the recording has ground truth.
+//! RMSE where the recording has ground truth, for the whole recording and per modality segment
+//! (the same function the app's Review page scores with).
 
 use std::fs::File;
 use std::io::BufWriter;
@@ -22,6 +23,9 @@ pub struct Args {
     /// Where to write the CSV table of inputs and estimates.
     #[arg(long)]
     out: PathBuf,
+    /// Where to write R² and RMSE, whole and per segment, at full precision, as CSV.
+    #[arg(long)]
+    scores: Option<PathBuf>,
 }
 
 /// Runs the model over the recording and writes one row per frame.
@@ -55,6 +59,31 @@ pub fn run(args: &Args) -> Result<()> {
             Some(scores) => println!("{target}: R² {:.3}, RMSE {:.3}", scores.r2, scores.rmse),
             None => println!("{target}: no ground truth to score against"),
         }
+    }
+    let segments = &imported.recording.segments;
+    for segment in estimates.segment_scores(segments) {
+        let figures: Vec<String> = estimates
+            .targets
+            .iter()
+            .zip(segment.scores)
+            .map(|(target, scores)| match scores {
+                Some(s) => format!("{target} R² {:.3}, RMSE {:.3}", s.r2, s.rmse),
+                None => format!("{target} unscored"),
+            })
+            .collect();
+        println!(
+            "  {:.1}–{:.1} s {}: {}",
+            segment.segment.start,
+            segment.segment.end,
+            segment.segment.modality,
+            figures.join("; ")
+        );
+    }
+    if let Some(path) = &args.scores {
+        let file = File::create(path).with_context(|| format!("creating {}", path.display()))?;
+        estimates
+            .write_scores_csv(segments, BufWriter::new(file))
+            .with_context(|| format!("writing {}", path.display()))?;
     }
     Ok(())
 }

@@ -3,17 +3,25 @@
 #
 # These are the steps trunk would run; we call them directly because installing trunk takes 10 to
 # 17 minutes on 2 cores (DESIGN §9), a third of CI's budget, for no output we need.
+# Two modules: the page (app/) and its model worker (app-worker/), so tract never weighs on the page.
 . "$(dirname "$0")/lib.sh"
 RETRY="make dist"
-wasm=target/wasm32-unknown-unknown/release/handscope-app.wasm
+release=${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/release
 
-step "cargo build app (release, wasm32)" \
-  cargo build --locked --release --target wasm32-unknown-unknown -p handscope-app
-step "wasm-bindgen" wasm-bindgen --target web --no-typescript --out-dir dist --out-name handscope_app "$wasm"
-step "wasm-opt -O3" "$WASM_OPT" -O3 \
-  --enable-simd --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
-  --enable-mutable-globals --enable-reference-types --enable-multivalue \
-  dist/handscope_app_bg.wasm -o dist/handscope_app_bg.wasm
-step "copy static files" cp -r index.html assets dist/
-printf '\ndist/handscope_app_bg.wasm: %s bytes, %s gzipped\n' \
-  "$(stat -c %s dist/handscope_app_bg.wasm)" "$(gzip -9c dist/handscope_app_bg.wasm | wc -c)"
+step "cargo build app and worker (release, wasm32)" \
+  cargo build --locked --release --target wasm32-unknown-unknown -p handscope-app -p handscope-app-worker
+for pair in handscope_app:handscope-app handscope_worker:handscope_app_worker; do
+  module=${pair%%:*}
+  step "wasm-bindgen ($module)" wasm-bindgen --target web --no-typescript --out-dir dist \
+    --out-name "$module" "$release/${pair#*:}.wasm"
+  step "wasm-opt -O3 ($module)" "$WASM_OPT" -O3 \
+    --enable-simd --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
+    --enable-mutable-globals --enable-reference-types --enable-multivalue \
+    "dist/${module}_bg.wasm" -o "dist/${module}_bg.wasm"
+done
+step "copy static files" cp -r index.html assets app-worker/worker.js dist/
+for module in handscope_app handscope_worker; do
+  printf '\ndist/%s_bg.wasm: %s bytes, %s gzipped' "$module" \
+    "$(stat -c %s "dist/${module}_bg.wasm")" "$(gzip -9c "dist/${module}_bg.wasm" | wc -c)"
+done
+printf '\n'

@@ -3,7 +3,7 @@
 . "$(dirname "$0")/lib.sh"
 scripts/setup.sh test
 RETRY="make test"
-wasm_crates=(-p handscope-app -p handscope-domain -p handscope-model-runtime -p handscope-trainer -p handscope-wasm-bench)
+wasm_crates=(-p handscope-app -p handscope-app-worker -p handscope-domain -p handscope-model-runtime -p handscope-trainer -p handscope-wasm-bench)
 
 step "cargo fmt --check" cargo fmt --all -- --check
 step "dependency rules (STYLE §1)" scripts/check-dependencies.sh

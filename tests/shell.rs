@@ -48,9 +48,10 @@ fn shell_loads_navigates_and_draws_without_errors_or_foreign_requests() {
         urls.iter().any(|url| url.ends_with(".wasm")),
         "the app's wasm was not requested: {urls:?}"
     );
+    // data: URLs never leave the page (Chromium's own date-picker icon is one).
     let foreign: Vec<_> = urls
         .iter()
-        .filter(|url| !url.starts_with(&server.origin))
+        .filter(|url| !url.starts_with(&server.origin) && !url.starts_with("data:"))
         .collect();
     assert!(
         foreign.is_empty(),

@@ -7,3 +7,6 @@ mod util;
 
 /// The app shell: loading, navigation, the landing chart, staying on its own origin.
 mod shell;
+
+/// The Review and Progress pages: loading, inference in the worker, scores, storage, deletion.
+mod review;

@@ -3,9 +3,12 @@
 //! Pages wire signals to views; every rule about hand states, recordings and charts lives in
 //! `handscope-domain`. The browser's own APIs are reached only through the adapters of this crate.
 
+mod adapters;
 mod components;
+mod library;
 mod pages;
 mod route;
+mod state;
 
 use leptos::prelude::*;
 
@@ -14,6 +17,7 @@ pub use route::Page;
 /// The root component: header, navigation and the page the location's hash names.
 #[component]
 pub fn App() -> impl IntoView {
+    provide_context(state::AppState::new());
     let (page, set_page) = signal(route::current_page());
     let listener = window_event_listener(leptos::ev::hashchange, move |_| {
         set_page.set(route::current_page());

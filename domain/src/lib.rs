@@ -29,6 +29,7 @@ pub mod demo;
 pub mod features;
 pub mod format;
 pub mod metrics;
+pub mod progress;
 pub mod recording;
 pub mod sim;
 pub mod stream;

@@ -101,6 +101,29 @@ impl Browser {
         }
     }
 
+    /// Sets the files of the `<input type=file>` that `selector` names to `paths`, as a user
+    /// choosing them would (WebDriver BiDi `input.setFiles`: the page gets a `change` event).
+    pub fn set_files(&mut self, selector: &str, paths: &[&Path]) -> Result<()> {
+        let params = json!({
+            "expression": format!("document.querySelector({selector:?})"),
+            "target": { "context": self.context },
+            "awaitPromise": false,
+            "resultOwnership": "root",
+        });
+        let result = self.bidi.command("script.evaluate", params, TIMEOUT)?;
+        let Some(shared_id) = result["result"]["sharedId"].as_str() else {
+            bail!("no element {selector}: {result}");
+        };
+        let files: Vec<String> = paths.iter().map(|p| p.display().to_string()).collect();
+        let params = json!({
+            "context": self.context,
+            "element": { "sharedId": shared_id },
+            "files": files,
+        });
+        self.bidi.command("input.setFiles", params, TIMEOUT)?;
+        Ok(())
+    }
+
     /// Polls `expression` until it is truthy, failing after [`TIMEOUT`].
     pub fn wait_for(&mut self, expression: &str) -> Result<()> {
         let deadline = Instant::now() + TIMEOUT;

@@ -1,14 +1,182 @@
-//! The Progress page: a patient's sessions over time.
+//! The Progress page: a patient's sessions over time, a printable one-page report and a CSV of the
+//! per-session figures.
 
+use handscope_domain::chart;
+use handscope_domain::progress::{self, ProgressConfig, SessionFrames, SessionProgress};
+use handscope_domain::stream::StreamKind;
+use leptos::html::Canvas;
 use leptos::prelude::*;
+use plotters::prelude::IntoDrawingArea as _;
+use plotters_canvas::CanvasBackend;
+
+use crate::adapters::files::download_text;
+use crate::library::{self, Entry, Status};
+use crate::state::AppState;
 
 /// A patient's range of motion and engagement across sessions.
 #[component]
 pub fn ProgressPage() -> impl IntoView {
+    let state = expect_context::<AppState>();
+    let patients = Memo::new(move |_| state.entries.with(|entries| library::patients(entries)));
+    let (patient, set_patient) = signal(None::<String>);
+    let (from, set_from) = signal(String::new());
+    let (to, set_to) = signal(String::new());
+    // Until one is picked: the first patient with an estimated session.
+    let chosen = move || {
+        patient.get().or_else(|| {
+            state.entries.with(|entries| {
+                entries
+                    .iter()
+                    .find(|e| matches!(e.status, Status::Done(_)))
+                    .map(|e| e.recording.metadata.patient.clone())
+            })
+        })
+    };
+    let sessions = Memo::new(move |_| {
+        let Some(patient) = chosen() else {
+            return Vec::new();
+        };
+        let (from, to) = (from.get(), to.get());
+        state.entries.with(|entries| {
+            let mut sessions: Vec<SessionProgress> = entries
+                .iter()
+                .filter(|entry| entry.recording.metadata.patient == patient)
+                .filter_map(session_of)
+                .filter(|s| (from.is_empty() || s.date >= from) && (to.is_empty() || s.date <= to))
+                .collect();
+            progress::in_date_order(&mut sessions);
+            sessions
+        })
+    });
+    let canvas = NodeRef::<Canvas>::new();
+    Effect::new(move |_| {
+        let sessions = sessions.get();
+        let Some(element) = canvas.get() else { return };
+        let Some(backend) = CanvasBackend::with_canvas_object(element) else {
+            return;
+        };
+        if let Err(error) = chart::draw_progress(&backend.into_drawing_area(), &sessions) {
+            leptos::logging::error!("drawing the progress chart failed: {error:?}");
+        }
+    });
+    let export = move |_| {
+        let name = format!("progress-{}.csv", chosen().unwrap_or_default());
+        download_text(&name, &progress::progress_csv(&sessions.get_untracked()));
+    };
+    let delete = move |_| {
+        if let Some(patient) = chosen() {
+            state.delete_patient(&patient);
+            set_patient.set(None);
+        }
+    };
+    let rows = move || {
+        sessions
+            .get()
+            .into_iter()
+            .map(|s| {
+                let mean = |v: Option<f64>| v.map_or("—".to_owned(), |v| format!("{v:.2}"));
+                let [stiff, neutral, compliant] = s.shares().map(|x| format!("{:.0} %", 100.0 * x));
+                view! {
+                    <tr class="session" data-session=s.session.clone()>
+                        <td>{s.date.clone()}</td>
+                        <td>{s.session.clone()}</td>
+                        <td>{s.rom_rad.len()}</td>
+                        <td>{mean(s.mean_rom_rad())}</td>
+                        <td>{mean(s.mean_true_rom_rad())}</td>
+                        <td>{stiff}</td>
+                        <td>{neutral}</td>
+                        <td>{compliant}</td>
+                    </tr>
+                }
+            })
+            .collect_view()
+    };
     view! {
-        <section class="page">
+        <section class="page progress-report">
             <h2>"Progress over sessions"</h2>
-            <p class="hint">"Range of motion and engagement, session after session."</p>
+            <p class="hint no-print">"Range of motion and engagement, session after session."</p>
+            <div class="progress-actions no-print">
+                <label>
+                    "patient "
+                    <select id="patient" on:change=move |ev| set_patient.set(Some(event_target_value(&ev)))>
+                        {move || {
+                            let current = chosen();
+                            patients
+                                .get()
+                                .into_iter()
+                                .map(|p| {
+                                    let label = if p.is_empty() { "(no pseudonym)".to_owned() } else { p.clone() };
+                                    let selected = current.as_deref() == Some(p.as_str());
+                                    view! { <option value=p.clone() selected=selected>{label}</option> }
+                                })
+                                .collect_view()
+                        }}
+                    </select>
+                </label>
+                <label>" from " <input type="date" on:change=move |ev| set_from.set(event_target_value(&ev)) /></label>
+                <label>" to " <input type="date" on:change=move |ev| set_to.set(event_target_value(&ev)) /></label>
+                " "
+                <button id="export-csv" on:click=export>"export CSV"</button>
+                " · "
+                <button id="print" on:click=move |_| { web_sys::window().map(|w| w.print().ok()); }>"print report"</button>
+                " · "
+                <button id="delete-patient" on:click=delete>"delete this patient's data"</button>
+            </div>
+            <p class="print-only">
+                {move || format!("Patient {} · sessions {} to {}", chosen().unwrap_or_default(),
+                    if from.get().is_empty() { "first".to_owned() } else { from.get() },
+                    if to.get().is_empty() { "last".to_owned() } else { to.get() })}
+            </p>
+            <Show
+                when=move || !sessions.get().is_empty()
+                fallback=|| view! { <p class="hint" id="no-sessions">"No estimated sessions yet: load recordings and a model on the Review page."</p> }
+            >
+                <table class="progress-table" id="progress-table">
+                    <thead>
+                        <tr>
+                            <th>"date"</th><th>"session"</th><th>"cycles"</th><th>"ROM (rad)"</th>
+                            <th>"true ROM"</th><th>"stiff"</th><th>"neutral"</th><th>"compliant"</th>
+                        </tr>
+                    </thead>
+                    <tbody>{rows}</tbody>
+                </table>
+            </Show>
+            <canvas node_ref=canvas class="chart progress-chart" width=900 height=420 aria-label="progress chart"></canvas>
         </section>
     }
+}
+
+/// The figures of an estimated recording; `None` while it has no estimates.
+fn session_of(entry: &Entry) -> Option<SessionProgress> {
+    let Status::Done(estimated) = &entry.status else {
+        return None;
+    };
+    let metadata = &entry.recording.metadata;
+    let opening: Vec<f32> = estimated.values.iter().map(|v| v[0]).collect();
+    let compliance: Vec<f32> = estimated.values.iter().map(|v| v[1]).collect();
+    let truth: Option<Vec<f32>> = entry
+        .recording
+        .stream(StreamKind::Tracker)
+        .filter(|s| !s.is_empty())
+        .map(|s| s.channel(0).collect());
+    let frame_secs = match estimated.times.as_slice() {
+        [first, second, ..] => second - first,
+        _ => 0.0,
+    };
+    let session = if metadata.session.is_empty() {
+        entry.name.as_str()
+    } else {
+        metadata.session.as_str()
+    };
+    Some(progress::session_progress(
+        &SessionFrames {
+            session,
+            date: &metadata.date,
+            frame_secs,
+            opening: &opening,
+            true_opening: truth.as_deref(),
+            compliance: &compliance,
+        },
+        &ProgressConfig::default(),
+    ))
 }

@@ -5,9 +5,15 @@
 
 mod decimate;
 mod hand_state;
+mod progress;
 mod recording;
+mod review;
 pub mod theme;
+mod viewport;
 
 pub use decimate::decimate_min_max;
 pub use hand_state::{HandStateView, Trace, TraceRole, draw_hand_state};
+pub use progress::draw_progress;
 pub use recording::{RecordingView, draw_recording};
+pub use review::{EstimateSeries, Reading, ReviewLayout, ReviewView, draw_review, read_out};
+pub use viewport::{MIN_WINDOW_SECS, Playback, Viewport, format_clock};

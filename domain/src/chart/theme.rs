@@ -20,6 +20,14 @@ pub const LINE_WIDTH: u32 = 2;
 pub const FONT: &str = "sans-serif";
 /// Marker lines.
 pub const MARKER: RGBColor = RGBColor(120, 60, 160);
+/// Time spent stiff (opposing), neutral and compliant (helping) on the progress chart.
+pub const STIFF: RGBColor = RGBColor(214, 39, 40);
+/// Neutral.
+pub const NEUTRAL: RGBColor = RGBColor(120, 120, 120);
+/// Compliant.
+pub const COMPLIANT: RGBColor = RGBColor(46, 160, 67);
+/// The playhead and the mouse cursor.
+pub const CURSOR: RGBColor = RGBColor(230, 120, 0);
 
 /// The colours of EMG channels 1 to 8 (and of any multi-channel panel), distinct and printable.
 const CHANNELS: [RGBColor; 8] = [

@@ -1,0 +1,110 @@
+//! Files the user picks or drops: their bytes, and recordings read from them by extension.
+
+use handscope_domain::format::Imported;
+use handscope_domain::format::native::{Limits, read_recording};
+use handscope_domain::format::xdf::{XdfMapping, read_xdf};
+use wasm_bindgen::JsCast as _;
+use wasm_bindgen_futures::JsFuture;
+
+/// What a file is, from its name.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FileKind {
+    /// A recording in one of the formats the domain reads.
+    Recording,
+    /// An ONNX model.
+    Model,
+}
+
+/// The kind of file `name` names; `None` for an extension the page does not read.
+pub fn kind_of(name: &str) -> Option<FileKind> {
+    match extension(name).as_deref() {
+        Some("hsrec" | "xdf" | "csv") => Some(FileKind::Recording),
+        Some("onnx") => Some(FileKind::Model),
+        _ => None,
+    }
+}
+
+/// Reads a recording by its file name's extension, with the domain's readers (the worker reads
+/// it the same way in `app-worker`).
+///
+/// Errors with the reader's message: not a recording, truncated, or a bad header.
+pub fn read_named(name: &str, bytes: &[u8]) -> Result<Imported, String> {
+    match extension(name).as_deref() {
+        Some("hsrec") => read_recording(bytes, &Limits::default()).map_err(|e| format!("{e:#}")),
+        Some("xdf") => read_xdf(bytes, &XdfMapping::default()).map_err(|e| format!("{e:#}")),
+        Some("csv") => {
+            handscope_domain::format::csv::read_long_csv(bytes).map_err(|e| format!("{e:#}"))
+        }
+        _ => Err("not a recording or model: expected .hsrec, .xdf, .csv or .onnx".to_owned()),
+    }
+}
+
+/// The files of a `FileList` (from an `<input type=file>` or a drop), in order.
+pub fn files_of(list: Option<web_sys::FileList>) -> Vec<web_sys::File> {
+    let Some(list) = list else {
+        return Vec::new();
+    };
+    (0..list.length())
+        .filter_map(|idx| list.item(idx))
+        .collect()
+}
+
+/// The bytes of `file`.
+///
+/// Errors with the browser's message when the file cannot be read (it went away, or access was
+/// denied).
+pub async fn bytes_of(file: &web_sys::File) -> Result<Vec<u8>, String> {
+    let buffer = JsFuture::from(file.array_buffer())
+        .await
+        .map_err(|error| format!("the browser could not read it: {error:?}"))?;
+    Ok(js_sys::Uint8Array::new(&buffer).to_vec())
+}
+
+/// Fetches a file bundled with the app, such as the demo model, from the app's own origin.
+///
+/// Errors when the request fails or answers with an error status.
+pub async fn fetch_bundled(path: &str) -> Result<Vec<u8>, String> {
+    let window = web_sys::window().ok_or("no window")?;
+    let response = JsFuture::from(window.fetch_with_str(path))
+        .await
+        .map_err(|error| format!("fetching {path} failed: {error:?}"))?;
+    let response: web_sys::Response = response.unchecked_into();
+    if !response.ok() {
+        return Err(format!("fetching {path} answered {}", response.status()));
+    }
+    let buffer = response
+        .array_buffer()
+        .map_err(|error| format!("reading {path} failed: {error:?}"))?;
+    let buffer = JsFuture::from(buffer)
+        .await
+        .map_err(|error| format!("reading {path} failed: {error:?}"))?;
+    Ok(js_sys::Uint8Array::new(&buffer).to_vec())
+}
+
+fn extension(name: &str) -> Option<String> {
+    name.rsplit_once('.')
+        .map(|(_, ext)| ext.to_ascii_lowercase())
+}
+
+/// Offers `text` as a download called `name`, made in the page (nothing is sent anywhere).
+pub fn download_text(name: &str, text: &str) {
+    let parts = js_sys::Array::of1(&text.into());
+    let options = web_sys::BlobPropertyBag::new();
+    options.set_type("text/csv");
+    let Ok(blob) = web_sys::Blob::new_with_str_sequence_and_options(&parts, &options) else {
+        return;
+    };
+    let Ok(url) = web_sys::Url::create_object_url_with_blob(&blob) else {
+        return;
+    };
+    let anchor = web_sys::window()
+        .and_then(|window| window.document())
+        .and_then(|document| document.create_element("a").ok())
+        .and_then(|element| element.dyn_into::<web_sys::HtmlAnchorElement>().ok());
+    if let Some(anchor) = anchor {
+        anchor.set_href(&url);
+        anchor.set_download(name);
+        anchor.click();
+    }
+    web_sys::Url::revoke_object_url(&url).ok();
+}

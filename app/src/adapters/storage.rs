@@ -1,0 +1,159 @@
+//! IndexedDB: the files the page has loaded, kept across reloads on this computer only.
+//!
+//! One object store, `files`, keyed `recording/<name>` or `model`, each value `{kind, name,
+//! patient, bytes}` with the file's own bytes: the stored form is the file itself, so nothing
+//! here is a second on-disk format. Through the `idb` crate (maintained, builds with our pinned
+//! wasm-bindgen and web-sys), which turns IndexedDB's request events into futures.
+
+use idb::{Database, DatabaseEvent as _, Factory, ObjectStore, TransactionMode};
+use wasm_bindgen::JsValue;
+
+const DB_NAME: &str = "handscope";
+const STORE: &str = "files";
+
+/// A file as stored.
+#[derive(Clone, Debug)]
+pub struct StoredFile {
+    /// `recording` or `model`.
+    pub kind: String,
+    /// The file's name.
+    pub name: String,
+    /// The patient a recording is of (empty for a model).
+    pub patient: String,
+    /// The file's bytes.
+    pub bytes: Vec<u8>,
+}
+
+impl StoredFile {
+    /// The key the file is stored under.
+    pub fn key(&self) -> String {
+        key(&self.kind, &self.name)
+    }
+}
+
+/// The key of a file of `kind` called `name`: a page keeps one model, so models share one key.
+pub fn key(kind: &str, name: &str) -> String {
+    if kind == "model" {
+        "model".to_owned()
+    } else {
+        format!("{kind}/{name}")
+    }
+}
+
+/// The page's database.
+#[derive(Clone, Debug)]
+pub struct Storage {
+    db: std::rc::Rc<Database>,
+}
+
+impl Storage {
+    /// Opens (and on first use creates) the database.
+    ///
+    /// Errors when the browser has no IndexedDB or refuses it (private windows, blocked storage).
+    pub async fn open() -> Result<Storage, String> {
+        let factory =
+            Factory::new().map_err(|error| format!("IndexedDB is unavailable: {error}"))?;
+        let mut request = factory
+            .open(DB_NAME, Some(1))
+            .map_err(|error| format!("IndexedDB is unavailable: {error}"))?;
+        request.on_upgrade_needed(|event| {
+            if let Ok(db) = event.database() {
+                db.create_object_store(STORE, idb::ObjectStoreParams::new())
+                    .ok();
+            }
+        });
+        let db = request
+            .await
+            .map_err(|error| format!("IndexedDB could not be opened: {error}"))?;
+        Ok(Storage {
+            db: std::rc::Rc::new(db),
+        })
+    }
+
+    /// Stores `file`, replacing one under the same key.
+    ///
+    /// Errors when the write fails, for example when the disk quota is used up.
+    pub async fn put(&self, file: &StoredFile) -> Result<(), String> {
+        let value = js_sys::Object::new();
+        let set = |k: &str, v: &JsValue| js_sys::Reflect::set(&value, &k.into(), v);
+        set("kind", &file.kind.as_str().into())
+            .and_then(|_| set("name", &file.name.as_str().into()))
+            .and_then(|_| set("patient", &file.patient.as_str().into()))
+            .and_then(|_| {
+                set(
+                    "bytes",
+                    &js_sys::Uint8Array::from(file.bytes.as_slice()).into(),
+                )
+            })
+            .map_err(|_| "could not build the stored value".to_owned())?;
+        self.write(|store| {
+            store
+                .put(&value, Some(&JsValue::from_str(&file.key())))
+                .map(|_| ())
+        })
+        .await
+    }
+
+    /// Deletes the files under `keys`, in one transaction.
+    ///
+    /// Errors when the transaction fails.
+    pub async fn delete(&self, keys: &[String]) -> Result<(), String> {
+        self.write(|store| {
+            for key in keys {
+                store.delete(JsValue::from_str(key))?;
+            }
+            Ok(())
+        })
+        .await
+    }
+
+    /// Every stored file, in key order.
+    ///
+    /// Errors when the read fails.
+    pub async fn all(&self) -> Result<Vec<StoredFile>, String> {
+        let fail = |error: idb::Error| format!("reading the stored files failed: {error}");
+        let transaction = self
+            .db
+            .transaction(&[STORE], TransactionMode::ReadOnly)
+            .map_err(fail)?;
+        let store = transaction.object_store(STORE).map_err(fail)?;
+        let values = store
+            .get_all(None, None)
+            .map_err(fail)?
+            .await
+            .map_err(fail)?;
+        Ok(values.iter().filter_map(stored_file).collect())
+    }
+
+    async fn write(
+        &self,
+        ops: impl FnOnce(&ObjectStore) -> Result<(), idb::Error>,
+    ) -> Result<(), String> {
+        let fail = |error: idb::Error| format!("writing to IndexedDB failed: {error}");
+        let transaction = self
+            .db
+            .transaction(&[STORE], TransactionMode::ReadWrite)
+            .map_err(fail)?;
+        let store = transaction.object_store(STORE).map_err(fail)?;
+        ops(&store).map_err(fail)?;
+        let done = transaction.commit().map_err(fail)?.await.map_err(fail)?;
+        if done.is_committed() {
+            Ok(())
+        } else {
+            Err(
+                "writing to IndexedDB failed: the transaction was aborted (is the disk full?)"
+                    .to_owned(),
+            )
+        }
+    }
+}
+
+fn stored_file(value: &JsValue) -> Option<StoredFile> {
+    let get = |key: &str| js_sys::Reflect::get(value, &key.into()).ok();
+    Some(StoredFile {
+        kind: get("kind")?.as_string()?,
+        name: get("name")?.as_string()?,
+        patient: get("patient")?.as_string().unwrap_or_default(),
+        bytes: js_sys::Uint8Array::new(&get("bytes")?).to_vec(),
+    })
+}

@@ -1,0 +1,77 @@
+//! Where files come in: a drop zone with a file picker, several files at once.
+
+use leptos::prelude::*;
+use wasm_bindgen::JsCast as _;
+
+use crate::adapters::files::files_of;
+use crate::state::AppState;
+
+/// The drop zone and picker for recordings and models; files stay in the browser.
+#[component]
+pub fn FileLoader() -> impl IntoView {
+    let state = expect_context::<AppState>();
+    let (over, set_over) = signal(false);
+    let on_drop = move |event: leptos::ev::DragEvent| {
+        event.prevent_default();
+        set_over.set(false);
+        let files = files_of(event.data_transfer().and_then(|data| data.files()));
+        state.add_files(files);
+    };
+    let on_pick = move |event: leptos::ev::Event| {
+        let Some(input) = event
+            .target()
+            .and_then(|target| target.dyn_into::<web_sys::HtmlInputElement>().ok())
+        else {
+            return;
+        };
+        state.add_files(files_of(input.files()));
+        input.set_value("");
+    };
+    view! {
+        <div
+            class="drop-zone"
+            class:over=over
+            on:dragover=move |event: leptos::ev::DragEvent| {
+                event.prevent_default();
+                set_over.set(true);
+            }
+            on:dragleave=move |_| set_over.set(false)
+            on:drop=on_drop
+        >
+            <p>
+                "Drop session logs (.hsrec, .xdf, .csv) and a model (.onnx) here, or "
+                <label class="button">
+                    "choose files"
+                    <input
+                        type="file"
+                        id="file-input"
+                        multiple
+                        accept=".hsrec,.xdf,.csv,.onnx"
+                        on:change=on_pick
+                    />
+                </label>
+                " or "
+                <button id="demo-model" on:click=move |_| state.use_demo_model()>
+                    "use the demo model"
+                </button>
+            </p>
+            <p class="hint">"Nothing is uploaded: the files stay in this browser."</p>
+        </div>
+        <Show when=move || state.problems.with(|p| !p.is_empty())>
+            <ul class="problems" role="alert">
+                <For
+                    each=move || state.problems.get().into_iter().enumerate()
+                    key=|(idx, _)| *idx
+                    let((_, problem))
+                >
+                    <li class="problem" data-file=problem.name.clone()>
+                        <strong>{problem.name.clone()}</strong>
+                        ": "
+                        {problem.message.clone()}
+                    </li>
+                </For>
+                <button on:click=move |_| state.clear_problems()>"dismiss"</button>
+            </ul>
+        </Show>
+    }
+}

@@ -1,0 +1,301 @@
+//! The page's state and the operations on it: loading files, running the model in the worker,
+//! keeping files in IndexedDB, deleting a patient's data.
+//!
+//! Components call these operations and read the signals; the operations call the adapters and
+//! the domain's readers. No hand-state rule is decided here.
+
+use std::rc::Rc;
+
+use leptos::prelude::*;
+use leptos::task::spawn_local;
+
+use crate::adapters::files::{self, FileKind};
+use crate::adapters::storage::{self, Storage, StoredFile};
+use crate::adapters::worker::{ModelWorker, Reply};
+use crate::library::{self, Entry, Estimated, FileProblem, LoadedModel, Status};
+
+/// The bundled demo model, trained by `scripts/make-demo.sh`.
+pub const DEMO_MODEL: &str = "assets/demo/model.onnx";
+
+/// Handles to the page's state, provided once at the root (STYLE §7: one small `Copy` struct).
+#[derive(Clone, Copy)]
+pub struct AppState {
+    /// The recordings read, sorted by name.
+    pub entries: RwSignal<Vec<Entry>, LocalStorage>,
+    /// Files that could not be read or run, newest last.
+    pub problems: RwSignal<Vec<FileProblem>>,
+    /// The model in use.
+    pub model: RwSignal<Option<LoadedModel>, LocalStorage>,
+    /// The recording shown on the Review page, by name.
+    pub selected: RwSignal<Option<String>>,
+    /// Whether files are kept in IndexedDB, or why not.
+    pub storage_note: RwSignal<Option<String>>,
+    worker: StoredValue<Option<ModelWorker>, LocalStorage>,
+    storage: StoredValue<Option<Storage>, LocalStorage>,
+}
+
+impl AppState {
+    /// Starts the worker, opens storage and restores what it holds.
+    pub fn new() -> AppState {
+        let worker = ModelWorker::start();
+        let state = AppState {
+            entries: RwSignal::new_local(Vec::new()),
+            problems: RwSignal::new(Vec::new()),
+            model: RwSignal::new_local(None),
+            selected: RwSignal::new(None),
+            storage_note: RwSignal::new(None),
+            worker: StoredValue::new_local(worker.as_ref().ok().cloned()),
+            storage: StoredValue::new_local(None),
+        };
+        if let Err(message) = worker {
+            state.problem("model worker", message);
+        }
+        spawn_local(async move { state.restore().await });
+        state
+    }
+
+    /// Reads every file: recordings are added (and run when a model is there), a model replaces
+    /// the current one, and each bad file gets its own message.
+    pub fn add_files(self, files: Vec<web_sys::File>) {
+        for file in files {
+            spawn_local(async move {
+                let name = file.name();
+                mark("handscope:load-start");
+                match files::bytes_of(&file).await {
+                    Ok(bytes) => self.add_bytes(name, bytes, true),
+                    Err(message) => self.problem(&name, message),
+                }
+            });
+        }
+    }
+
+    /// Loads the bundled demo model.
+    pub fn use_demo_model(self) {
+        spawn_local(async move {
+            match files::fetch_bundled(DEMO_MODEL).await {
+                Ok(bytes) => self.set_model("model.onnx".to_owned(), bytes, true),
+                Err(message) => self.problem("model.onnx", message),
+            }
+        });
+    }
+
+    /// Dismisses every file message.
+    pub fn clear_problems(self) {
+        self.problems.set(Vec::new());
+    }
+
+    /// Forgets every recording of `patient`, in memory and in storage.
+    pub fn delete_patient(self, patient: &str) {
+        let mut keys = Vec::new();
+        self.entries.update(|entries| {
+            entries.retain(|entry| {
+                let keep = entry.recording.metadata.patient != patient;
+                if !keep {
+                    keys.push(storage::key("recording", &entry.name));
+                }
+                keep
+            });
+        });
+        if let Some(selected) = self.selected.get_untracked()
+            && self
+                .entries
+                .with_untracked(|entries| entries.iter().all(|e| e.name != selected))
+        {
+            self.selected.set(None);
+        }
+        self.persist(move |storage| async move { storage.delete(&keys).await });
+    }
+
+    fn add_bytes(self, name: String, bytes: Vec<u8>, store: bool) {
+        match files::kind_of(&name) {
+            None => self.problem(
+                &name,
+                "not a recording or model: expected .hsrec, .xdf, .csv or .onnx".to_owned(),
+            ),
+            Some(FileKind::Model) => self.set_model(name, bytes, store),
+            Some(FileKind::Recording) => self.add_recording(name, bytes, store),
+        }
+    }
+
+    fn add_recording(self, name: String, bytes: Vec<u8>, store: bool) {
+        let imported = match files::read_named(&name, &bytes) {
+            Ok(imported) if imported.recording.streams.values().all(|s| s.is_empty()) => {
+                self.problem(&name, "the file holds no samples".to_owned());
+                return;
+            }
+            Ok(imported) => imported,
+            Err(message) => {
+                self.problem(&name, message);
+                return;
+            }
+        };
+        mark("handscope:loaded");
+        if let Some(first) = imported.warnings.first() {
+            // A torn or damaged file loads in part: say so next to the files that failed.
+            self.problem(
+                &name,
+                format!(
+                    "read in part, {} problem(s), the first: {first}",
+                    imported.warnings.len()
+                ),
+            );
+        }
+        let patient = imported.recording.metadata.patient.clone();
+        let entry = Entry {
+            name: name.clone(),
+            bytes: Rc::new(bytes),
+            recording: Rc::new(imported.recording),
+            warnings: imported.warnings.iter().map(ToString::to_string).collect(),
+            status: Status::Waiting,
+        };
+        if store {
+            let file = StoredFile {
+                kind: "recording".to_owned(),
+                name: name.clone(),
+                patient,
+                bytes: entry.bytes.to_vec(),
+            };
+            self.persist(move |storage| async move { storage.put(&file).await });
+        }
+        let bytes = Rc::clone(&entry.bytes);
+        self.entries
+            .update(|entries| library::upsert(entries, entry));
+        if self.selected.get_untracked().is_none() {
+            self.selected.set(Some(name.clone()));
+        }
+        if self.model.with_untracked(Option::is_some) {
+            self.estimate(name, &bytes);
+        }
+    }
+
+    fn set_model(self, name: String, bytes: Vec<u8>, store: bool) {
+        let Some(worker) = self.worker.get_value() else {
+            return;
+        };
+        let bytes = Rc::new(bytes);
+        let kept = Rc::clone(&bytes);
+        worker.load_model(&bytes, move |reply| match reply {
+            Reply::Model(summary) => {
+                if store {
+                    let file = StoredFile {
+                        kind: "model".to_owned(),
+                        name: name.clone(),
+                        patient: String::new(),
+                        bytes: kept.to_vec(),
+                    };
+                    self.persist(move |storage| async move { storage.put(&file).await });
+                }
+                self.model.set(Some(LoadedModel {
+                    name: name.clone(),
+                    summary,
+                }));
+                let all: Vec<(String, Rc<Vec<u8>>)> = self.entries.with_untracked(|entries| {
+                    entries
+                        .iter()
+                        .map(|e| (e.name.clone(), Rc::clone(&e.bytes)))
+                        .collect()
+                });
+                for (name, bytes) in all {
+                    self.estimate(name, &bytes);
+                }
+            }
+            Reply::Error(message) => self.problem(&name, message),
+            _ => {}
+        });
+    }
+
+    fn estimate(self, name: String, bytes: &[u8]) {
+        let Some(worker) = self.worker.get_value() else {
+            return;
+        };
+        self.set_status(&name, Status::Running { done: 0, total: 0 });
+        let key = name.clone();
+        worker.estimate(&name, bytes, move |reply| match reply {
+            Reply::Progress { done, total } => {
+                self.set_status(&key, Status::Running { done, total })
+            }
+            Reply::Estimates {
+                times,
+                values,
+                scores,
+            } => {
+                mark("handscope:estimated");
+                let estimated = Estimated::from_flat(times, &values, &scores);
+                self.set_status(&key, Status::Done(Rc::new(estimated)));
+            }
+            Reply::Error(message) => self.set_status(&key, Status::Failed(message)),
+            Reply::Model(_) => {}
+        });
+    }
+
+    fn set_status(self, name: &str, status: Status) {
+        self.entries.update(|entries| {
+            if let Some(entry) = entries.iter_mut().find(|entry| entry.name == name) {
+                entry.status = status;
+            }
+        });
+    }
+
+    fn problem(self, name: &str, message: String) {
+        self.problems.update(|problems| {
+            problems.push(FileProblem {
+                name: name.to_owned(),
+                message,
+            });
+        });
+    }
+
+    async fn restore(self) {
+        let storage = match Storage::open().await {
+            Ok(storage) => storage,
+            Err(message) => {
+                self.storage_note
+                    .set(Some(format!("{message}: files are kept in memory only")));
+                return;
+            }
+        };
+        self.storage.set_value(Some(storage.clone()));
+        let stored = match storage.all().await {
+            Ok(stored) => stored,
+            Err(message) => {
+                self.storage_note
+                    .set(Some(format!("{message}: files are kept in memory only")));
+                return;
+            }
+        };
+        // The model first, so the recordings run as soon as it is there.
+        let (models, recordings): (Vec<_>, Vec<_>) =
+            stored.into_iter().partition(|file| file.kind == "model");
+        for file in models.into_iter().chain(recordings) {
+            self.add_bytes(file.name, file.bytes, false);
+        }
+    }
+
+    /// Runs a storage write; a failure is shown once, and the page keeps working in memory.
+    fn persist<F>(self, write: impl FnOnce(Storage) -> F + 'static)
+    where
+        F: Future<Output = Result<(), String>> + 'static,
+    {
+        let Some(storage) = self.storage.get_value() else {
+            return;
+        };
+        spawn_local(async move {
+            if let Err(message) = write(storage).await {
+                self.storage_note
+                    .set(Some(format!("{message}: files are kept in memory only")));
+            }
+        });
+    }
+}
+
+/// A named point on the page's performance timeline, read by the benchmark.
+fn mark(name: &str) {
+    if let Some(performance) = web_sys::window().and_then(|window| window.performance()) {
+        performance.mark(name).ok();
+    }
+}
+
+/// Marks that a recording with its estimates has been drawn for the first time.
+pub fn mark_first_draw() {
+    mark("handscope:first-draw");
+}

@@ -1,0 +1,155 @@
+//! The progress chart: per session, the mean range of motion (estimated and true) above the
+//! shares of time spent stiff, neutral and compliant, sessions in date order along the x axis.
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::theme;
+use crate::progress::SessionProgress;
+
+/// Draws the two trend panels of `sessions` (already in date order).
+///
+/// Returns the backend's error if drawing fails.
+pub fn draw_progress<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    sessions: &[SessionProgress],
+) -> DrawResult<(), DB> {
+    area.fill(&theme::BACKGROUND)?;
+    let (top, bottom) = area.split_vertically(area.dim_in_pixel().1 / 2);
+    let n = sessions.len().max(1) as f64;
+    let label = |x: &f64| {
+        let idx = x.round();
+        if (x - idx).abs() > 1e-6 || idx < 0.0 {
+            return String::new();
+        }
+        sessions
+            .get(idx as usize)
+            .map(|s| s.date.clone())
+            .unwrap_or_default()
+    };
+    let font = (theme::FONT, 12).into_font().color(&theme::AXIS);
+    let rom_max = sessions
+        .iter()
+        .flat_map(|s| [s.mean_rom_rad(), s.mean_true_rom_rad()])
+        .flatten()
+        .fold(0.5f64, f64::max)
+        * 1.1;
+    let mut chart = ChartBuilder::on(&top)
+        .margin(8)
+        .x_label_area_size(24)
+        .y_label_area_size(56)
+        .caption("range of motion per cycle (mean)", font.clone())
+        .build_cartesian_2d(-0.5..(n - 0.5), 0.0..rom_max)?;
+    chart
+        .configure_mesh()
+        .light_line_style(theme::GRID)
+        .bold_line_style(theme::GRID)
+        .axis_style(theme::AXIS)
+        .label_style(font.clone())
+        .axis_desc_style(font.clone())
+        .x_label_formatter(&label)
+        .x_labels(sessions.len().clamp(1, 12))
+        .y_desc("rad")
+        .draw()?;
+    for (color, values) in [
+        (
+            theme::ESTIMATE,
+            sessions
+                .iter()
+                .map(SessionProgress::mean_rom_rad)
+                .collect::<Vec<_>>(),
+        ),
+        (
+            theme::TRUTH,
+            sessions
+                .iter()
+                .map(SessionProgress::mean_true_rom_rad)
+                .collect(),
+        ),
+    ] {
+        let points: Vec<(f64, f64)> = values
+            .iter()
+            .enumerate()
+            .filter_map(|(idx, v)| Some((idx as f64, (*v)?)))
+            .collect();
+        chart.draw_series(LineSeries::new(
+            points.clone(),
+            color.stroke_width(theme::LINE_WIDTH),
+        ))?;
+        chart.draw_series(
+            points
+                .into_iter()
+                .map(|p| Circle::new(p, 4, color.filled())),
+        )?;
+    }
+    let mut chart = ChartBuilder::on(&bottom)
+        .margin(8)
+        .x_label_area_size(24)
+        .y_label_area_size(56)
+        .caption("share of time stiff · neutral · compliant", font.clone())
+        .build_cartesian_2d(-0.5..(n - 0.5), 0.0..1.0)?;
+    chart
+        .configure_mesh()
+        .light_line_style(theme::GRID)
+        .bold_line_style(theme::GRID)
+        .axis_style(theme::AXIS)
+        .label_style(font.clone())
+        .axis_desc_style(font)
+        .x_label_formatter(&label)
+        .x_labels(sessions.len().clamp(1, 12))
+        .y_desc("share")
+        .draw()?;
+    for (share_idx, color) in [theme::STIFF, theme::NEUTRAL, theme::COMPLIANT]
+        .into_iter()
+        .enumerate()
+    {
+        let points: Vec<(f64, f64)> = sessions
+            .iter()
+            .enumerate()
+            .map(|(idx, s)| (idx as f64, s.shares()[share_idx]))
+            .collect();
+        chart.draw_series(LineSeries::new(
+            points.clone(),
+            color.stroke_width(theme::LINE_WIDTH),
+        ))?;
+        chart.draw_series(
+            points
+                .into_iter()
+                .map(|p| Circle::new(p, 4, color.filled())),
+        )?;
+    }
+    area.present()
+}
+
+#[cfg(test)]
+mod tests {
+    use plotters_svg::SVGBackend;
+
+    use super::*;
+
+    #[test]
+    fn draws_both_panels_with_a_point_per_session() {
+        let session = |date: &str, rom: f64| SessionProgress {
+            session: "s".into(),
+            date: date.into(),
+            rom_rad: vec![rom],
+            true_rom_rad: None,
+            stiff_secs: 1.0,
+            neutral_secs: 2.0,
+            compliant_secs: 1.0,
+        };
+        let mut svg = String::new();
+        {
+            let area = SVGBackend::with_string(&mut svg, (600, 400)).into_drawing_area();
+            draw_progress(
+                &area,
+                &[session("2026-01-01", 0.8), session("2026-01-08", 1.0)],
+            )
+            .unwrap();
+        }
+        assert!(svg.contains("range of motion per cycle"));
+        assert!(svg.contains("2026-01-08"));
+        // Two sessions: 2 estimate points + 3 × 2 share points; no true range, no grey points.
+        assert_eq!(svg.matches("<circle").count(), 8);
+    }
+}

@@ -1,0 +1,464 @@
+//! The review chart: a model's estimates against the recorded ground truth, above the inputs it
+//! saw (EMG envelopes, motor position and current), on one shared time axis, with modality
+//! segments shaded, markers drawn and an optional cursor line.
+//!
+//! Every series is decimated to at most four points per pixel column ([`decimate_min_max`]), so a
+//! one-hour recording draws as fast as a minute. [`draw_review`] returns the layout that maps a
+//! pixel column back to a time, and [`read_out`] gives every series' value at a time, so the app
+//! converts a mouse position into a cursor read-out without knowing how the panels are laid out.
+
+use std::f64::consts::FRAC_PI_2;
+use std::ops::Range;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::decimate::decimate_min_max;
+use super::theme;
+use crate::recording::Recording;
+use crate::stream::{StreamKind, Timestamp};
+
+/// A model's estimates: `(y_o, y_c)` per frame, NaN where a frame had no estimate.
+#[derive(Clone, Copy, Debug)]
+pub struct EstimateSeries<'a> {
+    /// Frame times, sorted.
+    pub times: &'a [Timestamp],
+    /// `[y_o, y_c]` of each frame.
+    pub values: &'a [[f32; 2]],
+}
+
+/// What the review chart shows.
+#[derive(Clone, Debug)]
+pub struct ReviewView<'a> {
+    /// The recording: ground truth, inputs, segments and markers.
+    pub recording: &'a Recording,
+    /// The model's estimates over it, once they are there.
+    pub estimates: Option<EstimateSeries<'a>>,
+    /// The visible time range, in seconds of the recording's clock.
+    pub window_secs: Range<f64>,
+    /// A vertical line at this time (the playhead or the mouse cursor).
+    pub cursor_secs: Option<f64>,
+}
+
+/// Where the chart put its time axis: pixel columns to times and back.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ReviewLayout {
+    /// The plot area's pixel columns, left inclusive, right exclusive.
+    pub plot_x_px: Range<i32>,
+    /// The time at the left and right edge of the plot area.
+    pub window_secs: Range<f64>,
+}
+
+impl ReviewLayout {
+    /// The time at pixel column `x_px`, clamped to the visible window.
+    pub fn time_at(&self, x_px: f64) -> f64 {
+        let width = f64::from((self.plot_x_px.end - self.plot_x_px.start).max(1));
+        let fraction = ((x_px - f64::from(self.plot_x_px.start)) / width).clamp(0.0, 1.0);
+        self.window_secs.start + fraction * (self.window_secs.end - self.window_secs.start)
+    }
+}
+
+/// One series' value at a time, for the cursor read-out.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Reading {
+    /// The series, as its legend names it.
+    pub label: String,
+    /// The value of the last sample at or before the time; `None` before the first sample, in a
+    /// gap, or where the series has no value.
+    pub value: Option<f64>,
+}
+
+/// Draws the panels the view has data for: opening, compliance, EMG, motor position and current.
+///
+/// Returns where the time axis lies, or the backend's error.
+pub fn draw_review<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    view: &ReviewView<'_>,
+) -> Result<ReviewLayout, DrawingAreaErrorKind<DB::ErrorType>> {
+    area.fill(&theme::BACKGROUND)?;
+    let panels = panels(view);
+    let mut layout = ReviewLayout {
+        plot_x_px: 0..area.dim_in_pixel().0 as i32,
+        window_secs: view.window_secs.clone(),
+    };
+    if panels.is_empty() {
+        area.present()?;
+        return Ok(layout);
+    }
+    let rows = area.split_evenly((panels.len(), 1));
+    for (idx, (panel, row)) in panels.iter().zip(&rows).enumerate() {
+        let last = idx + 1 == panels.len();
+        let x_px = draw_panel(row, view, panel, last)?;
+        layout.plot_x_px = x_px;
+    }
+    area.present()?;
+    Ok(layout)
+}
+
+/// Every series' value at `time`: estimates, ground truth, then each input channel.
+pub fn read_out(view: &ReviewView<'_>, time: f64) -> Vec<Reading> {
+    let mut readings = Vec::new();
+    for panel in panels(view) {
+        for series in &panel.series {
+            readings.push(Reading {
+                label: series.label.clone(),
+                value: series.value_at(view, time),
+            });
+        }
+    }
+    readings
+}
+
+/// Where a series' points come from.
+#[derive(Clone, Copy, Debug)]
+enum Source {
+    /// One channel of a recorded stream.
+    Stream(StreamKind, usize),
+    /// One target of the estimates.
+    Estimate(usize),
+    /// The compliance label of the modality segments.
+    Label,
+}
+
+#[derive(Clone, Debug)]
+struct Series {
+    label: String,
+    source: Source,
+    color: RGBColor,
+    width: u32,
+}
+
+impl Series {
+    fn points(&self, view: &ReviewView<'_>, n_columns: usize) -> Lines {
+        let window = &view.window_secs;
+        match self.source {
+            Source::Stream(kind, channel) => view
+                .recording
+                .stream(kind)
+                .map(|stream| {
+                    vec![decimate_min_max(
+                        stream.times(),
+                        stream.channel(channel),
+                        window,
+                        n_columns,
+                    )]
+                })
+                .unwrap_or_default(),
+            Source::Estimate(target) => view
+                .estimates
+                .map(|estimates| {
+                    let values = estimates.values.iter().map(|v| v[target]);
+                    split_at_gaps(decimate_min_max(estimates.times, values, window, n_columns))
+                })
+                .unwrap_or_default(),
+            Source::Label => view
+                .recording
+                .segments
+                .iter()
+                .filter(|s| s.end >= window.start && s.start <= window.end)
+                .map(|s| {
+                    let y = s.modality.compliance();
+                    vec![(s.start.max(window.start), y), (s.end.min(window.end), y)]
+                })
+                .collect(),
+        }
+    }
+
+    fn value_at(&self, view: &ReviewView<'_>, time: f64) -> Option<f64> {
+        let at = |times: &[f64]| times.partition_point(|&t| t <= time).checked_sub(1);
+        let value = match self.source {
+            Source::Stream(kind, channel) => {
+                let stream = view.recording.stream(kind)?;
+                let sample = stream.sample(at(stream.times())?)?;
+                f64::from(*sample.get(channel)?)
+            }
+            Source::Estimate(target) => {
+                let estimates = view.estimates?;
+                f64::from(estimates.values.get(at(estimates.times)?)?[target])
+            }
+            Source::Label => view.recording.modality_at(time)?.compliance(),
+        };
+        value.is_finite().then_some(value)
+    }
+}
+
+/// The polylines of one series.
+type Lines = Vec<Vec<(f64, f64)>>;
+
+/// A line of frames broken where the estimates skip a frame (a gap), so no line bridges it.
+fn split_at_gaps(points: Vec<(f64, f64)>) -> Lines {
+    let mut lines: Lines = Vec::new();
+    let mut previous: Option<f64> = None;
+    for point in points {
+        let jump = previous.is_some_and(|t| point.0 - t > GAP_SECS);
+        if jump || lines.is_empty() {
+            lines.push(Vec::new());
+        }
+        if let Some(line) = lines.last_mut() {
+            line.push(point);
+        }
+        previous = Some(point.0);
+    }
+    lines
+}
+
+/// Estimates further apart than this are drawn as separate lines.
+const GAP_SECS: f64 = 0.5;
+
+struct Panel {
+    label: &'static str,
+    y_range: Option<Range<f64>>,
+    series: Vec<Series>,
+}
+
+fn panels(view: &ReviewView<'_>) -> Vec<Panel> {
+    let has = |kind| view.recording.stream(kind).is_some_and(|s| !s.is_empty());
+    let estimated = view.estimates.is_some();
+    let estimate = |target, label: &str| Series {
+        label: label.to_owned(),
+        source: Source::Estimate(target),
+        color: theme::ESTIMATE,
+        width: theme::LINE_WIDTH,
+    };
+    let truth = |source, label: &str| Series {
+        label: label.to_owned(),
+        source,
+        color: theme::TRUTH,
+        width: theme::LINE_WIDTH,
+    };
+    let channel = |kind, channel, label: &str, color_idx| Series {
+        label: label.to_owned(),
+        source: Source::Stream(kind, channel),
+        color: theme::channel_color(color_idx),
+        width: 1,
+    };
+    let mut panels = Vec::new();
+    let mut opening = Vec::new();
+    if has(StreamKind::Tracker) {
+        opening.push(truth(Source::Stream(StreamKind::Tracker, 0), "y_o tracker"));
+    }
+    if estimated {
+        opening.push(estimate(0, "y_o estimate"));
+    }
+    if !opening.is_empty() {
+        panels.push(Panel {
+            label: "opening y_o (rad)",
+            y_range: Some(-0.1..FRAC_PI_2 + 0.1),
+            series: opening,
+        });
+    }
+    let mut compliance = Vec::new();
+    if !view.recording.segments.is_empty() {
+        compliance.push(truth(Source::Label, "y_c label"));
+    }
+    if estimated {
+        compliance.push(estimate(1, "y_c estimate"));
+    }
+    if !compliance.is_empty() {
+        panels.push(Panel {
+            label: "compliance y_c",
+            y_range: Some(-1.4..1.4),
+            series: compliance,
+        });
+    }
+    if has(StreamKind::Emg) {
+        let series = StreamKind::Emg
+            .channels()
+            .iter()
+            .enumerate()
+            .map(|(idx, name)| channel(StreamKind::Emg, idx, name, idx))
+            .collect();
+        panels.push(Panel {
+            label: "EMG envelope",
+            y_range: None,
+            series,
+        });
+    }
+    if has(StreamKind::Exo) {
+        panels.push(Panel {
+            label: "motor position (rad)",
+            y_range: None,
+            series: vec![channel(StreamKind::Exo, 0, "motor position", 0)],
+        });
+        panels.push(Panel {
+            label: "motor current (A)",
+            y_range: None,
+            series: vec![channel(StreamKind::Exo, 1, "motor current", 1)],
+        });
+    }
+    panels
+}
+
+/// Draws one panel and returns its plot area's pixel columns.
+fn draw_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    view: &ReviewView<'_>,
+    panel: &Panel,
+    with_time_axis: bool,
+) -> Result<Range<i32>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let n_columns = area.dim_in_pixel().0 as usize;
+    let lines: Vec<(&Series, Lines)> = panel
+        .series
+        .iter()
+        .map(|series| (series, series.points(view, n_columns)))
+        .collect();
+    let y_range = panel
+        .y_range
+        .clone()
+        .unwrap_or_else(|| fit_range(lines.iter().flat_map(|(_, l)| l.iter().flatten())));
+    let font = (theme::FONT, 12).into_font().color(&theme::AXIS);
+    let mut chart = ChartBuilder::on(area)
+        .margin_left(6)
+        .margin_right(12)
+        .margin_top(4)
+        .x_label_area_size(if with_time_axis { 22 } else { 4 })
+        .y_label_area_size(64)
+        .build_cartesian_2d(view.window_secs.clone(), y_range.clone())?;
+    let mut mesh = chart.configure_mesh();
+    mesh.light_line_style(theme::GRID)
+        .bold_line_style(theme::GRID)
+        .axis_style(theme::AXIS)
+        .label_style(font.clone())
+        .axis_desc_style(font)
+        .y_desc(panel.label)
+        .x_labels(10)
+        .y_labels(4);
+    if !with_time_axis {
+        mesh.x_label_formatter(&|_| String::new());
+    }
+    mesh.draw()?;
+    let (y_low, y_high) = (y_range.start, y_range.end);
+    let window = &view.window_secs;
+    for segment in &view.recording.segments {
+        if segment.end < window.start || segment.start > window.end {
+            continue;
+        }
+        let (start, end) = (segment.start.max(window.start), segment.end.min(window.end));
+        chart.draw_series([Rectangle::new(
+            [(start, y_low), (end, y_high)],
+            theme::modality_fill(segment.modality).filled(),
+        )])?;
+    }
+    for marker in view
+        .recording
+        .markers
+        .iter()
+        .filter(|m| window.contains(&m.time))
+    {
+        let line = [(marker.time, y_low), (marker.time, y_high)];
+        chart.draw_series([PathElement::new(line, theme::MARKER.stroke_width(1))])?;
+    }
+    for (series, lines) in lines {
+        for line in lines {
+            chart.draw_series(LineSeries::new(
+                line,
+                series.color.stroke_width(series.width),
+            ))?;
+        }
+    }
+    if let Some(cursor) = view.cursor_secs.filter(|t| window.contains(t)) {
+        let line = [(cursor, y_low), (cursor, y_high)];
+        chart.draw_series([PathElement::new(line, theme::CURSOR.stroke_width(1))])?;
+    }
+    Ok(chart.plotting_area().get_pixel_range().0)
+}
+
+/// A value range around every point, padded by 5 %, or ±1 around a constant.
+fn fit_range<'a>(points: impl Iterator<Item = &'a (f64, f64)>) -> Range<f64> {
+    let (low, high) = points.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &(_, v)| {
+        (lo.min(v), hi.max(v))
+    });
+    if low >= high || !low.is_finite() || !high.is_finite() {
+        let centre = if low.is_finite() { low } else { 0.0 };
+        return (centre - 1.0)..(centre + 1.0);
+    }
+    let pad = (high - low) * 0.05;
+    (low - pad)..(high + pad)
+}
+
+#[cfg(test)]
+mod tests {
+    use plotters_svg::SVGBackend;
+
+    use super::*;
+    use crate::recording::{Modality, Segment};
+    use crate::stream::Stream;
+
+    fn recording() -> Recording {
+        let mut exo = Stream::new(StreamKind::Exo);
+        let mut tracker = Stream::new(StreamKind::Tracker);
+        for idx in 0..100 {
+            let t = idx as f64 * 0.1;
+            exo.push(t, &[t as f32, 0.5]).unwrap();
+            tracker.push(t, &[0.25]).unwrap();
+        }
+        Recording {
+            streams: [(StreamKind::Exo, exo), (StreamKind::Tracker, tracker)].into(),
+            segments: vec![Segment {
+                start: 0.0,
+                end: 5.0,
+                modality: Modality::Opposing,
+            }],
+            ..Recording::default()
+        }
+    }
+
+    #[test]
+    fn draws_the_panels_it_has_data_for_and_maps_pixels_to_times() {
+        let recording = recording();
+        let times = [0.0, 1.0, 2.0, 5.0, 6.0];
+        let values = [
+            [0.2, -1.0],
+            [0.3, -0.5],
+            [f32::NAN, f32::NAN],
+            [0.4, 0.0],
+            [0.5, 0.1],
+        ];
+        let view = ReviewView {
+            recording: &recording,
+            estimates: Some(EstimateSeries {
+                times: &times,
+                values: &values,
+            }),
+            window_secs: 0.0..10.0,
+            cursor_secs: Some(2.5),
+        };
+        let mut svg = String::new();
+        let layout = {
+            let area = SVGBackend::with_string(&mut svg, (800, 600)).into_drawing_area();
+            draw_review(&area, &view).unwrap()
+        };
+        for label in [
+            "opening y_o (rad)",
+            "compliance y_c",
+            "motor position (rad)",
+            "motor current (A)",
+        ] {
+            assert!(svg.contains(label), "{label} panel missing");
+        }
+        assert!(!svg.contains("EMG envelope"));
+        assert!(layout.plot_x_px.start > 0 && layout.plot_x_px.end <= 800);
+        let middle = f64::from(layout.plot_x_px.start + layout.plot_x_px.end) / 2.0;
+        assert!((layout.time_at(middle) - 5.0).abs() < 0.05);
+        assert_eq!(layout.time_at(-100.0), 0.0);
+
+        let readings = read_out(&view, 1.05);
+        let value = |label: &str| {
+            readings
+                .iter()
+                .find(|reading| reading.label == label)
+                .unwrap()
+                .value
+        };
+        assert_eq!(value("y_o tracker"), Some(0.25));
+        assert_eq!(value("y_o estimate"), Some(f64::from(0.3f32)));
+        assert_eq!(value("y_c label"), Some(-1.0));
+        assert_eq!(value("motor position"), Some(f64::from(1.0f32)));
+        assert_eq!(
+            read_out(&view, 2.5)[1].value,
+            None,
+            "a frame without estimate"
+        );
+        assert_eq!(read_out(&view, 7.0)[2].value, None, "no segment at 7 s");
+    }
+}

@@ -1,0 +1,318 @@
+//! The Review and Progress pages in a real browser: issue #6.
+//!
+//! Two simulated recordings and the bundled demo model go in; the charts are drawn, the scores
+//! shown equal `handscope predict`'s to 1e-6, bad files get their own message, everything is
+//! there again after a reload, and deleting the patient removes it for good.
+#![expect(
+    clippy::unwrap_used,
+    reason = "the helpers fail the test by panicking, as the tests do"
+)]
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use crate::util::{drawn_fraction, open_app};
+
+/// Runs the CLI (`cargo run -p handscope-cli`) with `args`, panicking with its stderr on failure.
+fn handscope(args: &[&str]) -> String {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
+    let output = Command::new(cargo)
+        .args(["run", "--quiet", "-p", "handscope-cli", "--"])
+        .args(args)
+        .current_dir(workspace())
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "handscope {args:?} failed: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    String::from_utf8_lossy(&output.stdout).into_owned()
+}
+
+fn workspace() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+/// The CLI's full-precision scores of `recording` under the demo model, keyed
+/// `(scope, target, metric)` with scope `recording` or `segment-<idx>`.
+fn cli_scores(recording: &Path, dir: &Path) -> BTreeMap<(String, String, String), f64> {
+    let scores = dir.join("scores.csv");
+    let model = workspace().join("assets/demo/model.onnx");
+    handscope(&[
+        "predict",
+        "--model",
+        model.to_str().unwrap(),
+        recording.to_str().unwrap(),
+        "--out",
+        dir.join("estimates.csv").to_str().unwrap(),
+        "--scores",
+        scores.to_str().unwrap(),
+    ]);
+    let text = std::fs::read_to_string(&scores).unwrap();
+    let mut out = BTreeMap::new();
+    let mut n_segment_rows = 0;
+    for line in text.lines().skip(1) {
+        let cells: Vec<&str> = line.split(',').collect();
+        let scope = if cells[0] == "recording" {
+            "recording".to_owned()
+        } else {
+            // Two rows (y_o, y_c) per segment.
+            n_segment_rows += 1;
+            format!("segment-{}", (n_segment_rows - 1) / 2)
+        };
+        for (metric, cell) in [("r2", cells[6]), ("rmse", cells[7])] {
+            if let Ok(value) = cell.parse::<f64>() {
+                out.insert(
+                    (scope.clone(), cells[4].to_owned(), metric.to_owned()),
+                    value,
+                );
+            }
+        }
+    }
+    assert!(n_segment_rows > 0, "the recording has segments: {text}");
+    out
+}
+
+/// JavaScript: the scores the page shows, as `[[scope, target, metric, value], …]`.
+const PAGE_SCORES: &str = "[...document.querySelectorAll('#scores td.score')]\
+    .filter((td) => td.dataset.value !== '')\
+    .map((td) => [td.dataset.scope, td.dataset.target, td.dataset.metric, Number(td.dataset.value)])";
+
+#[test]
+fn review_loads_recordings_and_model_scores_like_the_cli_and_keeps_them_until_deleted() {
+    let dir = std::env::temp_dir().join(format!("handscope-review-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    handscope(&[
+        "simulate",
+        "--out",
+        dir.to_str().unwrap(),
+        "--users",
+        "1",
+        "--sequences",
+        "1",
+        "--secs",
+        "20",
+        "--second-day",
+        "0",
+        "--online-secs",
+        "40",
+    ]);
+    let first = dir.join("user1/day1-helping-1.hsrec");
+    let second = dir.join("user1/online.hsrec");
+    let expected: Vec<_> = [&first, &second]
+        .iter()
+        .map(|path| cli_scores(path, &dir))
+        .collect();
+    // Bad files: text named as a recording, a truncated recording, one without the EMG the
+    // model needs.
+    let notes = dir.join("notes.hsrec");
+    std::fs::write(&notes, "hello, not a recording").unwrap();
+    let bytes = std::fs::read(&first).unwrap();
+    let truncated = dir.join("truncated.hsrec");
+    std::fs::write(&truncated, &bytes[..bytes.len() / 2]).unwrap();
+    let no_emg = dir.join("no-emg.csv");
+    let mut csv = String::from("time_s,stream,channel,value\n");
+    for idx in 0..200 {
+        let t = f64::from(idx) * 0.05;
+        csv.push_str(&format!(
+            "{t},exo,motor_position_rad,{}\n{t},exo,motor_current_a,0.2\n",
+            t.sin()
+        ));
+    }
+    std::fs::write(&no_emg, csv).unwrap();
+
+    let (server, mut browser) = open_app("review");
+    browser
+        .navigate(&format!("{}/#/review", server.origin))
+        .unwrap();
+    browser
+        .wait_for("document.querySelector('#file-input')")
+        .unwrap();
+    browser
+        .set_files(
+            "#file-input",
+            &[&first, &second, &notes, &truncated, &no_emg],
+        )
+        .unwrap();
+    browser
+        .eval("document.querySelector('#demo-model').click()")
+        .unwrap();
+    // A file dropped on the page, too.
+    browser
+        .eval(
+            "(() => { const data = new DataTransfer(); \
+             data.items.add(new File(['<xdf?>'], 'dropped.xdf')); \
+             document.querySelector('.drop-zone').dispatchEvent(new DragEvent('drop', \
+             { dataTransfer: data, bubbles: true, cancelable: true })); })()",
+        )
+        .unwrap();
+    let done = "document.querySelectorAll('li.recording[data-status=done]').length === 2";
+    browser.wait_for(done).unwrap();
+    for (name, words) in [
+        ("notes.hsrec", "not"),
+        ("truncated.hsrec", ""),
+        ("dropped.xdf", ""),
+    ] {
+        let message = browser
+            .eval(&format!(
+                "document.querySelector('li.problem[data-file=\"{name}\"]')?.textContent ?? ''"
+            ))
+            .unwrap();
+        let message = message.as_str().unwrap_or_default().to_owned();
+        assert!(
+            message.starts_with(name) && message.contains(words),
+            "{name}: {message:?}"
+        );
+    }
+    let failed = browser
+        .eval("document.querySelector('li.recording[data-file=\"no-emg.csv\"] .status')?.textContent ?? ''")
+        .unwrap();
+    assert!(
+        failed
+            .as_str()
+            .unwrap_or_default()
+            .contains("emg stream, which the recording lacks"),
+        "{failed}"
+    );
+
+    for (path, expected) in [&first, &second].iter().zip(&expected) {
+        let name = path.file_name().unwrap().to_str().unwrap();
+        check_shown(&mut browser, name, expected);
+    }
+
+    // Keyboard and mouse move the window; the cursor reads every series.
+    browser
+        .eval("document.querySelector('canvas.review-chart').focus()")
+        .unwrap();
+    browser
+        .eval(
+            "(() => { const c = document.querySelector('canvas.review-chart'); \
+             c.dispatchEvent(new KeyboardEvent('keydown', { key: '+', bubbles: true })); \
+             c.dispatchEvent(new WheelEvent('wheel', { deltaY: -300, clientX: 500, clientY: 300, bubbles: true, cancelable: true })); \
+             c.dispatchEvent(new MouseEvent('mousemove', { clientX: 400, clientY: 300, bubbles: true })); })()",
+        )
+        .unwrap();
+    browser
+        .wait_for("[...document.querySelectorAll('#readout dd')].filter((d) => d.textContent !== '—').length >= 12")
+        .unwrap();
+    browser
+        .eval("document.querySelector('#play').click()")
+        .unwrap();
+    browser
+        .wait_for("document.querySelector('#clock').textContent !== '00:00.0'")
+        .unwrap();
+    browser
+        .eval("document.querySelector('#play').click()")
+        .unwrap();
+
+    // After a reload, the recordings and the model come back from IndexedDB.
+    browser
+        .navigate(&format!("{}/#/review", server.origin))
+        .unwrap();
+    browser.wait_for(done).unwrap();
+    let name = second.file_name().unwrap().to_str().unwrap();
+    check_shown(&mut browser, name, &expected[1]);
+
+    // Progress: both sessions of the patient, in date order, with a chart.
+    browser
+        .eval("document.querySelector('.app-nav a[data-page=progress]').click()")
+        .unwrap();
+    browser
+        .wait_for("document.querySelectorAll('#progress-table tr.session').length === 2")
+        .unwrap();
+    browser
+        .wait_for(&format!(
+            "{} > 0.02",
+            drawn_fraction("canvas.progress-chart")
+        ))
+        .unwrap();
+    let sessions = browser
+        .eval("[...document.querySelectorAll('#progress-table tr.session td:first-child')].map((td) => td.textContent)")
+        .unwrap();
+    let dates: Vec<&str> = sessions
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|d| d.as_str())
+        .collect();
+    assert!(dates.len() == 2 && dates[0] < dates[1], "{dates:?}");
+
+    browser
+        .eval("document.querySelector('#delete-patient').click()")
+        .unwrap();
+    browser
+        .wait_for("document.querySelector('#no-sessions')")
+        .unwrap();
+    browser
+        .navigate(&format!("{}/#/review", server.origin))
+        .unwrap();
+    browser
+        .wait_for("document.querySelector('#model-status')?.textContent.includes('model.onnx')")
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(500));
+    let left = browser
+        .eval("[...document.querySelectorAll('li.recording')].map((li) => li.dataset.file)")
+        .unwrap();
+    // Only the file without a pseudonym is left: it is no patient's.
+    assert_eq!(
+        left,
+        serde_json::json!(["no-emg.csv"]),
+        "deleted recordings came back after a reload"
+    );
+
+    let errors = browser.console_errors().unwrap();
+    assert!(errors.is_empty(), "console errors: {errors:?}");
+    let urls = browser.requested_urls().unwrap();
+    // data: URLs never leave the page (Chromium's own date-picker icon is one).
+    let foreign: Vec<_> = urls
+        .iter()
+        .filter(|url| !url.starts_with(&server.origin) && !url.starts_with("data:"))
+        .collect();
+    assert!(
+        foreign.is_empty(),
+        "requests beyond {}: {foreign:?}",
+        server.origin
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// Selects the recording `name` and checks its chart is drawn and its scores are the CLI's.
+fn check_shown(
+    browser: &mut handscope_e2e::browser::Browser,
+    name: &str,
+    expected: &BTreeMap<(String, String, String), f64>,
+) {
+    browser
+        .eval(&format!(
+            "document.querySelector('li.recording[data-file=\"{name}\"]').click()"
+        ))
+        .unwrap();
+    browser
+        .wait_for(&format!(
+            "document.querySelector('h3.shown')?.dataset.file === '{name}' && document.querySelector('#scores')"
+        ))
+        .unwrap();
+    browser
+        .wait_for(&format!("{} > 0.05", drawn_fraction("canvas.review-chart")))
+        .unwrap();
+    let shown = browser.eval(PAGE_SCORES).unwrap();
+    let mut page = BTreeMap::new();
+    for row in shown.as_array().unwrap() {
+        let text = |idx: usize| row[idx].as_str().unwrap().to_owned();
+        page.insert((text(0), text(1), text(2)), row[3].as_f64().unwrap());
+    }
+    assert_eq!(
+        page.keys().collect::<Vec<_>>(),
+        expected.keys().collect::<Vec<_>>(),
+        "{name}: the page scores what the CLI scores"
+    );
+    for (key, value) in expected {
+        let got = page[key];
+        assert!(
+            (got - value).abs() < 1e-6,
+            "{name} {key:?}: page {got}, CLI {value}"
+        );
+    }
+}

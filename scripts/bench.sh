@@ -26,4 +26,6 @@ step "copy the bench page" cp tests/bench/bench.html model-runtime/tests/data/ls
   "$ort_dir"/node_modules/onnxruntime-web/dist/ort-wasm-simd-threaded.mjs "$page"/
 step "bench: read and synchronise one hour" cargo bench --locked -p handscope-domain
 step "bench: inference natively" cargo bench --locked -p handscope-model-runtime
+# The Review page's benchmark (tests/benches/review.rs) runs the built app in dist/.
+scripts/build-app.sh
 HANDSCOPE_BENCH_DIST="$PWD/$page" step "bench: inference in headless Chromium" cargo bench --locked -p handscope-e2e

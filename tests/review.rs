@@ -12,7 +12,10 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use crate::util::{drawn_fraction, open_app};
+use handscope_e2e::browser::Browser;
+use handscope_e2e::server::StaticServer;
+
+use crate::util::{dist_dir, drawn_fraction, open_app};
 
 /// Runs the CLI (`cargo run -p handscope-cli`) with `args`, panicking with its stderr on failure.
 fn handscope(args: &[&str]) -> String {
@@ -239,6 +242,15 @@ fn review_loads_recordings_and_model_scores_like_the_cli_and_keeps_them_until_de
         .collect();
     assert!(dates.len() == 2 && dates[0] < dates[1], "{dates:?}");
 
+    // The report fits one A4 page.
+    let pdf = browser.print_a4().unwrap();
+    let text = String::from_utf8_lossy(&pdf);
+    let pages = text.matches("/Type /Page\n").count()
+        + text.matches("/Type /Page/").count()
+        + text.matches("/Type /Page>").count()
+        + text.matches("/Type /Page ").count();
+    assert_eq!(pages, 1, "the printed report has {pages} pages");
+
     browser
         .eval("document.querySelector('#delete-patient').click()")
         .unwrap();
@@ -280,7 +292,7 @@ fn review_loads_recordings_and_model_scores_like_the_cli_and_keeps_them_until_de
 
 /// Selects the recording `name` and checks its chart is drawn and its scores are the CLI's.
 fn check_shown(
-    browser: &mut handscope_e2e::browser::Browser,
+    browser: &mut Browser,
     name: &str,
     expected: &BTreeMap<(String, String, String), f64>,
 ) {
@@ -315,4 +327,51 @@ fn check_shown(
             "{name} {key:?}: page {got}, CLI {value}"
         );
     }
+}
+
+#[test]
+fn without_indexeddb_the_page_says_so_and_keeps_working_in_memory() {
+    let dir = std::env::temp_dir().join(format!("handscope-no-idb-{}", std::process::id()));
+    handscope(&[
+        "simulate",
+        "--out",
+        dir.to_str().unwrap(),
+        "--users",
+        "1",
+        "--sequences",
+        "1",
+        "--secs",
+        "10",
+        "--second-day",
+        "0",
+        "--online-secs",
+        "0",
+    ]);
+    let recording = dir.join("user1/day1-passive-1.hsrec");
+    // The preload script must be in place before the first page loads.
+    let server = StaticServer::start(&dist_dir()).unwrap();
+    let mut browser = Browser::launch("review-no-indexeddb").unwrap();
+    browser
+        .add_preload_script(
+            "() => Object.defineProperty(window, 'indexedDB', { get: () => undefined })",
+        )
+        .unwrap();
+    browser
+        .navigate(&format!("{}/#/review", server.origin))
+        .unwrap();
+    browser
+        .wait_for(
+            "document.querySelector('.storage-note')?.textContent.includes('kept in memory only')",
+        )
+        .unwrap();
+    browser.set_files("#file-input", &[&recording]).unwrap();
+    browser
+        .eval("document.querySelector('#demo-model').click()")
+        .unwrap();
+    browser
+        .wait_for("document.querySelector('li.recording[data-status=done]') && document.querySelector('#scores td.score')")
+        .unwrap();
+    let errors = browser.console_errors().unwrap();
+    assert!(errors.is_empty(), "console errors: {errors:?}");
+    std::fs::remove_dir_all(&dir).ok();
 }

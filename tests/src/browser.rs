@@ -101,6 +101,15 @@ impl Browser {
         }
     }
 
+    /// Runs the JavaScript function `declaration` in every page this browser opens from now on,
+    /// before the page's own scripts (WebDriver BiDi `script.addPreloadScript`).
+    pub fn add_preload_script(&mut self, declaration: &str) -> Result<()> {
+        let params = json!({ "functionDeclaration": declaration, "contexts": [self.context] });
+        self.bidi
+            .command("script.addPreloadScript", params, TIMEOUT)?;
+        Ok(())
+    }
+
     /// Sets the files of the `<input type=file>` that `selector` names to `paths`, as a user
     /// choosing them would (WebDriver BiDi `input.setFiles`: the page gets a `change` event).
     pub fn set_files(&mut self, selector: &str, paths: &[&Path]) -> Result<()> {
@@ -159,6 +168,21 @@ impl Browser {
             .into_iter()
             .filter_map(|event| event["request"]["url"].as_str().map(String::from))
             .collect())
+    }
+
+    /// The page printed to PDF on A4 paper, as the browser's print to PDF would (BiDi
+    /// `browsingContext.print`, which applies the page's print styles).
+    pub fn print_a4(&mut self) -> Result<Vec<u8>> {
+        let params = json!({
+            "context": self.context,
+            "page": { "width": 21.0, "height": 29.7 },
+            "background": true,
+        });
+        let printed = self
+            .bidi
+            .command("browsingContext.print", params, TIMEOUT)?;
+        Ok(base64::engine::general_purpose::STANDARD
+            .decode(printed["data"].as_str().unwrap_or_default())?)
     }
 
     /// Saves a PNG of the page to `tests/artifacts/<name>.png` and returns its path.

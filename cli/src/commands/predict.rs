@@ -6,9 +6,12 @@ use std::fs::File;
 use std::io::BufWriter;
 use std::path::PathBuf;
 
-use anyhow::{Context as _, Result};
+use anyhow::{Context as _, Result, anyhow};
+use handscope_domain::chart::{EstimateSeries, ReviewView, draw_review};
 use handscope_model_runtime::HandStateModel;
 use handscope_trainer::estimate;
+use plotters::prelude::IntoDrawingArea as _;
+use plotters_svg::SVGBackend;
 
 use crate::load;
 
@@ -26,6 +29,10 @@ pub struct Args {
     /// Where to write R² and RMSE, whole and per segment, at full precision, as CSV.
     #[arg(long)]
     scores: Option<PathBuf>,
+    /// Where to draw the estimates against the ground truth and the inputs, as SVG (the app's
+    /// Review chart, drawn by the same function).
+    #[arg(long)]
+    plot: Option<PathBuf>,
 }
 
 /// Runs the model over the recording and writes one row per frame.
@@ -84,6 +91,23 @@ pub fn run(args: &Args) -> Result<()> {
         estimates
             .write_scores_csv(segments, BufWriter::new(file))
             .with_context(|| format!("writing {}", path.display()))?;
+    }
+    if let Some(path) = &args.plot {
+        let recording = &imported.recording;
+        let (start, end) = recording.time_span().unwrap_or((0.0, 1.0));
+        let view = ReviewView {
+            recording,
+            estimates: Some(EstimateSeries {
+                times: &estimates.times,
+                values: &estimates.estimates,
+            }),
+            window_secs: start..end.max(start + 1e-3),
+            cursor_secs: None,
+        };
+        let area = SVGBackend::new(path, (1400, 1000)).into_drawing_area();
+        draw_review(&area, &view)
+            .map_err(|error| anyhow!("{error:?}"))
+            .with_context(|| format!("drawing {}", path.display()))?;
     }
     Ok(())
 }

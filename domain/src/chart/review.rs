@@ -311,7 +311,7 @@ fn draw_panel<DB: DrawingBackend>(
         .margin_left(6)
         .margin_right(12)
         .margin_top(4)
-        .x_label_area_size(if with_time_axis { 22 } else { 4 })
+        .x_label_area_size(if with_time_axis { 36 } else { 4 })
         .y_label_area_size(64)
         .build_cartesian_2d(view.window_secs.clone(), y_range.clone())?;
     let mut mesh = chart.configure_mesh();
@@ -323,7 +323,9 @@ fn draw_panel<DB: DrawingBackend>(
         .y_desc(panel.label)
         .x_labels(10)
         .y_labels(4);
-    if !with_time_axis {
+    if with_time_axis {
+        mesh.x_desc("time (s)");
+    } else {
         mesh.x_label_formatter(&|_| String::new());
     }
     mesh.draw()?;

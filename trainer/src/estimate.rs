@@ -491,4 +491,40 @@ mod tests {
         assert_eq!(scores[1].scores[1].unwrap().r2, 1.0);
         assert_eq!(scores[2].scores, [None, None]);
     }
+
+    #[test]
+    fn scores_csv_has_the_whole_recording_then_each_segment_at_full_precision() {
+        let estimates = Estimates {
+            features: vec![],
+            targets: vec!["y_o".into(), "y_c".into()],
+            times: vec![0.0, 1.0, 2.0],
+            inputs: vec![],
+            estimates: vec![[0.1, 1.0], [0.2, 1.0], [0.4, 0.0]],
+            truth: Some(vec![[0.1, 1.0], [0.3, 1.0], [0.3, f32::NAN]]),
+        };
+        let segment = Segment {
+            start: 0.0,
+            end: 1.5,
+            modality: Modality::Helping,
+        };
+        let mut csv = Vec::new();
+        estimates.write_scores_csv(&[segment], &mut csv).unwrap();
+        let csv = String::from_utf8(csv).unwrap();
+        let lines: Vec<&str> = csv.lines().collect();
+        assert_eq!(
+            lines[0],
+            "scope,start_s,end_s,modality,target,n_frames,r2,rmse"
+        );
+        assert!(lines[1].starts_with("recording,0,2,,y_o,3,"), "{csv}");
+        assert_eq!(lines[2], "recording,0,2,,y_c,3,1,0");
+        assert!(
+            lines[3].starts_with("segment,0,1.5,helping,y_o,2,"),
+            "{csv}"
+        );
+        let rmse: f64 = lines[3].rsplit(',').next().unwrap().parse().unwrap();
+        // Residuals 0 and 0.1 (in f32): the RMSE at full precision, not rounded.
+        let expected = ((0.3f32 - 0.2f32) as f64).abs() / 2f64.sqrt();
+        assert!((rmse - expected).abs() < 1e-12, "{rmse} vs {expected}");
+        assert_eq!(lines.len(), 5);
+    }
 }

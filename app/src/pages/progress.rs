@@ -76,12 +76,23 @@ pub fn ProgressPage() -> impl IntoView {
             .map(|s| {
                 let mean = |v: Option<f64>| v.map_or("—".to_owned(), |v| format!("{v:.2}"));
                 let [stiff, neutral, compliant] = s.shares().map(|x| format!("{:.0} %", 100.0 * x));
+                // Every cycle's range on hover, the narrowest and widest in the table.
+                let cycles: Vec<String> = s.rom_rad.iter().map(|r| format!("{r:.2}")).collect();
+                let cycles = cycles.join(" ");
+                let spread = match (
+                    s.rom_rad.iter().copied().reduce(f64::min),
+                    s.rom_rad.iter().copied().reduce(f64::max),
+                ) {
+                    (Some(low), Some(high)) => format!("{low:.2}–{high:.2}"),
+                    _ => "—".to_owned(),
+                };
                 view! {
                     <tr class="session" data-session=s.session.clone()>
                         <td>{s.date.clone()}</td>
                         <td>{s.session.clone()}</td>
                         <td>{s.rom_rad.len()}</td>
-                        <td>{mean(s.mean_rom_rad())}</td>
+                        <td title=cycles>{mean(s.mean_rom_rad())}</td>
+                        <td>{spread}</td>
                         <td>{mean(s.mean_true_rom_rad())}</td>
                         <td>{stiff}</td>
                         <td>{neutral}</td>
@@ -134,7 +145,7 @@ pub fn ProgressPage() -> impl IntoView {
                 <table class="progress-table" id="progress-table">
                     <thead>
                         <tr>
-                            <th>"date"</th><th>"session"</th><th>"cycles"</th><th>"ROM (rad)"</th>
+                            <th>"date"</th><th>"session"</th><th>"cycles"</th><th>"ROM (rad)"</th><th>"per cycle"</th>
                             <th>"true ROM"</th><th>"stiff"</th><th>"neutral"</th><th>"compliant"</th>
                         </tr>
                     </thead>

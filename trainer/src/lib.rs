@@ -32,7 +32,7 @@ pub mod svr;
 pub use dataset::Sequence;
 pub use dummy::Dummy;
 pub use error::TrainError;
-pub use estimate::{EstimateError, Estimates, SegmentScores, estimate, estimate_with_progress};
+pub use estimate::{EstimateError, Estimates, estimate};
 pub use export::{OnnxError, to_onnx};
 pub use model::{FitConfig, FitDetail, FitReport, Model, ModelKind, Trained};
 pub use pipeline::{NamedRecording, PipelineError, TrainConfig, Training, train};

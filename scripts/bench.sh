@@ -32,4 +32,6 @@ step "bench: inference natively" cargo bench --locked -p handscope-model-runtime
 HANDSCOPE_WASM_TRAINER="$(realpath "$TARGET_DIR")/bench-node/handscope_wasm_bench.js" \
   step "bench: LSTM training natively, in wasm32 (Node) and in PyTorch" \
   cargo bench --locked -p handscope-trainer
+# The Review page's benchmark (tests/benches/review.rs) runs the built app in dist/.
+scripts/build-app.sh
 HANDSCOPE_BENCH_DIST="$(realpath "$page")" step "bench: inference in headless Chromium" cargo bench --locked -p handscope-e2e

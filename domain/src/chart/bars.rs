@@ -57,21 +57,15 @@ pub fn draw_bars<DB: DrawingBackend>(
         .collect();
     let area = with_legend(area, &entries)?;
     let n_groups = view.groups.len().max(1);
-    let font = (theme::FONT, 13).into_font().color(&theme::AXIS);
     let mut chart = ChartBuilder::on(&area)
         .margin(8)
-        .caption(view.title, font.clone())
+        .caption(view.title, theme::text(13))
         .x_label_area_size(28)
         .y_label_area_size(56)
         .build_cartesian_2d(view.value_range.clone(), -0.5..n_groups as f64 - 0.5)?;
     let groups = view.groups.clone();
-    chart
-        .configure_mesh()
+    theme::mesh(&mut chart, 13)
         .disable_y_mesh()
-        .light_line_style(theme::GRID)
-        .bold_line_style(theme::GRID)
-        .axis_style(theme::AXIS)
-        .label_style(font)
         .y_labels(n_groups * 2 + 1)
         .y_label_formatter(&|y| {
             let idx = y.round();

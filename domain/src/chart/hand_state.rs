@@ -93,19 +93,12 @@ fn draw_panel<DB: DrawingBackend>(
     y_range: Range<f64>,
     traces: &[Trace<'_>],
 ) -> DrawResult<(), DB> {
-    let font = (theme::FONT, 13).into_font().color(&theme::AXIS);
     let mut chart = ChartBuilder::on(area)
         .margin(8)
         .x_label_area_size(40)
         .y_label_area_size(44)
         .build_cartesian_2d(view.window_secs.clone(), y_range)?;
-    chart
-        .configure_mesh()
-        .light_line_style(theme::GRID)
-        .bold_line_style(theme::GRID)
-        .axis_style(theme::AXIS)
-        .label_style(font.clone())
-        .axis_desc_style(font)
+    theme::mesh(&mut chart, 13)
         .x_desc("time (s)")
         .y_desc(y_label)
         .x_labels(8)

@@ -21,7 +21,7 @@ pub fn with_legend<DB: DrawingBackend>(
     }
     let width = area.dim_in_pixel().0;
     let (chart, legend) = area.split_horizontally(width.saturating_sub(WIDTH));
-    let font = (theme::FONT, 12).into_font().color(&theme::AXIS);
+    let font = theme::text(12);
     for (idx, (label, color)) in entries.iter().enumerate() {
         let y = 16 + 18 * idx as i32;
         legend.draw(&Rectangle::new([(4, y - 4), (18, y + 4)], color.filled()))?;

@@ -2,6 +2,7 @@
 //! shares of time spent stiff, neutral and compliant, sessions in date order along the x axis.
 
 use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 use super::theme;
@@ -27,7 +28,6 @@ pub fn draw_progress<DB: DrawingBackend>(
             .map(|s| s.date.clone())
             .unwrap_or_default()
     };
-    let font = (theme::FONT, 12).into_font().color(&theme::AXIS);
     let rom_max = sessions
         .iter()
         .flat_map(|s| [s.mean_rom_rad(), s.mean_true_rom_rad()])
@@ -38,15 +38,9 @@ pub fn draw_progress<DB: DrawingBackend>(
         .margin(8)
         .x_label_area_size(24)
         .y_label_area_size(56)
-        .caption("range of motion per cycle (mean)", font.clone())
+        .caption("range of motion per cycle (mean)", theme::text(12))
         .build_cartesian_2d(-0.5..(n - 0.5), 0.0..rom_max)?;
-    chart
-        .configure_mesh()
-        .light_line_style(theme::GRID)
-        .bold_line_style(theme::GRID)
-        .axis_style(theme::AXIS)
-        .label_style(font.clone())
-        .axis_desc_style(font.clone())
+    theme::mesh(&mut chart, 12)
         .x_label_formatter(&label)
         .x_labels(sessions.len().clamp(1, 12))
         .y_desc("rad")
@@ -72,29 +66,15 @@ pub fn draw_progress<DB: DrawingBackend>(
             .enumerate()
             .filter_map(|(idx, v)| Some((idx as f64, (*v)?)))
             .collect();
-        chart.draw_series(LineSeries::new(
-            points.clone(),
-            color.stroke_width(theme::LINE_WIDTH),
-        ))?;
-        chart.draw_series(
-            points
-                .into_iter()
-                .map(|p| Circle::new(p, 4, color.filled())),
-        )?;
+        draw_trend(&mut chart, &points, color)?;
     }
     let mut chart = ChartBuilder::on(&bottom)
         .margin(8)
         .x_label_area_size(24)
         .y_label_area_size(56)
-        .caption("share of time stiff · neutral · compliant", font.clone())
+        .caption("share of time stiff · neutral · compliant", theme::text(12))
         .build_cartesian_2d(-0.5..(n - 0.5), 0.0..1.0)?;
-    chart
-        .configure_mesh()
-        .light_line_style(theme::GRID)
-        .bold_line_style(theme::GRID)
-        .axis_style(theme::AXIS)
-        .label_style(font.clone())
-        .axis_desc_style(font)
+    theme::mesh(&mut chart, 12)
         .x_label_formatter(&label)
         .x_labels(sessions.len().clamp(1, 12))
         .y_desc("share")
@@ -108,17 +88,23 @@ pub fn draw_progress<DB: DrawingBackend>(
             .enumerate()
             .map(|(idx, s)| (idx as f64, s.shares()[share_idx]))
             .collect();
-        chart.draw_series(LineSeries::new(
-            points.clone(),
-            color.stroke_width(theme::LINE_WIDTH),
-        ))?;
-        chart.draw_series(
-            points
-                .into_iter()
-                .map(|p| Circle::new(p, 4, color.filled())),
-        )?;
+        draw_trend(&mut chart, &points, color)?;
     }
     area.present()
+}
+
+/// One trend: a line through the sessions' points, each marked with a dot.
+fn draw_trend<DB: DrawingBackend>(
+    chart: &mut ChartContext<'_, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    points: &[(f64, f64)],
+    color: RGBColor,
+) -> DrawResult<(), DB> {
+    chart.draw_series(LineSeries::new(
+        points.iter().copied(),
+        color.stroke_width(theme::LINE_WIDTH),
+    ))?;
+    chart.draw_series(points.iter().map(|&p| Circle::new(p, 4, color.filled())))?;
+    Ok(())
 }
 
 #[cfg(test)]

@@ -114,19 +114,12 @@ fn draw_panel<DB: DrawingBackend>(
         (low - 1.0, low + 1.0)
     };
     let pad = (high - low) * 0.05;
-    let font = (theme::FONT, 12).into_font().color(&theme::AXIS);
     let mut chart = ChartBuilder::on(area)
         .margin(6)
         .x_label_area_size(22)
         .y_label_area_size(56)
         .build_cartesian_2d(view.window_secs.clone(), (low - pad)..(high + pad))?;
-    chart
-        .configure_mesh()
-        .light_line_style(theme::GRID)
-        .bold_line_style(theme::GRID)
-        .axis_style(theme::AXIS)
-        .label_style(font.clone())
-        .axis_desc_style(font)
+    theme::mesh(&mut chart, 12)
         .y_desc(panel.label)
         .x_labels(10)
         .y_labels(4)

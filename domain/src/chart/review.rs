@@ -306,7 +306,6 @@ fn draw_panel<DB: DrawingBackend>(
         .y_range
         .clone()
         .unwrap_or_else(|| fit_range(lines.iter().flat_map(|(_, l)| l.iter().flatten())));
-    let font = (theme::FONT, 12).into_font().color(&theme::AXIS);
     let mut chart = ChartBuilder::on(area)
         .margin_left(6)
         .margin_right(12)
@@ -314,15 +313,8 @@ fn draw_panel<DB: DrawingBackend>(
         .x_label_area_size(if with_time_axis { 36 } else { 4 })
         .y_label_area_size(64)
         .build_cartesian_2d(view.window_secs.clone(), y_range.clone())?;
-    let mut mesh = chart.configure_mesh();
-    mesh.light_line_style(theme::GRID)
-        .bold_line_style(theme::GRID)
-        .axis_style(theme::AXIS)
-        .label_style(font.clone())
-        .axis_desc_style(font)
-        .y_desc(panel.label)
-        .x_labels(10)
-        .y_labels(4);
+    let mut mesh = theme::mesh(&mut chart, 12);
+    mesh.y_desc(panel.label).x_labels(10).y_labels(4);
     if with_time_axis {
         mesh.x_desc("time (s)");
     } else {

@@ -1,6 +1,10 @@
 //! Colours and strokes of every chart, in one place, so the app and the reports look the same.
 
-use plotters::style::{RGBAColor, RGBColor};
+use plotters::chart::{ChartContext, MeshStyle};
+use plotters::coord::cartesian::Cartesian2d;
+use plotters::coord::ranged1d::{Ranged, ValueFormatter};
+use plotters::prelude::{DrawingBackend, IntoFont as _};
+use plotters::style::{RGBAColor, RGBColor, TextStyle};
 
 use crate::features::FeatureSet;
 use crate::recording::Modality;
@@ -64,4 +68,29 @@ pub fn feature_set_color(set: FeatureSet) -> RGBColor {
         FeatureSet::Emg => RGBColor(214, 39, 40),
         FeatureSet::All => ESTIMATE,
     }
+}
+
+/// Labels and captions at `size` pixels, in the axis colour.
+pub fn text(size: u32) -> TextStyle<'static> {
+    (FONT, size).into_font().color(&AXIS)
+}
+
+/// `chart`'s mesh in the house style (light grid lines, the axis colour, labels and axis captions
+/// in [`text`] of `font_size`), for the caller to add its labels to and draw.
+pub fn mesh<'a, 'b, DB, X, Y, XT, YT>(
+    chart: &'b mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    font_size: u32,
+) -> MeshStyle<'a, 'b, X, Y, DB>
+where
+    DB: DrawingBackend,
+    X: Ranged<ValueType = XT> + ValueFormatter<XT>,
+    Y: Ranged<ValueType = YT> + ValueFormatter<YT>,
+{
+    let mut mesh = chart.configure_mesh();
+    mesh.light_line_style(GRID)
+        .bold_line_style(GRID)
+        .axis_style(AXIS)
+        .label_style(text(font_size))
+        .axis_desc_style(text(font_size));
+    mesh
 }

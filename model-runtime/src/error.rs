@@ -74,4 +74,11 @@ pub enum ModelError {
     /// tract failed.
     #[error(transparent)]
     Tract(#[from] tract_onnx::prelude::TractError),
+    /// tract panicked on the file (a damaged file it does not check); natively the panic is caught
+    /// and reported, in wasm32 it ends the worker that loads the model.
+    #[error("the runtime could not read this model file (it is probably damaged): {reason}")]
+    Damaged {
+        /// tract's panic message.
+        reason: String,
+    },
 }

@@ -67,7 +67,7 @@ impl HandStateModel {
                 reason: "the file has no graph".to_owned(),
             });
         };
-        if let Some(problem) = dangling_output(graph) {
+        if let Some(problem) = dangling_output(graph).or_else(|| oversized(graph)) {
             return Err(ModelError::Layout { problem });
         }
         let unsupported = unsupported_ops(&onnx, graph);
@@ -92,13 +92,26 @@ impl HandStateModel {
                 n_features: metadata.features.len(),
             });
         }
-        let model = onnx.model_for_proto_model(&proto)?;
-        let batch = plan(model.clone(), &signature, None)?;
-        let step = if signature.state_shapes.is_empty() {
-            None
-        } else {
-            Some(plan(model, &signature, Some(1))?)
-        };
+        // tract indexes some of a file's fields without checking them; a damaged file can make it
+        // panic, which must not take the caller down with it.
+        let build = std::panic::AssertUnwindSafe(|| -> Result<_, ModelError> {
+            let model = onnx.model_for_proto_model(&proto)?;
+            let batch = plan(model.clone(), &signature, None)?;
+            let step = if signature.state_shapes.is_empty() {
+                None
+            } else {
+                Some(plan(model, &signature, Some(1))?)
+            };
+            Ok((batch, step))
+        });
+        let (batch, step) = std::panic::catch_unwind(build).map_err(|panic| {
+            let reason = panic
+                .downcast_ref::<String>()
+                .cloned()
+                .or_else(|| panic.downcast_ref::<&str>().map(|s| (*s).to_owned()))
+                .unwrap_or_else(|| "tract panicked".to_owned());
+            ModelError::Damaged { reason }
+        })??;
         Ok(HandStateModel {
             metadata,
             batch,
@@ -385,6 +398,66 @@ fn dangling_output(graph: &pb::GraphProto) -> Option<String> {
         .flat_map(|node| &node.attribute)
         .flat_map(|attribute| attribute.g.iter().chain(&attribute.graphs))
         .find_map(dangling_output)
+}
+
+/// The largest fixed dimension a graph input or output may declare: far above any hand-state
+/// model's (a hidden size, a feature count, a fixed frame count), far below what would exhaust
+/// memory when the runtime allocates a state of that shape.
+const MAX_DIM: i64 = 1 << 16;
+
+/// A tensor or shape that declares more values than a model file can hold: a damaged file would
+/// otherwise make the runtime try to allocate it (and the tab run out of memory).
+fn oversized(graph: &pb::GraphProto) -> Option<String> {
+    use pb::type_proto::Value;
+    let declared = graph.input.iter().chain(&graph.output).find_map(|info| {
+        let Some(pb::TypeProto {
+            value: Some(Value::TensorType(tensor)),
+            ..
+        }) = &info.r#type
+        else {
+            return None;
+        };
+        let dims = tensor.shape.as_ref()?.dim.iter();
+        dims.filter_map(|dim| match dim.value {
+            Some(pb::tensor_shape_proto::dimension::Value::DimValue(n)) => Some(n),
+            _ => None,
+        })
+        .find(|&n| n > MAX_DIM)
+        .map(|n| (info.name.clone(), n))
+    });
+    if let Some((name, n)) = declared {
+        return Some(format!(
+            "{name:?} declares a dimension of {n}, more than any hand-state model's (at most {MAX_DIM})"
+        ));
+    }
+    let attribute_tensors = graph
+        .node
+        .iter()
+        .flat_map(|node| &node.attribute)
+        .flat_map(|attribute| attribute.t.iter().chain(&attribute.tensors));
+    let too_big = graph
+        .initializer
+        .iter()
+        .chain(attribute_tensors)
+        .find(|tensor| {
+            let n = tensor
+                .dims
+                .iter()
+                .try_fold(1_u64, |n, &d| n.checked_mul(u64::try_from(d).ok()?));
+            n.is_none_or(|n| n > MAX_MODEL_BYTES as u64)
+        });
+    if let Some(tensor) = too_big {
+        return Some(format!(
+            "tensor {:?} declares dimensions {:?}, more values than a model file of at most {MAX_MODEL_BYTES} bytes holds",
+            tensor.name, tensor.dims
+        ));
+    }
+    graph
+        .node
+        .iter()
+        .flat_map(|node| &node.attribute)
+        .flat_map(|attribute| attribute.g.iter().chain(&attribute.graphs))
+        .find_map(oversized)
 }
 
 fn unsupported_ops(onnx: &tract_onnx::Onnx, graph: &pb::GraphProto) -> Vec<String> {

@@ -387,6 +387,20 @@ fn simulate_for_evaluation(dir: &Path, sequences: usize) {
     stdout(&handscope(&args));
 }
 
+/// `handscope evaluate --quick` on `data`, writing the report to `report`, with `extra` arguments.
+fn evaluate(data: &Path, report: &Path, extra: &[&str]) -> Output {
+    let mut args = vec![
+        "evaluate",
+        "--data",
+        data.to_str().unwrap(),
+        "--out",
+        report.to_str().unwrap(),
+        "--quick",
+    ];
+    args.extend(extra);
+    handscope(&args)
+}
+
 /// The paper's protocols on two simulated users, quick: every table, figure and file of the
 /// report, consistent with each other and free of NaN.
 #[test]
@@ -395,16 +409,7 @@ fn evaluate_writes_the_report_of_every_protocol() {
     let data = dir.join("data");
     simulate_for_evaluation(&data, 2);
     let report = dir.join("report");
-    let printed = stdout(&handscope(&[
-        "evaluate",
-        "--data",
-        data.to_str().unwrap(),
-        "--out",
-        report.to_str().unwrap(),
-        "--quick",
-        "--seed",
-        "3",
-    ]));
+    let printed = stdout(&evaluate(&data, &report, &["--seed", "3"]));
     for stage in [
         "cross-validation: 60 fits in",
         "across users: 6 fits in",
@@ -509,14 +514,7 @@ fn evaluate_says_what_is_missing() {
         StreamKind::Tracker,
     );
     let report = dir.join("report");
-    let output = handscope(&[
-        "evaluate",
-        "--data",
-        bare.to_str().unwrap(),
-        "--out",
-        report.to_str().unwrap(),
-        "--quick",
-    ]);
+    let output = evaluate(&bare, &report, &[]);
     assert!(!output.status.success());
     let message = stderr(&output);
     assert!(
@@ -530,14 +528,7 @@ fn evaluate_says_what_is_missing() {
 
     // One sequence per modality is too few to cross-validate: a skip with its reason, and the
     // protocols that can run still do.
-    let printed = stdout(&handscope(&[
-        "evaluate",
-        "--data",
-        data.to_str().unwrap(),
-        "--out",
-        report.to_str().unwrap(),
-        "--quick",
-    ]));
+    let printed = stdout(&evaluate(&data, &report, &[]));
     assert!(printed.contains("online: 2 fits"), "{printed}");
     let markdown = std::fs::read_to_string(report.join("report.md")).unwrap();
     assert!(

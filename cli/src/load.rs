@@ -9,9 +9,10 @@ use std::io::BufReader;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context as _, Result, bail};
+use handscope_domain::format::Imported;
+use handscope_domain::format::csv::{self, DirFile};
 use handscope_domain::format::native::{self, Limits};
 use handscope_domain::format::xdf::{XdfMapping, read_xdf};
-use handscope_domain::format::{ImportWarning, Imported, csv};
 use handscope_domain::stream::StreamKind;
 use handscope_trainer::NamedRecording;
 
@@ -83,7 +84,7 @@ fn recording_paths(dir: &Path) -> Result<Vec<PathBuf>> {
 fn is_csv_dir(dir: &Path) -> bool {
     StreamKind::ALL
         .iter()
-        .any(|kind| dir.join(format!("{}.csv", kind.name())).is_file())
+        .any(|&kind| dir.join(DirFile::Stream(kind).name()).is_file())
 }
 
 fn read(path: &Path) -> Result<Imported> {
@@ -108,45 +109,14 @@ fn read(path: &Path) -> Result<Imported> {
 }
 
 fn read_csv_dir(dir: &Path) -> Result<Imported> {
-    let mut imported = Imported::default();
-    let open = |name: &str| -> Result<Option<BufReader<File>>> {
-        let path = dir.join(name);
-        if !path.exists() {
-            return Ok(None);
-        }
-        Ok(Some(BufReader::new(File::open(&path)?)))
-    };
-    // The file's name goes into each warning; `recording` adds the directory.
-    let located = |name: &str, warnings: Vec<ImportWarning>, imported: &mut Imported| {
-        imported
-            .warnings
-            .extend(warnings.into_iter().map(|warning| ImportWarning {
-                message: format!("{} (in {name})", warning.message),
-                ..warning
-            }));
-    };
-    for kind in StreamKind::ALL {
-        let name = format!("{}.csv", kind.name());
-        if let Some(reader) = open(&name)? {
-            let (stream, warnings) =
-                csv::read_stream_csv(kind, reader).with_context(|| format!("reading {name}"))?;
-            located(&name, warnings, &mut imported);
-            imported.recording.streams.insert(kind, stream);
+    let mut files = Vec::new();
+    for file in DirFile::ALL {
+        let path = dir.join(file.name());
+        if path.exists() {
+            let reader = File::open(&path).with_context(|| format!("opening {file}"))?;
+            files.push((file, BufReader::new(reader)));
         }
     }
-    if let Some(reader) = open("segments.csv")? {
-        let (segments, warnings) =
-            csv::read_segments_csv(reader).context("reading segments.csv")?;
-        located("segments.csv", warnings, &mut imported);
-        imported.recording.segments = segments;
-    }
-    if let Some(reader) = open("markers.csv")? {
-        let (markers, warnings) = csv::read_markers_csv(reader).context("reading markers.csv")?;
-        located("markers.csv", warnings, &mut imported);
-        imported.recording.markers = markers;
-    }
-    if imported.recording.streams.is_empty() {
-        bail!("no emg.csv, exo.csv or tracker.csv in the directory");
-    }
-    Ok(imported)
+    // The file's name is in each warning and error; `recording` adds the directory.
+    Ok(csv::read_csv_dir(files).strict()?)
 }

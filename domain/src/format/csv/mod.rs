@@ -1,5 +1,8 @@
 //! CSV importers for researchers' tables: one file per stream, or one long table of everything.
 //!
+//! A directory of per-stream files is one recording too ([`read_csv_dir`]); its files come in as
+//! readers named by their role, so the CLI and the page read directories with the same code.
+//!
 //! Both layouts are described for people who write such files by hand in `docs/csv.md`. The
 //! readers are strict about headers and lenient about rows. A header that is not exactly the
 //! expected one stops the import, because a renamed or missing column would silently shift every
@@ -12,12 +15,14 @@
 //! and they refuse inputs of more than [`MAX_ROWS`] rows rather than exhaust the memory of a
 //! browser tab.
 
+mod dir;
 mod long;
 mod rows;
 mod stream;
 #[cfg(test)]
 mod tests;
 
+pub use dir::{CsvDir, CsvDirError, DirFile, DirFileError, Grouped, group_by_dir, read_csv_dir};
 pub use long::read_long_csv;
 pub use stream::{read_markers_csv, read_segments_csv, read_stream_csv, stream_header};
 

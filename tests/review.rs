@@ -375,3 +375,140 @@ fn without_indexeddb_the_page_says_so_and_keeps_working_in_memory() {
     assert!(errors.is_empty(), "console errors: {errors:?}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// A `secs`-long session as per-stream CSV files (`docs/csv.md`): the hand opens and closes every
+/// 4 s, the exoskeleton follows it, the EMG rises as it closes, helping then opposing.
+fn csv_session(secs: f64) -> Vec<(&'static str, String)> {
+    use std::fmt::Write as _;
+    let opening = |t: f64| 0.8 + 0.6 * (std::f64::consts::TAU * t / 4.0).sin();
+    let samples = |rate: f64| (0..(secs * rate) as usize).map(move |idx| idx as f64 / rate);
+    let mut tracker = String::from("time_s,opening_rad\n");
+    for t in samples(90.0) {
+        writeln!(tracker, "{t:.4},{:.4}", opening(t)).unwrap();
+    }
+    let mut exo = String::from("time_s,motor_position_rad,motor_current_a\n");
+    for t in samples(20.0) {
+        let current = 0.4 * (std::f64::consts::TAU * t / 4.0).cos();
+        writeln!(exo, "{t:.4},{:.4},{current:.4}", 0.9 * opening(t)).unwrap();
+    }
+    let mut emg = String::from("time_s,emg_1,emg_2,emg_3,emg_4,emg_5,emg_6,emg_7,emg_8\n");
+    for t in samples(50.0) {
+        write!(emg, "{t:.4}").unwrap();
+        for pad in 0..8 {
+            write!(emg, ",{:.1}", 900.0 + 300.0 * f64::from(pad) * opening(t)).unwrap();
+        }
+        emg.push('\n');
+    }
+    let half = secs / 2.0;
+    let segments = format!("start_s,end_s,modality\n0,{half},helping\n{half},{secs},opposing\n");
+    vec![
+        ("emg.csv", emg),
+        ("exo.csv", exo),
+        ("tracker.csv", tracker),
+        ("segments.csv", segments),
+    ]
+}
+
+/// Writes `files` into `dir`.
+fn write_files(dir: &Path, files: &[(&str, String)]) {
+    std::fs::create_dir_all(dir).unwrap();
+    for (name, text) in files {
+        std::fs::write(dir.join(name), text).unwrap();
+    }
+}
+
+/// JavaScript: the text of the file problem named `name`, or `''`.
+fn problem_text(browser: &mut Browser, name: &str) -> String {
+    let text = browser
+        .eval(&format!(
+            "document.querySelector('li.problem[data-file=\"{name}\"]')?.textContent ?? ''"
+        ))
+        .unwrap();
+    text.as_str().unwrap_or_default().to_owned()
+}
+
+#[test]
+fn a_folder_of_csv_files_loads_by_picker_and_by_drop_and_scores_like_the_cli() {
+    let dir = std::env::temp_dir().join(format!("handscope-folders-{}", std::process::id()));
+    let picked = dir.join("csv");
+    let session = csv_session(24.0);
+    write_files(&picked.join("session-a"), &session);
+    // session-b: an exo.csv with a renamed column, so its other files load without it.
+    let mut broken = session.clone();
+    broken[1].1 = broken[1].1.replacen("motor_position_rad", "position", 1);
+    write_files(&picked.join("session-b"), &broken);
+    // session-c: segments but no stream file at all.
+    write_files(&picked.join("session-c"), &session[3..]);
+    let expected = cli_scores(&picked.join("session-a"), &dir);
+
+    let (server, mut browser) = open_app("review-folders");
+    browser
+        .navigate(&format!("{}/#/review", server.origin))
+        .unwrap();
+    browser
+        .wait_for("document.querySelector('#folder-input')")
+        .unwrap();
+    browser
+        .eval("document.querySelector('#demo-model').click()")
+        .unwrap();
+    // Choosing the folder `csv` hands the page every file under it, each with its path.
+    browser.set_files("#folder-input", &[&picked]).unwrap();
+    // The same session's files dropped together, without a folder.
+    let files: Vec<String> = session
+        .iter()
+        .map(|(name, text)| format!("new File([{}], {name:?})", serde_json::json!(text)))
+        .collect();
+    browser
+        .eval(&format!(
+            "(() => {{ const data = new DataTransfer(); \
+             for (const file of [{}]) data.items.add(file); \
+             document.querySelector('.drop-zone').dispatchEvent(new DragEvent('drop', \
+             {{ dataTransfer: data, bubbles: true, cancelable: true }})); }})()",
+            files.join(", ")
+        ))
+        .unwrap();
+    let done = "document.querySelectorAll('li.recording[data-status=done]').length === 2";
+    browser.wait_for(done).unwrap();
+    for name in ["csv/session-a/", "CSV files/"] {
+        check_shown(&mut browser, name, &expected);
+    }
+
+    let exo = problem_text(&mut browser, "csv/session-b/exo.csv");
+    assert!(
+        exo.starts_with("csv/session-b/exo.csv: ")
+            && exo.contains("\"position\", not \"motor_position_rad\"")
+            && exo.contains("the rest of csv/session-b/ is read without it"),
+        "{exo:?}"
+    );
+    browser
+        .wait_for("document.querySelector('li.recording[data-file=\"csv/session-b/\"][data-status=failed]')")
+        .unwrap();
+    let failed = browser
+        .eval("document.querySelector('li.recording[data-file=\"csv/session-b/\"] .status').textContent")
+        .unwrap();
+    assert!(
+        failed
+            .as_str()
+            .unwrap_or_default()
+            .ends_with("exo stream, which the recording lacks: csv/session-b/ has no exo.csv"),
+        "{failed}"
+    );
+    let empty = problem_text(&mut browser, "csv/session-c/");
+    assert!(
+        empty.starts_with("csv/session-c/: no stream could be read")
+            && empty.contains("emg.csv, exo.csv, tracker.csv"),
+        "{empty:?}"
+    );
+
+    // Kept in IndexedDB: after a reload both folders' recordings come back and score the same.
+    browser
+        .navigate(&format!("{}/#/review", server.origin))
+        .unwrap();
+    browser.wait_for(done).unwrap();
+    for name in ["csv/session-a/", "CSV files/"] {
+        check_shown(&mut browser, name, &expected);
+    }
+    let errors = browser.console_errors().unwrap();
+    assert!(errors.is_empty(), "console errors: {errors:?}");
+    std::fs::remove_dir_all(&dir).ok();
+}

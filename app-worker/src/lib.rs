@@ -12,11 +12,12 @@
 use std::cell::RefCell;
 
 use handscope_domain::format::Imported;
+use handscope_domain::format::csv::DirFile;
 use handscope_domain::format::native::{Limits, read_recording};
 use handscope_domain::format::xdf::{XdfMapping, read_xdf};
 use handscope_domain::metrics::Scores;
 use handscope_model_runtime::HandStateModel;
-use handscope_trainer::estimate::estimate_with_progress;
+use handscope_trainer::estimate::{EstimateError, estimate_with_progress};
 use wasm_bindgen::prelude::*;
 
 thread_local! {
@@ -75,7 +76,7 @@ pub fn estimate(
                 .ok();
         };
         let estimates = estimate_with_progress(model, &imported.recording, &mut report)
-            .map_err(|error| JsError::new(&format!("{error:#}")))?;
+            .map_err(|error| JsError::new(&estimate_message(name, &error)))?;
         let mut scores = Vec::new();
         push_scores(&mut scores, estimates.scores());
         for segment in estimates.segment_scores(&imported.recording.segments) {
@@ -113,11 +114,25 @@ fn push_scores(out: &mut Vec<f64>, scores: [Option<Scores>; 2]) {
     }
 }
 
-/// Reads a recording by its file name's extension, as the page does.
+/// Why the model could not run; for a folder of CSV files, a missing stream names its file.
+fn estimate_message(name: &str, error: &EstimateError) -> String {
+    match error {
+        EstimateError::MissingStream { kind, .. } if name.ends_with('/') => {
+            format!("{error:#}: {name} has no {}", DirFile::Stream(*kind))
+        }
+        _ => format!("{error:#}"),
+    }
+}
+
+/// Reads a recording by its file name's extension, as the page does; a name ending in `/` is a
+/// folder of per-stream CSV files, which the page hands over in the project's format.
 fn read(name: &str, bytes: &[u8]) -> Result<Imported, String> {
-    let extension = name
-        .rsplit_once('.')
-        .map(|(_, ext)| ext.to_ascii_lowercase());
+    let extension = if name.ends_with('/') {
+        Some("hsrec".to_owned())
+    } else {
+        name.rsplit_once('.')
+            .map(|(_, ext)| ext.to_ascii_lowercase())
+    };
     match extension.as_deref() {
         Some("hsrec") => read_recording(bytes, &Limits::default()).map_err(|e| format!("{e:#}")),
         Some("xdf") => read_xdf(bytes, &XdfMapping::default()).map_err(|e| format!("{e:#}")),

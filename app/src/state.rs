@@ -9,6 +9,9 @@ use std::rc::Rc;
 use leptos::prelude::*;
 use leptos::task::spawn_local;
 
+use handscope_domain::format::Imported;
+use handscope_domain::format::csv::{self, DirFile, Grouped};
+
 use crate::adapters::files::{self, FileKind};
 use crate::adapters::storage::{self, Storage, StoredFile};
 use crate::adapters::worker::{ModelWorker, Reply};
@@ -16,6 +19,10 @@ use crate::library::{self, Entry, Estimated, FileProblem, LoadedModel, Status};
 
 /// The bundled demo model, trained by `scripts/make-demo.sh`.
 pub const DEMO_MODEL: &str = "assets/demo/model.onnx";
+
+/// The name of a recording made of per-stream CSV files given without a folder (dropped or
+/// picked one by one): it ends in `/` as every folder's does.
+pub const LOOSE_CSV_FILES: &str = "CSV files/";
 
 /// Handles to the page's state, provided once at the root (STYLE §7: one small `Copy` struct).
 #[derive(Clone, Copy)]
@@ -55,18 +62,84 @@ impl AppState {
     }
 
     /// Reads every file: recordings are added (and run when a model is there), a model replaces
-    /// the current one, and each bad file gets its own message.
-    pub fn add_files(self, files: Vec<web_sys::File>) {
-        for file in files {
-            spawn_local(async move {
-                let name = file.name();
-                mark("handscope:load-start");
-                match files::bytes_of(&file).await {
-                    Ok(bytes) => self.add_bytes(name, bytes, true),
-                    Err(message) => self.problem(&name, message),
+    /// the current one, and each bad file gets its own message. The per-stream CSV files of one
+    /// folder (`emg.csv`, `exo.csv`, …, grouped by their path under a picked folder) are one
+    /// recording, named after the folder.
+    pub fn add_files(self, picked: Vec<web_sys::File>) {
+        let paths: Vec<String> = picked.iter().map(files::path_of).collect();
+        for group in csv::group_by_dir(paths.iter().map(String::as_str)) {
+            match group {
+                Grouped::Single(idx) => {
+                    let file = picked[idx].clone();
+                    spawn_local(async move { self.add_file(file).await });
                 }
-            });
+                Grouped::Dir { path, files } => {
+                    let members = files
+                        .into_iter()
+                        .map(|(role, idx)| (role, picked[idx].clone()))
+                        .collect();
+                    spawn_local(async move { self.add_folder(&path, members).await });
+                }
+            }
         }
+    }
+
+    async fn add_file(self, file: web_sys::File) {
+        let name = file.name();
+        mark("handscope:load-start");
+        match files::bytes_of(&file).await {
+            Ok(bytes) => self.add_bytes(name, bytes, true),
+            Err(message) => self.problem(&name, message),
+        }
+    }
+
+    /// Reads one folder's per-stream CSV files as one recording called `<folder>/`. A file that
+    /// cannot be read gets its own message, named `<folder>/<file>`, and the others still load.
+    async fn add_folder(self, path: &str, members: Vec<(DirFile, web_sys::File)>) {
+        let folder = if path.is_empty() {
+            LOOSE_CSV_FILES.to_owned()
+        } else {
+            format!("{path}/")
+        };
+        mark("handscope:load-start");
+        let mut read = Vec::new();
+        for (role, file) in members {
+            match files::bytes_of(&file).await {
+                Ok(bytes) => read.push((role, bytes)),
+                Err(message) => self.problem(&format!("{folder}{role}"), message),
+            }
+        }
+        let (dir, bytes) = match files::read_folder(&read) {
+            Ok(read) => read,
+            Err(message) => return self.problem(&folder, message),
+        };
+        let empty = dir.imported.recording.streams.is_empty();
+        for failed in &dir.failed {
+            let rest = if empty {
+                String::new()
+            } else {
+                format!("; the rest of {folder} is read without it")
+            };
+            self.problem(
+                &format!("{folder}{}", failed.file),
+                format!("{}{rest}", failed.error),
+            );
+        }
+        if empty {
+            let missing = dir
+                .missing_streams()
+                .iter()
+                .map(|f| f.name())
+                .collect::<Vec<_>>();
+            return self.problem(
+                &folder,
+                format!(
+                    "no stream could be read: {} missing or unreadable",
+                    missing.join(", ")
+                ),
+            );
+        }
+        self.add_imported(folder, bytes, dir.imported, true);
     }
 
     /// Loads the bundled demo model.
@@ -118,17 +191,16 @@ impl AppState {
     }
 
     fn add_recording(self, name: String, bytes: Vec<u8>, store: bool) {
-        let imported = match files::read_named(&name, &bytes) {
+        match files::read_named(&name, &bytes) {
             Ok(imported) if imported.recording.streams.values().all(|s| s.is_empty()) => {
                 self.problem(&name, "the file holds no samples".to_owned());
-                return;
             }
-            Ok(imported) => imported,
-            Err(message) => {
-                self.problem(&name, message);
-                return;
-            }
-        };
+            Ok(imported) => self.add_imported(name, bytes, imported, store),
+            Err(message) => self.problem(&name, message),
+        }
+    }
+
+    fn add_imported(self, name: String, bytes: Vec<u8>, imported: Imported, store: bool) {
         mark("handscope:loaded");
         if let Some(first) = imported.warnings.first() {
             // A torn or damaged file loads in part: say so next to the files that failed.

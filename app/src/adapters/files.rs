@@ -1,7 +1,9 @@
-//! Files the user picks or drops: their bytes, and recordings read from them by extension.
+//! Files the user picks or drops: their bytes, their paths under a picked folder, and recordings
+//! read from them by extension or, for a folder of per-stream CSV files, by the files' names.
 
 use handscope_domain::format::Imported;
-use handscope_domain::format::native::{Limits, read_recording};
+use handscope_domain::format::csv::{CsvDir, DirFile, read_csv_dir};
+use handscope_domain::format::native::{Limits, read_recording, write_recording};
 use handscope_domain::format::xdf::{XdfMapping, read_xdf};
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen_futures::JsFuture;
@@ -15,8 +17,12 @@ pub enum FileKind {
     Model,
 }
 
-/// The kind of file `name` names; `None` for an extension the page does not read.
+/// The kind of file `name` names; `None` for an extension the page does not read. A name ending
+/// in `/` is a folder of per-stream CSV files, kept as a recording in the project's format.
 pub fn kind_of(name: &str) -> Option<FileKind> {
+    if is_folder(name) {
+        return Some(FileKind::Recording);
+    }
     match extension(name).as_deref() {
         Some("hsrec" | "xdf" | "csv") => Some(FileKind::Recording),
         Some("onnx") => Some(FileKind::Model),
@@ -29,6 +35,9 @@ pub fn kind_of(name: &str) -> Option<FileKind> {
 ///
 /// Errors with the reader's message: not a recording, truncated, or a bad header.
 pub fn read_named(name: &str, bytes: &[u8]) -> Result<Imported, String> {
+    if is_folder(name) {
+        return read_recording(bytes, &Limits::default()).map_err(|e| format!("{e:#}"));
+    }
     match extension(name).as_deref() {
         Some("hsrec") => read_recording(bytes, &Limits::default()).map_err(|e| format!("{e:#}")),
         Some("xdf") => read_xdf(bytes, &XdfMapping::default()).map_err(|e| format!("{e:#}")),
@@ -37,6 +46,32 @@ pub fn read_named(name: &str, bytes: &[u8]) -> Result<Imported, String> {
         }
         _ => Err("not a recording or model: expected .hsrec, .xdf, .csv or .onnx".to_owned()),
     }
+}
+
+/// Whether `name` names a folder of per-stream CSV files (`session-b/`) rather than a file.
+pub fn is_folder(name: &str) -> bool {
+    name.ends_with('/')
+}
+
+/// Reads a folder's per-stream CSV files with the domain's directory reader, and encodes what
+/// was read in the project's format: the bytes the worker runs the model over and storage keeps.
+///
+/// Errors when the recording cannot be encoded (it holds more than the format allows).
+pub fn read_folder(files: &[(DirFile, Vec<u8>)]) -> Result<(CsvDir, Vec<u8>), String> {
+    let dir = read_csv_dir(files.iter().map(|(file, bytes)| (*file, bytes.as_slice())));
+    let bytes = write_recording(&dir.imported.recording, Vec::new())
+        .map_err(|error| format!("could not keep the recording: {error}"))?;
+    Ok((dir, bytes))
+}
+
+/// Where `file` is under the folder the user picked (`webkitRelativePath`, e.g.
+/// `session-b/exo.csv`), or its bare name for a file picked or dropped on its own.
+pub fn path_of(file: &web_sys::File) -> String {
+    js_sys::Reflect::get(file, &"webkitRelativePath".into())
+        .ok()
+        .and_then(|path| path.as_string())
+        .filter(|path| !path.is_empty())
+        .unwrap_or_else(|| file.name())
 }
 
 /// The files of a `FileList` (from an `<input type=file>` or a drop), in order.
@@ -54,9 +89,12 @@ pub fn files_of(list: Option<web_sys::FileList>) -> Vec<web_sys::File> {
 /// Errors with the browser's message when the file cannot be read (it went away, or access was
 /// denied).
 pub async fn bytes_of(file: &web_sys::File) -> Result<Vec<u8>, String> {
-    let buffer = JsFuture::from(file.array_buffer())
-        .await
-        .map_err(|error| format!("the browser could not read it: {error:?}"))?;
+    let buffer = JsFuture::from(file.array_buffer()).await.map_err(|error| {
+        format!(
+            "the browser could not read it ({error:?}); a folder is opened with \
+                 \u{201c}choose a folder\u{201d}, or by dropping the files inside it"
+        )
+    })?;
     Ok(js_sys::Uint8Array::new(&buffer).to_vec())
 }
 

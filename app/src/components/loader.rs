@@ -1,4 +1,4 @@
-//! Where files come in: a drop zone with a file picker, several files at once.
+//! Where files come in: a drop zone with a file picker and a folder picker, several files at once.
 
 use leptos::prelude::*;
 use wasm_bindgen::JsCast as _;
@@ -39,7 +39,8 @@ pub fn FileLoader() -> impl IntoView {
             on:drop=on_drop
         >
             <p>
-                "Drop session logs (.hsrec, .xdf, .csv) and a model (.onnx) here, or "
+                "Drop session logs (.hsrec, .xdf, .csv, or a folder's per-stream CSV files) and a \
+                 model (.onnx) here, or "
                 <label class="button">
                     "choose files"
                     <input
@@ -49,6 +50,11 @@ pub fn FileLoader() -> impl IntoView {
                         accept=".hsrec,.xdf,.csv,.onnx"
                         on:change=on_pick
                     />
+                </label>
+                " or "
+                <label class="button">
+                    "choose a folder"
+                    <input type="file" id="folder-input" prop:webkitdirectory=true on:change=on_pick />
                 </label>
                 " or "
                 <button id="demo-model" on:click=move |_| state.use_demo_model()>

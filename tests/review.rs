@@ -512,3 +512,73 @@ fn a_folder_of_csv_files_loads_by_picker_and_by_drop_and_scores_like_the_cli() {
     assert!(errors.is_empty(), "console errors: {errors:?}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn when_indexeddb_is_full_the_page_says_so_and_keeps_working_in_memory() {
+    let dir = std::env::temp_dir().join(format!("handscope-idb-full-{}", std::process::id()));
+    handscope(&[
+        "simulate",
+        "--out",
+        dir.to_str().unwrap(),
+        "--users",
+        "1",
+        "--sequences",
+        "1",
+        "--secs",
+        "10",
+        "--second-day",
+        "0",
+        "--online-secs",
+        "0",
+    ]);
+    let recording = dir.join("user1/day1-opposing-1.hsrec");
+    let server = StaticServer::start(&dist_dir()).unwrap();
+    let mut browser = Browser::launch("review-indexeddb-full").unwrap();
+    // At the browser boundary only: every write is refused as a full disk refuses it.
+    browser
+        .add_preload_script(
+            "() => { for (const method of ['put', 'add']) { \
+               IDBObjectStore.prototype[method] = function () { \
+                 throw new DOMException('The quota has been exceeded.', 'QuotaExceededError'); \
+               }; \
+             } }",
+        )
+        .unwrap();
+    browser
+        .navigate(&format!("{}/#/review", server.origin))
+        .unwrap();
+    browser
+        .wait_for("document.querySelector('#file-input')")
+        .unwrap();
+    browser.set_files("#file-input", &[&recording]).unwrap();
+    browser
+        .eval("document.querySelector('#demo-model').click()")
+        .unwrap();
+    browser
+        .wait_for("document.querySelector('.storage-note')")
+        .unwrap();
+    let note = browser
+        .eval("document.querySelector('.storage-note').textContent")
+        .unwrap();
+    assert_eq!(
+        note.as_str().unwrap_or_default(),
+        "IndexedDB is full (QuotaExceededError: The quota has been exceeded.): files are kept in \
+         memory only"
+    );
+    // The recording and the model are still there, estimated, scored and drawn.
+    browser
+        .wait_for("document.querySelector('li.recording[data-file=\"day1-opposing-1.hsrec\"][data-status=done]') && document.querySelector('#scores td.score')")
+        .unwrap();
+    browser
+        .wait_for(&format!("{} > 0.05", drawn_fraction("canvas.review-chart")))
+        .unwrap();
+    browser
+        .eval("document.querySelector('.app-nav a[data-page=progress]').click()")
+        .unwrap();
+    browser
+        .wait_for("document.querySelectorAll('#progress-table tr.session').length === 1")
+        .unwrap();
+    let errors = browser.console_errors().unwrap();
+    assert!(errors.is_empty(), "console errors: {errors:?}");
+    std::fs::remove_dir_all(&dir).ok();
+}

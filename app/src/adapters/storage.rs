@@ -3,10 +3,16 @@
 //! One object store, `files`, keyed `recording/<name>` or `model`, each value `{kind, name,
 //! patient, bytes}` with the file's own bytes: the stored form is the file itself, so nothing
 //! here is a second on-disk format. Through the `idb` crate (maintained, builds with our pinned
-//! wasm-bindgen and web-sys), which turns IndexedDB's request events into futures.
+//! wasm-bindgen and web-sys), which turns IndexedDB's request events into futures. A folder of
+//! per-stream CSV files has no one file to keep: it is stored as the project's `.hsrec` of what
+//! was read from it (`adapters::files::read_folder`).
+//!
+//! When a write fails, for example because the disk quota is used up (`QuotaExceededError`),
+//! the error says so and the caller keeps the file in memory only.
 
 use idb::{Database, DatabaseEvent as _, Factory, ObjectStore, TransactionMode};
-use wasm_bindgen::JsValue;
+use wasm_bindgen::{JsCast as _, JsValue};
+use wasm_bindgen_futures::JsFuture;
 
 const DB_NAME: &str = "handscope";
 const STORE: &str = "files";
@@ -125,26 +131,68 @@ impl Storage {
         Ok(values.iter().filter_map(stored_file).collect())
     }
 
+    /// Runs `ops` in one read-write transaction and waits until it is committed.
+    ///
+    /// Errors when it fails, naming a full disk (`QuotaExceededError`, thrown by `put` or
+    /// reported when the transaction aborts) as such.
     async fn write(
         &self,
         ops: impl FnOnce(&ObjectStore) -> Result<(), idb::Error>,
     ) -> Result<(), String> {
-        let fail = |error: idb::Error| format!("writing to IndexedDB failed: {error}");
         let transaction = self
             .db
             .transaction(&[STORE], TransactionMode::ReadWrite)
-            .map_err(fail)?;
-        let store = transaction.object_store(STORE).map_err(fail)?;
-        ops(&store).map_err(fail)?;
-        let done = transaction.commit().map_err(fail)?.await.map_err(fail)?;
-        if done.is_committed() {
-            Ok(())
-        } else {
-            Err(
-                "writing to IndexedDB failed: the transaction was aborted (is the disk full?)"
-                    .to_owned(),
-            )
+            .map_err(|error| write_failed(&error))?;
+        let store = transaction
+            .object_store(STORE)
+            .map_err(|error| write_failed(&error))?;
+        // The browser's transaction itself: after an abort its `error` says why. Its end is
+        // awaited through a promise that the browser settles directly, so no Rust callback is
+        // left behind for an event that comes after the one awaited.
+        let raw: web_sys::IdbTransaction = store.transaction().into();
+        let done = js_sys::Promise::new(&mut |resolve, reject| {
+            raw.set_oncomplete(Some(&resolve));
+            raw.set_onabort(Some(&reject));
+        });
+        if let Err(error) = ops(&store) {
+            // Keep nothing of a half-done write, and settle the promise before returning.
+            raw.abort().ok();
+            JsFuture::from(done).await.ok();
+            return Err(write_failed(&error));
         }
+        match JsFuture::from(done).await {
+            Ok(_) => Ok(()),
+            Err(_) => Err(match raw.error() {
+                Some(exception) => describe(&exception.name(), &exception.message()),
+                None => "writing to IndexedDB failed: the transaction was aborted".to_owned(),
+            }),
+        }
+    }
+}
+
+/// What went wrong with a write, in the page's words.
+fn write_failed(error: &idb::Error) -> String {
+    let value = match error {
+        idb::Error::DomException(exception) => Some(JsValue::from(exception)),
+        idb::Error::AddFailed(value)
+        | idb::Error::UpdateFailed(value)
+        | idb::Error::DeleteFailed(value)
+        | idb::Error::TransactionOpenFailed(value)
+        | idb::Error::ObjectStoreNotFound(value) => Some(value.clone()),
+        _ => None,
+    };
+    match value.and_then(|value| value.dyn_into::<web_sys::DomException>().ok()) {
+        Some(exception) => describe(&exception.name(), &exception.message()),
+        None => format!("writing to IndexedDB failed: {error}"),
+    }
+}
+
+/// A browser exception from a write: a used-up quota is named as a full IndexedDB.
+fn describe(name: &str, message: &str) -> String {
+    if name == "QuotaExceededError" {
+        format!("IndexedDB is full (QuotaExceededError: {message})")
+    } else {
+        format!("writing to IndexedDB failed: {name}: {message}")
     }
 }
 

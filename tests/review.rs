@@ -127,6 +127,9 @@ fn review_loads_recordings_and_model_scores_like_the_cli_and_keeps_them_until_de
     std::fs::write(&no_emg, csv).unwrap();
 
     let (server, mut browser) = open_app("review");
+    let downloads = dir.join("downloads");
+    std::fs::create_dir_all(&downloads).unwrap();
+    browser.save_downloads_to(&downloads).unwrap();
     browser
         .navigate(&format!("{}/#/review", server.origin))
         .unwrap();
@@ -241,6 +244,7 @@ fn review_loads_recordings_and_model_scores_like_the_cli_and_keeps_them_until_de
         .filter_map(|d| d.as_str())
         .collect();
     assert!(dates.len() == 2 && dates[0] < dates[1], "{dates:?}");
+    check_progress_csv(&mut browser, &downloads, &[20.0, 40.0]);
 
     // The report fits one A4 page.
     let pdf = browser.print_a4().unwrap();
@@ -288,6 +292,79 @@ fn review_loads_recordings_and_model_scores_like_the_cli_and_keeps_them_until_de
         server.origin
     );
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// The Progress page's columns, as `#progress-table` shows them.
+const TABLE_ROWS: &str = "[...document.querySelectorAll('#progress-table tr.session')]\
+    .map((tr) => [...tr.children].map((td) => td.textContent))";
+
+/// Exports the Progress page's CSV (a real download, saved by the browser into `downloads`) and
+/// checks it against the table the page shows: the header, one row per session in the table's
+/// order with its date, session and cycle count, the mean ranges of motion the table rounds, the
+/// shares of time it shows in per cent, and in all about as many seconds as each session lasts
+/// (`secs`, in the table's order).
+fn check_progress_csv(browser: &mut Browser, downloads: &Path, secs: &[f64]) {
+    browser
+        .eval("document.querySelector('#export-csv').click()")
+        .unwrap();
+    let path = browser.next_download().unwrap();
+    let patient = browser
+        .eval("document.querySelector('#patient').value")
+        .unwrap();
+    assert_eq!(path.parent(), Some(downloads), "{}", path.display());
+    assert_eq!(
+        path.file_name().and_then(|name| name.to_str()),
+        Some(format!("progress-{}.csv", patient.as_str().unwrap()).as_str())
+    );
+    let text = std::fs::read_to_string(&path).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next(),
+        Some("date,session,cycles,mean_rom_rad,mean_true_rom_rad,stiff_s,neutral_s,compliant_s")
+    );
+    let rows: Vec<Vec<&str>> = lines.map(|line| line.split(',').collect()).collect();
+    let table = browser.eval(TABLE_ROWS).unwrap();
+    let table: Vec<Vec<&str>> = table
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|row| {
+            row.as_array()
+                .unwrap()
+                .iter()
+                .map(|c| c.as_str().unwrap())
+                .collect()
+        })
+        .collect();
+    assert_eq!(rows.len(), secs.len(), "{text}");
+    assert_eq!(rows.len(), table.len(), "{text}");
+    let number = |cell: &str| cell.parse::<f64>().unwrap();
+    for ((row, shown), secs) in rows.iter().zip(&table).zip(secs) {
+        assert_eq!(row.len(), 8, "{row:?}");
+        // date, session, cycles | ROM (rad), per cycle, true ROM | stiff, neutral, compliant
+        assert_eq!(row[..3], shown[..3], "CSV {row:?}, page {shown:?}");
+        for (cell, shown) in [(row[3], shown[3]), (row[4], shown[5])] {
+            if cell.is_empty() {
+                assert_eq!(shown, "—", "CSV {row:?}, page {shown:?}");
+            } else {
+                let gap = (number(cell) - number(shown)).abs();
+                assert!(gap <= 0.0051, "CSV {row:?}, page {shown:?}");
+            }
+        }
+        let times: Vec<f64> = row[5..].iter().map(|cell| number(cell)).collect();
+        let total: f64 = times.iter().sum();
+        assert!(
+            (total - secs).abs() < 0.1 * secs,
+            "{total} s estimated of a {secs} s session: {row:?}"
+        );
+        for (time, shown) in times.iter().zip(&shown[6..]) {
+            let percent = number(shown.trim_end_matches(" %"));
+            assert!(
+                (100.0 * time / total - percent).abs() <= 0.51,
+                "CSV {row:?}, page {shown:?}"
+            );
+        }
+    }
 }
 
 /// Selects the recording `name` and checks its chart is drawn and its scores are the CLI's.

@@ -133,6 +133,46 @@ impl Browser {
         Ok(())
     }
 
+    /// Saves the page's downloads into `dir` from now on, and reports when each ends (WebDriver
+    /// BiDi `browser.setDownloadBehavior` and the `browsingContext.downloadEnd` event, which
+    /// chromedriver 148 supports: the file the browser writes is the file a user would get).
+    pub fn save_downloads_to(&mut self, dir: &Path) -> Result<()> {
+        let behavior = json!({ "type": "allowed", "destinationFolder": dir.display().to_string() });
+        self.bidi.command(
+            "browser.setDownloadBehavior",
+            json!({ "downloadBehavior": behavior }),
+            TIMEOUT,
+        )?;
+        self.bidi.command(
+            "session.subscribe",
+            json!({ "events": ["browsingContext.downloadEnd"] }),
+            TIMEOUT,
+        )?;
+        Ok(())
+    }
+
+    /// Waits for the next download to end and returns the path of the saved file; fails when it
+    /// was canceled or [`TIMEOUT`] passes.
+    pub fn next_download(&mut self) -> Result<PathBuf> {
+        let deadline = Instant::now() + TIMEOUT;
+        while Instant::now() < deadline {
+            self.bidi
+                .pump(Instant::now() + Duration::from_millis(100))?;
+            if let Some(end) = self
+                .bidi
+                .take_events("browsingContext.downloadEnd")
+                .into_iter()
+                .next()
+            {
+                return match (end["status"].as_str(), end["filepath"].as_str()) {
+                    (Some("complete"), Some(path)) => Ok(PathBuf::from(path)),
+                    _ => bail!("the download did not complete: {end}"),
+                };
+            }
+        }
+        bail!("no download ended within {TIMEOUT:?}")
+    }
+
     /// Polls `expression` until it is truthy, failing after [`TIMEOUT`].
     pub fn wait_for(&mut self, expression: &str) -> Result<()> {
         let deadline = Instant::now() + TIMEOUT;

@@ -127,6 +127,9 @@ fn review_loads_recordings_and_model_scores_like_the_cli_and_keeps_them_until_de
     std::fs::write(&no_emg, csv).unwrap();
 
     let (server, mut browser) = open_app("review");
+    let downloads = dir.join("downloads");
+    std::fs::create_dir_all(&downloads).unwrap();
+    browser.save_downloads_to(&downloads).unwrap();
     browser
         .navigate(&format!("{}/#/review", server.origin))
         .unwrap();
@@ -241,6 +244,7 @@ fn review_loads_recordings_and_model_scores_like_the_cli_and_keeps_them_until_de
         .filter_map(|d| d.as_str())
         .collect();
     assert!(dates.len() == 2 && dates[0] < dates[1], "{dates:?}");
+    check_progress_csv(&mut browser, &downloads, &[20.0, 40.0]);
 
     // The report fits one A4 page.
     let pdf = browser.print_a4().unwrap();
@@ -288,6 +292,79 @@ fn review_loads_recordings_and_model_scores_like_the_cli_and_keeps_them_until_de
         server.origin
     );
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// The Progress page's columns, as `#progress-table` shows them.
+const TABLE_ROWS: &str = "[...document.querySelectorAll('#progress-table tr.session')]\
+    .map((tr) => [...tr.children].map((td) => td.textContent))";
+
+/// Exports the Progress page's CSV (a real download, saved by the browser into `downloads`) and
+/// checks it against the table the page shows: the header, one row per session in the table's
+/// order with its date, session and cycle count, the mean ranges of motion the table rounds, the
+/// shares of time it shows in per cent, and in all about as many seconds as each session lasts
+/// (`secs`, in the table's order).
+fn check_progress_csv(browser: &mut Browser, downloads: &Path, secs: &[f64]) {
+    browser
+        .eval("document.querySelector('#export-csv').click()")
+        .unwrap();
+    let path = browser.next_download().unwrap();
+    let patient = browser
+        .eval("document.querySelector('#patient').value")
+        .unwrap();
+    assert_eq!(path.parent(), Some(downloads), "{}", path.display());
+    assert_eq!(
+        path.file_name().and_then(|name| name.to_str()),
+        Some(format!("progress-{}.csv", patient.as_str().unwrap()).as_str())
+    );
+    let text = std::fs::read_to_string(&path).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next(),
+        Some("date,session,cycles,mean_rom_rad,mean_true_rom_rad,stiff_s,neutral_s,compliant_s")
+    );
+    let rows: Vec<Vec<&str>> = lines.map(|line| line.split(',').collect()).collect();
+    let table = browser.eval(TABLE_ROWS).unwrap();
+    let table: Vec<Vec<&str>> = table
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|row| {
+            row.as_array()
+                .unwrap()
+                .iter()
+                .map(|c| c.as_str().unwrap())
+                .collect()
+        })
+        .collect();
+    assert_eq!(rows.len(), secs.len(), "{text}");
+    assert_eq!(rows.len(), table.len(), "{text}");
+    let number = |cell: &str| cell.parse::<f64>().unwrap();
+    for ((row, shown), secs) in rows.iter().zip(&table).zip(secs) {
+        assert_eq!(row.len(), 8, "{row:?}");
+        // date, session, cycles | ROM (rad), per cycle, true ROM | stiff, neutral, compliant
+        assert_eq!(row[..3], shown[..3], "CSV {row:?}, page {shown:?}");
+        for (cell, shown) in [(row[3], shown[3]), (row[4], shown[5])] {
+            if cell.is_empty() {
+                assert_eq!(shown, "—", "CSV {row:?}, page {shown:?}");
+            } else {
+                let gap = (number(cell) - number(shown)).abs();
+                assert!(gap <= 0.0051, "CSV {row:?}, page {shown:?}");
+            }
+        }
+        let times: Vec<f64> = row[5..].iter().map(|cell| number(cell)).collect();
+        let total: f64 = times.iter().sum();
+        assert!(
+            (total - secs).abs() < 0.1 * secs,
+            "{total} s estimated of a {secs} s session: {row:?}"
+        );
+        for (time, shown) in times.iter().zip(&shown[6..]) {
+            let percent = number(shown.trim_end_matches(" %"));
+            assert!(
+                (100.0 * time / total - percent).abs() <= 0.51,
+                "CSV {row:?}, page {shown:?}"
+            );
+        }
+    }
 }
 
 /// Selects the recording `name` and checks its chart is drawn and its scores are the CLI's.
@@ -370,6 +447,213 @@ fn without_indexeddb_the_page_says_so_and_keeps_working_in_memory() {
         .unwrap();
     browser
         .wait_for("document.querySelector('li.recording[data-status=done]') && document.querySelector('#scores td.score')")
+        .unwrap();
+    let errors = browser.console_errors().unwrap();
+    assert!(errors.is_empty(), "console errors: {errors:?}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// A `secs`-long session as per-stream CSV files (`docs/csv.md`): the hand opens and closes every
+/// 4 s, the exoskeleton follows it, the EMG rises as it closes, helping then opposing.
+fn csv_session(secs: f64) -> Vec<(&'static str, String)> {
+    use std::fmt::Write as _;
+    let opening = |t: f64| 0.8 + 0.6 * (std::f64::consts::TAU * t / 4.0).sin();
+    let samples = |rate: f64| (0..(secs * rate) as usize).map(move |idx| idx as f64 / rate);
+    let mut tracker = String::from("time_s,opening_rad\n");
+    for t in samples(90.0) {
+        writeln!(tracker, "{t:.4},{:.4}", opening(t)).unwrap();
+    }
+    let mut exo = String::from("time_s,motor_position_rad,motor_current_a\n");
+    for t in samples(20.0) {
+        let current = 0.4 * (std::f64::consts::TAU * t / 4.0).cos();
+        writeln!(exo, "{t:.4},{:.4},{current:.4}", 0.9 * opening(t)).unwrap();
+    }
+    let mut emg = String::from("time_s,emg_1,emg_2,emg_3,emg_4,emg_5,emg_6,emg_7,emg_8\n");
+    for t in samples(50.0) {
+        write!(emg, "{t:.4}").unwrap();
+        for pad in 0..8 {
+            write!(emg, ",{:.1}", 900.0 + 300.0 * f64::from(pad) * opening(t)).unwrap();
+        }
+        emg.push('\n');
+    }
+    let half = secs / 2.0;
+    let segments = format!("start_s,end_s,modality\n0,{half},helping\n{half},{secs},opposing\n");
+    vec![
+        ("emg.csv", emg),
+        ("exo.csv", exo),
+        ("tracker.csv", tracker),
+        ("segments.csv", segments),
+    ]
+}
+
+/// Writes `files` into `dir`.
+fn write_files(dir: &Path, files: &[(&str, String)]) {
+    std::fs::create_dir_all(dir).unwrap();
+    for (name, text) in files {
+        std::fs::write(dir.join(name), text).unwrap();
+    }
+}
+
+/// JavaScript: the text of the file problem named `name`, or `''`.
+fn problem_text(browser: &mut Browser, name: &str) -> String {
+    let text = browser
+        .eval(&format!(
+            "document.querySelector('li.problem[data-file=\"{name}\"]')?.textContent ?? ''"
+        ))
+        .unwrap();
+    text.as_str().unwrap_or_default().to_owned()
+}
+
+#[test]
+fn a_folder_of_csv_files_loads_by_picker_and_by_drop_and_scores_like_the_cli() {
+    let dir = std::env::temp_dir().join(format!("handscope-folders-{}", std::process::id()));
+    let picked = dir.join("csv");
+    let session = csv_session(24.0);
+    write_files(&picked.join("session-a"), &session);
+    // session-b: an exo.csv with a renamed column, so its other files load without it.
+    let mut broken = session.clone();
+    broken[1].1 = broken[1].1.replacen("motor_position_rad", "position", 1);
+    write_files(&picked.join("session-b"), &broken);
+    // session-c: segments but no stream file at all.
+    write_files(&picked.join("session-c"), &session[3..]);
+    let expected = cli_scores(&picked.join("session-a"), &dir);
+
+    let (server, mut browser) = open_app("review-folders");
+    browser
+        .navigate(&format!("{}/#/review", server.origin))
+        .unwrap();
+    browser
+        .wait_for("document.querySelector('#folder-input')")
+        .unwrap();
+    browser
+        .eval("document.querySelector('#demo-model').click()")
+        .unwrap();
+    // Choosing the folder `csv` hands the page every file under it, each with its path.
+    browser.set_files("#folder-input", &[&picked]).unwrap();
+    // The same session's files dropped together, without a folder.
+    let files: Vec<String> = session
+        .iter()
+        .map(|(name, text)| format!("new File([{}], {name:?})", serde_json::json!(text)))
+        .collect();
+    browser
+        .eval(&format!(
+            "(() => {{ const data = new DataTransfer(); \
+             for (const file of [{}]) data.items.add(file); \
+             document.querySelector('.drop-zone').dispatchEvent(new DragEvent('drop', \
+             {{ dataTransfer: data, bubbles: true, cancelable: true }})); }})()",
+            files.join(", ")
+        ))
+        .unwrap();
+    let done = "document.querySelectorAll('li.recording[data-status=done]').length === 2";
+    browser.wait_for(done).unwrap();
+    for name in ["csv/session-a/", "CSV files/"] {
+        check_shown(&mut browser, name, &expected);
+    }
+
+    let exo = problem_text(&mut browser, "csv/session-b/exo.csv");
+    assert!(
+        exo.starts_with("csv/session-b/exo.csv: ")
+            && exo.contains("\"position\", not \"motor_position_rad\"")
+            && exo.contains("the rest of csv/session-b/ is read without it"),
+        "{exo:?}"
+    );
+    browser
+        .wait_for("document.querySelector('li.recording[data-file=\"csv/session-b/\"][data-status=failed]')")
+        .unwrap();
+    let failed = browser
+        .eval("document.querySelector('li.recording[data-file=\"csv/session-b/\"] .status').textContent")
+        .unwrap();
+    assert!(
+        failed
+            .as_str()
+            .unwrap_or_default()
+            .ends_with("exo stream, which the recording lacks: csv/session-b/ has no exo.csv"),
+        "{failed}"
+    );
+    let empty = problem_text(&mut browser, "csv/session-c/");
+    assert!(
+        empty.starts_with("csv/session-c/: no stream could be read")
+            && empty.contains("emg.csv, exo.csv, tracker.csv"),
+        "{empty:?}"
+    );
+
+    // Kept in IndexedDB: after a reload both folders' recordings come back and score the same.
+    browser
+        .navigate(&format!("{}/#/review", server.origin))
+        .unwrap();
+    browser.wait_for(done).unwrap();
+    for name in ["csv/session-a/", "CSV files/"] {
+        check_shown(&mut browser, name, &expected);
+    }
+    let errors = browser.console_errors().unwrap();
+    assert!(errors.is_empty(), "console errors: {errors:?}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn when_indexeddb_is_full_the_page_says_so_and_keeps_working_in_memory() {
+    let dir = std::env::temp_dir().join(format!("handscope-idb-full-{}", std::process::id()));
+    handscope(&[
+        "simulate",
+        "--out",
+        dir.to_str().unwrap(),
+        "--users",
+        "1",
+        "--sequences",
+        "1",
+        "--secs",
+        "10",
+        "--second-day",
+        "0",
+        "--online-secs",
+        "0",
+    ]);
+    let recording = dir.join("user1/day1-opposing-1.hsrec");
+    let server = StaticServer::start(&dist_dir()).unwrap();
+    let mut browser = Browser::launch("review-indexeddb-full").unwrap();
+    // At the browser boundary only: every write is refused as a full disk refuses it.
+    browser
+        .add_preload_script(
+            "() => { for (const method of ['put', 'add']) { \
+               IDBObjectStore.prototype[method] = function () { \
+                 throw new DOMException('The quota has been exceeded.', 'QuotaExceededError'); \
+               }; \
+             } }",
+        )
+        .unwrap();
+    browser
+        .navigate(&format!("{}/#/review", server.origin))
+        .unwrap();
+    browser
+        .wait_for("document.querySelector('#file-input')")
+        .unwrap();
+    browser.set_files("#file-input", &[&recording]).unwrap();
+    browser
+        .eval("document.querySelector('#demo-model').click()")
+        .unwrap();
+    browser
+        .wait_for("document.querySelector('.storage-note')")
+        .unwrap();
+    let note = browser
+        .eval("document.querySelector('.storage-note').textContent")
+        .unwrap();
+    assert_eq!(
+        note.as_str().unwrap_or_default(),
+        "IndexedDB is full (QuotaExceededError: The quota has been exceeded.): files are kept in \
+         memory only"
+    );
+    // The recording and the model are still there, estimated, scored and drawn.
+    browser
+        .wait_for("document.querySelector('li.recording[data-file=\"day1-opposing-1.hsrec\"][data-status=done]') && document.querySelector('#scores td.score')")
+        .unwrap();
+    browser
+        .wait_for(&format!("{} > 0.05", drawn_fraction("canvas.review-chart")))
+        .unwrap();
+    browser
+        .eval("document.querySelector('.app-nav a[data-page=progress]').click()")
+        .unwrap();
+    browser
+        .wait_for("document.querySelectorAll('#progress-table tr.session').length === 1")
         .unwrap();
     let errors = browser.console_errors().unwrap();
     assert!(errors.is_empty(), "console errors: {errors:?}");

@@ -7,7 +7,7 @@ use std::hint::black_box;
 use std::process::Command;
 use std::time::Instant;
 
-use handscope_model_runtime::{HandStateModel, ModelMetadata};
+use handscope_model_runtime::{HandStateModel, LstmKernel, ModelMetadata};
 
 const MODEL: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/lstm_states.onnx");
 const N_FEATURES: usize = 10;
@@ -15,9 +15,29 @@ const N_FRAMES: usize = 9_000;
 
 fn main() {
     let bytes = std::fs::read(MODEL).unwrap();
+    println!("| runtime | load (ms) | one frame, streaming (µs) | 9,000 frames, batch (ms) |");
+    println!("|---|---|---|---|");
+    for (name, kernel) in [
+        (
+            "tract 0.23.10 + our fused LSTM (this crate)",
+            LstmKernel::Fused,
+        ),
+        ("tract 0.23.10, its own LSTM", LstmKernel::Tract),
+    ] {
+        let (load_ms, frame_us, batch_ms) = time(&bytes, kernel);
+        println!("| {name} | {load_ms:.1} | {frame_us:.1} | {batch_ms:.1} |");
+    }
+    match onnxruntime_peer() {
+        Ok(row) => println!("{row}"),
+        Err(reason) => println!("| onnxruntime (Python) | not run: {reason} | | |"),
+    }
+}
+
+/// Load time, one streamed frame and the 9,000-frame batch with `kernel` running the LSTM.
+fn time(bytes: &[u8], kernel: LstmKernel) -> (f64, f64, f64) {
     let started = Instant::now();
-    let model =
-        HandStateModel::from_bytes_with(&bytes, ModelMetadata::identity(N_FEATURES, 50.0)).unwrap();
+    let metadata = ModelMetadata::identity(N_FEATURES, 50.0);
+    let model = HandStateModel::from_bytes_using(bytes, Some(metadata), kernel).unwrap();
     let load_ms = started.elapsed().as_secs_f64() * 1e3;
     let frames: Vec<f32> = (0..N_FRAMES * N_FEATURES)
         .map(|idx| ((idx as f32) * 0.37).sin())
@@ -41,14 +61,7 @@ fn main() {
         black_box(model.run_batch(&frames).unwrap());
     });
     let batch_ms = started.elapsed().as_secs_f64() * 1e3 / runs as f64;
-
-    println!("| runtime | load (ms) | one frame, streaming (µs) | 9,000 frames, batch (ms) |");
-    println!("|---|---|---|---|");
-    println!("| tract 0.23.10 (this crate) | {load_ms:.1} | {frame_us:.1} | {batch_ms:.1} |");
-    match onnxruntime_peer() {
-        Ok(row) => println!("{row}"),
-        Err(reason) => println!("| onnxruntime (Python) | not run: {reason} | | |"),
-    }
+    (load_ms, frame_us, batch_ms)
 }
 
 /// The same measurement with Python's onnxruntime, one thread, as a table row.

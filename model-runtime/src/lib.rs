@@ -27,6 +27,7 @@
 
 mod error;
 mod export;
+mod lstm;
 mod metadata;
 mod model;
 mod stream;
@@ -34,5 +35,5 @@ mod stream;
 pub use error::ModelError;
 pub use export::{Architecture, Dense, ExportError, ExportInfo, LstmLayer, export_onnx};
 pub use metadata::{MetadataError, ModelMetadata, keys};
-pub use model::{HandStateModel, MAX_MODEL_BYTES, State};
+pub use model::{HandStateModel, LstmKernel, MAX_MODEL_BYTES, State};
 pub use stream::Streamer;

@@ -12,6 +12,20 @@ pub const MAX_MODEL_BYTES: usize = 16 << 20;
 
 type Plan = Arc<TypedRunnableModel>;
 
+/// What runs a model's LSTM nodes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum LstmKernel {
+    /// This crate's operator over the whole sequence (the default) wherever a run covers more
+    /// than one frame: the weights packed once, one call per node instead of one graph run per
+    /// frame. Streaming (one frame a run) and nodes it does not cover (two directions,
+    /// peepholes, other activations) keep tract's own lowering.
+    #[default]
+    Fused,
+    /// tract's own lowering into a loop over frames: the reference the fused operator is
+    /// tested and benchmarked against.
+    Tract,
+}
+
 /// A loaded, validated hand-state model: frames of features in, `(y_o, y_c)` out.
 ///
 /// The graph takes one input `[1, frames, width]` and returns `[1, frames, 2]` first; any further
@@ -37,7 +51,7 @@ impl std::fmt::Debug for HandStateModel {
 impl HandStateModel {
     /// Loads a model from the bytes of an ONNX file whose metadata names its features.
     pub fn from_bytes(bytes: &[u8]) -> Result<HandStateModel, ModelError> {
-        HandStateModel::load(bytes, None)
+        HandStateModel::from_bytes_using(bytes, None, LstmKernel::Fused)
     }
 
     /// Loads a model, taking the feature order and normalisation from `metadata` instead of the
@@ -46,17 +60,26 @@ impl HandStateModel {
         bytes: &[u8],
         metadata: ModelMetadata,
     ) -> Result<HandStateModel, ModelError> {
-        HandStateModel::load(bytes, Some(metadata))
+        HandStateModel::from_bytes_using(bytes, Some(metadata), LstmKernel::Fused)
     }
 
-    fn load(bytes: &[u8], given: Option<ModelMetadata>) -> Result<HandStateModel, ModelError> {
+    /// Loads a model with its LSTM nodes run by `kernel`, and with `metadata` in place of the
+    /// file's when given.
+    pub fn from_bytes_using(
+        bytes: &[u8],
+        given: Option<ModelMetadata>,
+        kernel: LstmKernel,
+    ) -> Result<HandStateModel, ModelError> {
         if bytes.len() > MAX_MODEL_BYTES {
             return Err(ModelError::TooLarge {
                 n_bytes: bytes.len(),
                 max_bytes: MAX_MODEL_BYTES,
             });
         }
-        let onnx = tract_onnx::onnx();
+        let onnx = match kernel {
+            LstmKernel::Fused => crate::lstm::onnx(),
+            LstmKernel::Tract => tract_onnx::onnx(),
+        };
         let proto = onnx
             .proto_model_for_read(&mut &bytes[..])
             .map_err(|error| ModelError::NotOnnx {

@@ -48,7 +48,14 @@ fn main() -> Result<()> {
         "| runtime in the page | load (ms) | one frame, streaming (µs) | 9,000 frames, batch (ms) |"
     );
     println!("|---|---|---|---|");
-    row("tract 0.23.10 (wasm32, simd128)", &result["tract"]);
+    row(
+        "tract 0.23.10 + our fused LSTM (wasm32, simd128)",
+        &result["tract"],
+    );
+    row(
+        "tract 0.23.10, its own LSTM (wasm32, simd128)",
+        &result["tract_scan"],
+    );
     row(
         &format!(
             "onnxruntime-web {} (wasm, SIMD, 1 thread)",

@@ -6,7 +6,7 @@
 #[path = "../../../trainer/benches/shared/simulated_user.rs"]
 mod simulated_user;
 
-use handscope_model_runtime::{HandStateModel, ModelMetadata};
+use handscope_model_runtime::{HandStateModel, LstmKernel, ModelMetadata};
 use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen]
@@ -38,16 +38,28 @@ pub fn bench_lstm_training() -> Result<String, JsError> {
     ))
 }
 
-/// Loads `model` (an LSTM with h/c state inputs taking `n_features` features), then times
-/// `n_frames` streaming steps and one batch run over `n_frames` frames of the same input the page
-/// gives onnxruntime-web (`sin(0.37 · i)`). Returns JSON: `load_ms`, `frame_us`, `batch_ms`.
+/// Loads `model` (an LSTM with h/c state inputs taking `n_features` features) with its LSTM nodes
+/// run by our fused operator (`fused`) or by tract's own lowering, then times `n_frames`
+/// streaming steps and one batch run over `n_frames` frames of the same input the page gives
+/// onnxruntime-web (`sin(0.37 · i)`). Returns JSON: `load_ms`, `frame_us`, `batch_ms`.
 #[wasm_bindgen]
-pub fn bench_tract(model: &[u8], n_features: usize, n_frames: usize) -> Result<String, JsError> {
+pub fn bench_tract(
+    model: &[u8],
+    n_features: usize,
+    n_frames: usize,
+    fused: bool,
+) -> Result<String, JsError> {
+    let kernel = if fused {
+        LstmKernel::Fused
+    } else {
+        LstmKernel::Tract
+    };
     let clock = web_sys::window()
         .and_then(|window| window.performance())
         .ok_or_else(|| JsError::new("no performance clock"))?;
     let started = clock.now();
-    let model = HandStateModel::from_bytes_with(model, ModelMetadata::identity(n_features, 50.0))?;
+    let metadata = ModelMetadata::identity(n_features, 50.0);
+    let model = HandStateModel::from_bytes_using(model, Some(metadata), kernel)?;
     let load_ms = clock.now() - started;
     let frames: Vec<f32> = (0..n_frames * n_features)
         .map(|idx| (idx as f32 * 0.37).sin())

@@ -7,6 +7,25 @@
 . "$(dirname "$0")/lib.sh"
 RETRY="make dist"
 release=${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/release
+opt_cache="$TARGET_DIR/wasm-opt-cache"
+opt_flags=(-O3 --enable-simd --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext
+  --enable-mutable-globals --enable-reference-types --enable-multivalue)
+
+# optimise MODULE: wasm-opt -O3 in place. The worker takes about 200 s, so each result is kept
+# under the hash of its input and reused while the module is unchanged.
+optimise() {
+  local key
+  key=$(cat "$1" <(printf '%s' "binaryen $BINARYEN_VERSION ${opt_flags[*]}") | sha256sum | cut -c1-32)
+  if [ -f "$opt_cache/$key.wasm" ]; then
+    echo "    unchanged since the last build: reusing its wasm-opt output"
+    cp "$opt_cache/$key.wasm" "$1"
+    return
+  fi
+  "$WASM_OPT" "${opt_flags[@]}" "$1" -o "$1"
+  mkdir -p "$opt_cache"
+  find "$opt_cache" -name '*.wasm' -mtime +7 -delete
+  cp "$1" "$opt_cache/$key.wasm"
+}
 
 step "cargo build app and worker (release, wasm32)" \
   cargo build --locked --release --target wasm32-unknown-unknown -p handscope-app -p handscope-app-worker
@@ -14,10 +33,7 @@ for pair in handscope_app:handscope-app handscope_worker:handscope_app_worker; d
   module=${pair%%:*}
   step "wasm-bindgen ($module)" wasm-bindgen --target web --no-typescript --out-dir dist \
     --out-name "$module" "$release/${pair#*:}.wasm"
-  step "wasm-opt -O3 ($module)" "$WASM_OPT" -O3 \
-    --enable-simd --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
-    --enable-mutable-globals --enable-reference-types --enable-multivalue \
-    "dist/${module}_bg.wasm" -o "dist/${module}_bg.wasm"
+  step "wasm-opt -O3 ($module)" optimise "dist/${module}_bg.wasm"
 done
 step "copy static files" cp -r index.html assets app-worker/worker.js dist/
 for module in handscope_app handscope_worker; do

@@ -2,7 +2,7 @@
 // Messages in: {id, kind: "model", bytes} and {id, kind: "estimate", name, bytes}, bytes an
 // ArrayBuffer the page transferred. Messages out: {id, kind: "progress", done, total},
 // {id, kind: "model", summary}, {id, kind: "estimates", times, estimates, scores} (typed arrays,
-// transferred) and {id, kind: "error", message}.
+// transferred) and {id, kind: "error", message, crashed}.
 import init, { load_model, estimate } from "./handscope_worker.js";
 
 const ready = init();
@@ -20,6 +20,10 @@ self.onmessage = async ({ data }) => {
       self.postMessage({ id, kind: "estimates", ...result }, arrays.map((array) => array.buffer));
     }
   } catch (error) {
-    self.postMessage({ id, kind: "error", message: String(error?.message ?? error) });
+    // A Rust panic ends as a trap (wasm32 does not unwind): this instance may be left broken, so
+    // say so and close; the page starts a fresh worker (app/src/adapters/worker.rs).
+    const crashed = error instanceof WebAssembly.RuntimeError;
+    self.postMessage({ id, kind: "error", message: String(error?.message ?? error), crashed });
+    if (crashed) self.close();
   }
 };

@@ -659,3 +659,83 @@ fn when_indexeddb_is_full_the_page_says_so_and_keeps_working_in_memory() {
     assert!(errors.is_empty(), "console errors: {errors:?}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// A model file that every check passes but that makes tract panic (made by
+/// `scripts/fixtures/damaged_model.py`) ends the worker's WebAssembly instance, as wasm32 does
+/// not unwind: the page names the file and the problem, restarts the worker with the model it had,
+/// and goes on estimating recordings.
+#[test]
+fn a_model_that_crashes_the_runtime_is_named_and_the_worker_restarts_with_the_previous_model() {
+    let dir = std::env::temp_dir().join(format!("handscope-crash-{}", std::process::id()));
+    handscope(&[
+        "simulate",
+        "--out",
+        dir.to_str().unwrap(),
+        "--users",
+        "1",
+        "--sequences",
+        "1",
+        "--secs",
+        "10",
+        "--second-day",
+        "0",
+        "--online-secs",
+        "20",
+    ]);
+    // Chromium reads picked files by their plain path: no `..` in it.
+    let damaged = workspace()
+        .join("model-runtime/tests/data/damaged_transpose.onnx")
+        .canonicalize()
+        .unwrap();
+    let (server, mut browser) = open_app("review-crash");
+    browser
+        .navigate(&format!("{}/#/review", server.origin))
+        .unwrap();
+    browser
+        .wait_for("document.querySelector('#file-input')")
+        .unwrap();
+    browser
+        .set_files("#file-input", &[&dir.join("user1/day1-passive-1.hsrec")])
+        .unwrap();
+    browser
+        .eval("document.querySelector('#demo-model').click()")
+        .unwrap();
+    browser
+        .wait_for("document.querySelector('li.recording[data-status=done]')")
+        .unwrap();
+
+    browser.set_files("#file-input", &[&damaged]).unwrap();
+    browser
+        .wait_for("document.querySelector('li.problem[data-file=\"damaged_transpose.onnx\"]')")
+        .unwrap();
+    let message = problem_text(&mut browser, "damaged_transpose.onnx");
+    assert!(
+        message.contains("the model runtime stopped on this file, which is probably damaged")
+            && message.contains("restarted with the previous model"),
+        "{message}"
+    );
+
+    // The restarted worker has the demo model again: a new recording is estimated and scored.
+    browser
+        .set_files("#file-input", &[&dir.join("user1/online.hsrec")])
+        .unwrap();
+    browser
+        .wait_for(
+            "document.querySelectorAll('li.recording[data-status=done]').length === 2 \
+             && !document.querySelector('li.recording[data-status=failed]')",
+        )
+        .unwrap();
+    let model = browser
+        .eval("document.querySelector('#model-status')?.textContent ?? ''")
+        .unwrap();
+    assert!(
+        model
+            .as_str()
+            .unwrap_or_default()
+            .starts_with("Model: model.onnx"),
+        "the page should still show the demo model, shows {model:?}"
+    );
+    let errors = browser.console_errors().unwrap();
+    assert!(errors.is_empty(), "console errors: {errors:?}");
+    std::fs::remove_dir_all(&dir).ok();
+}

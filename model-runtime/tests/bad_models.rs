@@ -79,6 +79,17 @@ fn truncated_foreign_and_huge_files_are_refused() {
     );
 }
 
+/// A file every check passes but that makes tract panic while building the model
+/// (`scripts/fixtures/damaged_model.py`): reported as damaged, not a crash.
+#[test]
+fn a_file_that_makes_tract_panic_is_reported_as_damaged() {
+    let bytes = include_bytes!("data/damaged_transpose.onnx");
+    assert_eq!(
+        message(HandStateModel::from_bytes(bytes)),
+        "the runtime could not read this model file (it is probably damaged): index out of bounds: the len is 3 but the index is 34"
+    );
+}
+
 #[test]
 fn unsupported_operators_are_named() {
     let mut proto = with_metadata(10);
@@ -101,11 +112,13 @@ fn wrong_signatures_are_explained() {
 }
 
 proptest! {
-    // A fixed seed: at thousands of random cases a mutated file can still make tract allocate
-    // until the process is killed (not a panic, so proptest cannot save the case); until the
-    // loader guards that path too, CI runs the same 200 cases every time.
+    // A fixed seed, so CI runs the same cases every time. An earlier loader let a mutated file
+    // make tract allocate until the process was killed (no panic, so proptest could not save the
+    // case); with the fused LSTM and the loader's size checks, 4,000 cases on random seeds under
+    // a 6 GB memory limit (`ulimit -v`) and 20,000 further mutations of the demo model all ended
+    // in a result.
     #![proptest_config(ProptestConfig {
-        cases: 200,
+        cases: 1000,
         rng_seed: proptest::test_runner::RngSeed::Fixed(0x4841_4e44),
         ..ProptestConfig::default()
     })]

@@ -38,11 +38,23 @@ pub enum Reply {
 type Handler = Box<dyn FnMut(Reply)>;
 
 /// The running worker and the handlers of requests still open.
+///
+/// A Rust panic inside the worker ends as a WebAssembly trap (wasm32 does not unwind), after
+/// which that instance cannot be trusted; `worker.js` then reports the request as crashed and
+/// closes. The crashed request gets an error saying so, any other open request an error too, and
+/// a fresh worker takes over with the last model that loaded, so the page keeps working.
 #[derive(Clone)]
 pub struct ModelWorker {
-    worker: web_sys::Worker,
-    next_id: Rc<Cell<u32>>,
-    handlers: Rc<RefCell<BTreeMap<u32, Handler>>>,
+    inner: Rc<Inner>,
+}
+
+struct Inner {
+    worker: RefCell<web_sys::Worker>,
+    on_message: Closure<dyn FnMut(web_sys::MessageEvent)>,
+    next_id: Cell<u32>,
+    handlers: RefCell<BTreeMap<u32, Handler>>,
+    /// The bytes of the last model the worker loaded, given again to a restarted worker.
+    last_model: RefCell<Option<Rc<Vec<u8>>>>,
 }
 
 impl ModelWorker {
@@ -50,49 +62,109 @@ impl ModelWorker {
     ///
     /// Errors with the browser's message if workers are unavailable.
     pub fn start() -> Result<ModelWorker, String> {
-        let options = web_sys::WorkerOptions::new();
-        options.set_type(web_sys::WorkerType::Module);
-        let worker = web_sys::Worker::new_with_options("./worker.js", &options)
-            .map_err(|error| format!("the model worker did not start: {error:?}"))?;
-        let handlers: Rc<RefCell<BTreeMap<u32, Handler>>> = Rc::default();
-        let on_message = {
-            let handlers = Rc::clone(&handlers);
-            Closure::<dyn FnMut(web_sys::MessageEvent)>::new(move |event: web_sys::MessageEvent| {
-                let data = event.data();
-                let Some(id) = get(&data, "id").as_f64() else {
-                    return;
-                };
-                let id = id as u32;
-                let reply = reply_of(&data);
-                let last = !matches!(reply, Reply::Progress { .. });
-                let handler = handlers.borrow_mut().remove(&id);
-                if let Some(mut handler) = handler {
-                    handler(reply);
-                    if !last {
-                        handlers.borrow_mut().insert(id, handler);
+        let worker = spawn()?;
+        let inner = Rc::new_cyclic(|weak: &std::rc::Weak<Inner>| {
+            let weak = weak.clone();
+            let on_message = Closure::<dyn FnMut(web_sys::MessageEvent)>::new(
+                move |event: web_sys::MessageEvent| {
+                    if let Some(inner) = weak.upgrade() {
+                        inner.receive(&event.data());
                     }
-                }
-            })
-        };
-        worker.set_onmessage(Some(on_message.as_ref().unchecked_ref()));
-        // The worker lives as long as the page, and so does its message handler.
-        on_message.forget();
-        Ok(ModelWorker {
-            worker,
-            next_id: Rc::new(Cell::new(0)),
-            handlers,
-        })
+                },
+            );
+            Inner {
+                worker: RefCell::new(worker),
+                on_message,
+                next_id: Cell::new(0),
+                handlers: RefCell::default(),
+                last_model: RefCell::default(),
+            }
+        });
+        inner
+            .worker
+            .borrow()
+            .set_onmessage(Some(inner.on_message.as_ref().unchecked_ref()));
+        Ok(ModelWorker { inner })
     }
 
     /// Loads a model in the worker; `on_reply` gets `Model` or `Error`.
-    pub fn load_model(&self, bytes: &[u8], on_reply: impl FnMut(Reply) + 'static) {
-        self.post("model", None, bytes, Box::new(on_reply));
+    pub fn load_model(&self, bytes: &[u8], mut on_reply: impl FnMut(Reply) + 'static) {
+        let kept = Rc::new(bytes.to_vec());
+        let inner = Rc::downgrade(&self.inner);
+        let remember = move |reply: Reply| {
+            if let (Reply::Model(_), Some(inner)) = (&reply, inner.upgrade()) {
+                *inner.last_model.borrow_mut() = Some(Rc::clone(&kept));
+            }
+            on_reply(reply);
+        };
+        self.inner.post("model", None, bytes, Box::new(remember));
     }
 
     /// Runs the loaded model over the recording file `name`; `on_reply` gets any number of
     /// `Progress`, then `Estimates` or `Error`.
     pub fn estimate(&self, name: &str, bytes: &[u8], on_reply: impl FnMut(Reply) + 'static) {
-        self.post("estimate", Some(name), bytes, Box::new(on_reply));
+        self.inner
+            .post("estimate", Some(name), bytes, Box::new(on_reply));
+    }
+}
+
+fn spawn() -> Result<web_sys::Worker, String> {
+    let options = web_sys::WorkerOptions::new();
+    options.set_type(web_sys::WorkerType::Module);
+    web_sys::Worker::new_with_options("./worker.js", &options)
+        .map_err(|error| format!("the model worker did not start: {error:?}"))
+}
+
+impl Inner {
+    fn receive(&self, data: &JsValue) {
+        let Some(id) = get(data, "id").as_f64() else {
+            return;
+        };
+        let id = id as u32;
+        let crashed = get(data, "crashed").is_truthy();
+        let reply = match reply_of(data) {
+            Reply::Error(message) if crashed => Reply::Error(format!(
+                "the model runtime stopped on this file, which is probably damaged ({message}); \
+                 it was restarted with the previous model"
+            )),
+            reply => reply,
+        };
+        let last = !matches!(reply, Reply::Progress { .. });
+        let handler = self.handlers.borrow_mut().remove(&id);
+        if let Some(mut handler) = handler {
+            handler(reply);
+            if !last {
+                self.handlers.borrow_mut().insert(id, handler);
+            }
+        }
+        if crashed {
+            self.restart();
+        }
+    }
+
+    /// Replaces the crashed worker with a fresh one holding the last model that loaded.
+    fn restart(&self) {
+        let open: Vec<Handler> = std::mem::take(&mut *self.handlers.borrow_mut())
+            .into_values()
+            .collect();
+        for mut handler in open {
+            handler(Reply::Error(
+                "the model worker stopped and was restarted: load the file again".to_owned(),
+            ));
+        }
+        let worker = match spawn() {
+            Ok(worker) => worker,
+            Err(message) => {
+                web_sys::console::warn_1(&message.into());
+                return;
+            }
+        };
+        worker.set_onmessage(Some(self.on_message.as_ref().unchecked_ref()));
+        self.worker.replace(worker).terminate();
+        let last_model = self.last_model.borrow().clone();
+        if let Some(bytes) = last_model {
+            self.post("model", None, &bytes, Box::new(|_| {}));
+        }
     }
 
     fn post(&self, kind: &str, name: Option<&str>, bytes: &[u8], mut handler: Handler) {
@@ -106,8 +178,11 @@ impl ModelWorker {
             .and_then(|_| set("bytes", &buffer))
             .and_then(|_| set("name", &name.map_or(JsValue::UNDEFINED, JsValue::from_str)));
         let transfer = js_sys::Array::of1(&buffer);
-        let posted =
-            built.and_then(|_| self.worker.post_message_with_transfer(&message, &transfer));
+        let posted = built.and_then(|_| {
+            self.worker
+                .borrow()
+                .post_message_with_transfer(&message, &transfer)
+        });
         match posted {
             Ok(()) => {
                 self.handlers.borrow_mut().insert(id, handler);

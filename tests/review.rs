@@ -34,6 +34,30 @@ fn handscope(args: &[&str]) -> String {
     String::from_utf8_lossy(&output.stdout).into_owned()
 }
 
+/// Simulates one user (one sequence of each modality lasting `secs`, and an online run of
+/// `online_secs`, 0 for none) into a fresh temporary directory named after `name`.
+fn simulate_user(name: &str, secs: u32, online_secs: u32) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (secs, online_secs) = (secs.to_string(), online_secs.to_string());
+    handscope(&[
+        "simulate",
+        "--out",
+        dir.to_str().unwrap(),
+        "--users",
+        "1",
+        "--sequences",
+        "1",
+        "--secs",
+        &secs,
+        "--second-day",
+        "0",
+        "--online-secs",
+        &online_secs,
+    ]);
+    dir
+}
+
 fn workspace() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
 }
@@ -85,23 +109,7 @@ const PAGE_SCORES: &str = "[...document.querySelectorAll('#scores td.score')]\
 
 #[test]
 fn review_loads_recordings_and_model_scores_like_the_cli_and_keeps_them_until_deleted() {
-    let dir = std::env::temp_dir().join(format!("handscope-review-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    handscope(&[
-        "simulate",
-        "--out",
-        dir.to_str().unwrap(),
-        "--users",
-        "1",
-        "--sequences",
-        "1",
-        "--secs",
-        "20",
-        "--second-day",
-        "0",
-        "--online-secs",
-        "40",
-    ]);
+    let dir = simulate_user("handscope-review", 20, 40);
     let first = dir.join("user1/day1-helping-1.hsrec");
     let second = dir.join("user1/online.hsrec");
     let expected: Vec<_> = [&first, &second]
@@ -408,22 +416,7 @@ fn check_shown(
 
 #[test]
 fn without_indexeddb_the_page_says_so_and_keeps_working_in_memory() {
-    let dir = std::env::temp_dir().join(format!("handscope-no-idb-{}", std::process::id()));
-    handscope(&[
-        "simulate",
-        "--out",
-        dir.to_str().unwrap(),
-        "--users",
-        "1",
-        "--sequences",
-        "1",
-        "--secs",
-        "10",
-        "--second-day",
-        "0",
-        "--online-secs",
-        "0",
-    ]);
+    let dir = simulate_user("handscope-no-idb", 10, 0);
     let recording = dir.join("user1/day1-passive-1.hsrec");
     // The preload script must be in place before the first page loads.
     let server = StaticServer::start(&dist_dir()).unwrap();
@@ -592,22 +585,7 @@ fn a_folder_of_csv_files_loads_by_picker_and_by_drop_and_scores_like_the_cli() {
 
 #[test]
 fn when_indexeddb_is_full_the_page_says_so_and_keeps_working_in_memory() {
-    let dir = std::env::temp_dir().join(format!("handscope-idb-full-{}", std::process::id()));
-    handscope(&[
-        "simulate",
-        "--out",
-        dir.to_str().unwrap(),
-        "--users",
-        "1",
-        "--sequences",
-        "1",
-        "--secs",
-        "10",
-        "--second-day",
-        "0",
-        "--online-secs",
-        "0",
-    ]);
+    let dir = simulate_user("handscope-idb-full", 10, 0);
     let recording = dir.join("user1/day1-opposing-1.hsrec");
     let server = StaticServer::start(&dist_dir()).unwrap();
     let mut browser = Browser::launch("review-indexeddb-full").unwrap();
@@ -666,22 +644,7 @@ fn when_indexeddb_is_full_the_page_says_so_and_keeps_working_in_memory() {
 /// and goes on estimating recordings.
 #[test]
 fn a_model_that_crashes_the_runtime_is_named_and_the_worker_restarts_with_the_previous_model() {
-    let dir = std::env::temp_dir().join(format!("handscope-crash-{}", std::process::id()));
-    handscope(&[
-        "simulate",
-        "--out",
-        dir.to_str().unwrap(),
-        "--users",
-        "1",
-        "--sequences",
-        "1",
-        "--secs",
-        "10",
-        "--second-day",
-        "0",
-        "--online-secs",
-        "20",
-    ]);
+    let dir = simulate_user("handscope-crash", 10, 20);
     // Chromium reads picked files by their plain path: no `..` in it.
     let damaged = workspace()
         .join("model-runtime/tests/data/damaged_transpose.onnx")

@@ -7,6 +7,14 @@
 use handscope_model_runtime::HandStateModel;
 use serde_json::Value;
 
+#[path = "support/difference.rs"]
+mod difference;
+#[path = "support/json.rs"]
+mod json;
+
+use difference::worst_difference;
+use json::floats;
+
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
@@ -17,23 +25,7 @@ const MODEL: &[u8] = include_bytes!("../../assets/demo/model.onnx");
 
 fn reference() -> (Vec<f32>, Vec<f32>) {
     let json: Value = serde_json::from_str(include_str!("data/demo_reference.json")).unwrap();
-    let floats = |key: &str| -> Vec<f32> {
-        json[key]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|x| x.as_f64().unwrap() as f32)
-            .collect()
-    };
-    (floats("raw"), floats("y"))
-}
-
-fn worst_difference(got: &[f32], expected: &[f32]) -> f32 {
-    assert_eq!(got.len(), expected.len());
-    got.iter()
-        .zip(expected)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f32::max)
+    (floats(&json["raw"]), floats(&json["y"]))
 }
 
 #[test]

@@ -4,6 +4,11 @@
 
 use handscope_model_runtime::{HandStateModel, LstmKernel, ModelMetadata};
 
+#[path = "support/difference.rs"]
+mod difference;
+
+use difference::worst_difference;
+
 /// `(name, file, metadata given by the caller for files without ours)`.
 fn models() -> Vec<(&'static str, &'static [u8], Option<ModelMetadata>)> {
     vec![
@@ -41,14 +46,6 @@ fn frames(model: &HandStateModel, n_frames: usize) -> Vec<f32> {
             mean + std * burst * ((frame as f32) * 0.05 + feature as f32).sin()
         })
         .collect()
-}
-
-fn worst_difference(a: &[f32], b: &[f32]) -> f32 {
-    assert_eq!(a.len(), b.len());
-    a.iter()
-        .zip(b)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f32::max)
 }
 
 #[test]

@@ -6,20 +6,19 @@
 use handscope_model_runtime::{HandStateModel, ModelError, ModelMetadata};
 use serde_json::Value;
 
+#[path = "support/difference.rs"]
+mod difference;
+#[path = "support/json.rs"]
+mod json;
+
+use difference::worst_difference;
+use json::floats;
+
 const STATES: &[u8] = include_bytes!("data/lstm_states.onnx");
 const PLAIN: &[u8] = include_bytes!("data/lstm_plain.onnx");
 
 fn reference() -> Value {
     serde_json::from_str(include_str!("data/pytorch_reference.json")).unwrap()
-}
-
-fn floats(value: &Value) -> Vec<f32> {
-    value
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap() as f32)
-        .collect()
 }
 
 fn model(bytes: &[u8]) -> HandStateModel {
@@ -28,11 +27,7 @@ fn model(bytes: &[u8]) -> HandStateModel {
 
 fn assert_close(got: &[f32], expected: &[f32], what: &str) {
     assert_eq!(got.len(), expected.len(), "{what}: length");
-    let worst = got
-        .iter()
-        .zip(expected)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f32::max);
+    let worst = worst_difference(got, expected);
     assert!(
         worst < 1e-5,
         "{what}: differs from onnxruntime by up to {worst}"

@@ -10,27 +10,18 @@ use handscope_model_runtime::{HandStateModel, ModelMetadata};
 use serde_json::Value;
 use wasm_bindgen_test::*;
 
+#[path = "support/difference.rs"]
+mod difference;
+#[path = "support/json.rs"]
+mod json;
+
+use difference::worst_difference;
+use json::floats;
+
 wasm_bindgen_test_configure!(run_in_browser);
 
 fn reference() -> Value {
     serde_json::from_str(include_str!("data/pytorch_reference.json")).unwrap()
-}
-
-fn floats(value: &Value) -> Vec<f32> {
-    value
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap() as f32)
-        .collect()
-}
-
-fn worst_difference(got: &[f32], expected: &[f32]) -> f32 {
-    assert_eq!(got.len(), expected.len());
-    got.iter()
-        .zip(expected)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f32::max)
 }
 
 #[wasm_bindgen_test]

@@ -5,7 +5,7 @@
 //! `h = o⊙tanh(c)`. The weights are packed once so that the product is a run of multiply-adds
 //! over contiguous blocks of gates that the compiler vectorises (SSE natively, simd128 in wasm32).
 
-use tract_onnx::prelude::TractResult;
+use tract_onnx::prelude::{Tensor, TractResult};
 use tract_onnx::tract_core::tract_linalg::element_wise::ElementWise;
 use tract_onnx::tract_core::tract_linalg::routines::Func;
 
@@ -107,17 +107,22 @@ pub(crate) struct Cell {
     /// tract's own vectorised kernels, the ones its step-by-step LSTM uses.
     sigmoid: Box<dyn ElementWise<f32>>,
     tanh: Box<dyn ElementWise<f32>>,
-    gates: Vec<f32>,
-    tanh_c: Vec<f32>,
+    /// Tensors, not `Vec`s, for their alignment: the kernels run aligned blocks in place and
+    /// copy any unaligned head or tail through a buffer of their own.
+    gates: Tensor,
+    tanh_c: Tensor,
 }
+
+/// Alignment of the scratch buffers: the widest SIMD register tract's kernels use (AVX-512).
+const ALIGNMENT: usize = 64;
 
 impl Cell {
     pub(crate) fn new() -> TractResult<Cell> {
         Ok(Cell {
             sigmoid: Func::Sigmoid.ew_f32()?,
             tanh: Func::Tanh.ew_f32()?,
-            gates: Vec::new(),
-            tanh_c: Vec::new(),
+            gates: Tensor::zero_aligned::<f32>(&[0], ALIGNMENT)?,
+            tanh_c: Tensor::zero_aligned::<f32>(&[0], ALIGNMENT)?,
         })
     }
 
@@ -130,10 +135,16 @@ impl Cell {
         c: &mut [f32],
     ) -> TractResult<()> {
         let hidden = weights.hidden;
-        self.gates.resize(weights.bias.len(), 0.0);
-        self.tanh_c.resize(hidden, 0.0);
-        weights.pre_activations(x, h, &mut self.gates);
-        let (sigmoid_gates, candidate) = self.gates[..4 * hidden].split_at_mut(3 * hidden);
+        if self.gates.len() != weights.bias.len() {
+            self.gates = Tensor::zero_aligned::<f32>(&[weights.bias.len()], ALIGNMENT)?;
+            self.tanh_c = Tensor::zero_aligned::<f32>(&[hidden], ALIGNMENT)?;
+        }
+        let mut gates = self.gates.try_as_plain_ram_mut()?;
+        let gates = gates.as_slice_mut::<f32>()?;
+        let mut tanh_c = self.tanh_c.try_as_plain_ram_mut()?;
+        let tanh_c = tanh_c.as_slice_mut::<f32>()?;
+        weights.pre_activations(x, h, gates);
+        let (sigmoid_gates, candidate) = gates[..4 * hidden].split_at_mut(3 * hidden);
         self.sigmoid.run(sigmoid_gates)?;
         self.tanh.run(candidate)?;
         let (input, rest) = sigmoid_gates.split_at(hidden);
@@ -143,13 +154,13 @@ impl Cell {
             .zip(forget)
             .zip(input)
             .zip(&*candidate)
-            .zip(&mut self.tanh_c)
+            .zip(tanh_c.iter_mut())
         {
             *c = f * *c + i * g;
             *tanh_c = *c;
         }
-        self.tanh.run(&mut self.tanh_c)?;
-        for ((h, o), tanh_c) in h.iter_mut().zip(output).zip(&self.tanh_c) {
+        self.tanh.run(tanh_c)?;
+        for ((h, o), tanh_c) in h.iter_mut().zip(output).zip(&*tanh_c) {
             *h = o * tanh_c;
         }
         Ok(())

@@ -2,8 +2,13 @@
 //! (native SIMD, and wasm32's simd128, which the workspace enables): independent accumulators in
 //! `dot`, contiguous `axpy`. Matrix–matrix products go to matrixmultiply through ndarray
 //! ([`gemm`]): its packed micro-kernels pick AVX2/FMA at run time natively and simd128 in wasm32,
-//! which loops of `axpy` cannot. A framework would bring no more than this for networks of this
-//! size.
+//! which loops of `axpy` cannot. In wasm32 the LSTM's products, small in at least one dimension,
+//! go to [`gemm_blocked`] instead ([`gemm_lstm`]). A framework would bring no more than this for
+//! networks of this size.
+
+mod blocked;
+
+pub use blocked::gemm_blocked;
 
 use handscope_model_runtime::Dense;
 use ndarray::ArrayView2;
@@ -59,6 +64,11 @@ impl<'a> Mat<'a> {
         Mat(self.0.reversed_axes())
     }
 
+    /// The values in row-major order, if that is how they are stored.
+    fn row_major(self) -> Option<&'a [f32]> {
+        self.0.to_slice()
+    }
+
     /// The rows, in order.
     pub fn rows(self) -> impl Iterator<Item = ndarray::ArrayView1<'a, f32>> {
         self.0.into_outer_iter()
@@ -73,6 +83,20 @@ pub fn gemm(alpha: f32, a: Mat<'_>, b: Mat<'_>, beta: f32, c: &mut [f32]) {
     let mut c = ndarray::ArrayViewMut2::from_shape((n_rows, n_cols), c)
         .expect("c holds a.n_rows × b.n_cols values");
     ndarray::linalg::general_mat_mul(alpha, &a.0, &b.0, beta, &mut c);
+}
+
+/// The LSTM's products: matrixmultiply natively, where its AVX2/FMA kernels outrun what LLVM
+/// makes of portable code (x86-64's baseline is SSE2) even with packing on every call
+/// (`cargo bench -p handscope-trainer`: 0.063 s per epoch with the per-step products blocked,
+/// 0.058 s without); [`gemm_blocked`] in wasm32, where matrixmultiply's kernel is no wider than
+/// ours and its packing and masked edge tiles are pure overhead (under Node 0.103 s per epoch
+/// against 0.118 s).
+pub fn gemm_lstm(a: Mat<'_>, b: Mat<'_>, beta: f32, c: &mut [f32]) {
+    if cfg!(target_arch = "wasm32") {
+        gemm_blocked(a, b, beta, c);
+    } else {
+        gemm(1.0, a, b, beta, c);
+    }
 }
 
 /// `out = W x + b` for one input row `x` of `layer`.

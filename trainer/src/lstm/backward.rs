@@ -8,7 +8,7 @@
 //! time-major, `[t][lane][unit]`, as in the forward pass.
 
 use super::cell::{LayerOffsets, Shape, Trace};
-use crate::linalg::{Mat, gemm};
+use crate::linalg::{Mat, gemm_lstm};
 
 /// Adds to `grads` the gradient of the loss whose gradient with respect to the head's outputs is
 /// `dy` (`t × lane × 2`), through the window `trace` recorded from input `x`. Gradients stop at
@@ -126,7 +126,7 @@ fn gate_gradients(
             dz_t,
         );
         if t > 0 {
-            gemm(1.0, Mat::new(dz_t, n_lanes, g), r, 0.0, &mut dh_next);
+            gemm_lstm(Mat::new(dz_t, n_lanes, g), r, 0.0, &mut dh_next);
         }
     }
 }
@@ -202,8 +202,7 @@ fn weight_gradients(
             *b += d;
         }
     }
-    gemm(
-        1.0,
+    gemm_lstm(
         Mat::new(input, n_rows, off.n_in).t(),
         Mat::new(dz, n_rows, g),
         1.0,
@@ -212,15 +211,13 @@ fn weight_gradients(
     // The recurrent weights saw the states before each step: h0, then the layer's own outputs.
     let (dz_first, dz_rest) = dz.split_at(step_rows * g);
     let h = &trace.h[layer];
-    gemm(
-        1.0,
+    gemm_lstm(
         Mat::new(&trace.h0[layer], step_rows, h_units).t(),
         Mat::new(dz_first, step_rows, g),
         1.0,
         gr,
     );
-    gemm(
-        1.0,
+    gemm_lstm(
         Mat::new(
             &h[..h.len() - step_rows * h_units],
             n_rows - step_rows,
@@ -233,6 +230,6 @@ fn weight_gradients(
     );
     if let Some(dx) = dx {
         let w = Mat::new(&params[off.w..off.r], off.n_in, g);
-        gemm(1.0, Mat::new(dz, n_rows, g), w.t(), 0.0, dx);
+        gemm_lstm(Mat::new(dz, n_rows, g), w.t(), 0.0, dx);
     }
 }

@@ -12,7 +12,7 @@
 //! recurrent product over all lanes at once, the one part that must wait for the step before.
 
 use super::activation::{gate_scales, gates_in_place, tanh_in_place};
-use crate::linalg::{Mat, gemm};
+use crate::linalg::{Mat, gemm_lstm};
 /// The network's sizes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Shape {
@@ -200,8 +200,7 @@ fn layer_forward(
     let (b_ih, b_hh) = (&params[off.b_ih..off.b_hh], &params[off.b_hh..off.b_hh + g]);
     // The biases join in the activation pass, which reads every pre-activation anyway.
     let bias: Vec<f32> = b_ih.iter().zip(b_hh).map(|(bi, bh)| bi + bh).collect();
-    gemm(
-        1.0,
+    gemm_lstm(
         Mat::new(input, n_rows, off.n_in),
         Mat::new(w, off.n_in, g),
         0.0,
@@ -211,7 +210,7 @@ fn layer_forward(
     let scales = gate_scales(h_units);
     let step_units = n_lanes * h_units;
     for (t, z) in out.gates.chunks_exact_mut(n_lanes * g).enumerate() {
-        gemm(1.0, Mat::new(h_state, n_lanes, h_units), r, 1.0, z);
+        gemm_lstm(Mat::new(h_state, n_lanes, h_units), r, 1.0, z);
         let units = t * step_units..(t + 1) * step_units;
         let step_out = (
             &mut out.c[units.clone()],

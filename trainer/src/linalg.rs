@@ -89,8 +89,8 @@ pub fn gemm(alpha: f32, a: Mat<'_>, b: Mat<'_>, beta: f32, c: &mut [f32]) {
 /// makes of portable code (x86-64's baseline is SSE2) even with packing on every call
 /// (`cargo bench -p handscope-trainer`: 0.063 s per epoch with the per-step products blocked,
 /// 0.058 s without); [`gemm_blocked`] in wasm32, where matrixmultiply's kernel is no wider than
-/// ours and its packing and masked edge tiles are pure overhead (under Node 0.103 s per epoch
-/// against 0.118 s).
+/// ours and its packing and masked edge tiles are pure overhead (under Node 0.09 s per epoch
+/// against 0.125 s).
 pub fn gemm_lstm(a: Mat<'_>, b: Mat<'_>, beta: f32, c: &mut [f32]) {
     if cfg!(target_arch = "wasm32") {
         gemm_blocked(a, b, beta, c);

@@ -7,15 +7,16 @@
 //! partial ones, which for a 16 × 32 × 128 product costs as much as the arithmetic. Its wasm32
 //! kernel is 4 lanes wide without FMA, so there it has no edge to pay for that; under Node it
 //! took two thirds of the LSTM's training time. Here the right operand is read in place, row by
-//! row, and each output row is built [`BLOCK`] columns at a time in an accumulator array that
-//! LLVM keeps in SIMD registers (8 of simd128's 16 bytes, 8 of SSE2's), the pattern
-//! model-runtime's LSTM cell uses. No unsafe: the blocks are borrowed as fixed-size arrays, so
+//! row, and two output rows are built [`BLOCK`] columns at a time in accumulator arrays that
+//! LLVM keeps in SIMD registers, the pattern model-runtime's LSTM cell uses; each load of the
+//! right operand serves both rows. No unsafe: the blocks are borrowed as fixed-size arrays, so
 //! the inner loop has no bounds checks.
 
 use super::Mat;
 
-/// Columns of the output one accumulator array holds.
-const BLOCK: usize = 32;
+/// Columns of an output row one accumulator array holds; two rows are built together. Under
+/// Node, 16 beat 32 (which with two rows needs all of x86-64's 16 vector registers) and 64.
+const BLOCK: usize = 16;
 
 /// Rows of the right operand per pass over the output: a pass reads `K_CHUNK × n` of it for
 /// every output row, so it should stay in the first-level cache (64 × 128 floats is 32 KiB).
@@ -51,17 +52,28 @@ pub fn gemm_blocked(a: Mat<'_>, b: Mat<'_>, beta: f32, c: &mut [f32]) {
         }
     };
     let (a_data, a_strides) = strided(a);
-    let mut a_values = [0.0; K_CHUNK];
+    let a_at = |i: usize, r: usize| a_data[i * a_strides[0] + r * a_strides[1]];
+    let mut a_pairs = [[0.0; 2]; K_CHUNK];
     for k0 in (0..k).step_by(K_CHUNK) {
         let k1 = (k0 + K_CHUNK).min(k);
         let b_chunk = &b_rows[k0 * n..k1 * n];
-        let a_values = &mut a_values[..k1 - k0];
-        for (i, c_row) in c.chunks_exact_mut(n).enumerate() {
+        let a_pairs = &mut a_pairs[..k1 - k0];
+        let mut row_pairs = c.chunks_exact_mut(2 * n);
+        for (pair, c_rows) in (&mut row_pairs).enumerate() {
             // Gathered first, so that the product's loop reads both operands in order.
-            for (r, value) in (k0..k1).zip(a_values.iter_mut()) {
-                *value = a_data[i * a_strides[0] + r * a_strides[1]];
+            for (r, values) in (k0..k1).zip(a_pairs.iter_mut()) {
+                *values = [a_at(2 * pair, r), a_at(2 * pair + 1, r)];
             }
-            multiply_add_row(a_values, b_chunk, n, c_row);
+            let (c0, c1) = c_rows.split_at_mut(n);
+            multiply_add_rows(a_pairs, b_chunk, n, (c0, c1));
+        }
+        // An odd last row goes with a row of zeros into scratch space.
+        let last = row_pairs.into_remainder();
+        if !last.is_empty() {
+            for (r, values) in (k0..k1).zip(a_pairs.iter_mut()) {
+                *values = [a_at(m - 1, r), 0.0];
+            }
+            multiply_add_rows(a_pairs, b_chunk, n, (last, &mut vec![0.0; n]));
         }
     }
 }
@@ -77,29 +89,34 @@ fn strided(a: Mat<'_>) -> (&[f32], [usize; 2]) {
     (data, strides)
 }
 
-/// `c_row += Σ_r a_row[r] · b_rows[r]`, for the rows of `b_rows` (`n` values each).
+/// `c0 += Σ_r a_pairs[r][0] · b_rows[r]` and `c1 += Σ_r a_pairs[r][1] · b_rows[r]`, for the
+/// rows of `b_rows` (`n` values each): each block of `b_rows` is loaded once for both rows, which
+/// in wasm32 took a sixth off the training time against one row at a time.
 #[inline(always)]
-fn multiply_add_row(a_row: &[f32], b_rows: &[f32], n: usize, c_row: &mut [f32]) {
-    let mut blocks = c_row.chunks_exact_mut(BLOCK);
-    for (block_idx, c_block) in (&mut blocks).enumerate() {
-        let c_block: &mut [f32; BLOCK] = c_block.try_into().expect("chunks of BLOCK");
-        let mut acc = *c_block;
+fn multiply_add_rows(a_pairs: &[[f32; 2]], b_rows: &[f32], n: usize, c: (&mut [f32], &mut [f32])) {
+    let (mut blocks0, mut blocks1) = (c.0.chunks_exact_mut(BLOCK), c.1.chunks_exact_mut(BLOCK));
+    for (block_idx, (c0, c1)) in (&mut blocks0).zip(&mut blocks1).enumerate() {
+        let c0: &mut [f32; BLOCK] = c0.try_into().expect("chunks of BLOCK");
+        let c1: &mut [f32; BLOCK] = c1.try_into().expect("chunks of BLOCK");
+        let (mut acc0, mut acc1) = (*c0, *c1);
         let start = block_idx * BLOCK;
-        for (&value, b_row) in a_row.iter().zip(b_rows.chunks_exact(n)) {
+        for (&[v0, v1], b_row) in a_pairs.iter().zip(b_rows.chunks_exact(n)) {
             let b_block: &[f32; BLOCK] = b_row[start..start + BLOCK]
                 .try_into()
                 .expect("a block of BLOCK");
-            for (acc, &weight) in acc.iter_mut().zip(b_block) {
-                *acc += value * weight;
+            for ((acc0, acc1), &weight) in acc0.iter_mut().zip(&mut acc1).zip(b_block) {
+                *acc0 += v0 * weight;
+                *acc1 += v1 * weight;
             }
         }
-        *c_block = acc;
+        (*c0, *c1) = (acc0, acc1);
     }
-    let tail = blocks.into_remainder();
-    let start = n - tail.len();
-    for (&value, b_row) in a_row.iter().zip(b_rows.chunks_exact(n)) {
-        for (c, &weight) in tail.iter_mut().zip(&b_row[start..]) {
-            *c += value * weight;
+    let (tail0, tail1) = (blocks0.into_remainder(), blocks1.into_remainder());
+    let start = n - tail0.len();
+    for (&[v0, v1], b_row) in a_pairs.iter().zip(b_rows.chunks_exact(n)) {
+        for ((c0, c1), &weight) in tail0.iter_mut().zip(tail1.iter_mut()).zip(&b_row[start..]) {
+            *c0 += v0 * weight;
+            *c1 += v1 * weight;
         }
     }
 }

@@ -55,6 +55,8 @@ struct Inner {
     handlers: RefCell<BTreeMap<u32, Handler>>,
     /// The bytes of the last model the worker loaded, given again to a restarted worker.
     last_model: RefCell<Option<Rc<Vec<u8>>>>,
+    /// Why no worker runs, once a restart could not start one: every request then gets it.
+    dead: RefCell<Option<String>>,
 }
 
 impl ModelWorker {
@@ -78,6 +80,7 @@ impl ModelWorker {
                 next_id: Cell::new(0),
                 handlers: RefCell::default(),
                 last_model: RefCell::default(),
+                dead: RefCell::default(),
             }
         });
         inner
@@ -155,7 +158,7 @@ impl Inner {
         let worker = match spawn() {
             Ok(worker) => worker,
             Err(message) => {
-                web_sys::console::warn_1(&message.into());
+                *self.dead.borrow_mut() = Some(message);
                 return;
             }
         };
@@ -168,6 +171,9 @@ impl Inner {
     }
 
     fn post(&self, kind: &str, name: Option<&str>, bytes: &[u8], mut handler: Handler) {
+        if let Some(message) = self.dead.borrow().clone() {
+            return handler(Reply::Error(message));
+        }
         let id = self.next_id.get();
         self.next_id.set(id + 1);
         let buffer = js_sys::Uint8Array::from(bytes).buffer();

@@ -2,9 +2,16 @@
 //! (native SIMD, and wasm32's simd128, which the workspace enables): independent accumulators in
 //! `dot`, contiguous `axpy`. Matrix–matrix products go to matrixmultiply through ndarray
 //! ([`gemm`]): its packed micro-kernels pick AVX2/FMA at run time natively and simd128 in wasm32,
-//! which loops of `axpy` cannot. In wasm32 the LSTM's products, small in at least one dimension,
-//! go to [`gemm_blocked`] instead ([`gemm_lstm`]). A framework would bring no more than this for
-//! networks of this size.
+//! which loops of `axpy` cannot. Each time step's products in the LSTM, small in every
+//! dimension, go to [`gemm_blocked`] instead, and in wasm32 so do its window-wide ones
+//! ([`gemm_lstm`]). A framework would bring no more than this for networks of this size.
+//!
+//! Kernels that run at every time step are pulp [`WithSimd`](pulp::WithSimd) ops: pulp compiles
+//! each for the instruction sets it may meet and picks one at run time, safely (a
+//! `#[target_feature]` function would need `unsafe`, which the workspace denies). On x86-64 with
+//! AVX2 and FMA their loops run 8 lanes wide, where x86-64's baseline, SSE2, has 4; in wasm32,
+//! simd128 is fixed at build time. LLVM applies the instruction set only to code inlined into
+//! the op, hence the `#[inline(always)]` on what they call.
 
 mod blocked;
 
@@ -85,12 +92,11 @@ pub fn gemm(alpha: f32, a: Mat<'_>, b: Mat<'_>, beta: f32, c: &mut [f32]) {
     ndarray::linalg::general_mat_mul(alpha, &a.0, &b.0, beta, &mut c);
 }
 
-/// The LSTM's products: matrixmultiply natively, where its AVX2/FMA kernels outrun what LLVM
-/// makes of portable code (x86-64's baseline is SSE2) even with packing on every call
-/// (`cargo bench -p handscope-trainer`: 0.063 s per epoch with the per-step products blocked,
-/// 0.058 s without); [`gemm_blocked`] in wasm32, where matrixmultiply's kernel is no wider than
-/// ours and its packing and masked edge tiles are pure overhead (under Node 0.09 s per epoch
-/// against 0.125 s).
+/// The LSTM's window-wide products: matrixmultiply natively, whose packed AVX2/FMA kernels edge
+/// out [`gemm_blocked`] once a product spans a whole window (`cargo bench -p handscope-trainer`:
+/// 0.040 s per epoch with every product blocked, 0.038 s this way); [`gemm_blocked`] in wasm32,
+/// where matrixmultiply's kernel is no wider than ours and its packing and masked edge tiles
+/// are pure overhead (under Node 0.09 s per epoch against 0.125 s).
 pub fn gemm_lstm(a: Mat<'_>, b: Mat<'_>, beta: f32, c: &mut [f32]) {
     if cfg!(target_arch = "wasm32") {
         gemm_blocked(a, b, beta, c);

@@ -4,19 +4,24 @@
 //!
 //! Hand-written rather than matrixmultiply (which [`super::gemm`] uses): matrixmultiply packs
 //! both operands into its own layout on every call and computes in fixed tiles, masking the
-//! partial ones, which for a 16 × 32 × 128 product costs as much as the arithmetic. Its wasm32
-//! kernel is 4 lanes wide without FMA, so there it has no edge to pay for that; under Node it
-//! took two thirds of the LSTM's training time. Here the right operand is read in place, row by
-//! row, and two output rows are built [`BLOCK`] columns at a time in accumulator arrays that
-//! LLVM keeps in SIMD registers, the pattern model-runtime's LSTM cell uses; each load of the
-//! right operand serves both rows. No unsafe: the blocks are borrowed as fixed-size arrays, so
-//! the inner loop has no bounds checks.
+//! partial ones, which for a 16 × 32 × 128 product costs as much as the arithmetic. Here the
+//! right operand is read in place, row by row, and two output rows are built a block of
+//! [`VECTORS`] SIMD vectors at a time in accumulators kept in registers; each load of the right
+//! operand serves both rows.
+//!
+//! The vectors are pulp's: one kernel, compiled for AVX2 and FMA (8 lanes, fused multiply-add)
+//! when the CPU has them, found at run time, and for simd128 (4 lanes, multiply then add) in
+//! wasm32; other CPUs get pulp's scalar fallback. pulp's dispatch is safe Rust, where
+//! `#[target_feature]` would need `unsafe`, which the workspace denies.
+
+use pulp::Simd;
 
 use super::Mat;
 
-/// Columns of an output row one accumulator array holds; two rows are built together. Under
-/// Node, 16 beat 32 (which with two rows needs all of x86-64's 16 vector registers) and 64.
-const BLOCK: usize = 16;
+/// SIMD vectors of an output row one block holds; two rows are built together, so 8
+/// accumulators, which hide the multiply-add's latency and leave registers for the operands.
+/// Under Node, blocks of 16 columns (4 vectors of simd128) beat 32 and 64.
+const VECTORS: usize = 4;
 
 /// Rows of the right operand per pass over the output: a pass reads `K_CHUNK × n` of it for
 /// every output row, so it should stay in the first-level cache (64 × 128 floats is 32 KiB).
@@ -28,6 +33,30 @@ const K_CHUNK: usize = 64;
 ///
 /// Panics (a bug in the caller) when the shapes do not agree.
 pub fn gemm_blocked(a: Mat<'_>, b: Mat<'_>, beta: f32, c: &mut [f32]) {
+    pulp::Arch::new().dispatch(Product { a, b, beta, c });
+}
+
+/// [`gemm_blocked`]'s arguments, as the kernel pulp compiles once per instruction set.
+struct Product<'a, 'b, 'c> {
+    a: Mat<'a>,
+    b: Mat<'b>,
+    beta: f32,
+    c: &'c mut [f32],
+}
+
+impl pulp::WithSimd for Product<'_, '_, '_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: Simd>(self, simd: S) {
+        let Product { a, b, beta, c } = self;
+        multiply(simd, a, b, beta, c);
+    }
+}
+
+/// The body of [`gemm_blocked`] for the instruction set `simd`.
+#[inline(always)]
+fn multiply<S: Simd>(simd: S, a: Mat<'_>, b: Mat<'_>, beta: f32, c: &mut [f32]) {
     let (m, k) = a.0.dim();
     let (k_b, n) = b.0.dim();
     assert!(
@@ -65,7 +94,7 @@ pub fn gemm_blocked(a: Mat<'_>, b: Mat<'_>, beta: f32, c: &mut [f32]) {
                 *values = [a_at(2 * pair, r), a_at(2 * pair + 1, r)];
             }
             let (c0, c1) = c_rows.split_at_mut(n);
-            multiply_add_rows(a_pairs, b_chunk, n, (c0, c1));
+            multiply_add_rows(simd, a_pairs, b_chunk, n, (c0, c1));
         }
         // An odd last row goes with a row of zeros into scratch space.
         let last = row_pairs.into_remainder();
@@ -73,12 +102,13 @@ pub fn gemm_blocked(a: Mat<'_>, b: Mat<'_>, beta: f32, c: &mut [f32]) {
             for (r, values) in (k0..k1).zip(a_pairs.iter_mut()) {
                 *values = [a_at(m - 1, r), 0.0];
             }
-            multiply_add_rows(a_pairs, b_chunk, n, (last, &mut vec![0.0; n]));
+            multiply_add_rows(simd, a_pairs, b_chunk, n, (last, &mut vec![0.0; n]));
         }
     }
 }
 
 /// `a`'s values in memory order and its row and column strides.
+#[inline(always)]
 fn strided(a: Mat<'_>) -> (&[f32], [usize; 2]) {
     let data =
         a.0.to_slice_memory_order()
@@ -90,23 +120,31 @@ fn strided(a: Mat<'_>) -> (&[f32], [usize; 2]) {
 }
 
 /// `c0 += Σ_r a_pairs[r][0] · b_rows[r]` and `c1 += Σ_r a_pairs[r][1] · b_rows[r]`, for the
-/// rows of `b_rows` (`n` values each): each block of `b_rows` is loaded once for both rows, which
-/// in wasm32 took a sixth off the training time against one row at a time.
+/// rows of `b_rows` (`n` values each), in blocks of [`VECTORS`] SIMD vectors: each vector of
+/// `b_rows` is loaded once for both rows (in wasm32 a sixth off the training time against one
+/// row at a time), and the block's 8 accumulators hide the latency of the multiply-adds, fused
+/// where the CPU has FMA.
 #[inline(always)]
-fn multiply_add_rows(a_pairs: &[[f32; 2]], b_rows: &[f32], n: usize, c: (&mut [f32], &mut [f32])) {
-    let (mut blocks0, mut blocks1) = (c.0.chunks_exact_mut(BLOCK), c.1.chunks_exact_mut(BLOCK));
+fn multiply_add_rows<S: Simd>(
+    simd: S,
+    a_pairs: &[[f32; 2]],
+    b_rows: &[f32],
+    n: usize,
+    c: (&mut [f32], &mut [f32]),
+) {
+    let block = VECTORS * S::F32_LANES;
+    let (mut blocks0, mut blocks1) = (c.0.chunks_exact_mut(block), c.1.chunks_exact_mut(block));
     for (block_idx, (c0, c1)) in (&mut blocks0).zip(&mut blocks1).enumerate() {
-        let c0: &mut [f32; BLOCK] = c0.try_into().expect("chunks of BLOCK");
-        let c1: &mut [f32; BLOCK] = c1.try_into().expect("chunks of BLOCK");
+        let (c0, c1) = (vectors_mut::<S>(c0), vectors_mut::<S>(c1));
         let (mut acc0, mut acc1) = (*c0, *c1);
-        let start = block_idx * BLOCK;
+        let start = block_idx * block;
         for (&[v0, v1], b_row) in a_pairs.iter().zip(b_rows.chunks_exact(n)) {
-            let b_block: &[f32; BLOCK] = b_row[start..start + BLOCK]
-                .try_into()
-                .expect("a block of BLOCK");
-            for ((acc0, acc1), &weight) in acc0.iter_mut().zip(&mut acc1).zip(b_block) {
-                *acc0 += v0 * weight;
-                *acc1 += v1 * weight;
+            let (weights, _) = S::as_simd_f32s(&b_row[start..start + block]);
+            let weights: &[S::f32s; VECTORS] = weights.try_into().expect("a block of VECTORS");
+            let (v0, v1) = (simd.splat_f32s(v0), simd.splat_f32s(v1));
+            for ((acc0, acc1), &weight) in acc0.iter_mut().zip(&mut acc1).zip(weights) {
+                *acc0 = simd.mul_add_e_f32s(v0, weight, *acc0);
+                *acc1 = simd.mul_add_e_f32s(v1, weight, *acc1);
             }
         }
         (*c0, *c1) = (acc0, acc1);
@@ -121,18 +159,27 @@ fn multiply_add_rows(a_pairs: &[[f32; 2]], b_rows: &[f32], n: usize, c: (&mut [f
     }
 }
 
+/// One block of a row (`VECTORS` vectors' worth of values) as vectors.
+#[inline(always)]
+fn vectors_mut<S: Simd>(block: &mut [f32]) -> &mut [S::f32s; VECTORS] {
+    let (vectors, _) = S::as_mut_simd_f32s(block);
+    vectors.try_into().expect("a block of VECTORS")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::linalg::gemm;
 
-    /// Compares with matrixmultiply over every layout, sizes around the block and chunk edges.
+    /// Compares with matrixmultiply over every layout, sizes around the block and chunk edges (on
+    /// this CPU's instruction set: AVX2 and FMA where it has them).
     #[test]
     fn agrees_with_gemm_in_every_layout() {
         for (m, k, n) in [
             (1, 1, 1),
             (3, 5, 7),
             (16, 32, 128),
+            (5, 128, 32),
             (6, 130, 40),
             (2, 64, 33),
         ] {

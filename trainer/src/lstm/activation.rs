@@ -11,6 +11,7 @@
 /// Adds the biases to one row of gate pre-activations and activates it in place,
 /// `z ← t · σ(t · (z + b)) + 1 - t`, where `t` is [`gate_scales`]: 1 gives σ (gates i, f, o), 2
 /// gives tanh (gate g).
+#[inline(always)]
 pub(super) fn gates_in_place(z: &mut [f32], bias: &[f32], scales: &[f32]) {
     for ((z, &b), &t) in z.iter_mut().zip(bias).zip(scales) {
         *z = t * sigmoid(t * (*z + b)) + (1.0 - t);
@@ -25,6 +26,7 @@ pub(super) fn gate_scales(h_units: usize) -> Vec<f32> {
 }
 
 /// `v ← tanh(v)` for every value.
+#[inline(always)]
 pub(super) fn tanh_in_place(values: &mut [f32]) {
     for v in values {
         *v = 2.0 * sigmoid(2.0 * *v) - 1.0;
@@ -32,7 +34,7 @@ pub(super) fn tanh_in_place(values: &mut [f32]) {
 }
 
 /// σ(x) = 1 / (1 + e⁻ˣ).
-#[inline]
+#[inline(always)]
 fn sigmoid(x: f32) -> f32 {
     1.0 / (1.0 + exp(-x))
 }
@@ -42,7 +44,7 @@ fn sigmoid(x: f32) -> f32 {
 const ROUNDER: f32 = 12_582_912.0;
 
 /// eˣ, with `x` clamped to where the result is a normal float.
-#[inline]
+#[inline(always)]
 fn exp(x: f32) -> f32 {
     // Cody–Waite: ln 2 in a part exact in few bits and a correction.
     const LN2_HI: f32 = 0.693_359_4;

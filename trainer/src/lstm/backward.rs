@@ -8,7 +8,7 @@
 //! time-major, `[t][lane][unit]`, as in the forward pass.
 
 use super::cell::{LayerOffsets, Shape, Trace};
-use crate::linalg::{Mat, gemm_lstm};
+use crate::linalg::{Mat, gemm_blocked, gemm_lstm};
 
 /// Adds to `grads` the gradient of the loss whose gradient with respect to the head's outputs is
 /// `dy` (`t × lane × 2`), through the window `trace` recorded from input `x`. Gradients stop at
@@ -118,20 +118,21 @@ fn gate_gradients(
             c_prev,
             tanh_c: &trace.tanh_c[layer][units.clone()],
         };
-        step_gradients(
+        pulp::Arch::new().dispatch(StepGradients {
             h_units,
-            &step,
-            &dh_out[units],
-            (&dh_next, &mut dc_next),
-            dz_t,
-        );
+            step: &step,
+            dh_out: &dh_out[units],
+            dh_next: &dh_next,
+            dc_next: &mut dc_next,
+            dz: &mut *dz_t,
+        });
         if t > 0 {
-            gemm_lstm(Mat::new(dz_t, n_lanes, g), r, 0.0, &mut dh_next);
+            gemm_blocked(Mat::new(dz_t, n_lanes, g), r, 0.0, &mut dh_next);
         }
     }
 }
 
-/// What [`step_gradients`] reads of one time step's forward pass, for all lanes.
+/// What [`StepGradients`] reads of one time step's forward pass, for all lanes.
 struct StepTrace<'a> {
     /// Activated gates, `lane × 4h`.
     gates: &'a [f32],
@@ -141,38 +142,55 @@ struct StepTrace<'a> {
     tanh_c: &'a [f32],
 }
 
-/// The gate pre-activations' gradients `dz` (`lane × 4h`) of one step, from the gradient with
-/// respect to its outputs (`dh_out` from above plus `dh_next` from the step after) and `dc_next`
-/// (`lane × h`), which comes in as the cell-state gradient from the step after and leaves as the
-/// one for the step before.
-fn step_gradients(
+/// The gate pre-activations' gradients `dz` (`lane × 4h`) of one step, a kernel pulp compiles for
+/// each instruction set (see [`crate::linalg`]).
+struct StepGradients<'a, 's> {
     h_units: usize,
-    step: &StepTrace<'_>,
-    dh_out: &[f32],
-    next: (&[f32], &mut [f32]),
-    dz: &mut [f32],
-) {
-    let (dh_next, dc_next) = next;
-    for (lane, (z, dz)) in step
-        .gates
-        .chunks_exact(4 * h_units)
-        .zip(dz.chunks_exact_mut(4 * h_units))
-        .enumerate()
-    {
-        let units = lane * h_units..(lane + 1) * h_units;
-        let (c_prev, tanh_c) = (&step.c_prev[units.clone()], &step.tanh_c[units.clone()]);
-        let (dh_out, dh_next) = (&dh_out[units.clone()], &dh_next[units.clone()]);
-        let dc_next = &mut dc_next[units];
-        for k in 0..h_units {
-            let (i, f, gg, o) = (z[k], z[h_units + k], z[2 * h_units + k], z[3 * h_units + k]);
-            let dh = dh_out[k] + dh_next[k];
-            let tc = tanh_c[k];
-            let dc = dc_next[k] + dh * o * (1.0 - tc * tc);
-            dz[k] = dc * gg * i * (1.0 - i);
-            dz[h_units + k] = dc * c_prev[k] * f * (1.0 - f);
-            dz[2 * h_units + k] = dc * i * (1.0 - gg * gg);
-            dz[3 * h_units + k] = dh * tc * o * (1.0 - o);
-            dc_next[k] = dc * f;
+    step: &'a StepTrace<'s>,
+    /// The gradient with respect to the step's outputs from above, `lane × h`.
+    dh_out: &'a [f32],
+    /// The gradient with respect to the outputs from the step after, `lane × h`.
+    dh_next: &'a [f32],
+    /// Comes in as the cell-state gradient from the step after and leaves as the one for the
+    /// step before, `lane × h`.
+    dc_next: &'a mut [f32],
+    dz: &'a mut [f32],
+}
+
+impl pulp::WithSimd for StepGradients<'_, '_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) {
+        let StepGradients {
+            h_units,
+            step,
+            dh_out,
+            dh_next,
+            dc_next,
+            dz,
+        } = self;
+        for (lane, (z, dz)) in step
+            .gates
+            .chunks_exact(4 * h_units)
+            .zip(dz.chunks_exact_mut(4 * h_units))
+            .enumerate()
+        {
+            let units = lane * h_units..(lane + 1) * h_units;
+            let (c_prev, tanh_c) = (&step.c_prev[units.clone()], &step.tanh_c[units.clone()]);
+            let (dh_out, dh_next) = (&dh_out[units.clone()], &dh_next[units.clone()]);
+            let dc_next = &mut dc_next[units];
+            for k in 0..h_units {
+                let (i, f, gg, o) = (z[k], z[h_units + k], z[2 * h_units + k], z[3 * h_units + k]);
+                let dh = dh_out[k] + dh_next[k];
+                let tc = tanh_c[k];
+                let dc = dc_next[k] + dh * o * (1.0 - tc * tc);
+                dz[k] = dc * gg * i * (1.0 - i);
+                dz[h_units + k] = dc * c_prev[k] * f * (1.0 - f);
+                dz[2 * h_units + k] = dc * i * (1.0 - gg * gg);
+                dz[3 * h_units + k] = dh * tc * o * (1.0 - o);
+                dc_next[k] = dc * f;
+            }
         }
     }
 }

@@ -12,7 +12,7 @@
 //! recurrent product over all lanes at once, the one part that must wait for the step before.
 
 use super::activation::{gate_scales, gates_in_place, tanh_in_place};
-use crate::linalg::{Mat, gemm_lstm};
+use crate::linalg::{Mat, gemm_blocked, gemm_lstm};
 /// The network's sizes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Shape {
@@ -210,54 +210,80 @@ fn layer_forward(
     let scales = gate_scales(h_units);
     let step_units = n_lanes * h_units;
     for (t, z) in out.gates.chunks_exact_mut(n_lanes * g).enumerate() {
-        gemm_lstm(Mat::new(h_state, n_lanes, h_units), r, 1.0, z);
+        gemm_blocked(Mat::new(h_state, n_lanes, h_units), r, 1.0, z);
         let units = t * step_units..(t + 1) * step_units;
-        let step_out = (
-            &mut out.c[units.clone()],
-            &mut out.tanh_c[units.clone()],
-            &mut out.h[units.clone()],
-        );
-        cell_step((&bias, &scales), z, c_state, step_out);
+        pulp::Arch::new().dispatch(CellStep {
+            bias: &bias,
+            scales: &scales,
+            z,
+            c_state: &mut *c_state,
+            c: &mut out.c[units.clone()],
+            tanh_c: &mut out.tanh_c[units.clone()],
+            h: &mut out.h[units.clone()],
+        });
         h_state.copy_from_slice(&out.h[units]);
     }
 }
 
-/// One time step of every lane: adds the summed biases to the pre-activations `z` (`lane × 4h`)
-/// and activates them in place (σ, σ, tanh, σ for i, f, g, o, as `scales` says), updates the cell
-/// states `c_state` (`lane × h`) and writes the new cell states, their tanh and the outputs.
-fn cell_step(
-    (bias, scales): (&[f32], &[f32]),
-    z: &mut [f32],
-    c_state: &mut [f32],
-    out: (&mut [f32], &mut [f32], &mut [f32]),
-) {
-    let (c, tanh_c, h) = out;
-    let h_units = scales.len() / 4;
-    for (lane, z) in z.chunks_exact_mut(4 * h_units).enumerate() {
-        gates_in_place(z, bias, scales);
-        let (i, rest) = z.split_at(h_units);
-        let (f, rest) = rest.split_at(h_units);
-        let gg = &rest[..h_units];
-        for (((c, &i), &f), &gg) in c_state[lane * h_units..(lane + 1) * h_units]
-            .iter_mut()
-            .zip(i)
-            .zip(f)
-            .zip(gg)
-        {
-            *c = f * *c + i * gg;
+/// One time step of every lane, a kernel pulp compiles for each instruction set (see
+/// [`crate::linalg`]): adds the summed biases to the pre-activations `z` and activates them in
+/// place (σ, σ, tanh, σ for i, f, g, o, as `scales` says), updates the cell states `c_state` and
+/// writes the new cell states, their tanh and the outputs.
+struct CellStep<'a> {
+    /// The two biases summed and [`gate_scales`], `4h` each.
+    bias: &'a [f32],
+    scales: &'a [f32],
+    /// Pre-activations, `lane × 4h`.
+    z: &'a mut [f32],
+    /// The cell states carried from step to step, `lane × h`.
+    c_state: &'a mut [f32],
+    /// This step's cell states, their tanh and the outputs in the trace, `lane × h` each.
+    c: &'a mut [f32],
+    tanh_c: &'a mut [f32],
+    h: &'a mut [f32],
+}
+
+impl pulp::WithSimd for CellStep<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) {
+        let CellStep {
+            bias,
+            scales,
+            z,
+            c_state,
+            c,
+            tanh_c,
+            h,
+        } = self;
+        let h_units = scales.len() / 4;
+        for (lane, z) in z.chunks_exact_mut(4 * h_units).enumerate() {
+            gates_in_place(z, bias, scales);
+            let (i, rest) = z.split_at(h_units);
+            let (f, rest) = rest.split_at(h_units);
+            let gg = &rest[..h_units];
+            for (((c, &i), &f), &gg) in c_state[lane * h_units..(lane + 1) * h_units]
+                .iter_mut()
+                .zip(i)
+                .zip(f)
+                .zip(gg)
+            {
+                *c = f * *c + i * gg;
+            }
         }
-    }
-    c.copy_from_slice(c_state);
-    tanh_c.copy_from_slice(c_state);
-    tanh_in_place(tanh_c);
-    for (lane, (h, tanh_c)) in h
-        .chunks_exact_mut(h_units)
-        .zip(tanh_c.chunks_exact(h_units))
-        .enumerate()
-    {
-        let o = &z[lane * 4 * h_units + 3 * h_units..(lane + 1) * 4 * h_units];
-        for ((h, &o), &tc) in h.iter_mut().zip(o).zip(tanh_c) {
-            *h = o * tc;
+        c.copy_from_slice(c_state);
+        tanh_c.copy_from_slice(c_state);
+        tanh_in_place(tanh_c);
+        for (lane, (h, tanh_c)) in h
+            .chunks_exact_mut(h_units)
+            .zip(tanh_c.chunks_exact(h_units))
+            .enumerate()
+        {
+            let o = &z[lane * 4 * h_units + 3 * h_units..(lane + 1) * 4 * h_units];
+            for ((h, &o), &tc) in h.iter_mut().zip(o).zip(tanh_c.iter()) {
+                *h = o * tc;
+            }
         }
     }
 }

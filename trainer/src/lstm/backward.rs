@@ -170,26 +170,36 @@ impl pulp::WithSimd for StepGradients<'_, '_> {
             dc_next,
             dz,
         } = self;
+        let n = h_units;
         for (lane, (z, dz)) in step
             .gates
-            .chunks_exact(4 * h_units)
-            .zip(dz.chunks_exact_mut(4 * h_units))
+            .chunks_exact(4 * n)
+            .zip(dz.chunks_exact_mut(4 * n))
             .enumerate()
         {
-            let units = lane * h_units..(lane + 1) * h_units;
-            let (c_prev, tanh_c) = (&step.c_prev[units.clone()], &step.tanh_c[units.clone()]);
+            let units = lane * n..(lane + 1) * n;
+            // Every slice cut to exactly `n` values, so that LLVM drops the bounds checks and
+            // vectorises the loop.
+            let (i, f, gg, o) = (&z[..n], &z[n..2 * n], &z[2 * n..3 * n], &z[3 * n..4 * n]);
+            let (dzi, rest) = dz.split_at_mut(n);
+            let (dzf, rest) = rest.split_at_mut(n);
+            let (dzg, dzo) = rest.split_at_mut(n);
+            let (dzo, c_prev, tanh_c) = (
+                &mut dzo[..n],
+                &step.c_prev[units.clone()],
+                &step.tanh_c[units.clone()],
+            );
             let (dh_out, dh_next) = (&dh_out[units.clone()], &dh_next[units.clone()]);
             let dc_next = &mut dc_next[units];
-            for k in 0..h_units {
-                let (i, f, gg, o) = (z[k], z[h_units + k], z[2 * h_units + k], z[3 * h_units + k]);
+            for k in 0..n {
                 let dh = dh_out[k] + dh_next[k];
                 let tc = tanh_c[k];
-                let dc = dc_next[k] + dh * o * (1.0 - tc * tc);
-                dz[k] = dc * gg * i * (1.0 - i);
-                dz[h_units + k] = dc * c_prev[k] * f * (1.0 - f);
-                dz[2 * h_units + k] = dc * i * (1.0 - gg * gg);
-                dz[3 * h_units + k] = dh * tc * o * (1.0 - o);
-                dc_next[k] = dc * f;
+                let dc = dc_next[k] + dh * o[k] * (1.0 - tc * tc);
+                dzi[k] = dc * gg[k] * i[k] * (1.0 - i[k]);
+                dzf[k] = dc * c_prev[k] * f[k] * (1.0 - f[k]);
+                dzg[k] = dc * i[k] * (1.0 - gg[k] * gg[k]);
+                dzo[k] = dh * tc * o[k] * (1.0 - o[k]);
+                dc_next[k] = dc * f[k];
             }
         }
     }

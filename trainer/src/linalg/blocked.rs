@@ -171,8 +171,8 @@ mod tests {
     use super::*;
     use crate::linalg::gemm;
 
-    /// Compares with matrixmultiply over every layout, sizes around the block and chunk edges (on
-    /// this CPU's instruction set: AVX2 and FMA where it has them).
+    /// Compares with matrixmultiply over every layout, sizes around the block and chunk edges, on
+    /// this CPU's instruction set (AVX2 and FMA where it has them) and on pulp's scalar fallback.
     #[test]
     fn agrees_with_gemm_in_every_layout() {
         for (m, k, n) in [
@@ -191,11 +191,13 @@ mod tests {
             for a in a_layouts {
                 for b in b_layouts {
                     for beta in [0.0, 1.0, 0.5] {
-                        let (mut want, mut got) = (c0.clone(), c0.clone());
+                        let (mut want, mut got, mut scalar) = (c0.clone(), c0.clone(), c0.clone());
                         gemm(1.0, a, b, beta, &mut want);
                         gemm_blocked(a, b, beta, &mut got);
-                        for (w, g) in want.iter().zip(&got) {
+                        multiply(pulp::Scalar::new(), a, b, beta, &mut scalar);
+                        for ((w, g), s) in want.iter().zip(&got).zip(&scalar) {
                             assert!((w - g).abs() <= 1e-4 * w.abs().max(1.0), "{w} vs {g}");
+                            assert!((w - s).abs() <= 1e-4 * w.abs().max(1.0), "{w} vs {s}");
                         }
                     }
                 }

@@ -3,9 +3,10 @@
 //! Written here rather than with burn or candle: no Rust framework exports ONNX (DESIGN §6), and
 //! both are large to build for wasm32 and slow to compile on 2 cores. The network is small
 //! (14,146 parameters), so a compact f32 implementation ([`cell`] forward, [`backward`]) trains
-//! it about as fast as single-threaded PyTorch (`cargo bench -p handscope-trainer`): each time
-//! step's products run over all lanes at once, and everything that need not wait for the step
-//! before is one product over the whole window.
+//! it in about 0.85× single-threaded PyTorch's time per epoch (`cargo bench -p
+//! handscope-trainer`): each time step's products run over all lanes at once, in SIMD kernels
+//! picked for the CPU ([`crate::linalg`]), and everything that need not wait for the step before
+//! is one product over the whole window.
 //!
 //! Weights are stored in PyTorch's gate order (i, f, g, o), transposed for the inner loops;
 //! [`Lstm::to_onnx_layout`] gives them in the ONNX operator's layout (i, o, f, c) and

@@ -105,6 +105,7 @@ fn gate_gradients(
     let r = Mat::new(&r_rows, g, h_units);
     // The gradients flowing back into the step before, through h and through c.
     let (mut dh_next, mut dc_next) = (vec![0.0; step_units], vec![0.0; step_units]);
+    let arch = pulp::Arch::new();
     for t in (0..trace.n_steps).rev() {
         let units = t * step_units..(t + 1) * step_units;
         let c_prev = if t == 0 {
@@ -118,7 +119,7 @@ fn gate_gradients(
             c_prev,
             tanh_c: &trace.tanh_c[layer][units.clone()],
         };
-        pulp::Arch::new().dispatch(StepGradients {
+        arch.dispatch(StepGradients {
             h_units,
             step: &step,
             dh_out: &dh_out[units],

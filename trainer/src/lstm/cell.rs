@@ -209,10 +209,11 @@ fn layer_forward(
     let r = Mat::new(r, h_units, g);
     let scales = gate_scales(h_units);
     let step_units = n_lanes * h_units;
+    let arch = pulp::Arch::new();
     for (t, z) in out.gates.chunks_exact_mut(n_lanes * g).enumerate() {
         gemm_blocked(Mat::new(h_state, n_lanes, h_units), r, 1.0, z);
         let units = t * step_units..(t + 1) * step_units;
-        pulp::Arch::new().dispatch(CellStep {
+        arch.dispatch(CellStep {
             bias: &bias,
             scales: &scales,
             z,

@@ -3,7 +3,7 @@
 //! Written here rather than with burn or candle: no Rust framework exports ONNX (DESIGN §6), and
 //! both are large to build for wasm32 and slow to compile on 2 cores. The network is small
 //! (14,146 parameters), so a compact f32 implementation ([`cell`] forward, [`backward`]) trains
-//! it in about 0.85× single-threaded PyTorch's time per epoch (`cargo bench -p
+//! it in 0.83–0.92× single-threaded PyTorch's time per epoch (`cargo bench -p
 //! handscope-trainer`): each time step's products run over all lanes at once, in SIMD kernels
 //! picked for the CPU ([`crate::linalg`]), and everything that need not wait for the step before
 //! is one product over the whole window.

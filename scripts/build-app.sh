@@ -7,12 +7,14 @@
 . "$(dirname "$0")/lib.sh"
 RETRY="make dist"
 release=${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/release
-opt_cache="$TARGET_DIR/wasm-opt-cache"
+# Outside the clone, beside the pinned tools: every clone on this machine reuses the results.
+opt_cache="$TOOLS_DIR/wasm-opt-cache"
 opt_flags=(-O3 --enable-simd --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext
   --enable-mutable-globals --enable-reference-types --enable-multivalue)
 
 # optimise MODULE: wasm-opt -O3 in place. The worker takes about 200 s, so each result is kept
-# under the hash of its input and reused while the module is unchanged.
+# under the hash of its input (and of binaryen's version and flags) and reused while the module
+# is unchanged, in this clone or any other.
 optimise() {
   local key
   key=$(cat "$1" <(printf '%s' "binaryen $BINARYEN_VERSION ${opt_flags[*]}") | sha256sum | cut -c1-32)

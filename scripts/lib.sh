@@ -16,7 +16,17 @@ step() {
     printf '\nerror: step "%s" failed.\n  command: %s\n  retry:   %s\n' "$name" "$*" "${RETRY:-$*}" >&2
     exit 1
   fi
-  printf '    %s: %ss\n' "$name" "$((SECONDS - started))"
+  local took=$((SECONDS - started))
+  printf '    %s: %ss\n' "$name" "$took"
+  # Scripts called by scripts share one log, so `make test` can print every step's time at its end.
+  if [ -n "${STEP_LOG:-}" ]; then printf '%s\t%s\n' "$took" "$name" >>"$STEP_LOG"; fi
+}
+
+# print_step_times: the table of every step logged in $STEP_LOG, and their total.
+print_step_times() {
+  [ -s "${STEP_LOG:-}" ] || return 0
+  printf '\n%8s  %s\n' seconds step
+  awk -F '\t' '{ printf "%8d  %s\n", $1, $2; total += $1 } END { printf "%8d  total of the steps\n", total }' "$STEP_LOG"
 }
 
 as_root() {

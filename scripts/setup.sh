@@ -41,10 +41,12 @@ chromium() {
 RETRY="make ${what/build/serve}"
 step "rust target wasm32-unknown-unknown" wasm_target
 step "wasm-bindgen version matches Cargo.lock" wasm_bindgen_matches_lock
-# Without --locked: with it, a pinned dependency of 0.2.130 is missing from the registry (DESIGN §9).
-step "wasm-bindgen-cli $WASM_BINDGEN_VERSION" cargo_tool wasm-bindgen wasm-bindgen-cli "$WASM_BINDGEN_VERSION"
+# Without --locked: with it, a pinned dependency of 0.2.130 is missing from the registry
+# (docs/design.md, "Toolchain"). Without default features: no TLS stack (aws-lc-rs, a C build),
+# which only a remote WebDriver over https would need. It brings wasm-bindgen-test-runner, the
+# wasm tests' runner, so wasm-pack is not needed.
+step "wasm-bindgen-cli $WASM_BINDGEN_VERSION" cargo_tool wasm-bindgen wasm-bindgen-cli "$WASM_BINDGEN_VERSION" --no-default-features
 step "binaryen $BINARYEN_VERSION (wasm-opt) from npm" binaryen
 if [ "$what" = test ]; then
-  step "wasm-pack $WASM_PACK_VERSION" cargo_tool wasm-pack wasm-pack "$WASM_PACK_VERSION" --locked
   step "Debian chromium and chromium-driver" chromium
 fi

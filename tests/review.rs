@@ -17,11 +17,19 @@ use handscope_e2e::server::StaticServer;
 
 use crate::util::{dist_dir, drawn_fraction, open_app};
 
-/// Runs the CLI (`cargo run -p handscope-cli`) with `args`, panicking with its stderr on failure.
+/// Runs the CLI with `args`, panicking with its stderr on failure: the binary `$HANDSCOPE_CLI`
+/// names (`make test` passes the one its native step built, so nothing is compiled again here), or
+/// else `cargo run -p handscope-cli`.
 fn handscope(args: &[&str]) -> String {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
-    let output = Command::new(cargo)
-        .args(["run", "--quiet", "-p", "handscope-cli", "--"])
+    let mut command = match std::env::var_os("HANDSCOPE_CLI") {
+        Some(binary) => Command::new(binary),
+        None => {
+            let mut cargo = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
+            cargo.args(["run", "--quiet", "-p", "handscope-cli", "--"]);
+            cargo
+        }
+    };
+    let output = command
         .args(args)
         .current_dir(workspace())
         .output()

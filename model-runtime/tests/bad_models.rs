@@ -1,6 +1,4 @@
 //! Files that are not hand-state models: each refused with a message that says what is wrong.
-#![cfg(not(target_arch = "wasm32"))]
-#![expect(clippy::unwrap_used, reason = "test helpers fail by panicking")]
 
 use handscope_model_runtime::{HandStateModel, MAX_MODEL_BYTES, ModelError, ModelMetadata, keys};
 use proptest::prelude::*;

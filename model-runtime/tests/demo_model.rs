@@ -2,24 +2,15 @@
 //! onnxruntime's estimates on the same frames (`scripts/fixtures/demo_model.py`), natively and in
 //! headless Chromium: both runs must come within 1e-5 of the reference, in batch and streaming.
 //! If the demo model is retrained, rerun the script.
-#![expect(clippy::unwrap_used, reason = "tests fail by panicking")]
 
 use handscope_model_runtime::HandStateModel;
 use serde_json::Value;
 
-#[path = "support/difference.rs"]
-mod difference;
-#[path = "support/json.rs"]
-mod json;
-
-use difference::worst_difference;
-use json::floats;
+use crate::support::difference::worst_difference;
+use crate::support::json::floats;
 
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
-
-#[cfg(target_arch = "wasm32")]
-wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
 
 const MODEL: &[u8] = include_bytes!("../../assets/demo/model.onnx");
 

@@ -1,8 +1,6 @@
 //! Every architecture the trainer exports, loaded back through `HandStateModel` and run against a
 //! forward pass written out in plain Rust (and against onnxruntime when Python has it), plus the
 //! errors that refuse a model that would not load or run.
-#![cfg(not(target_arch = "wasm32"))]
-#![expect(clippy::unwrap_used, reason = "test helpers fail by panicking")]
 
 use std::io::Write as _;
 use std::process::{Command, Stdio};

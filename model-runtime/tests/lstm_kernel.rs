@@ -4,10 +4,7 @@
 
 use handscope_model_runtime::{HandStateModel, LstmKernel, ModelMetadata};
 
-#[path = "support/difference.rs"]
-mod difference;
-
-use difference::worst_difference;
+use crate::support::difference::worst_difference;
 
 /// `(name, file, metadata given by the caller for files without ours)`.
 fn models() -> Vec<(&'static str, &'static [u8], Option<ModelMetadata>)> {

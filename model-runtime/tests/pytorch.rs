@@ -1,18 +1,11 @@
 //! Models exported by `torch.onnx.export` against onnxruntime's outputs on the same input
 //! (`scripts/fixtures/pytorch_lstm.py` made `tests/data/`).
-#![cfg(not(target_arch = "wasm32"))]
-#![expect(clippy::unwrap_used, reason = "test helpers fail by panicking")]
 
 use handscope_model_runtime::{HandStateModel, ModelError, ModelMetadata};
 use serde_json::Value;
 
-#[path = "support/difference.rs"]
-mod difference;
-#[path = "support/json.rs"]
-mod json;
-
-use difference::worst_difference;
-use json::floats;
+use crate::support::difference::worst_difference;
+use crate::support::json::floats;
 
 const STATES: &[u8] = include_bytes!("data/lstm_states.onnx");
 const PLAIN: &[u8] = include_bytes!("data/lstm_plain.onnx");

@@ -1,24 +1,12 @@
 //! The PyTorch fixtures in headless Chromium: the same numbers as onnxruntime, to 1e-5, from the
-//! runtime compiled to wasm32 (run by `wasm-pack test --headless --chrome model-runtime`).
-#![cfg(target_arch = "wasm32")]
-#![expect(
-    clippy::unwrap_used,
-    reason = "wasm_bindgen_test functions fail by panicking"
-)]
+//! runtime compiled to wasm32 (`make test` runs it; see the README for the command).
 
 use handscope_model_runtime::{HandStateModel, ModelMetadata};
 use serde_json::Value;
 use wasm_bindgen_test::*;
 
-#[path = "support/difference.rs"]
-mod difference;
-#[path = "support/json.rs"]
-mod json;
-
-use difference::worst_difference;
-use json::floats;
-
-wasm_bindgen_test_configure!(run_in_browser);
+use crate::support::difference::worst_difference;
+use crate::support::json::floats;
 
 fn reference() -> Value {
     serde_json::from_str(include_str!("data/pytorch_reference.json")).unwrap()

@@ -19,6 +19,9 @@ pub const TIMEOUT: Duration = Duration::from_secs(30);
 /// A headless Chromium session with one browsing context.
 pub struct Browser {
     driver: Child,
+    /// chromedriver's address and the WebDriver session, ended on drop so Chromium exits with it.
+    endpoint: String,
+    session_id: String,
     profile: PathBuf,
     name: String,
     /// The BiDi connection, for tests that need raw commands (Bluetooth emulation).
@@ -56,6 +59,10 @@ impl Browser {
         let Some(url) = session["value"]["capabilities"]["webSocketUrl"].as_str() else {
             bail!("chromedriver gave no webSocketUrl: {session}");
         };
+        let session_id = session["value"]["sessionId"]
+            .as_str()
+            .unwrap_or_default()
+            .to_owned();
         let mut bidi = Bidi::connect(url)?;
         bidi.command(
             "session.subscribe",
@@ -69,6 +76,8 @@ impl Browser {
         let context = context.to_owned();
         Ok(Browser {
             driver,
+            endpoint,
+            session_id,
             profile,
             name: name.to_owned(),
             bidi,
@@ -251,6 +260,11 @@ impl Drop for Browser {
                 Err(error) => eprintln!("no screenshot of the failed test: {error:#}"),
             }
         }
+        // Killing chromedriver alone leaves its Chromium running (and using the cores) after the
+        // test: ending the session closes the browser first.
+        ureq::delete(format!("{}/session/{}", self.endpoint, self.session_id))
+            .call()
+            .ok();
         self.driver.kill().ok();
         self.driver.wait().ok();
         std::fs::remove_dir_all(&self.profile).ok();

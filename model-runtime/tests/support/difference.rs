@@ -1,5 +1,3 @@
-//! Comparing two runs' numbers.
-
 /// The largest absolute difference between two equally long slices.
 pub fn worst_difference(got: &[f32], expected: &[f32]) -> f32 {
     assert_eq!(got.len(), expected.len(), "slices of different lengths");

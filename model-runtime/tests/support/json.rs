@@ -1,5 +1,3 @@
-//! Reading the reference files the fixture scripts write.
-
 use serde_json::Value;
 
 /// A JSON array of numbers as f32.

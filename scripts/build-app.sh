@@ -2,7 +2,7 @@
 # Builds the release app into dist/: cargo, wasm-bindgen, wasm-opt, then the static files.
 #
 # These are the steps trunk would run; we call them directly because installing trunk takes 10 to
-# 17 minutes on 2 cores (DESIGN §9), a third of CI's budget, for no output we need.
+# 17 minutes on 2 cores (docs/design.md, Toolchain), a third of CI's budget, for no output we need.
 # Two modules: the page (app/) and its model worker (app-worker/), so tract never weighs on the page.
 . "$(dirname "$0")/lib.sh"
 RETRY="make dist"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fails when a crate depends on what its layer forbids (STYLE §1), natively and for wasm32.
+# Fails when a crate depends on what its layer forbids (docs/design.md, Layers), natively and for wasm32.
 . "$(dirname "$0")/lib.sh"
 status=0
 forbid() { # forbid CRATE TARGET PATTERN [cargo tree flags]

@@ -1,6 +1,6 @@
 //! What the page has loaded: recordings, their estimates and the model, as plain values.
 //!
-//! The page keeps signals *of* these (STYLE §7); nothing here touches the browser. Recordings are
+//! The page keeps signals *of* these (docs/design.md, Inside the app); nothing here touches the browser. Recordings are
 //! shared behind `Rc` because the charts, the Progress page and storage all read the same one.
 
 use std::rc::Rc;

@@ -24,7 +24,7 @@ pub const DEMO_MODEL: &str = "assets/demo/model.onnx";
 /// picked one by one): it ends in `/` as every folder's does.
 pub const LOOSE_CSV_FILES: &str = "CSV files/";
 
-/// Handles to the page's state, provided once at the root (STYLE §7: one small `Copy` struct).
+/// Handles to the page's state, provided once at the root (docs/design.md, Inside the app: one small `Copy` struct).
 #[derive(Clone, Copy)]
 pub struct AppState {
     /// The recordings read, sorted by name.

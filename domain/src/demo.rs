@@ -1,5 +1,6 @@
-//! A short, deterministic hand-state trace for the app's landing page, until the session
-//! simulator supplies recordings (issue #3).
+//! A short, deterministic hand-state trace for the app's landing page. It is drawn, not estimated:
+//! the simulator (`sim`) and the worker now exist, and issue #14 replaces this trace with the demo
+//! recording played through the demo model.
 
 use std::f64::consts::{FRAC_PI_2, PI};
 

@@ -1,6 +1,6 @@
 //! Synchronisation: multi-rate streams become frames on one clock.
 //!
-//! The rules (DESIGN §2): EMG envelopes and exoskeleton signals are interpolated linearly onto the
+//! The rules (docs/design.md, Streams): EMG envelopes and exoskeleton signals are interpolated linearly onto the
 //! frame clock; the tracker's ground truth is averaged over each frame; compliance is the label of
 //! the modality segment a frame falls in. Interpolation never bridges a gap longer than the
 //! stream's limit in [`SyncConfig`]: such frames hold NaN for that stream and the gap is reported.

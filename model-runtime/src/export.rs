@@ -2,7 +2,7 @@
 //! loads.
 //!
 //! The trainer hands over its weights in the layouts below and gets back the bytes of a file in
-//! the one layout the app runs (DESIGN §6): ONNX opset 14, a data input `x` of
+//! the one layout the app runs (docs/design.md, The model): ONNX opset 14, a data input `x` of
 //! `[1, frames, width]`, an output `y` of `[1, frames, 2]`, and for an LSTM the h and c of each
 //! layer as explicit inputs `h0_l`, `c0_l` and outputs `hn_l`, `cn_l`, so that one run per frame
 //! streams with the caller carrying the state. The file is built from `tract_onnx::pb` and

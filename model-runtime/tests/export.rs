@@ -70,7 +70,7 @@ fn metadata(rng: &mut Lcg, n_features: usize) -> ModelMetadata {
     }
 }
 
-/// The paper's LSTM (DESIGN §6): 10 features, 2 layers × 32, a head 32 → 2.
+/// The paper's LSTM (docs/design.md, The model): 10 features, 2 layers × 32, a head 32 → 2.
 fn paper_lstm(rng: &mut Lcg) -> (Architecture, ModelMetadata) {
     let layers = vec![lstm_layer(rng, 10, 32), lstm_layer(rng, 32, 32)];
     let head = dense(rng, 32, 2);

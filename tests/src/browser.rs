@@ -273,7 +273,7 @@ impl Drop for Browser {
 
 fn capabilities(profile: &Path) -> Value {
     // As root Chromium needs --no-sandbox; the networking flags keep it from calling home on a
-    // closed network (DESIGN §8).
+    // closed network (docs/design.md, Testing in a real browser).
     let args = [
         "--headless=new",
         "--no-sandbox",

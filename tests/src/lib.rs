@@ -3,7 +3,7 @@
 //!
 //! BiDi, not classic WebDriver or CDP, because it is the one protocol that gives us everything the
 //! later tests need in one connection: console and network events, preload scripts (the
-//! `navigator.serial` shim) and Chromium's Bluetooth emulation (DESIGN §8). The client is a plain
+//! `navigator.serial` shim) and Chromium's Bluetooth emulation (docs/design.md, Testing in a real browser). The client is a plain
 //! WebSocket with JSON messages; no browser is ever downloaded.
 
 pub mod bidi;

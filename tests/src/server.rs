@@ -22,7 +22,7 @@ impl StaticServer {
     }
 
     /// Serves `root` cross-origin isolated (COOP and COEP headers), so the page's
-    /// `performance.now()` has a 5 µs resolution instead of 100 µs (DESIGN §9).
+    /// `performance.now()` has a 5 µs resolution instead of 100 µs (docs/design.md, Toolchain).
     pub fn start_isolated(root: &Path) -> Result<StaticServer> {
         StaticServer::start_with(root, true)
     }

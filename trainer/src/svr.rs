@@ -2,7 +2,7 @@
 //!
 //! scikit-learn's `SVR()`: RBF kernel, C = 1, ε = 0.1, tol = 1e-3, gamma = 'scale', i.e.
 //! 1 / (n_features · X.var()) with the variance over every value of the training matrix. smartcore
-//! reproduces it (DESIGN §9) and builds for wasm32 (linfa-svm pulls rand 0.8, whose getrandom 0.2
+//! reproduces it (docs/design.md, Toolchain) and builds for wasm32 (linfa-svm pulls rand 0.8, whose getrandom 0.2
 //! does not). Its solver keeps a kernel cache of full rows, so time and memory grow with the
 //! square of the rows: minutes and gigabytes at 18,000 frames. We therefore fit on at most
 //! `max_rows` rows (3,000 by default), evenly spaced over the labelled frames, and say so in the

@@ -1,5 +1,5 @@
 //! Every exportable model, written as ONNX and loaded back through model-runtime, gives the
-//! trainer's own estimates (STYLE §6: every file the trainer writes is loaded back in a test).
+//! trainer's own estimates (docs/design.md, Tests: every file the trainer writes is loaded back in a test).
 
 use handscope_domain::features::FeatureSet;
 use handscope_model_runtime::{HandStateModel, ModelMetadata};

@@ -1,5 +1,8 @@
-//! The browser's APIs, one file each: only these modules import the web-sys types they use
-//! (STYLE §9).
+//! The browser's APIs the pages use, one file each, converting JS values into domain inputs
+//! (docs/design.md, Inside the app). A few UI files still call web-sys for their own element or
+//! the window: `state.rs` (the picked `File`s and `performance.now`), `route.rs` (the hash),
+//! `pages/progress.rs` (printing), `components/loader.rs` (the file and folder inputs) and
+//! `components/review_chart.rs` (its canvas, keys and animation frames).
 
 pub mod files;
 pub mod storage;

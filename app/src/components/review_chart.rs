@@ -2,7 +2,7 @@
 //! series, and playback at the recording's own clock.
 //!
 //! Interaction state (viewport, playhead, drag) lives in a plain struct outside the reactive
-//! graph, and the canvas redraws from it on each event or animation frame (STYLE §7: samples do
+//! graph, and the canvas redraws from it on each event or animation frame (docs/design.md, Inside the app: samples do
 //! not go through signals). All arithmetic is the domain's: `Viewport`, `Playback`, `read_out`.
 
 use std::cell::RefCell;

@@ -1,4 +1,4 @@
-//! The paper's headline numbers (DESIGN §7), shown beside ours.
+//! The paper's headline numbers (docs/design.md, The paper's evaluation), shown beside ours.
 
 use handscope_domain::features::FeatureSet;
 use handscope_trainer::ModelKind;

@@ -1,6 +1,6 @@
 //! The exoskeleton's open-close protocol: the motor's target over time.
 //!
-//! In the paper the exoskeleton cycles between open and closed every 10 s (DESIGN §7). A cycle here
+//! In the paper the exoskeleton cycles between open and closed every 10 s (docs/design.md, The paper's evaluation). A cycle here
 //! closes, holds closed, opens and holds open; each move follows a half cosine, so the target has
 //! no jumps in velocity, as a firmware trajectory generator would make it.
 

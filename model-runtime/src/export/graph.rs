@@ -12,7 +12,7 @@ use tract_onnx::pb::tensor_shape_proto::dimension;
 
 use super::{Architecture, Dense, LstmLayer};
 
-/// The ONNX opset the graph is written in (DESIGN §6).
+/// The ONNX opset the graph is written in (docs/design.md, The model).
 pub(super) const OPSET: i64 = 14;
 
 /// The graph of `architecture` over frames of `n_features` normalised features.

@@ -1,4 +1,4 @@
-//! The paper's evaluation (DESIGN §7) on any set of recordings: per-patient cross-validation of
+//! The paper's evaluation (docs/design.md, The paper's evaluation) on any set of recordings: per-patient cross-validation of
 //! every model kind and feature set, the fold models on a later day, the LSTM across users, and
 //! the online run.
 //!

@@ -1,6 +1,6 @@
 //! The paper's stateful LSTM: 2 stacked layers of 32 units and a linear head to `(y_o, y_c)`.
 //!
-//! Written here rather than with burn or candle: no Rust framework exports ONNX (DESIGN §6), and
+//! Written here rather than with burn or candle: no Rust framework exports ONNX (docs/design.md, The model), and
 //! both are large to build for wasm32 and slow to compile on 2 cores. The network is small
 //! (14,146 parameters), so a compact f32 implementation ([`cell`] forward, [`backward`]) trains
 //! it in 0.83–0.92× single-threaded PyTorch's time per epoch (`cargo bench -p

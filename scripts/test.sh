@@ -9,14 +9,13 @@ scripts/setup.sh test
 RETRY="make test"
 
 step "cargo fmt --check" cargo fmt --all -- --check
-step "dependency rules" scripts/check-dependencies.sh
 step "clippy (native)" cargo clippy --locked --all-targets -- -D warnings
 # Only the code native clippy cannot see: the two browser crates, the wasm benchmark, and
 # model-runtime's browser tests. The domain and trainer are the same source on both targets.
 step "clippy (wasm32)" cargo clippy --locked --target wasm32-unknown-unknown \
   -p handscope-app -p handscope-app-worker -p handscope-model-runtime -p handscope-wasm-bench \
   --all-targets -- -D warnings
-# Every native test but the end-to-end ones (`test = false` in tests/Cargo.toml): the same
+# Every native test (the house rules in tests/tidy.rs among them) but the end-to-end ones (`test = false` in tests/Cargo.toml): the same
 # package selection as the end-to-end step, so that step and its CLI reuse this build.
 native=(--locked --workspace --exclude handscope-app)
 step "native tests" cargo test "${native[@]}"

@@ -4,20 +4,19 @@
 //! a few hundred milliseconds of inference over a long recording. In a worker of its own it
 //! neither grows the page's module nor freezes the page while it runs; the page posts the file's
 //! bytes (transferred, not copied) and gets typed arrays back. `worker.js` beside this crate is
-//! the worker's script; `scripts/build-app.sh` builds both into `dist/`.
+//! the worker's script; `scripts/build-app.sh` builds both into `dist/`. The messages are
+//! [`handscope_domain::worker_protocol`]'s, which the page reads with the same types.
 //!
-//! The worker runs exactly what `handscope predict` runs ([`handscope_trainer::estimate`]) and
+//! The worker runs exactly what `handscope predict` runs ([`handscope_estimate`]) and
 //! scores with the same function, so the page's R² and RMSE are the CLI's.
 
 use std::cell::RefCell;
 
-use handscope_domain::format::Imported;
 use handscope_domain::format::csv::DirFile;
-use handscope_domain::format::native::{Limits, read_recording};
-use handscope_domain::format::xdf::{XdfMapping, read_xdf};
-use handscope_domain::metrics::Scores;
+use handscope_domain::format::named::read_named;
+use handscope_domain::worker_protocol::{Reply, Request, ScoreTable};
+use handscope_estimate::{EstimateError, estimate_with_progress};
 use handscope_model_runtime::HandStateModel;
-use handscope_trainer::estimate::{EstimateError, estimate_with_progress};
 use wasm_bindgen::prelude::*;
 
 thread_local! {
@@ -25,13 +24,46 @@ thread_local! {
     static MODEL: RefCell<Option<HandStateModel>> = const { RefCell::new(None) };
 }
 
+/// Answers one request from the page (`request`: a [`Request`] header; `bytes`: its file),
+/// posting [`Reply::Progress`] headers through `progress` as it goes.
+///
+/// Returns `{reply: <Reply JSON>}`, with `times` (`Float64Array`) and `estimates`
+/// (`Float32Array`, `y_o, y_c` per frame) beside an [`Reply::Estimated`]. A failure is a
+/// [`Reply::Failed`], never a thrown error; only a trap (a panic) throws, and `worker.js` reports it.
+#[wasm_bindgen]
+pub fn handle(request: &str, bytes: &[u8], progress: &js_sys::Function) -> js_sys::Object {
+    let answer = match Request::from_json(request) {
+        Ok(Request::LoadModel) => load_model(bytes).map(|summary| Answer {
+            reply: Reply::ModelLoaded { summary },
+            arrays: None,
+        }),
+        Ok(Request::Estimate { name }) => estimate(&name, bytes, progress),
+        Err(error) => Err(error.to_string()),
+    };
+    let answer = answer.unwrap_or_else(|message| Answer {
+        reply: Reply::Failed { message },
+        arrays: None,
+    });
+    let message = js_sys::Object::new();
+    set(&message, "reply", &answer.reply.to_json().into());
+    if let Some((times, estimates)) = answer.arrays {
+        set(&message, "times", &times);
+        set(&message, "estimates", &estimates);
+    }
+    message
+}
+
+/// A reply and, for estimates, its two typed arrays.
+struct Answer {
+    reply: Reply,
+    arrays: Option<(JsValue, JsValue)>,
+}
+
 /// Loads the ONNX model in `bytes` for the next estimates and describes it in one line.
 ///
 /// Errors with the model runtime's message when the file is not a usable hand-state model.
-#[wasm_bindgen]
-pub fn load_model(bytes: &[u8]) -> Result<String, JsError> {
-    let model =
-        HandStateModel::from_bytes(bytes).map_err(|error| JsError::new(&format!("{error:#}")))?;
+fn load_model(bytes: &[u8]) -> Result<String, String> {
+    let model = HandStateModel::from_bytes(bytes).map_err(|error| format!("{error:#}"))?;
     let metadata = model.metadata();
     let summary = format!(
         "{} features ({}), {} Hz, {}",
@@ -48,70 +80,40 @@ pub fn load_model(bytes: &[u8]) -> Result<String, JsError> {
     Ok(summary)
 }
 
-/// Runs the loaded model over the recording in `bytes` (its format from `name`'s extension),
-/// calling `progress(frames_done, n_frames)` as it goes.
+/// Runs the loaded model over the recording in `bytes` (its format from `name`), posting
+/// progress headers through `progress`, and scores it with the CLI's function.
 ///
-/// Returns `{times: Float64Array, estimates: Float32Array (y_o, y_c per frame), scores:
-/// Float64Array}`, where `scores` holds `r2_o, rmse_o, r2_c, rmse_c` for the whole recording and
-/// then for each modality segment in the recording's order, NaN where a target has no ground
-/// truth. Errors when no model is loaded, the file is no recording, or the model cannot run on it.
-#[wasm_bindgen]
-pub fn estimate(
-    name: &str,
-    bytes: &[u8],
-    progress: &js_sys::Function,
-) -> Result<js_sys::Object, JsError> {
-    let imported = read(name, bytes).map_err(|message| JsError::new(&message))?;
+/// Errors when no model is loaded, the file is no recording, or the model cannot run on it.
+fn estimate(name: &str, bytes: &[u8], progress: &js_sys::Function) -> Result<Answer, String> {
+    let imported = read_named(name, bytes).map_err(|error| error.to_string())?;
     MODEL.with_borrow(|model| {
         let Some(model) = model else {
-            return Err(JsError::new("no model is loaded"));
+            return Err("no model is loaded".to_owned());
         };
         let mut report = |done: usize, total: usize| {
-            progress
-                .call2(
-                    &JsValue::NULL,
-                    &JsValue::from(done as f64),
-                    &JsValue::from(total as f64),
-                )
-                .ok();
+            let header = Reply::Progress { done, total }.to_json();
+            progress.call1(&JsValue::NULL, &header.into()).ok();
         };
         let estimates = estimate_with_progress(model, &imported.recording, &mut report)
-            .map_err(|error| JsError::new(&estimate_message(name, &error)))?;
-        let mut scores = Vec::new();
-        push_scores(&mut scores, estimates.scores());
-        for segment in estimates.segment_scores(&imported.recording.segments) {
-            push_scores(&mut scores, segment.scores);
-        }
-        let result = js_sys::Object::new();
-        let set = |key: &str, value: JsValue| {
-            js_sys::Reflect::set(&result, &key.into(), &value).map(|_| ())
-        };
-        set(
-            "times",
-            js_sys::Float64Array::from(estimates.times.as_slice()).into(),
-        )
-        .and_then(|()| {
-            set(
-                "estimates",
-                js_sys::Float32Array::from(estimates.estimates.as_flattened()).into(),
-            )
+            .map_err(|error| estimate_message(name, &error))?;
+        let segments = estimates
+            .segment_scores(&imported.recording.segments)
+            .into_iter()
+            .map(|segment| segment.scores)
+            .collect();
+        let scores = ScoreTable::new(estimates.scores(), segments);
+        let times = js_sys::Float64Array::from(estimates.times.as_slice());
+        let values = js_sys::Float32Array::from(estimates.estimates.as_flattened());
+        Ok(Answer {
+            reply: Reply::Estimated { scores },
+            arrays: Some((times.into(), values.into())),
         })
-        .and_then(|()| {
-            set(
-                "scores",
-                js_sys::Float64Array::from(scores.as_slice()).into(),
-            )
-        })
-        .map_err(|_| JsError::new("could not build the result object"))?;
-        Ok(result)
     })
 }
 
-fn push_scores(out: &mut Vec<f64>, scores: [Option<Scores>; 2]) {
-    for target in scores {
-        let (r2, rmse) = target.map_or((f64::NAN, f64::NAN), |s| (s.r2, s.rmse));
-        out.extend([r2, rmse]);
-    }
+/// Sets `object[key] = value`; on an object this function made, that cannot fail.
+fn set(object: &js_sys::Object, key: &str, value: &JsValue) {
+    js_sys::Reflect::set(object, &key.into(), value).ok();
 }
 
 /// Why the model could not run; for a folder of CSV files, a missing stream names its file.
@@ -121,24 +123,5 @@ fn estimate_message(name: &str, error: &EstimateError) -> String {
             format!("{error:#}: {name} has no {}", DirFile::Stream(*kind))
         }
         _ => format!("{error:#}"),
-    }
-}
-
-/// Reads a recording by its file name's extension, as the page does; a name ending in `/` is a
-/// folder of per-stream CSV files, which the page hands over in the project's format.
-fn read(name: &str, bytes: &[u8]) -> Result<Imported, String> {
-    let extension = if name.ends_with('/') {
-        Some("hsrec".to_owned())
-    } else {
-        name.rsplit_once('.')
-            .map(|(_, ext)| ext.to_ascii_lowercase())
-    };
-    match extension.as_deref() {
-        Some("hsrec") => read_recording(bytes, &Limits::default()).map_err(|e| format!("{e:#}")),
-        Some("xdf") => read_xdf(bytes, &XdfMapping::default()).map_err(|e| format!("{e:#}")),
-        Some("csv") => {
-            handscope_domain::format::csv::read_long_csv(bytes).map_err(|e| format!("{e:#}"))
-        }
-        _ => Err("not a recording: expected .hsrec, .xdf or .csv".to_owned()),
     }
 }

@@ -5,8 +5,8 @@
 
 use std::rc::Rc;
 
-use handscope_domain::metrics::Scores;
 use handscope_domain::recording::Recording;
+use handscope_domain::worker_protocol::ScoreTable;
 
 /// A recording file the page has read.
 #[derive(Clone, Debug)]
@@ -49,34 +49,8 @@ pub struct Estimated {
     pub times: Vec<f64>,
     /// `[y_o, y_c]` per frame, NaN without estimate.
     pub values: Vec<[f32; 2]>,
-    /// R² and RMSE of both targets over the whole recording.
-    pub whole: [Option<Scores>; 2],
-    /// The same per modality segment, in the recording's segment order.
-    pub segments: Vec<[Option<Scores>; 2]>,
-}
-
-impl Estimated {
-    /// Takes the worker's flat arrays apart: `scores` is `r2_o, rmse_o, r2_c, rmse_c` for the
-    /// whole recording, then per segment, NaN for a target without ground truth.
-    pub fn from_flat(times: Vec<f64>, flat: &[f32], scores: &[f64]) -> Estimated {
-        let values = flat
-            .chunks_exact(2)
-            .map(|pair| [pair[0], pair[1]])
-            .collect();
-        let mut groups = scores.chunks_exact(4).map(|group| {
-            [0, 2].map(|idx| {
-                let (r2, rmse) = (group[idx], group[idx + 1]);
-                (r2.is_finite() && rmse.is_finite()).then_some(Scores { r2, rmse })
-            })
-        });
-        let whole = groups.next().unwrap_or([None, None]);
-        Estimated {
-            times,
-            values,
-            whole,
-            segments: groups.collect(),
-        }
-    }
+    /// R² and RMSE of both targets, over the whole recording and per modality segment.
+    pub scores: ScoreTable,
 }
 
 /// A problem with one file, shown in the page until dismissed.

@@ -11,11 +11,12 @@ use leptos::task::spawn_local;
 
 use handscope_domain::format::Imported;
 use handscope_domain::format::csv::{self, DirFile, Grouped};
+use handscope_domain::format::named::read_named;
 
 use crate::adapters::files::{self, FileKind};
 use crate::adapters::storage::{self, Storage, StoredFile};
 use crate::adapters::worker::{ModelWorker, Reply};
-use crate::library::{self, Entry, Estimated, FileProblem, LoadedModel, Status};
+use crate::library::{self, Entry, FileProblem, LoadedModel, Status};
 
 /// The bundled demo model, trained by `scripts/make-demo.sh`.
 pub const DEMO_MODEL: &str = "assets/demo/model.onnx";
@@ -191,12 +192,12 @@ impl AppState {
     }
 
     fn add_recording(self, name: String, bytes: Vec<u8>, store: bool) {
-        match files::read_named(&name, &bytes) {
+        match read_named(&name, bytes.as_slice()) {
             Ok(imported) if imported.recording.streams.values().all(|s| s.is_empty()) => {
                 self.problem(&name, "the file holds no samples".to_owned());
             }
             Ok(imported) => self.add_imported(name, bytes, imported, store),
-            Err(message) => self.problem(&name, message),
+            Err(error) => self.problem(&name, error.to_string()),
         }
     }
 
@@ -286,13 +287,8 @@ impl AppState {
             Reply::Progress { done, total } => {
                 self.set_status(&key, Status::Running { done, total })
             }
-            Reply::Estimates {
-                times,
-                values,
-                scores,
-            } => {
+            Reply::Estimates(estimated) => {
                 mark("handscope:estimated");
-                let estimated = Estimated::from_flat(times, &values, &scores);
                 self.set_status(&key, Status::Done(Rc::new(estimated)));
             }
             Reply::Error(message) => self.set_status(&key, Status::Failed(message)),

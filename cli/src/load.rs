@@ -11,8 +11,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context as _, Result, bail};
 use handscope_domain::format::Imported;
 use handscope_domain::format::csv::{self, DirFile};
-use handscope_domain::format::native::{self, Limits};
-use handscope_domain::format::xdf::{XdfMapping, read_xdf};
+use handscope_domain::format::named::{self, RecordingFormat};
 use handscope_domain::stream::StreamKind;
 use handscope_trainer::NamedRecording;
 
@@ -67,9 +66,7 @@ fn recording_paths(dir: &Path) -> Result<Vec<PathBuf>> {
             let path = entry
                 .with_context(|| format!("reading {}", dir.display()))?
                 .path();
-            let is_recording = path
-                .extension()
-                .is_some_and(|ext| ext == "hsrec" || ext == "xdf" || ext == "csv");
+            let is_recording = RecordingFormat::of_name(&path.to_string_lossy()).is_some();
             if path.is_dir() {
                 dirs.push(path);
             } else if is_recording {
@@ -95,17 +92,8 @@ fn read(path: &Path) -> Result<Imported> {
     if size > MAX_FILE_BYTES {
         bail!("the file has {size} bytes, more than the {MAX_FILE_BYTES} bytes this tool reads");
     }
-    match path.extension().and_then(|ext| ext.to_str()) {
-        Some("hsrec") => Ok(native::read_recording(
-            BufReader::new(File::open(path)?),
-            &Limits::default(),
-        )?),
-        Some("xdf") => Ok(read_xdf(&std::fs::read(path)?, &XdfMapping::default())?),
-        Some("csv") => Ok(csv::read_long_csv(BufReader::new(File::open(path)?))?),
-        other => bail!(
-            "unknown recording format {other:?}: expected .hsrec, .xdf, .csv or a directory of CSV files"
-        ),
-    }
+    let name = path.to_string_lossy();
+    Ok(named::read_named(&name, BufReader::new(File::open(path)?))?)
 }
 
 fn read_csv_dir(dir: &Path) -> Result<Imported> {

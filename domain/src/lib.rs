@@ -34,3 +34,4 @@ pub mod recording;
 pub mod sim;
 pub mod stream;
 pub mod sync;
+pub mod worker_protocol;

@@ -37,7 +37,7 @@ pub enum MetricError {
 }
 
 /// R² and RMSE of one target.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Scores {
     /// Coefficient of determination: 1 is perfect, 0 is the mean's score.
     pub r2: f64,

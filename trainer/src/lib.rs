@@ -4,7 +4,7 @@
 //! here, in plain Rust, so that training runs natively and in the browser (wasm32: no threads,
 //! clocks, files or OS randomness; every random draw comes from a seed). [`train`] runs the
 //! whole pipeline from recordings to a model, [`to_onnx`] writes it as a file through
-//! model-runtime, and [`estimate()`] runs such a file over a recording.
+//! model-runtime; `handscope-estimate` runs such a file over a recording.
 //!
 //! ```
 //! use handscope_trainer::Dummy;
@@ -18,7 +18,6 @@ pub mod adam;
 pub mod dataset;
 mod dummy;
 mod error;
-pub mod estimate;
 pub mod evaluate;
 pub mod export;
 pub mod linalg;
@@ -32,7 +31,6 @@ pub mod svr;
 pub use dataset::Sequence;
 pub use dummy::Dummy;
 pub use error::TrainError;
-pub use estimate::{EstimateError, Estimates, estimate};
 pub use export::{OnnxError, to_onnx};
 pub use model::{FitConfig, FitDetail, FitReport, Model, ModelKind, Trained};
 pub use pipeline::{

@@ -3,8 +3,9 @@
 use handscope_domain::features::FeatureSet;
 use handscope_domain::sim::{SessionKind, SimConfig, simulate_dataset};
 use handscope_domain::sync::SyncConfig;
+use handscope_estimate::estimate;
 use handscope_model_runtime::HandStateModel;
-use handscope_trainer::{ModelKind, NamedRecording, PipelineError, TrainConfig, estimate, train};
+use handscope_trainer::{ModelKind, NamedRecording, PipelineError, TrainConfig, train};
 
 use crate::util::quick;
 

@@ -1,10 +1,9 @@
 //! Files the user picks or drops: their bytes, their paths under a picked folder, and recordings
 //! read from them by extension or, for a folder of per-stream CSV files, by the files' names.
 
-use handscope_domain::format::Imported;
 use handscope_domain::format::csv::{CsvDir, DirFile, read_csv_dir};
-use handscope_domain::format::native::{Limits, read_recording, write_recording};
-use handscope_domain::format::xdf::{XdfMapping, read_xdf};
+use handscope_domain::format::named::RecordingFormat;
+use handscope_domain::format::native::write_recording;
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen_futures::JsFuture;
 
@@ -20,37 +19,13 @@ pub enum FileKind {
 /// The kind of file `name` names; `None` for an extension the page does not read. A name ending
 /// in `/` is a folder of per-stream CSV files, kept as a recording in the project's format.
 pub fn kind_of(name: &str) -> Option<FileKind> {
-    if is_folder(name) {
-        return Some(FileKind::Recording);
+    if RecordingFormat::of_name(name).is_some() {
+        Some(FileKind::Recording)
+    } else if name.to_ascii_lowercase().ends_with(".onnx") {
+        Some(FileKind::Model)
+    } else {
+        None
     }
-    match extension(name).as_deref() {
-        Some("hsrec" | "xdf" | "csv") => Some(FileKind::Recording),
-        Some("onnx") => Some(FileKind::Model),
-        _ => None,
-    }
-}
-
-/// Reads a recording by its file name's extension, with the domain's readers (the worker reads
-/// it the same way in `app-worker`).
-///
-/// Errors with the reader's message: not a recording, truncated, or a bad header.
-pub fn read_named(name: &str, bytes: &[u8]) -> Result<Imported, String> {
-    if is_folder(name) {
-        return read_recording(bytes, &Limits::default()).map_err(|e| format!("{e:#}"));
-    }
-    match extension(name).as_deref() {
-        Some("hsrec") => read_recording(bytes, &Limits::default()).map_err(|e| format!("{e:#}")),
-        Some("xdf") => read_xdf(bytes, &XdfMapping::default()).map_err(|e| format!("{e:#}")),
-        Some("csv") => {
-            handscope_domain::format::csv::read_long_csv(bytes).map_err(|e| format!("{e:#}"))
-        }
-        _ => Err("not a recording or model: expected .hsrec, .xdf, .csv or .onnx".to_owned()),
-    }
-}
-
-/// Whether `name` names a folder of per-stream CSV files (`session-b/`) rather than a file.
-pub fn is_folder(name: &str) -> bool {
-    name.ends_with('/')
 }
 
 /// Reads a folder's per-stream CSV files with the domain's directory reader, and encodes what
@@ -117,11 +92,6 @@ pub async fn fetch_bundled(path: &str) -> Result<Vec<u8>, String> {
         .await
         .map_err(|error| format!("reading {path} failed: {error:?}"))?;
     Ok(js_sys::Uint8Array::new(&buffer).to_vec())
-}
-
-fn extension(name: &str) -> Option<String> {
-    name.rsplit_once('.')
-        .map(|(_, ext)| ext.to_ascii_lowercase())
 }
 
 /// Offers `text` as a download called `name`, made in the page (nothing is sent anywhere).

@@ -7,10 +7,13 @@ use std::cell::{Cell, RefCell};
 use std::collections::BTreeMap;
 use std::rc::Rc;
 
+use handscope_domain::worker_protocol::{self as protocol, Request};
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::*;
 
-/// What the worker answers.
+use crate::library::Estimated;
+
+/// What the worker answered one request, with its arrays read back.
 #[derive(Debug)]
 pub enum Reply {
     /// Frames done so far of the total.
@@ -22,15 +25,8 @@ pub enum Reply {
     },
     /// The model loaded; the worker's one-line description.
     Model(String),
-    /// The estimates: frame times, `y_o, y_c` interleaved, and the flat scores.
-    Estimates {
-        /// Frame times.
-        times: Vec<f64>,
-        /// `y_o, y_c` per frame.
-        values: Vec<f32>,
-        /// `r2_o, rmse_o, r2_c, rmse_c`, whole then per segment.
-        scores: Vec<f64>,
-    },
+    /// The estimates over the recording and their scores.
+    Estimates(Estimated),
     /// The request failed; the message says why.
     Error(String),
 }
@@ -100,14 +96,17 @@ impl ModelWorker {
             }
             on_reply(reply);
         };
-        self.inner.post("model", None, bytes, Box::new(remember));
+        self.inner
+            .post(&Request::LoadModel, bytes, Box::new(remember));
     }
 
     /// Runs the loaded model over the recording file `name`; `on_reply` gets any number of
     /// `Progress`, then `Estimates` or `Error`.
     pub fn estimate(&self, name: &str, bytes: &[u8], on_reply: impl FnMut(Reply) + 'static) {
-        self.inner
-            .post("estimate", Some(name), bytes, Box::new(on_reply));
+        let request = Request::Estimate {
+            name: name.to_owned(),
+        };
+        self.inner.post(&request, bytes, Box::new(on_reply));
     }
 }
 
@@ -124,13 +123,13 @@ impl Inner {
             return;
         };
         let id = id as u32;
-        let crashed = get(data, "crashed").is_truthy();
-        let reply = match reply_of(data) {
-            Reply::Error(message) if crashed => Reply::Error(format!(
+        let crashed = get(data, "crashed").as_string();
+        let reply = match &crashed {
+            Some(message) => Reply::Error(format!(
                 "the model runtime stopped on this file, which is probably damaged ({message}); \
                  it was restarted with the previous model"
             )),
-            reply => reply,
+            None => reply_of(data),
         };
         let last = !matches!(reply, Reply::Progress { .. });
         let handler = self.handlers.borrow_mut().remove(&id);
@@ -140,7 +139,7 @@ impl Inner {
                 self.handlers.borrow_mut().insert(id, handler);
             }
         }
-        if crashed {
+        if crashed.is_some() {
             self.restart();
         }
     }
@@ -166,11 +165,11 @@ impl Inner {
         self.worker.replace(worker).terminate();
         let last_model = self.last_model.borrow().clone();
         if let Some(bytes) = last_model {
-            self.post("model", None, &bytes, Box::new(|_| {}));
+            self.post(&Request::LoadModel, &bytes, Box::new(|_| {}));
         }
     }
 
-    fn post(&self, kind: &str, name: Option<&str>, bytes: &[u8], mut handler: Handler) {
+    fn post(&self, request: &Request, bytes: &[u8], mut handler: Handler) {
         if let Some(message) = self.dead.borrow().clone() {
             return handler(Reply::Error(message));
         }
@@ -180,9 +179,8 @@ impl Inner {
         let message = js_sys::Object::new();
         let set = |key: &str, value: &JsValue| js_sys::Reflect::set(&message, &key.into(), value);
         let built = set("id", &JsValue::from(id))
-            .and_then(|_| set("kind", &JsValue::from_str(kind)))
-            .and_then(|_| set("bytes", &buffer))
-            .and_then(|_| set("name", &name.map_or(JsValue::UNDEFINED, JsValue::from_str)));
+            .and_then(|_| set("request", &JsValue::from_str(&request.to_json())))
+            .and_then(|_| set("bytes", &buffer));
         let transfer = js_sys::Array::of1(&buffer);
         let posted = built.and_then(|_| {
             self.worker
@@ -204,23 +202,21 @@ fn get(object: &JsValue, key: &str) -> JsValue {
     js_sys::Reflect::get(object, &key.into()).unwrap_or(JsValue::UNDEFINED)
 }
 
+/// The reply in a message from the worker (`{reply, times?, estimates?}`, see
+/// [`handscope_domain::worker_protocol`]).
 fn reply_of(data: &JsValue) -> Reply {
-    let number = |key| get(data, key).as_f64().unwrap_or(0.0) as usize;
-    match get(data, "kind").as_string().as_deref() {
-        Some("progress") => Reply::Progress {
-            done: number("done"),
-            total: number("total"),
-        },
-        Some("model") => Reply::Model(get(data, "summary").as_string().unwrap_or_default()),
-        Some("estimates") => Reply::Estimates {
+    let header = get(data, "reply").as_string().unwrap_or_default();
+    match protocol::Reply::from_json(&header) {
+        Ok(protocol::Reply::Progress { done, total }) => Reply::Progress { done, total },
+        Ok(protocol::Reply::ModelLoaded { summary }) => Reply::Model(summary),
+        Ok(protocol::Reply::Estimated { scores }) => Reply::Estimates(Estimated {
             times: js_sys::Float64Array::new(&get(data, "times")).to_vec(),
-            values: js_sys::Float32Array::new(&get(data, "estimates")).to_vec(),
-            scores: js_sys::Float64Array::new(&get(data, "scores")).to_vec(),
-        },
-        _ => Reply::Error(
-            get(data, "message")
-                .as_string()
-                .unwrap_or_else(|| "the model worker failed".to_owned()),
-        ),
+            values: protocol::estimate_pairs(
+                &js_sys::Float32Array::new(&get(data, "estimates")).to_vec(),
+            ),
+            scores,
+        }),
+        Ok(protocol::Reply::Failed { message }) => Reply::Error(message),
+        Err(error) => Reply::Error(error.to_string()),
     }
 }

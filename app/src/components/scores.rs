@@ -17,20 +17,24 @@ pub fn ScoresTable(
     let mut rows = vec![(
         "whole recording".to_owned(),
         "recording".to_owned(),
-        estimated.whole,
+        estimated.scores.whole,
     )];
-    rows.extend(segments.iter().zip(&estimated.segments).enumerate().map(
-        |(idx, (segment, scores))| {
-            (
-                format!(
-                    "{:.1}–{:.1} s {}",
-                    segment.start, segment.end, segment.modality
-                ),
-                format!("segment-{idx}"),
-                *scores,
-            )
-        },
-    ));
+    rows.extend(
+        segments
+            .iter()
+            .zip(&estimated.scores.segments)
+            .enumerate()
+            .map(|(idx, (segment, scores))| {
+                (
+                    format!(
+                        "{:.1}–{:.1} s {}",
+                        segment.start, segment.end, segment.modality
+                    ),
+                    format!("segment-{idx}"),
+                    *scores,
+                )
+            }),
+    );
     let cell = |scope: &str, target: &str, metric: &str, value: Option<f64>| {
         let text = value.map_or("—".to_owned(), |v| format!("{v:.3}"));
         let full = value.map_or(String::new(), |v| v.to_string());

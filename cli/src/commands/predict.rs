@@ -8,8 +8,8 @@ use std::path::PathBuf;
 
 use anyhow::{Context as _, Result, anyhow};
 use handscope_domain::chart::{EstimateSeries, ReviewView, draw_review};
+use handscope_estimate::estimate;
 use handscope_model_runtime::HandStateModel;
-use handscope_trainer::estimate;
 use plotters::prelude::IntoDrawingArea as _;
 use plotters_svg::SVGBackend;
 

@@ -55,5 +55,6 @@ pub struct Imported {
 }
 pub mod csv;
 pub mod frames_csv;
+pub mod named;
 pub mod native;
 pub mod xdf;

@@ -1,5 +1,8 @@
 use super::*;
+use crate::format::Imported;
 use crate::recording::Device;
+use crate::recording::{Marker, Modality, Recording, Segment};
+use crate::stream::Stream;
 
 fn recording() -> Recording {
     let mut streams = std::collections::BTreeMap::new();

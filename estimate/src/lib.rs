@@ -13,6 +13,10 @@
 //!
 //! Scoring lives here too, so that `handscope predict` and the app's Review page compute R² and
 //! RMSE, whole and per modality segment, with one function ([`Estimates::segment_scores`]).
+//!
+//! A crate of its own, apart from the trainer, so that the app's model worker links inference
+//! and no training code.
+#![warn(missing_docs)]
 
 use std::io::{self, Write};
 

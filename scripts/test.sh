@@ -9,7 +9,8 @@ scripts/setup.sh test
 RETRY="make test"
 
 step "cargo fmt --check" cargo fmt --all -- --check
-step "clippy (native)" cargo clippy --locked --all-targets -- -D warnings
+# `--test e2e`: `--all-targets` skips a test target with `test = false`.
+step "clippy (native)" cargo clippy --locked --all-targets --test e2e -- -D warnings
 # Only the code native clippy cannot see: the two browser crates, the wasm benchmark, and
 # model-runtime's browser tests. The domain and trainer are the same source on both targets.
 step "clippy (wasm32)" cargo clippy --locked --target wasm32-unknown-unknown \

@@ -9,66 +9,11 @@
 )]
 
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::path::Path;
 
 use handscope_e2e::browser::Browser;
-use handscope_e2e::server::StaticServer;
 
-use crate::util::{dist_dir, drawn_fraction, open_app};
-
-/// Runs the CLI with `args`, panicking with its stderr on failure: the binary `$HANDSCOPE_CLI`
-/// names (`make test` passes the one its native step built, so nothing is compiled again here), or
-/// else `cargo run -p handscope-cli`.
-fn handscope(args: &[&str]) -> String {
-    let mut command = match std::env::var_os("HANDSCOPE_CLI") {
-        Some(binary) => Command::new(binary),
-        None => {
-            let mut cargo = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
-            cargo.args(["run", "--quiet", "-p", "handscope-cli", "--"]);
-            cargo
-        }
-    };
-    let output = command
-        .args(args)
-        .current_dir(workspace())
-        .output()
-        .unwrap();
-    assert!(
-        output.status.success(),
-        "handscope {args:?} failed: {}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    String::from_utf8_lossy(&output.stdout).into_owned()
-}
-
-/// Simulates one user (one sequence of each modality lasting `secs`, and an online run of
-/// `online_secs`, 0 for none) into a fresh temporary directory named after `name`.
-fn simulate_user(name: &str, secs: u32, online_secs: u32) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let (secs, online_secs) = (secs.to_string(), online_secs.to_string());
-    handscope(&[
-        "simulate",
-        "--out",
-        dir.to_str().unwrap(),
-        "--users",
-        "1",
-        "--sequences",
-        "1",
-        "--secs",
-        &secs,
-        "--second-day",
-        "0",
-        "--online-secs",
-        &online_secs,
-    ]);
-    dir
-}
-
-fn workspace() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
-}
+use crate::util::{drawn_fraction, handscope, open_app, simulate_user, workspace};
 
 /// The CLI's full-precision scores of `recording` under the demo model, keyed
 /// `(scope, target, metric)` with scope `recording` or `segment-<idx>`.
@@ -228,6 +173,47 @@ fn review_loads_recordings_and_model_scores_like_the_cli_and_keeps_them_until_de
     browser
         .eval("document.querySelector('#play').click()")
         .unwrap();
+
+    // Playback goes on while the user switches recordings and pages: each chart that goes away
+    // stops its animation loop, so nothing runs on a disposed chart (no console error).
+    let playing = "document.querySelector('#play').textContent === 'pause'";
+    browser
+        .eval("document.querySelector('#play').click()")
+        .unwrap();
+    browser.wait_for(playing).unwrap();
+    let other = first.file_name().unwrap().to_str().unwrap();
+    browser
+        .eval(&format!(
+            "document.querySelector('li.recording[data-file=\"{other}\"]').click()"
+        ))
+        .unwrap();
+    browser
+        .wait_for(&format!(
+            "document.querySelector('h3.shown')?.dataset.file === '{other}'"
+        ))
+        .unwrap();
+    browser
+        .eval("document.querySelector('#play').click()")
+        .unwrap();
+    browser.wait_for(playing).unwrap();
+    for page in ["progress", "review"] {
+        browser
+            .eval(&format!(
+                "document.querySelector('.app-nav a[data-page={page}]').click()"
+            ))
+            .unwrap();
+        browser
+            .wait_for(&format!(
+                "document.querySelector('main').dataset.page === '{page}'"
+            ))
+            .unwrap();
+        std::thread::sleep(std::time::Duration::from_millis(300));
+    }
+    let errors = browser.console_errors().unwrap();
+    assert!(
+        errors.is_empty(),
+        "console errors while switching during playback: {errors:?}"
+    );
 
     // After a reload, the recordings and the model come back from IndexedDB.
     browser
@@ -422,38 +408,6 @@ fn check_shown(
     }
 }
 
-#[test]
-fn without_indexeddb_the_page_says_so_and_keeps_working_in_memory() {
-    let dir = simulate_user("handscope-no-idb", 10, 0);
-    let recording = dir.join("user1/day1-passive-1.hsrec");
-    // The preload script must be in place before the first page loads.
-    let server = StaticServer::start(&dist_dir()).unwrap();
-    let mut browser = Browser::launch("review-no-indexeddb").unwrap();
-    browser
-        .add_preload_script(
-            "() => Object.defineProperty(window, 'indexedDB', { get: () => undefined })",
-        )
-        .unwrap();
-    browser
-        .navigate(&format!("{}/#/review", server.origin))
-        .unwrap();
-    browser
-        .wait_for(
-            "document.querySelector('.storage-note')?.textContent.includes('kept in memory only')",
-        )
-        .unwrap();
-    browser.set_files("#file-input", &[&recording]).unwrap();
-    browser
-        .eval("document.querySelector('#demo-model').click()")
-        .unwrap();
-    browser
-        .wait_for("document.querySelector('li.recording[data-status=done]') && document.querySelector('#scores td.score')")
-        .unwrap();
-    let errors = browser.console_errors().unwrap();
-    assert!(errors.is_empty(), "console errors: {errors:?}");
-    std::fs::remove_dir_all(&dir).ok();
-}
-
 /// A `secs`-long session as per-stream CSV files (`docs/csv.md`): the hand opens and closes every
 /// 4 s, the exoskeleton follows it, the EMG rises as it closes, helping then opposing.
 fn csv_session(secs: f64) -> Vec<(&'static str, String)> {
@@ -586,61 +540,6 @@ fn a_folder_of_csv_files_loads_by_picker_and_by_drop_and_scores_like_the_cli() {
     for name in ["csv/session-a/", "CSV files/"] {
         check_shown(&mut browser, name, &expected);
     }
-    let errors = browser.console_errors().unwrap();
-    assert!(errors.is_empty(), "console errors: {errors:?}");
-    std::fs::remove_dir_all(&dir).ok();
-}
-
-#[test]
-fn when_indexeddb_is_full_the_page_says_so_and_keeps_working_in_memory() {
-    let dir = simulate_user("handscope-idb-full", 10, 0);
-    let recording = dir.join("user1/day1-opposing-1.hsrec");
-    let server = StaticServer::start(&dist_dir()).unwrap();
-    let mut browser = Browser::launch("review-indexeddb-full").unwrap();
-    // At the browser boundary only: every write is refused as a full disk refuses it.
-    browser
-        .add_preload_script(
-            "() => { for (const method of ['put', 'add']) { \
-               IDBObjectStore.prototype[method] = function () { \
-                 throw new DOMException('The quota has been exceeded.', 'QuotaExceededError'); \
-               }; \
-             } }",
-        )
-        .unwrap();
-    browser
-        .navigate(&format!("{}/#/review", server.origin))
-        .unwrap();
-    browser
-        .wait_for("document.querySelector('#file-input')")
-        .unwrap();
-    browser.set_files("#file-input", &[&recording]).unwrap();
-    browser
-        .eval("document.querySelector('#demo-model').click()")
-        .unwrap();
-    browser
-        .wait_for("document.querySelector('.storage-note')")
-        .unwrap();
-    let note = browser
-        .eval("document.querySelector('.storage-note').textContent")
-        .unwrap();
-    assert_eq!(
-        note.as_str().unwrap_or_default(),
-        "IndexedDB is full (QuotaExceededError: The quota has been exceeded.): files are kept in \
-         memory only"
-    );
-    // The recording and the model are still there, estimated, scored and drawn.
-    browser
-        .wait_for("document.querySelector('li.recording[data-file=\"day1-opposing-1.hsrec\"][data-status=done]') && document.querySelector('#scores td.score')")
-        .unwrap();
-    browser
-        .wait_for(&format!("{} > 0.05", drawn_fraction("canvas.review-chart")))
-        .unwrap();
-    browser
-        .eval("document.querySelector('.app-nav a[data-page=progress]').click()")
-        .unwrap();
-    browser
-        .wait_for("document.querySelectorAll('#progress-table tr.session').length === 1")
-        .unwrap();
     let errors = browser.console_errors().unwrap();
     assert!(errors.is_empty(), "console errors: {errors:?}");
     std::fs::remove_dir_all(&dir).ok();

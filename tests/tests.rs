@@ -8,5 +8,8 @@ mod util;
 /// The app shell: loading, navigation, the landing chart, staying on its own origin.
 mod shell;
 
-/// The Review and Progress pages: loading, inference in the worker, scores, storage, deletion.
+/// The Review and Progress pages: loading, inference in the worker, scores, playback, the
+/// report, reloading and deletion.
 mod review;
+/// Storage that fails: no IndexedDB, a full one.
+mod storage;

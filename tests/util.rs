@@ -1,6 +1,7 @@
 //! Helpers shared by the end-to-end tests.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+use std::process::Command;
 
 use handscope_e2e::browser::Browser;
 use handscope_e2e::server::StaticServer;
@@ -42,4 +43,58 @@ pub fn drawn_fraction(selector: &str) -> String {
             return drawn / (data.length / 4);
         }})()"
     )
+}
+
+/// Runs the CLI with `args`, panicking with its stderr on failure: the binary `$HANDSCOPE_CLI`
+/// names (`make test` passes the one its native step built, so nothing is compiled again here), or
+/// else `cargo run -p handscope-cli`.
+pub fn handscope(args: &[&str]) -> String {
+    let mut command = match std::env::var_os("HANDSCOPE_CLI") {
+        Some(binary) => Command::new(binary),
+        None => {
+            let mut cargo = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
+            cargo.args(["run", "--quiet", "-p", "handscope-cli", "--"]);
+            cargo
+        }
+    };
+    let output = command
+        .args(args)
+        .current_dir(workspace())
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "handscope {args:?} failed: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    String::from_utf8_lossy(&output.stdout).into_owned()
+}
+
+/// Simulates one user (one sequence of each modality lasting `secs`, and an online run of
+/// `online_secs`, 0 for none) into a fresh temporary directory named after `name`.
+pub fn simulate_user(name: &str, secs: u32, online_secs: u32) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (secs, online_secs) = (secs.to_string(), online_secs.to_string());
+    handscope(&[
+        "simulate",
+        "--out",
+        dir.to_str().unwrap(),
+        "--users",
+        "1",
+        "--sequences",
+        "1",
+        "--secs",
+        &secs,
+        "--second-day",
+        "0",
+        "--online-secs",
+        &online_secs,
+    ]);
+    dir
+}
+
+/// The workspace root.
+pub fn workspace() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
 }

@@ -1,9 +1,14 @@
-//! What the page has loaded: recordings, their estimates and the model, as plain values.
+//! What the page has loaded: recordings, their estimates and the model.
 //!
-//! The page keeps signals *of* these (docs/design.md, Inside the app); nothing here touches the browser. Recordings are
-//! shared behind `Rc` because the charts, the Progress page and storage all read the same one.
+//! Plain values, but for one signal per recording, its [`Status`]: a progress message from the
+//! worker then re-renders that recording's row, not the list (docs/design.md, Inside the app).
+//! Nothing here touches the browser. Recordings are shared behind `Rc` because the charts, the
+//! Progress page and storage all read the same one.
 
+use std::cell::Cell;
 use std::rc::Rc;
+
+use leptos::prelude::*;
 
 use handscope_domain::recording::Recording;
 use handscope_domain::worker_protocol::ScoreTable;
@@ -11,6 +16,8 @@ use handscope_domain::worker_protocol::ScoreTable;
 /// A recording file the page has read.
 #[derive(Clone, Debug)]
 pub struct Entry {
+    /// Unique for the page's life: what lists are keyed by (a file read again gets a new one).
+    pub id: u64,
     /// The key in memory and in storage: the file's name (a second file of the same name
     /// replaces the first).
     pub name: String,
@@ -20,8 +27,8 @@ pub struct Entry {
     pub recording: Rc<Recording>,
     /// What the reader skipped, one line each.
     pub warnings: Vec<String>,
-    /// Where its estimates are.
-    pub status: Status,
+    /// Where its estimates are; disposed when the entry is removed.
+    pub status: RwSignal<Status, LocalStorage>,
 }
 
 /// How far the model has got with a recording.
@@ -42,6 +49,47 @@ pub enum Status {
     Failed(String),
 }
 
+impl Status {
+    /// The status in a word, for the row's `data-status` and CSS class.
+    pub fn class(&self) -> &'static str {
+        match self {
+            Status::Waiting => "waiting",
+            Status::Running { .. } => "running",
+            Status::Done(_) => "done",
+            Status::Failed(_) => "failed",
+        }
+    }
+
+    /// The status as the recording's row says it (a failure's message as it is).
+    pub fn text(&self) -> String {
+        match self {
+            Status::Waiting => "waiting for a model".to_owned(),
+            Status::Running { done, total } if *total > 0 => {
+                format!("estimating {:.0} %", 100.0 * *done as f64 / *total as f64)
+            }
+            Status::Running { .. } => "estimating".to_owned(),
+            Status::Done(_) => "estimated".to_owned(),
+            Status::Failed(message) => message.clone(),
+        }
+    }
+
+    /// Frames done of the total, while the model runs and knows the total.
+    pub fn progress(&self) -> Option<(usize, usize)> {
+        match self {
+            Status::Running { done, total } if *total > 0 => Some((*done, *total)),
+            _ => None,
+        }
+    }
+
+    /// The estimates, once they are there.
+    pub fn estimated(&self) -> Option<Rc<Estimated>> {
+        match self {
+            Status::Done(estimated) => Some(Rc::clone(estimated)),
+            _ => None,
+        }
+    }
+}
+
 /// A model's estimates over one recording, as the worker returned them.
 #[derive(Debug)]
 pub struct Estimated {
@@ -56,6 +104,8 @@ pub struct Estimated {
 /// A problem with one file, shown in the page until dismissed.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FileProblem {
+    /// Unique for the page's life: what the list is keyed by.
+    pub id: u64,
     /// The file's name.
     pub name: String,
     /// What is wrong with it.
@@ -71,9 +121,28 @@ pub struct LoadedModel {
     pub summary: String,
 }
 
-/// Inserts `entry`, replacing one of the same name, and keeps the list sorted by name.
+/// A new id for an [`Entry`] or a [`FileProblem`].
+pub fn next_id() -> u64 {
+    thread_local! {
+        static NEXT: Cell<u64> = const { Cell::new(0) };
+    }
+    NEXT.with(|next| {
+        let id = next.get();
+        next.set(id + 1);
+        id
+    })
+}
+
+/// Inserts `entry`, replacing (and disposing) one of the same name, and keeps the list sorted
+/// by name.
 pub fn upsert(entries: &mut Vec<Entry>, entry: Entry) {
-    entries.retain(|old| old.name != entry.name);
+    entries.retain(|old| {
+        let keep = old.name != entry.name;
+        if !keep {
+            old.status.dispose();
+        }
+        keep
+    });
     let at = entries.partition_point(|old| old.name < entry.name);
     entries.insert(at, entry);
 }

@@ -14,7 +14,7 @@ use handscope_domain::format::csv::{self, DirFile, Grouped};
 use handscope_domain::format::named::read_named;
 
 use crate::adapters::files::{self, FileKind};
-use crate::adapters::storage::{self, Storage, StoredFile};
+use crate::adapters::storage::{self, Storage, StorageError, StoredFile};
 use crate::adapters::worker::{ModelWorker, Reply};
 use crate::library::{self, Entry, FileProblem, LoadedModel, Status};
 
@@ -55,8 +55,8 @@ impl AppState {
             worker: StoredValue::new_local(worker.as_ref().ok().cloned()),
             storage: StoredValue::new_local(None),
         };
-        if let Err(message) = worker {
-            state.problem("model worker", message);
+        if let Err(error) = worker {
+            state.problem("model worker", error.to_string());
         }
         spawn_local(async move { state.restore().await });
         state
@@ -89,8 +89,8 @@ impl AppState {
         let name = file.name();
         mark("handscope:load-start");
         match files::bytes_of(&file).await {
-            Ok(bytes) => self.add_bytes(name, bytes, true),
-            Err(message) => self.problem(&name, message),
+            Ok(bytes) => self.add_picked(name, bytes),
+            Err(error) => self.problem(&name, error.to_string()),
         }
     }
 
@@ -107,12 +107,12 @@ impl AppState {
         for (role, file) in members {
             match files::bytes_of(&file).await {
                 Ok(bytes) => read.push((role, bytes)),
-                Err(message) => self.problem(&format!("{folder}{role}"), message),
+                Err(error) => self.problem(&format!("{folder}{role}"), error.to_string()),
             }
         }
         let (dir, bytes) = match files::read_folder(&read) {
             Ok(read) => read,
-            Err(message) => return self.problem(&folder, message),
+            Err(error) => return self.problem(&folder, error.to_string()),
         };
         let empty = dir.imported.recording.streams.is_empty();
         for failed in &dir.failed {
@@ -140,15 +140,16 @@ impl AppState {
                 ),
             );
         }
-        self.add_imported(folder, bytes, dir.imported, true);
+        let entry = self.add_imported(folder, bytes, dir.imported);
+        self.store_recording(&entry);
     }
 
     /// Loads the bundled demo model.
     pub fn use_demo_model(self) {
         spawn_local(async move {
             match files::fetch_bundled(DEMO_MODEL).await {
-                Ok(bytes) => self.set_model("model.onnx".to_owned(), bytes, true),
-                Err(message) => self.problem("model.onnx", message),
+                Ok(bytes) => self.load_model("model.onnx".to_owned(), bytes, Self::store_model),
+                Err(error) => self.problem("model.onnx", error.to_string()),
             }
         });
     }
@@ -166,6 +167,7 @@ impl AppState {
                 let keep = entry.recording.metadata.patient != patient;
                 if !keep {
                     keys.push(storage::key("recording", &entry.name));
+                    entry.status.dispose();
                 }
                 keep
             });
@@ -180,28 +182,51 @@ impl AppState {
         self.persist(move |storage| async move { storage.delete(&keys).await });
     }
 
-    fn add_bytes(self, name: String, bytes: Vec<u8>, store: bool) {
+    /// A file the user picked or dropped: read, and kept in storage if it is usable.
+    fn add_picked(self, name: String, bytes: Vec<u8>) {
         match files::kind_of(&name) {
             None => self.problem(
                 &name,
                 "not a recording or model: expected .hsrec, .xdf, .csv or .onnx".to_owned(),
             ),
-            Some(FileKind::Model) => self.set_model(name, bytes, store),
-            Some(FileKind::Recording) => self.add_recording(name, bytes, store),
+            Some(FileKind::Model) => self.load_model(name, bytes, Self::store_model),
+            Some(FileKind::Recording) => {
+                if let Some(entry) = self.add_recording(name, bytes) {
+                    self.store_recording(&entry);
+                }
+            }
         }
     }
 
-    fn add_recording(self, name: String, bytes: Vec<u8>, store: bool) {
+    /// A file restored from storage: read again, not stored again.
+    fn add_stored(self, name: String, bytes: Vec<u8>) {
+        match files::kind_of(&name) {
+            Some(FileKind::Model) => self.load_model(name, bytes, |_, _, _| {}),
+            Some(FileKind::Recording) => {
+                self.add_recording(name, bytes);
+            }
+            None => self.problem(&name, "a stored file of an unknown kind".to_owned()),
+        }
+    }
+
+    /// Reads a recording and adds it; `None` (with the problem shown) when it cannot be read.
+    fn add_recording(self, name: String, bytes: Vec<u8>) -> Option<Entry> {
         match read_named(&name, bytes.as_slice()) {
             Ok(imported) if imported.recording.streams.values().all(|s| s.is_empty()) => {
                 self.problem(&name, "the file holds no samples".to_owned());
+                None
             }
-            Ok(imported) => self.add_imported(name, bytes, imported, store),
-            Err(error) => self.problem(&name, error.to_string()),
+            Ok(imported) => Some(self.add_imported(name, bytes, imported)),
+            Err(error) => {
+                self.problem(&name, error.to_string());
+                None
+            }
         }
     }
 
-    fn add_imported(self, name: String, bytes: Vec<u8>, imported: Imported, store: bool) {
+    /// Adds a read recording (replacing one of the same name), selects it if nothing is, and
+    /// runs the model over it when one is loaded.
+    fn add_imported(self, name: String, bytes: Vec<u8>, imported: Imported) -> Entry {
         mark("handscope:loaded");
         if let Some(first) = imported.warnings.first() {
             // A torn or damaged file loads in part: say so next to the files that failed.
@@ -213,35 +238,49 @@ impl AppState {
                 ),
             );
         }
-        let patient = imported.recording.metadata.patient.clone();
         let entry = Entry {
+            id: library::next_id(),
             name: name.clone(),
             bytes: Rc::new(bytes),
             recording: Rc::new(imported.recording),
             warnings: imported.warnings.iter().map(ToString::to_string).collect(),
-            status: Status::Waiting,
+            status: RwSignal::new_local(Status::Waiting),
         };
-        if store {
-            let file = StoredFile {
-                kind: "recording".to_owned(),
-                name: name.clone(),
-                patient,
-                bytes: entry.bytes.to_vec(),
-            };
-            self.persist(move |storage| async move { storage.put(&file).await });
-        }
-        let bytes = Rc::clone(&entry.bytes);
+        let added = entry.clone();
         self.entries
             .update(|entries| library::upsert(entries, entry));
         if self.selected.get_untracked().is_none() {
             self.selected.set(Some(name.clone()));
         }
         if self.model.with_untracked(Option::is_some) {
-            self.estimate(name, &bytes);
+            self.estimate(name, &added.bytes);
         }
+        added
     }
 
-    fn set_model(self, name: String, bytes: Vec<u8>, store: bool) {
+    fn store_recording(self, entry: &Entry) {
+        let file = StoredFile {
+            kind: "recording".to_owned(),
+            name: entry.name.clone(),
+            patient: entry.recording.metadata.patient.clone(),
+            bytes: entry.bytes.to_vec(),
+        };
+        self.persist(move |storage| async move { storage.put(&file).await });
+    }
+
+    fn store_model(self, name: &str, bytes: &[u8]) {
+        let file = StoredFile {
+            kind: "model".to_owned(),
+            name: name.to_owned(),
+            patient: String::new(),
+            bytes: bytes.to_vec(),
+        };
+        self.persist(move |storage| async move { storage.put(&file).await });
+    }
+
+    /// Loads a model in the worker; once it has loaded, `loaded` gets its name and bytes (to keep
+    /// it) and every recording is run through it.
+    fn load_model(self, name: String, bytes: Vec<u8>, loaded: fn(AppState, &str, &[u8])) {
         let Some(worker) = self.worker.get_value() else {
             return;
         };
@@ -249,15 +288,7 @@ impl AppState {
         let kept = Rc::clone(&bytes);
         worker.load_model(&bytes, move |reply| match reply {
             Reply::Model(summary) => {
-                if store {
-                    let file = StoredFile {
-                        kind: "model".to_owned(),
-                        name: name.clone(),
-                        patient: String::new(),
-                        bytes: kept.to_vec(),
-                    };
-                    self.persist(move |storage| async move { storage.put(&file).await });
-                }
+                loaded(self, &name, &kept);
                 self.model.set(Some(LoadedModel {
                     name: name.clone(),
                     summary,
@@ -296,17 +327,23 @@ impl AppState {
         });
     }
 
+    /// Sets one recording's status: its row re-renders, the list does not.
     fn set_status(self, name: &str, status: Status) {
-        self.entries.update(|entries| {
-            if let Some(entry) = entries.iter_mut().find(|entry| entry.name == name) {
-                entry.status = status;
-            }
+        let signal = self.entries.with_untracked(|entries| {
+            entries
+                .iter()
+                .find(|entry| entry.name == name)
+                .map(|entry| entry.status)
         });
+        if let Some(signal) = signal {
+            signal.try_set(status);
+        }
     }
 
     fn problem(self, name: &str, message: String) {
         self.problems.update(|problems| {
             problems.push(FileProblem {
+                id: library::next_id(),
                 name: name.to_owned(),
                 message,
             });
@@ -316,18 +353,18 @@ impl AppState {
     async fn restore(self) {
         let storage = match Storage::open().await {
             Ok(storage) => storage,
-            Err(message) => {
+            Err(error) => {
                 self.storage_note
-                    .set(Some(format!("{message}: files are kept in memory only")));
+                    .set(Some(format!("{error}: files are kept in memory only")));
                 return;
             }
         };
         self.storage.set_value(Some(storage.clone()));
         let stored = match storage.all().await {
             Ok(stored) => stored,
-            Err(message) => {
+            Err(error) => {
                 self.storage_note
-                    .set(Some(format!("{message}: files are kept in memory only")));
+                    .set(Some(format!("{error}: files are kept in memory only")));
                 return;
             }
         };
@@ -335,22 +372,22 @@ impl AppState {
         let (models, recordings): (Vec<_>, Vec<_>) =
             stored.into_iter().partition(|file| file.kind == "model");
         for file in models.into_iter().chain(recordings) {
-            self.add_bytes(file.name, file.bytes, false);
+            self.add_stored(file.name, file.bytes);
         }
     }
 
     /// Runs a storage write; a failure is shown once, and the page keeps working in memory.
     fn persist<F>(self, write: impl FnOnce(Storage) -> F + 'static)
     where
-        F: Future<Output = Result<(), String>> + 'static,
+        F: Future<Output = Result<(), StorageError>> + 'static,
     {
         let Some(storage) = self.storage.get_value() else {
             return;
         };
         spawn_local(async move {
-            if let Err(message) = write(storage).await {
+            if let Err(error) = write(storage).await {
                 self.storage_note
-                    .set(Some(format!("{message}: files are kept in memory only")));
+                    .set(Some(format!("{error}: files are kept in memory only")));
             }
         });
     }

@@ -9,6 +9,9 @@
 
 use std::fmt::Write as _;
 
+use crate::recording::Recording;
+use crate::stream::StreamKind;
+
 /// How figures are taken from frames.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ProgressConfig {
@@ -117,6 +120,101 @@ pub fn session_progress(frames: &SessionFrames<'_>, config: &ProgressConfig) -> 
 /// Sorts sessions by date, then by session identifier.
 pub fn in_date_order(sessions: &mut [SessionProgress]) {
     sessions.sort_by(|a, b| (&a.date, &a.session).cmp(&(&b.date, &b.session)));
+}
+
+/// The figures of `recording` (from the file `name`) given a model's estimates over it: frame
+/// `times` and `[y_o, y_c]` per frame. The session is the recording's, or the file's name when the
+/// recording names none; the tracker's opening, where present, gives the true range of motion.
+pub fn estimated_session(
+    name: &str,
+    recording: &Recording,
+    times: &[f64],
+    values: &[[f32; 2]],
+    config: &ProgressConfig,
+) -> SessionProgress {
+    let metadata = &recording.metadata;
+    let opening: Vec<f32> = values.iter().map(|v| v[0]).collect();
+    let compliance: Vec<f32> = values.iter().map(|v| v[1]).collect();
+    let truth: Option<Vec<f32>> = recording
+        .stream(StreamKind::Tracker)
+        .filter(|s| !s.is_empty())
+        .map(|s| s.channel(0).collect());
+    let frame_secs = match times {
+        [first, second, ..] => second - first,
+        _ => 0.0,
+    };
+    let session = if metadata.session.is_empty() {
+        name
+    } else {
+        metadata.session.as_str()
+    };
+    session_progress(
+        &SessionFrames {
+            session,
+            date: &metadata.date,
+            frame_secs,
+            opening: &opening,
+            true_opening: truth.as_deref(),
+            compliance: &compliance,
+        },
+        config,
+    )
+}
+
+/// Keeps the sessions dated from `from` to `to` (inclusive, `YYYY-MM-DD`; an empty bound is
+/// open) and puts them in date order.
+pub fn between_dates(
+    mut sessions: Vec<SessionProgress>,
+    from: &str,
+    to: &str,
+) -> Vec<SessionProgress> {
+    sessions.retain(|s| {
+        (from.is_empty() || s.date.as_str() >= from) && (to.is_empty() || s.date.as_str() <= to)
+    });
+    in_date_order(&mut sessions);
+    sessions
+}
+
+/// A session's figures as the report's table shows them, every number formatted.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SessionRow {
+    /// Cycles counted.
+    pub cycles: usize,
+    /// Mean range of motion per cycle (rad, two decimals), or "—".
+    pub mean_rom: String,
+    /// Narrowest to widest cycle, `low–high`, or "—".
+    pub rom_spread: String,
+    /// Every cycle's range, space-separated (the cell's hover text).
+    pub rom_per_cycle: String,
+    /// Mean true range of motion, or "—".
+    pub mean_true_rom: String,
+    /// Shares of time stiff, neutral and compliant, as whole percentages.
+    pub shares: [String; 3],
+}
+
+impl SessionProgress {
+    /// The session as a row of the report's table.
+    pub fn row(&self) -> SessionRow {
+        let mean = |v: Option<f64>| v.map_or("—".to_owned(), |v| format!("{v:.2}"));
+        let low = self.rom_rad.iter().copied().reduce(f64::min);
+        let high = self.rom_rad.iter().copied().reduce(f64::max);
+        SessionRow {
+            cycles: self.rom_rad.len(),
+            mean_rom: mean(self.mean_rom_rad()),
+            rom_spread: match (low, high) {
+                (Some(low), Some(high)) => format!("{low:.2}–{high:.2}"),
+                _ => "—".to_owned(),
+            },
+            rom_per_cycle: self
+                .rom_rad
+                .iter()
+                .map(|r| format!("{r:.2}"))
+                .collect::<Vec<_>>()
+                .join(" "),
+            mean_true_rom: mean(self.mean_true_rom_rad()),
+            shares: self.shares().map(|x| format!("{:.0} %", 100.0 * x)),
+        }
+    }
 }
 
 /// The per-session figures as CSV, one row per session in the order given:
@@ -237,6 +335,85 @@ fn mean(values: &[f64]) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn session(date: &str, name: &str, rom_rad: Vec<f64>) -> SessionProgress {
+        SessionProgress {
+            session: name.to_owned(),
+            date: date.to_owned(),
+            rom_rad,
+            true_rom_rad: None,
+            stiff_secs: 1.0,
+            neutral_secs: 2.0,
+            compliant_secs: 1.0,
+        }
+    }
+
+    #[test]
+    fn between_dates_keeps_the_bounds_and_sorts() {
+        let all = vec![
+            session("2026-03-02", "b", vec![]),
+            session("2026-03-01", "a", vec![]),
+            session("2026-04-01", "c", vec![]),
+        ];
+        let names = |sessions: Vec<SessionProgress>| {
+            sessions.into_iter().map(|s| s.session).collect::<Vec<_>>()
+        };
+        assert_eq!(names(between_dates(all.clone(), "", "")), ["a", "b", "c"]);
+        assert_eq!(
+            names(between_dates(all.clone(), "2026-03-02", "")),
+            ["b", "c"]
+        );
+        assert_eq!(
+            names(between_dates(all, "2026-03-01", "2026-03-02")),
+            ["a", "b"]
+        );
+    }
+
+    #[test]
+    fn a_row_formats_every_figure() {
+        let row = session("2026-03-01", "a", vec![1.2, 0.8, 1.0]).row();
+        assert_eq!(row.cycles, 3);
+        assert_eq!(row.mean_rom, "1.00");
+        assert_eq!(row.rom_spread, "0.80–1.20");
+        assert_eq!(row.rom_per_cycle, "1.20 0.80 1.00");
+        assert_eq!(row.mean_true_rom, "—");
+        assert_eq!(row.shares, ["25 %", "50 %", "25 %"].map(String::from));
+        let empty = session("2026-03-01", "a", vec![]).row();
+        assert_eq!(
+            (empty.mean_rom.as_str(), empty.rom_spread.as_str()),
+            ("—", "—")
+        );
+    }
+
+    #[test]
+    fn an_estimated_session_takes_its_name_and_frame_rate() {
+        let mut recording = Recording::default();
+        recording.metadata.date = "2026-03-01".to_owned();
+        let times = [0.0, 0.02, 0.04, 0.06];
+        let values = [[0.0, 1.0], [1.0, 0.0], [1.4, 0.0], [0.0, -1.0]];
+        let s = estimated_session(
+            "a.hsrec",
+            &recording,
+            &times,
+            &values,
+            &ProgressConfig::default(),
+        );
+        assert_eq!(
+            (s.session.as_str(), s.date.as_str()),
+            ("a.hsrec", "2026-03-01")
+        );
+        assert_eq!(s.true_rom_rad, None);
+        assert!((s.stiff_secs + s.neutral_secs + s.compliant_secs - 0.08).abs() < 1e-9);
+        recording.metadata.session = "day 1".to_owned();
+        let s = estimated_session(
+            "a.hsrec",
+            &recording,
+            &times,
+            &values,
+            &ProgressConfig::default(),
+        );
+        assert_eq!(s.session, "day 1");
+    }
 
     #[test]
     fn a_cycle_runs_open_closed_open_and_noise_makes_none() {

@@ -7,6 +7,28 @@ use handscope_domain::format::native::write_recording;
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen_futures::JsFuture;
 
+/// Why a file's bytes could not be had.
+#[derive(Clone, Debug, thiserror::Error)]
+pub enum FileError {
+    /// The browser could not read a picked or dropped file.
+    #[error(
+        "the browser could not read it ({0}); a folder is opened with \u{201c}choose a folder\u{201d}, \
+         or by dropping the files inside it"
+    )]
+    Unreadable(String),
+    /// A file bundled with the app could not be fetched from its origin.
+    #[error("fetching {path} failed: {detail}")]
+    FetchFailed {
+        /// The file's path on the origin.
+        path: String,
+        /// The browser's message, or the status it answered.
+        detail: String,
+    },
+    /// A folder's recording could not be kept in the project's format.
+    #[error("could not keep the recording: {0}")]
+    NotKept(String),
+}
+
 /// What a file is, from its name.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum FileKind {
@@ -32,10 +54,10 @@ pub fn kind_of(name: &str) -> Option<FileKind> {
 /// was read in the project's format: the bytes the worker runs the model over and storage keeps.
 ///
 /// Errors when the recording cannot be encoded (it holds more than the format allows).
-pub fn read_folder(files: &[(DirFile, Vec<u8>)]) -> Result<(CsvDir, Vec<u8>), String> {
+pub fn read_folder(files: &[(DirFile, Vec<u8>)]) -> Result<(CsvDir, Vec<u8>), FileError> {
     let dir = read_csv_dir(files.iter().map(|(file, bytes)| (*file, bytes.as_slice())));
     let bytes = write_recording(&dir.imported.recording, Vec::new())
-        .map_err(|error| format!("could not keep the recording: {error}"))?;
+        .map_err(|error| FileError::NotKept(error.to_string()))?;
     Ok((dir, bytes))
 }
 
@@ -63,34 +85,35 @@ pub fn files_of(list: Option<web_sys::FileList>) -> Vec<web_sys::File> {
 ///
 /// Errors with the browser's message when the file cannot be read (it went away, or access was
 /// denied).
-pub async fn bytes_of(file: &web_sys::File) -> Result<Vec<u8>, String> {
-    let buffer = JsFuture::from(file.array_buffer()).await.map_err(|error| {
-        format!(
-            "the browser could not read it ({error:?}); a folder is opened with \
-                 \u{201c}choose a folder\u{201d}, or by dropping the files inside it"
-        )
-    })?;
+pub async fn bytes_of(file: &web_sys::File) -> Result<Vec<u8>, FileError> {
+    let buffer = JsFuture::from(file.array_buffer())
+        .await
+        .map_err(|error| FileError::Unreadable(format!("{error:?}")))?;
     Ok(js_sys::Uint8Array::new(&buffer).to_vec())
 }
 
 /// Fetches a file bundled with the app, such as the demo model, from the app's own origin.
 ///
 /// Errors when the request fails or answers with an error status.
-pub async fn fetch_bundled(path: &str) -> Result<Vec<u8>, String> {
-    let window = web_sys::window().ok_or("no window")?;
+pub async fn fetch_bundled(path: &str) -> Result<Vec<u8>, FileError> {
+    let failed = |detail: String| FileError::FetchFailed {
+        path: path.to_owned(),
+        detail,
+    };
+    let window = web_sys::window().ok_or_else(|| failed("no window".to_owned()))?;
     let response = JsFuture::from(window.fetch_with_str(path))
         .await
-        .map_err(|error| format!("fetching {path} failed: {error:?}"))?;
+        .map_err(|error| failed(format!("{error:?}")))?;
     let response: web_sys::Response = response.unchecked_into();
     if !response.ok() {
-        return Err(format!("fetching {path} answered {}", response.status()));
+        return Err(failed(format!("the server answered {}", response.status())));
     }
     let buffer = response
         .array_buffer()
-        .map_err(|error| format!("reading {path} failed: {error:?}"))?;
+        .map_err(|error| failed(format!("{error:?}")))?;
     let buffer = JsFuture::from(buffer)
         .await
-        .map_err(|error| format!("reading {path} failed: {error:?}"))?;
+        .map_err(|error| failed(format!("{error:?}")))?;
     Ok(js_sys::Uint8Array::new(&buffer).to_vec())
 }
 

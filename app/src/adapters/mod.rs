@@ -4,6 +4,7 @@
 //! `pages/progress.rs` (printing), `components/loader.rs` (the file and folder inputs) and
 //! `components/review_chart.rs` (its canvas, keys and animation frames).
 
+pub mod animation;
 pub mod files;
 pub mod storage;
 pub mod worker;

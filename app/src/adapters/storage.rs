@@ -47,6 +47,26 @@ pub fn key(kind: &str, name: &str) -> String {
 }
 
 /// The page's database.
+/// Why IndexedDB could not be used; the page keeps its files in memory then.
+#[derive(Clone, Debug, thiserror::Error)]
+pub enum StorageError {
+    /// The browser has no IndexedDB or refuses it (private windows, blocked storage).
+    #[error("IndexedDB is unavailable: {0}")]
+    Unavailable(String),
+    /// The database could not be opened.
+    #[error("IndexedDB could not be opened: {0}")]
+    NotOpened(String),
+    /// The disk quota is used up (`QuotaExceededError`).
+    #[error("IndexedDB is full (QuotaExceededError: {0})")]
+    Full(String),
+    /// A write failed for another reason.
+    #[error("writing to IndexedDB failed: {0}")]
+    WriteFailed(String),
+    /// Reading the stored files failed.
+    #[error("reading the stored files failed: {0}")]
+    ReadFailed(String),
+}
+
 #[derive(Clone, Debug)]
 pub struct Storage {
     db: std::rc::Rc<Database>,
@@ -56,12 +76,10 @@ impl Storage {
     /// Opens (and on first use creates) the database.
     ///
     /// Errors when the browser has no IndexedDB or refuses it (private windows, blocked storage).
-    pub async fn open() -> Result<Storage, String> {
-        let factory =
-            Factory::new().map_err(|error| format!("IndexedDB is unavailable: {error}"))?;
-        let mut request = factory
-            .open(DB_NAME, Some(1))
-            .map_err(|error| format!("IndexedDB is unavailable: {error}"))?;
+    pub async fn open() -> Result<Storage, StorageError> {
+        let unavailable = |error: idb::Error| StorageError::Unavailable(error.to_string());
+        let factory = Factory::new().map_err(unavailable)?;
+        let mut request = factory.open(DB_NAME, Some(1)).map_err(unavailable)?;
         request.on_upgrade_needed(|event| {
             if let Ok(db) = event.database() {
                 db.create_object_store(STORE, idb::ObjectStoreParams::new())
@@ -70,7 +88,7 @@ impl Storage {
         });
         let db = request
             .await
-            .map_err(|error| format!("IndexedDB could not be opened: {error}"))?;
+            .map_err(|error| StorageError::NotOpened(error.to_string()))?;
         Ok(Storage {
             db: std::rc::Rc::new(db),
         })
@@ -79,7 +97,7 @@ impl Storage {
     /// Stores `file`, replacing one under the same key.
     ///
     /// Errors when the write fails, for example when the disk quota is used up.
-    pub async fn put(&self, file: &StoredFile) -> Result<(), String> {
+    pub async fn put(&self, file: &StoredFile) -> Result<(), StorageError> {
         let value = js_sys::Object::new();
         let set = |k: &str, v: &JsValue| js_sys::Reflect::set(&value, &k.into(), v);
         set("kind", &file.kind.as_str().into())
@@ -91,7 +109,9 @@ impl Storage {
                     &js_sys::Uint8Array::from(file.bytes.as_slice()).into(),
                 )
             })
-            .map_err(|_| "could not build the stored value".to_owned())?;
+            .map_err(|_| {
+                StorageError::WriteFailed("could not build the stored value".to_owned())
+            })?;
         self.write(|store| {
             store
                 .put(&value, Some(&JsValue::from_str(&file.key())))
@@ -103,7 +123,7 @@ impl Storage {
     /// Deletes the files under `keys`, in one transaction.
     ///
     /// Errors when the transaction fails.
-    pub async fn delete(&self, keys: &[String]) -> Result<(), String> {
+    pub async fn delete(&self, keys: &[String]) -> Result<(), StorageError> {
         self.write(|store| {
             for key in keys {
                 store.delete(JsValue::from_str(key))?;
@@ -116,8 +136,8 @@ impl Storage {
     /// Every stored file, in key order.
     ///
     /// Errors when the read fails.
-    pub async fn all(&self) -> Result<Vec<StoredFile>, String> {
-        let fail = |error: idb::Error| format!("reading the stored files failed: {error}");
+    pub async fn all(&self) -> Result<Vec<StoredFile>, StorageError> {
+        let fail = |error: idb::Error| StorageError::ReadFailed(error.to_string());
         let transaction = self
             .db
             .transaction(&[STORE], TransactionMode::ReadOnly)
@@ -138,7 +158,7 @@ impl Storage {
     async fn write(
         &self,
         ops: impl FnOnce(&ObjectStore) -> Result<(), idb::Error>,
-    ) -> Result<(), String> {
+    ) -> Result<(), StorageError> {
         let transaction = self
             .db
             .transaction(&[STORE], TransactionMode::ReadWrite)
@@ -164,14 +184,14 @@ impl Storage {
             Ok(_) => Ok(()),
             Err(_) => Err(match raw.error() {
                 Some(exception) => describe(&exception.name(), &exception.message()),
-                None => "writing to IndexedDB failed: the transaction was aborted".to_owned(),
+                None => StorageError::WriteFailed("the transaction was aborted".to_owned()),
             }),
         }
     }
 }
 
 /// What went wrong with a write, in the page's words.
-fn write_failed(error: &idb::Error) -> String {
+fn write_failed(error: &idb::Error) -> StorageError {
     let value = match error {
         idb::Error::DomException(exception) => Some(JsValue::from(exception)),
         idb::Error::AddFailed(value)
@@ -183,16 +203,16 @@ fn write_failed(error: &idb::Error) -> String {
     };
     match value.and_then(|value| value.dyn_into::<web_sys::DomException>().ok()) {
         Some(exception) => describe(&exception.name(), &exception.message()),
-        None => format!("writing to IndexedDB failed: {error}"),
+        None => StorageError::WriteFailed(error.to_string()),
     }
 }
 
 /// A browser exception from a write: a used-up quota is named as a full IndexedDB.
-fn describe(name: &str, message: &str) -> String {
+fn describe(name: &str, message: &str) -> StorageError {
     if name == "QuotaExceededError" {
-        format!("IndexedDB is full (QuotaExceededError: {message})")
+        StorageError::Full(message.to_owned())
     } else {
-        format!("writing to IndexedDB failed: {name}: {message}")
+        StorageError::WriteFailed(format!("{name}: {message}"))
     }
 }
 

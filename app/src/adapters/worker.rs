@@ -59,7 +59,7 @@ impl ModelWorker {
     /// Starts `worker.js` from the app's origin as a module worker.
     ///
     /// Errors with the browser's message if workers are unavailable.
-    pub fn start() -> Result<ModelWorker, String> {
+    pub fn start() -> Result<ModelWorker, WorkerError> {
         let worker = spawn()?;
         let inner = Rc::new_cyclic(|weak: &std::rc::Weak<Inner>| {
             let weak = weak.clone();
@@ -110,11 +110,16 @@ impl ModelWorker {
     }
 }
 
-fn spawn() -> Result<web_sys::Worker, String> {
+/// Why the model worker could not start: the browser refused the module worker.
+#[derive(Clone, Debug, thiserror::Error)]
+#[error("the model worker did not start: {0}")]
+pub struct WorkerError(String);
+
+fn spawn() -> Result<web_sys::Worker, WorkerError> {
     let options = web_sys::WorkerOptions::new();
     options.set_type(web_sys::WorkerType::Module);
     web_sys::Worker::new_with_options("./worker.js", &options)
-        .map_err(|error| format!("the model worker did not start: {error:?}"))
+        .map_err(|error| WorkerError(format!("{error:?}")))
 }
 
 impl Inner {
@@ -156,8 +161,8 @@ impl Inner {
         }
         let worker = match spawn() {
             Ok(worker) => worker,
-            Err(message) => {
-                *self.dead.borrow_mut() = Some(message);
+            Err(error) => {
+                *self.dead.borrow_mut() = Some(error.to_string());
                 return;
             }
         };

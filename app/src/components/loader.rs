@@ -66,9 +66,9 @@ pub fn FileLoader() -> impl IntoView {
         <Show when=move || state.problems.with(|p| !p.is_empty())>
             <ul class="problems" role="alert">
                 <For
-                    each=move || state.problems.get().into_iter().enumerate()
-                    key=|(idx, _)| *idx
-                    let((_, problem))
+                    each=move || state.problems.get()
+                    key=|problem| problem.id
+                    let(problem)
                 >
                     <li class="problem" data-file=problem.name.clone()>
                         <strong>{problem.name.clone()}</strong>

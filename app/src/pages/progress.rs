@@ -2,8 +2,7 @@
 //! per-session figures.
 
 use handscope_domain::chart;
-use handscope_domain::progress::{self, ProgressConfig, SessionFrames, SessionProgress};
-use handscope_domain::stream::StreamKind;
+use handscope_domain::progress::{self, ProgressConfig, SessionProgress};
 use leptos::html::Canvas;
 use leptos::prelude::*;
 use plotters::prelude::IntoDrawingArea as _;
@@ -27,7 +26,7 @@ pub fn ProgressPage() -> impl IntoView {
             state.entries.with(|entries| {
                 entries
                     .iter()
-                    .find(|e| matches!(e.status, Status::Done(_)))
+                    .find(|e| e.status.with(|s| s.estimated().is_some()))
                     .map(|e| e.recording.metadata.patient.clone())
             })
         })
@@ -36,17 +35,14 @@ pub fn ProgressPage() -> impl IntoView {
         let Some(patient) = chosen() else {
             return Vec::new();
         };
-        let (from, to) = (from.get(), to.get());
-        state.entries.with(|entries| {
-            let mut sessions: Vec<SessionProgress> = entries
+        let sessions: Vec<SessionProgress> = state.entries.with(|entries| {
+            entries
                 .iter()
                 .filter(|entry| entry.recording.metadata.patient == patient)
                 .filter_map(session_of)
-                .filter(|s| (from.is_empty() || s.date >= from) && (to.is_empty() || s.date <= to))
-                .collect();
-            progress::in_date_order(&mut sessions);
-            sessions
-        })
+                .collect()
+        });
+        progress::between_dates(sessions, &from.get(), &to.get())
     });
     let canvas = NodeRef::<Canvas>::new();
     Effect::new(move |_| {
@@ -74,26 +70,17 @@ pub fn ProgressPage() -> impl IntoView {
             .get()
             .into_iter()
             .map(|s| {
-                let mean = |v: Option<f64>| v.map_or("—".to_owned(), |v| format!("{v:.2}"));
-                let [stiff, neutral, compliant] = s.shares().map(|x| format!("{:.0} %", 100.0 * x));
                 // Every cycle's range on hover, the narrowest and widest in the table.
-                let cycles: Vec<String> = s.rom_rad.iter().map(|r| format!("{r:.2}")).collect();
-                let cycles = cycles.join(" ");
-                let spread = match (
-                    s.rom_rad.iter().copied().reduce(f64::min),
-                    s.rom_rad.iter().copied().reduce(f64::max),
-                ) {
-                    (Some(low), Some(high)) => format!("{low:.2}–{high:.2}"),
-                    _ => "—".to_owned(),
-                };
+                let row = s.row();
+                let [stiff, neutral, compliant] = row.shares;
                 view! {
                     <tr class="session" data-session=s.session.clone()>
                         <td>{s.date.clone()}</td>
                         <td>{s.session.clone()}</td>
-                        <td>{s.rom_rad.len()}</td>
-                        <td title=cycles>{mean(s.mean_rom_rad())}</td>
-                        <td>{spread}</td>
-                        <td>{mean(s.mean_true_rom_rad())}</td>
+                        <td>{row.cycles}</td>
+                        <td title=row.rom_per_cycle>{row.mean_rom}</td>
+                        <td>{row.rom_spread}</td>
+                        <td>{row.mean_true_rom}</td>
                         <td>{stiff}</td>
                         <td>{neutral}</td>
                         <td>{compliant}</td>
@@ -159,35 +146,12 @@ pub fn ProgressPage() -> impl IntoView {
 
 /// The figures of an estimated recording; `None` while it has no estimates.
 fn session_of(entry: &Entry) -> Option<SessionProgress> {
-    let Status::Done(estimated) = &entry.status else {
-        return None;
-    };
-    let metadata = &entry.recording.metadata;
-    let opening: Vec<f32> = estimated.values.iter().map(|v| v[0]).collect();
-    let compliance: Vec<f32> = estimated.values.iter().map(|v| v[1]).collect();
-    let truth: Option<Vec<f32>> = entry
-        .recording
-        .stream(StreamKind::Tracker)
-        .filter(|s| !s.is_empty())
-        .map(|s| s.channel(0).collect());
-    let frame_secs = match estimated.times.as_slice() {
-        [first, second, ..] => second - first,
-        _ => 0.0,
-    };
-    let session = if metadata.session.is_empty() {
-        entry.name.as_str()
-    } else {
-        metadata.session.as_str()
-    };
-    Some(progress::session_progress(
-        &SessionFrames {
-            session,
-            date: &metadata.date,
-            frame_secs,
-            opening: &opening,
-            true_opening: truth.as_deref(),
-            compliance: &compliance,
-        },
+    let estimated = entry.status.with(Status::estimated)?;
+    Some(progress::estimated_session(
+        &entry.name,
+        &entry.recording,
+        &estimated.times,
+        &estimated.values,
         &ProgressConfig::default(),
     ))
 }

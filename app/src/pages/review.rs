@@ -9,37 +9,26 @@ use crate::components::loader::FileLoader;
 use crate::components::recordings::RecordingList;
 use crate::components::review_chart::ReviewChart;
 use crate::components::scores::ScoresTable;
-use crate::library::{Entry, Status};
+use crate::library::Status;
 use crate::state::AppState;
-
-/// What decides whether the chart must be built again: the selected file's name, its recording
-/// and its estimates (by address), so progress updates of other files leave the chart alone.
-fn shown_key(entry: &Entry) -> (String, usize, Option<usize>) {
-    let estimates = match &entry.status {
-        Status::Done(estimated) => Some(Rc::as_ptr(estimated) as usize),
-        _ => None,
-    };
-    (
-        entry.name.clone(),
-        Rc::as_ptr(&entry.recording) as usize,
-        estimates,
-    )
-}
 
 /// Reviewing uploaded session logs; recordings never leave the browser.
 #[component]
 pub fn ReviewPage() -> impl IntoView {
     let state = expect_context::<AppState>();
+    // The chart is built again when another recording is shown, or the shown one's status
+    // changes class (its estimates arrive, or a new model starts): not on every progress message.
     let shown = Memo::new(move |_| {
         let name = state.selected.get()?;
-        state
-            .entries
-            .with(|entries| entries.iter().find(|e| e.name == name).map(shown_key))
+        state.entries.with(|entries| {
+            let entry = entries.iter().find(|e| e.name == name)?;
+            Some((entry.id, entry.status.with(Status::class)))
+        })
     });
-    let entry = move |name: &str| {
+    let entry = move |id: u64| {
         state
             .entries
-            .with_untracked(|entries| entries.iter().find(|e| e.name == name).cloned())
+            .with_untracked(|entries| entries.iter().find(|e| e.id == id).cloned())
     };
     view! {
         <section class="page">
@@ -53,12 +42,9 @@ pub fn ReviewPage() -> impl IntoView {
             {move || {
                 shown
                     .get()
-                    .and_then(|(name, _, _)| entry(&name))
+                    .and_then(|(id, _)| entry(id))
                     .map(|entry| {
-                        let estimated = match &entry.status {
-                            Status::Done(estimated) => Some(Rc::clone(estimated)),
-                            _ => None,
-                        };
+                        let estimated = entry.status.with_untracked(Status::estimated);
                         let scores = estimated.clone().map(|estimated| {
                             view! { <ScoresTable segments=entry.recording.segments.clone() estimated /> }
                         });

@@ -19,4 +19,4 @@ pub use hand_state::{HandStateView, Trace, TraceRole, draw_hand_state};
 pub use progress::draw_progress;
 pub use recording::{RecordingView, draw_recording};
 pub use review::{EstimateSeries, Reading, ReviewLayout, ReviewView, draw_review, read_out};
-pub use viewport::{MIN_WINDOW_SECS, Playback, Viewport, format_clock};
+pub use viewport::{Drag, MIN_WINDOW_SECS, Playback, Viewport, format_clock};

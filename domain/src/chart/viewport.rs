@@ -55,11 +55,47 @@ impl Viewport {
         }
     }
 
+    /// The time in the middle of the window.
+    pub fn centre(&self) -> f64 {
+        0.5 * (self.window_secs.start + self.window_secs.end)
+    }
+
+    /// The whole span in view again.
+    pub fn reset(&mut self) {
+        self.window_secs = self.span_secs.clone();
+    }
+
     fn place(&mut self, start: f64, width: f64) {
         let start = start
             .min(self.span_secs.end - width)
             .max(self.span_secs.start);
         self.window_secs = start..(start + width).min(self.span_secs.end);
+    }
+}
+
+/// A drag that pans a chart: the pointer's pixel column and the window's start when it began.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Drag {
+    start_x_px: f64,
+    start_window_secs: f64,
+}
+
+impl Drag {
+    /// A drag starting at pixel column `x_px` over `viewport`.
+    pub fn start(x_px: f64, viewport: &Viewport) -> Drag {
+        Drag {
+            start_x_px: x_px,
+            start_window_secs: viewport.window_secs.start,
+        }
+    }
+
+    /// Pans `viewport` for the pointer now at `x_px`, the window being `plot_width_px` pixels
+    /// wide: the time under the pointer when the drag began stays under it (dragging right
+    /// shows earlier times).
+    pub fn pan_to(&self, x_px: f64, plot_width_px: f64, viewport: &mut Viewport) {
+        let secs_per_px = viewport.width_secs() / plot_width_px.max(1.0);
+        let start = self.start_window_secs - (x_px - self.start_x_px) * secs_per_px;
+        viewport.pan(start - viewport.window_secs.start);
     }
 }
 
@@ -121,6 +157,36 @@ pub fn format_clock(time_secs: f64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_drag_keeps_the_grabbed_time_under_the_pointer() {
+        let mut view = Viewport::whole(0.0..100.0);
+        view.zoom(0.1, 50.0);
+        let start = view.window_secs.start;
+        let drag = Drag::start(300.0, &view);
+        // 10 s over 500 px: 100 px to the right shows 2 s earlier.
+        drag.pan_to(400.0, 500.0, &mut view);
+        assert!(
+            (view.window_secs.start - (start - 2.0)).abs() < 1e-9,
+            "{view:?}"
+        );
+        // Measured from the drag's start, not accumulated: back at 300 px is back at the start.
+        drag.pan_to(300.0, 500.0, &mut view);
+        assert!((view.window_secs.start - start).abs() < 1e-9);
+        // Dragging far stops at the span's edge.
+        drag.pan_to(1e6, 500.0, &mut view);
+        assert_eq!(view.window_secs.start, 0.0);
+    }
+
+    #[test]
+    fn reset_shows_the_whole_span_and_centre_is_the_middle() {
+        let mut view = Viewport::whole(10.0..30.0);
+        view.zoom(0.5, 12.0);
+        assert!(view.centre() < 20.0);
+        view.reset();
+        assert_eq!(view.window_secs, 10.0..30.0);
+        assert_eq!(view.centre(), 20.0);
+    }
 
     #[test]
     fn zoom_keeps_the_anchor_in_place_and_stays_inside_the_span() {

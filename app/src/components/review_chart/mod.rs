@@ -1,0 +1,187 @@
+//! The review chart on a canvas: pan and zoom with mouse and keyboard, a cursor that reads every
+//! series, and playback at the recording's own clock.
+//!
+//! Interaction state (viewport, playhead, drag) lives in [`state::ChartState`], outside the
+//! reactive graph; every event becomes a [`ChartAction`] applied to it, then the canvas redraws
+//! (docs/design.md, Inside the app: samples do not go through signals). Playback runs on an
+//! animation-frame loop that stops when the chart goes away.
+
+mod state;
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use handscope_domain::chart::{self, Reading, format_clock};
+use handscope_domain::recording::Recording;
+use leptos::html::Canvas;
+use leptos::prelude::*;
+use plotters::prelude::IntoDrawingArea as _;
+use plotters_canvas::CanvasBackend;
+use wasm_bindgen::JsCast as _;
+
+use self::state::{ChartAction, ChartState, JUMP_SECS};
+use crate::adapters::animation::use_animation_frame;
+use crate::library::Estimated;
+use crate::state::mark_first_draw;
+
+/// Canvas size in device pixels.
+const WIDTH: u32 = 1100;
+const HEIGHT: u32 = 760;
+/// Playback speeds offered, recording seconds per second.
+const SPEEDS: [f64; 6] = [0.5, 1.0, 2.0, 4.0, 8.0, 16.0];
+
+/// The linked charts of one recording and its estimates, with their controls.
+#[component]
+pub fn ReviewChart(
+    /// The recording to show.
+    recording: Rc<Recording>,
+    /// The model's estimates over it, if they are there.
+    estimated: Option<Rc<Estimated>>,
+) -> impl IntoView {
+    let chart = Rc::new(RefCell::new(ChartState::new(recording, estimated)));
+    let canvas = NodeRef::<Canvas>::new();
+    let readings = RwSignal::new(Vec::<Reading>::new());
+    let clock = RwSignal::new(format_clock(chart.borrow().playhead_secs()));
+    let playing = RwSignal::new(false);
+    let speed = RwSignal::new(1.0);
+
+    // Draws the chart and updates the read-out; every handler and the animation loop call it.
+    let redraw = {
+        let chart = Rc::clone(&chart);
+        Rc::new(move || {
+            let Some(element) = canvas.get_untracked() else {
+                return;
+            };
+            let mut state = chart.borrow_mut();
+            draw(&element, &mut state);
+            readings.set(chart::read_out(&state.view(), state.cursor_secs()));
+            clock.set(format_clock(state.playhead_secs()));
+            playing.set(state.playing());
+        })
+    };
+    let frames = {
+        let (chart, redraw) = (Rc::clone(&chart), Rc::clone(&redraw));
+        use_animation_frame(move |now_ms| {
+            chart.borrow_mut().apply(ChartAction::Frame(now_ms));
+            redraw();
+            chart.borrow().playing()
+        })
+    };
+    let act = {
+        let chart = Rc::clone(&chart);
+        let redraw = Rc::clone(&redraw);
+        let act = move |action: ChartAction| {
+            let started = chart.borrow_mut().apply(action);
+            if started {
+                frames.start();
+            }
+            redraw();
+        };
+        StoredValue::new_local(Rc::new(act) as Rc<dyn Fn(ChartAction)>)
+    };
+    // Handlers run only while the chart is on the page, so the stored handle is alive for them.
+    let act = move |action: ChartAction| act.with_value(|act| act(action));
+    Effect::new(move |_| {
+        if canvas.get().is_some() {
+            redraw();
+        }
+    });
+
+    let on_key = move |event: leptos::ev::KeyboardEvent| {
+        if let Some(action) = ChartAction::of_key(&event.key()) {
+            act(action);
+            event.prevent_default();
+        }
+    };
+    let on_wheel = move |event: leptos::ev::WheelEvent| {
+        event.prevent_default();
+        let factor = (event.delta_y() * 0.002).exp();
+        act(ChartAction::ZoomAt {
+            factor,
+            x_px: canvas_x(&event),
+        });
+    };
+    let on_speed = move |event: leptos::ev::Event| {
+        let value: f64 = event_target_value(&event).parse().unwrap_or(1.0);
+        speed.set(value);
+        act(ChartAction::Speed(value));
+    };
+
+    view! {
+        <div class="chart-controls">
+            <button id="play" on:click=move |_| act(ChartAction::PlayPause)>
+                {move || if playing.get() { "pause" } else { "play" }}
+            </button>
+            <button id="back" on:click=move |_| act(ChartAction::Jump(-JUMP_SECS))>"− 5 s"</button>
+            <button id="forward" on:click=move |_| act(ChartAction::Jump(JUMP_SECS))>"+ 5 s"</button>
+            <label>
+                "speed "
+                <select id="speed" on:change=on_speed prop:value=move || speed.get().to_string()>
+                    {SPEEDS.map(|s| view! { <option value=s.to_string()>{format!("{s}×")}</option> })}
+                </select>
+            </label>
+            <button on:click=move |_| act(ChartAction::Zoom(0.5))>"zoom in"</button>
+            <button on:click=move |_| act(ChartAction::Zoom(2.0))>"zoom out"</button>
+            <button on:click=move |_| act(ChartAction::ShowWhole)>"whole recording"</button>
+            <span class="clock" id="clock" title="the playhead on the recording's clock">{clock}</span>
+        </div>
+        <canvas
+            node_ref=canvas
+            class="chart review-chart"
+            width=WIDTH
+            height=HEIGHT
+            tabindex="0"
+            aria-label="recording chart: arrows pan, + and − zoom, space plays"
+            on:keydown=on_key
+            on:wheel=on_wheel
+            on:mousedown=move |event| act(ChartAction::PointerDown(canvas_x(&event)))
+            on:mousemove=move |event| act(ChartAction::PointerMove(canvas_x(&event)))
+            on:mouseup=move |_| act(ChartAction::PointerUp)
+            on:mouseleave=move |_| act(ChartAction::PointerLeave)
+        ></canvas>
+        <dl class="readout" id="readout">
+            {move || {
+                readings
+                    .get()
+                    .into_iter()
+                    .map(|reading| {
+                        let value = reading.value.map_or("—".to_owned(), |v| format!("{v:.3}"));
+                        view! {
+                            <div>
+                                <dt>{reading.label}</dt>
+                                <dd>{value}</dd>
+                            </div>
+                        }
+                    })
+                    .collect_view()
+            }}
+        </dl>
+    }
+}
+
+fn draw(element: &web_sys::HtmlCanvasElement, state: &mut ChartState) {
+    let Some(backend) = CanvasBackend::with_canvas_object(element.clone()) else {
+        leptos::logging::error!("the chart's canvas has no 2D context");
+        return;
+    };
+    match chart::draw_review(&backend.into_drawing_area(), &state.view()) {
+        Ok(layout) => state.layout = Some(layout),
+        Err(error) => leptos::logging::error!("drawing the review chart failed: {error:?}"),
+    }
+    if !state.drawn && state.has_estimates() {
+        state.drawn = true;
+        mark_first_draw();
+    }
+}
+
+/// The event's x position in canvas pixels (the canvas is scaled by CSS).
+fn canvas_x(event: &web_sys::MouseEvent) -> f64 {
+    let scale = event
+        .target()
+        .and_then(|target| target.dyn_into::<web_sys::HtmlElement>().ok())
+        .map_or(1.0, |element| {
+            f64::from(WIDTH) / f64::from(element.client_width().max(1))
+        });
+    // f64 under web_sys_unstable_apis, which .cargo/config.toml sets for wasm32.
+    event.offset_x() * scale
+}

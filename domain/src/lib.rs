@@ -26,9 +26,12 @@
 pub mod chart;
 pub mod clock;
 pub mod demo;
+pub mod exo;
 pub mod features;
 pub mod format;
+pub mod live;
 pub mod metrics;
+pub mod myo;
 pub mod progress;
 pub mod recording;
 pub mod sim;

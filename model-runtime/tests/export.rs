@@ -13,26 +13,10 @@ use prost::Message as _;
 use serde_json::Value;
 use tract_onnx::pb;
 
+use crate::support::lcg::Lcg;
+
 /// Agreement asked of tract (f32) with the reference (f64) and with onnxruntime.
 const TOLERANCE: f64 = 1e-5;
-
-/// A seeded LCG (Knuth's MMIX constants): reproducible weights and frames with no new dependency.
-struct Lcg(u64);
-
-impl Lcg {
-    /// Uniform in [-1, 1).
-    fn next(&mut self) -> f32 {
-        self.0 = self
-            .0
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (self.0 >> 40) as f32 / (1u64 << 23) as f32 - 1.0
-    }
-
-    fn vec(&mut self, n: usize, scale: f32) -> Vec<f32> {
-        (0..n).map(|_| self.next() * scale).collect()
-    }
-}
 
 fn dense(rng: &mut Lcg, n_in: usize, n_out: usize) -> Dense {
     let scale = 1.0 / (n_in as f32).sqrt();

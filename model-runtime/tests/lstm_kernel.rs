@@ -65,3 +65,88 @@ fn fused_lstm_gives_tracts_numbers_in_batch() {
         }
     }
 }
+
+/// The fused operator over the shapes users train and export (1 or 2 layers, any width and
+/// hidden size, short and long recordings) and both ways of starting: from zero, and from a
+/// given state (the optional initial-state inputs), as tract tests its own operators.
+#[cfg(not(target_arch = "wasm32"))]
+mod shapes {
+    use handscope_model_runtime::{
+        Architecture, Dense, ExportInfo, HandStateModel, LstmKernel, LstmLayer, ModelMetadata,
+        export_onnx,
+    };
+    use proptest::prelude::*;
+
+    use crate::support::difference::worst_difference;
+    use crate::support::lcg::Lcg;
+
+    fn lstm(rng: &mut Lcg, n_in: usize, hidden: usize, n_layers: usize) -> Vec<u8> {
+        let scale = 1.0 / (hidden as f32).sqrt();
+        let layers = (0..n_layers)
+            .map(|idx| {
+                let n_in = if idx == 0 { n_in } else { hidden };
+                LstmLayer {
+                    n_in,
+                    hidden,
+                    w: rng.vec(4 * hidden * n_in, scale),
+                    r: rng.vec(4 * hidden * hidden, scale),
+                    bias: rng.vec(8 * hidden, scale),
+                }
+            })
+            .collect();
+        let head = Dense {
+            n_in: hidden,
+            n_out: 2,
+            weights: rng.vec(2 * hidden, scale),
+            bias: rng.vec(2, 0.5),
+        };
+        let info = ExportInfo {
+            kind: "lstm".to_owned(),
+            training_summary: "property test".to_owned(),
+        };
+        export_onnx(
+            &Architecture::Lstm { layers, head },
+            &ModelMetadata::identity(n_in, 50.0),
+            &info,
+        )
+        .unwrap()
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(24))]
+
+        #[test]
+        fn fused_lstm_matches_tracts_lowering(
+            n_in in 1usize..=12,
+            hidden in 1usize..=48,
+            n_layers in 1usize..=2,
+            n_frames in 1usize..=300,
+            from_zero in any::<bool>(),
+            seed in any::<u64>(),
+        ) {
+            let mut rng = Lcg(seed);
+            let bytes = lstm(&mut rng, n_in, hidden, n_layers);
+            let fused = HandStateModel::from_bytes_using(&bytes, None, LstmKernel::Fused).unwrap();
+            let tract = HandStateModel::from_bytes_using(&bytes, None, LstmKernel::Tract).unwrap();
+            let frames = rng.vec(n_frames * n_in, 2.0);
+            let start: Vec<Vec<f32>> = fused
+                .zero_state()
+                .values()
+                .iter()
+                .map(|zeros| if from_zero { zeros.clone() } else { rng.vec(zeros.len(), 1.0) })
+                .collect();
+            let (ours, our_state) = fused
+                .run_batch_from(&frames, &fused.state_from(&start).unwrap())
+                .unwrap();
+            let (theirs, their_state) = tract
+                .run_batch_from(&frames, &tract.state_from(&start).unwrap())
+                .unwrap();
+            let worst = worst_difference(ours.as_flattened(), theirs.as_flattened());
+            prop_assert!(worst < 1e-5, "estimates differ by up to {worst:e}");
+            for (ours, theirs) in our_state.values().iter().zip(&their_state.values()) {
+                let worst = worst_difference(ours, theirs);
+                prop_assert!(worst < 1e-5, "final state differs by up to {worst:e}");
+            }
+        }
+    }
+}

@@ -2,7 +2,8 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 . scripts/versions.sh
-export PATH="$HOME/.cargo/bin:$PATH"
+# Where `cargo install` puts the tools: $CARGO_HOME/bin.
+export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
 # Where cargo puts what it builds: target/ unless CARGO_TARGET_DIR says otherwise.
 TARGET_DIR=${CARGO_TARGET_DIR:-target}
 

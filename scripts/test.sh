@@ -26,5 +26,7 @@ step "wasm tests in headless Chromium" env CHROMEDRIVER=/usr/bin/chromedriver \
   cargo test --locked --release --target wasm32-unknown-unknown \
   -p handscope-model-runtime -p handscope-app -p handscope-app-worker --test integration --test web
 scripts/build-app.sh
-step "end-to-end tests in headless Chromium" env HANDSCOPE_CLI="$TARGET_DIR/debug/handscope" \
+# The CLI the native step built, by absolute path (the tests run in tests/).
+cli="$(cd "$TARGET_DIR" && pwd)/debug/handscope"
+step "end-to-end tests in headless Chromium" env HANDSCOPE_CLI="$cli" \
   cargo test "${native[@]}" --test e2e

@@ -8,6 +8,9 @@ mod util;
 /// The app shell: loading, navigation, the landing chart, staying on its own origin.
 mod shell;
 
+/// The Live page's armband over Chromium's Bluetooth emulation.
+mod live;
+
 /// The Review and Progress pages: loading, inference in the worker, scores, playback, the
 /// report, reloading and deletion.
 mod review;

@@ -6,6 +6,7 @@
 mod adapters;
 mod components;
 mod library;
+mod live;
 mod pages;
 mod route;
 mod state;
@@ -18,6 +19,7 @@ pub use route::Page;
 #[component]
 pub fn App() -> impl IntoView {
     provide_context(state::AppState::new());
+    provide_context(live::LiveState::new());
     let (page, set_page) = signal(route::current_page());
     let listener = window_event_listener(leptos::ev::hashchange, move |_| {
         set_page.set(route::current_page());

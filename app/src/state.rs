@@ -393,6 +393,13 @@ impl AppState {
     }
 }
 
+/// Seconds since the page loaded, on the browser's monotonic clock: the live session's clock.
+pub fn now_secs() -> f64 {
+    web_sys::window()
+        .and_then(|window| window.performance())
+        .map_or(0.0, |performance| performance.now() / 1000.0)
+}
+
 /// A named point on the page's performance timeline, read by the benchmark.
 fn mark(name: &str) {
     if let Some(performance) = web_sys::window().and_then(|window| window.performance()) {

@@ -117,12 +117,22 @@ pub async fn fetch_bundled(path: &str) -> Result<Vec<u8>, FileError> {
     Ok(js_sys::Uint8Array::new(&buffer).to_vec())
 }
 
-/// Offers `text` as a download called `name`, made in the page (nothing is sent anywhere).
+/// Offers `text` as a CSV download called `name`, made in the page (nothing is sent anywhere).
 pub fn download_text(name: &str, text: &str) {
-    let parts = js_sys::Array::of1(&text.into());
+    download(name, &js_sys::Array::of1(&text.into()), "text/csv");
+}
+
+/// Offers `bytes` as a download called `name`, made in the page.
+pub fn download_bytes(name: &str, bytes: &[u8]) {
+    let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
+    download(name, &parts, "application/octet-stream");
+}
+
+fn download(name: &str, parts: &js_sys::Array, mime: &str) {
     let options = web_sys::BlobPropertyBag::new();
-    options.set_type("text/csv");
-    let Ok(blob) = web_sys::Blob::new_with_str_sequence_and_options(&parts, &options) else {
+    options.set_type(mime);
+    let Ok(blob) = web_sys::Blob::new_with_buffer_source_sequence_and_options(parts, &options)
+    else {
         return;
     };
     let Ok(url) = web_sys::Url::create_object_url_with_blob(&blob) else {

@@ -5,6 +5,7 @@
 //! `components/review_chart.rs` (its canvas, keys and animation frames).
 
 pub mod animation;
+pub mod bluetooth;
 pub mod files;
 pub mod storage;
 pub mod worker;

@@ -9,23 +9,32 @@ scripts/setup.sh test
 RETRY="make test"
 
 step "cargo fmt --check" cargo fmt --all -- --check
-# `--test e2e`: `--all-targets` skips a test target with `test = false`.
-step "clippy (native)" cargo clippy --locked --all-targets --test e2e -- -D warnings
-# Only the code native clippy cannot see: the two browser crates, the wasm benchmark, and
-# model-runtime's browser tests. The domain and trainer are the same source on both targets.
-step "clippy (wasm32)" cargo clippy --locked --target wasm32-unknown-unknown \
-  -p handscope-app -p handscope-app-worker -p handscope-model-runtime -p handscope-wasm-bench \
-  --all-targets -- -D warnings
-# Every native test (the house rules in tests/tidy.rs among them) but the end-to-end ones (`test = false` in tests/Cargo.toml): the same
-# package selection as the end-to-end step, so that step and its CLI reuse this build.
+
+# Clippy rides on the test builds: with clippy-driver as the workspace's rustc wrapper, each
+# workspace crate is linted (warnings denied) while it is compiled for its tests, so no crate is
+# compiled a second time just to be checked. Cargo's own `cargo clippy` would check every
+# dependency again, once per target.
+RUSTC_WORKSPACE_WRAPPER=$(rustup which clippy-driver)
+CLIPPY_ARGS="-D__CLIPPY_HACKERY__warnings__CLIPPY_HACKERY__"
+export RUSTC_WORKSPACE_WRAPPER CLIPPY_ARGS
+
+# Every native crate, target and benchmark, the end-to-end tests too (`test = false`, so named).
 native=(--locked --workspace --exclude handscope-app)
+step "native build, linted by clippy" cargo test "${native[@]}" --all-targets --test e2e --no-run
+# The house rules (tests/tidy.rs) are among these; the end-to-end tests run last, on the built app.
 step "native tests" cargo test "${native[@]}"
-# The release profile, as the shipped app: tract's wasm32 SIMD kernels and the DOM and canvas code,
-# one test binary per crate (wasm-bindgen-test-runner is the runner in .cargo/config.toml).
+
+# The browser crates, the wasm benchmark and model-runtime's browser tests, for wasm32.
+wasm=(--locked --target wasm32-unknown-unknown -p handscope-model-runtime -p handscope-app
+  -p handscope-app-worker -p handscope-wasm-bench)
+step "wasm32 build, linted by clippy" cargo test "${wasm[@]}" --all-targets --no-run
+# What only wasm32 shows: tract's simd128 kernels against onnxruntime's numbers, the components in
+# a real DOM and canvas (wasm-bindgen-test-runner is the runner in .cargo/config.toml).
 step "wasm tests in headless Chromium" env CHROMEDRIVER=/usr/bin/chromedriver \
-  cargo test --locked --release --target wasm32-unknown-unknown \
-  -p handscope-model-runtime -p handscope-app -p handscope-app-worker --test integration --test web
-scripts/build-app.sh
+  cargo test "${wasm[@]}" --test integration --test web
+
+# The shipped build is rustc's alone, never clippy-driver's.
+env -u RUSTC_WORKSPACE_WRAPPER -u CLIPPY_ARGS scripts/build-app.sh
 # The CLI the native step built, by absolute path (the tests run in tests/).
 cli="$(cd "$TARGET_DIR" && pwd)/debug/handscope"
 step "end-to-end tests in headless Chromium" env HANDSCOPE_CLI="$cli" \

@@ -38,6 +38,10 @@ def crate_of(name):
         if match:
             n = int(match.group(1))
             return name[3 + len(match.group(1)):3 + len(match.group(1)) + n]
+    # Legacy symbol escapes: `_$LT$tract_core..ops..X$u20$as$u20$…` is `<tract_core::ops::X as …`.
+    while name.startswith(("_$LT$", "$LT$", "_$RF$", "$RF$")):
+        name = name.split("$", 2)[2]
+    name = name.replace("..", "::")
     name = name.lstrip("<&*").replace("impl ", "")
     name = re.sub(r"^dyn ", "", name)
     head = re.split(r"::|<| as |\[|\(", name, maxsplit=1)[0]

@@ -121,12 +121,19 @@ fn answer_events(
         .bidi
         .take_events("bluetooth.requestDevicePromptUpdated")
     {
-        let device = prompt["devices"][0]["id"].clone();
-        bluetooth(
-            browser,
-            "handleRequestDevicePrompt",
-            json!({ "prompt": prompt["prompt"], "accept": true, "device": device }),
-        );
+        // The prompt is updated as devices are found: accept once it lists the armband.
+        let Some(device) = prompt["devices"][0]["id"].as_str() else {
+            continue;
+        };
+        let mut params = json!({ "prompt": prompt["prompt"], "accept": true, "device": device });
+        params["context"] = json!(browser.context);
+        if let Err(error) =
+            browser
+                .bidi
+                .command("bluetooth.handleRequestDevicePrompt", params, TIMEOUT)
+        {
+            eprintln!("answering the chooser {prompt}: {error:#}");
+        }
     }
     for _ in browser
         .bidi
@@ -206,7 +213,7 @@ fn the_armband_connects_streams_and_its_recording_holds_exactly_the_samples_sent
         .bidi
         .command(
             "session.subscribe",
-            json!({ "events": ["bluetooth"] }),
+            json!({ "events": ["bluetooth"], "contexts": [browser.context] }),
             TIMEOUT,
         )
         .unwrap();

@@ -196,7 +196,7 @@ fn the_rule_matcher_sees_prefixes_and_exact_names() {
 /// the window (app/src/adapters/mod.rs says what for). A new one belongs in `adapters/`.
 const WEB_SYS_OUTSIDE_ADAPTERS: &[&str] = &[
     "components/loader.rs",
-    "components/review_chart.rs",
+    "components/review_chart/mod.rs",
     "pages/progress.rs",
     "route.rs",
     "state.rs",

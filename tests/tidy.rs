@@ -17,15 +17,7 @@ fn dependencies(package: &str, target: &str, depth: Option<u32>) -> BTreeSet<Str
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
     let mut command = Command::new(cargo);
     command
-        .args([
-            "tree",
-            "--locked",
-            "--offline",
-            "-e",
-            "normal",
-            "--prefix",
-            "none",
-        ])
+        .args(["tree", "--locked", "-e", "normal", "--prefix", "none"])
         .args(["--format", "{p}", "-p", package, "--target", target])
         .current_dir(workspace());
     if let Some(depth) = depth {

@@ -4,5 +4,6 @@
 pub mod difference;
 /// Reading the reference files the fixture scripts write.
 pub mod json;
-/// Reproducible weights and frames without a new dependency.
+/// Reproducible weights and frames without a new dependency (for the native-only modules).
+#[cfg(not(target_arch = "wasm32"))]
 pub mod lcg;

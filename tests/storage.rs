@@ -1,8 +1,4 @@
 //! The page without IndexedDB, and with a full one: it says so and keeps working in memory.
-#![expect(
-    clippy::unwrap_used,
-    reason = "the helpers fail the test by panicking, as the tests do"
-)]
 
 use handscope_e2e::browser::Browser;
 use handscope_e2e::server::StaticServer;

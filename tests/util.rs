@@ -1,4 +1,5 @@
 //! Helpers shared by the end-to-end tests.
+#![expect(clippy::unwrap_used, reason = "the helpers fail the test by panicking")]
 
 use std::path::{Path, PathBuf};
 use std::process::Command;

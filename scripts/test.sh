@@ -18,7 +18,8 @@ RUSTC_WORKSPACE_WRAPPER=$(rustup which clippy-driver)
 CLIPPY_ARGS="-D__CLIPPY_HACKERY__warnings__CLIPPY_HACKERY__"
 export RUSTC_WORKSPACE_WRAPPER CLIPPY_ARGS
 
-# Every native crate, target and benchmark, the end-to-end tests too (`test = false`, so named).
+# Every native crate, target and benchmark. (`--test e2e` names the end-to-end tests, which are
+# `test = false`; in the cold run their binary was still compiled, and linted, in their own step.)
 native=(--locked --workspace --exclude handscope-app)
 step "native build, linted by clippy" cargo test "${native[@]}" --all-targets --test e2e --no-run
 # The house rules (tests/tidy.rs) are among these; the end-to-end tests run last, on the built app.

@@ -254,10 +254,14 @@ fn comments_cite_only_documents_in_the_repository() {
             let Ok(text) = std::fs::read_to_string(&path) else {
                 continue;
             };
-            let cites = ["DESIGN §", "STYLE §", "../shared/"]
-                .iter()
-                .any(|c| text.contains(c));
-            if cites && !path.ends_with("tidy.rs") {
+            let cites = [
+                concat!("DESIGN", " §"),
+                concat!("STYLE", " §"),
+                concat!("..", "/shared/"),
+            ]
+            .iter()
+            .any(|c| text.contains(c));
+            if cites {
                 citing.push(path.display().to_string());
             }
         }

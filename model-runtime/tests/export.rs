@@ -13,31 +13,10 @@ use prost::Message as _;
 use serde_json::Value;
 use tract_onnx::pb;
 
-use crate::support::lcg::Lcg;
+use crate::support::lcg::{Lcg, dense, lstm_layer};
 
 /// Agreement asked of tract (f32) with the reference (f64) and with onnxruntime.
 const TOLERANCE: f64 = 1e-5;
-
-fn dense(rng: &mut Lcg, n_in: usize, n_out: usize) -> Dense {
-    let scale = 1.0 / (n_in as f32).sqrt();
-    Dense {
-        n_in,
-        n_out,
-        weights: rng.vec(n_out * n_in, scale),
-        bias: rng.vec(n_out, 0.5),
-    }
-}
-
-fn lstm_layer(rng: &mut Lcg, n_in: usize, hidden: usize) -> LstmLayer {
-    let scale = 1.0 / (hidden as f32).sqrt();
-    LstmLayer {
-        n_in,
-        hidden,
-        w: rng.vec(4 * hidden * n_in, scale),
-        r: rng.vec(4 * hidden * hidden, scale),
-        bias: rng.vec(8 * hidden, scale),
-    }
-}
 
 /// Metadata with means and stds far from 0 and 1, with more digits than an f32 holds.
 fn metadata(rng: &mut Lcg, n_features: usize) -> ModelMetadata {

@@ -72,34 +72,18 @@ fn fused_lstm_gives_tracts_numbers_in_batch() {
 #[cfg(not(target_arch = "wasm32"))]
 mod shapes {
     use handscope_model_runtime::{
-        Architecture, Dense, ExportInfo, HandStateModel, LstmKernel, LstmLayer, ModelMetadata,
-        export_onnx,
+        Architecture, ExportInfo, HandStateModel, LstmKernel, ModelMetadata, export_onnx,
     };
     use proptest::prelude::*;
 
     use crate::support::difference::worst_difference;
-    use crate::support::lcg::Lcg;
+    use crate::support::lcg::{Lcg, dense, lstm_layer};
 
     fn lstm(rng: &mut Lcg, n_in: usize, hidden: usize, n_layers: usize) -> Vec<u8> {
-        let scale = 1.0 / (hidden as f32).sqrt();
         let layers = (0..n_layers)
-            .map(|idx| {
-                let n_in = if idx == 0 { n_in } else { hidden };
-                LstmLayer {
-                    n_in,
-                    hidden,
-                    w: rng.vec(4 * hidden * n_in, scale),
-                    r: rng.vec(4 * hidden * hidden, scale),
-                    bias: rng.vec(8 * hidden, scale),
-                }
-            })
+            .map(|idx| lstm_layer(rng, if idx == 0 { n_in } else { hidden }, hidden))
             .collect();
-        let head = Dense {
-            n_in: hidden,
-            n_out: 2,
-            weights: rng.vec(2 * hidden, scale),
-            bias: rng.vec(2, 0.5),
-        };
+        let head = dense(rng, hidden, 2);
         let info = ExportInfo {
             kind: "lstm".to_owned(),
             training_summary: "property test".to_owned(),

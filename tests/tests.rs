@@ -11,6 +11,9 @@ mod shell;
 /// The Live page's armband over Chromium's Bluetooth emulation.
 mod live;
 
+/// The Live page's exoskeleton over a shim of Web Serial.
+mod exoskeleton;
+
 /// The Review and Progress pages: loading, inference in the worker, scores, playback, the
 /// report, reloading and deletion.
 mod review;

@@ -45,6 +45,124 @@ impl Default for LineFormat {
     }
 }
 
+/// One setting of a [`LineFormat`], as a form edits it: its label, its value as text, and
+/// setting it from text with the reason when the text does not fit.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MappingField {
+    /// [`LineFormat::tag`].
+    Tag,
+    /// [`LineFormat::separator`].
+    Separator,
+    /// [`LineFormat::seq_column`].
+    SeqColumn,
+    /// [`LineFormat::time_ms_column`].
+    TimeColumn,
+    /// [`LineFormat::position_column`].
+    PositionColumn,
+    /// [`LineFormat::position_scale`].
+    PositionScale,
+    /// [`LineFormat::current_column`].
+    CurrentColumn,
+    /// [`LineFormat::current_scale`].
+    CurrentScale,
+}
+
+impl MappingField {
+    /// Every setting, in the order a form shows them.
+    pub const ALL: [MappingField; 8] = [
+        MappingField::Tag,
+        MappingField::Separator,
+        MappingField::SeqColumn,
+        MappingField::TimeColumn,
+        MappingField::PositionColumn,
+        MappingField::PositionScale,
+        MappingField::CurrentColumn,
+        MappingField::CurrentScale,
+    ];
+
+    /// A short name, for element ids.
+    pub fn key(self) -> &'static str {
+        match self {
+            MappingField::Tag => "tag",
+            MappingField::Separator => "separator",
+            MappingField::SeqColumn => "seq-column",
+            MappingField::TimeColumn => "time-column",
+            MappingField::PositionColumn => "position-column",
+            MappingField::PositionScale => "position-scale",
+            MappingField::CurrentColumn => "current-column",
+            MappingField::CurrentScale => "current-scale",
+        }
+    }
+
+    /// What the setting means, for its label.
+    pub fn label(self) -> &'static str {
+        match self {
+            MappingField::Tag => "first field of a sample line (empty: every line)",
+            MappingField::Separator => "separator",
+            MappingField::SeqColumn => "sequence number column (empty: none)",
+            MappingField::TimeColumn => "device time (ms) column (empty: none)",
+            MappingField::PositionColumn => "motor position column",
+            MappingField::PositionScale => "radians per position unit",
+            MappingField::CurrentColumn => "motor current column",
+            MappingField::CurrentScale => "amperes per current unit",
+        }
+    }
+
+    /// The setting's value in `format`, as text.
+    pub fn value(self, format: &LineFormat) -> String {
+        let optional = |column: Option<usize>| column.map_or(String::new(), |c| c.to_string());
+        match self {
+            MappingField::Tag => format.tag.clone(),
+            MappingField::Separator => format.separator.to_string(),
+            MappingField::SeqColumn => optional(format.seq_column),
+            MappingField::TimeColumn => optional(format.time_ms_column),
+            MappingField::PositionColumn => format.position_column.to_string(),
+            MappingField::PositionScale => format.position_scale.to_string(),
+            MappingField::CurrentColumn => format.current_column.to_string(),
+            MappingField::CurrentScale => format.current_scale.to_string(),
+        }
+    }
+
+    /// `format` with this setting read from `text`.
+    ///
+    /// Errors, saying what is expected, when `text` is not a column number (from 0), a single
+    /// separator character, or a finite, non-zero scale.
+    pub fn set(self, format: &LineFormat, text: &str) -> Result<LineFormat, String> {
+        // A separator may be a space or a tab: it is the one setting not trimmed.
+        let raw = text;
+        let text = text.trim();
+        let column = |text: &str| {
+            text.parse::<usize>()
+                .map_err(|_| format!("{text:?} is not a column number (0 is the first column)"))
+        };
+        let optional = |text: &str| (!text.is_empty()).then(|| column(text)).transpose();
+        let scale = |text: &str| {
+            text.parse::<f64>()
+                .ok()
+                .filter(|scale| scale.is_finite() && *scale != 0.0)
+                .ok_or_else(|| format!("{text:?} is not a scale (a number other than 0)"))
+        };
+        let mut format = format.clone();
+        match self {
+            MappingField::Tag => format.tag = text.to_owned(),
+            MappingField::Separator => {
+                let mut chars = raw.chars();
+                format.separator = match (chars.next(), chars.next()) {
+                    (Some(separator), None) => separator,
+                    _ => return Err(format!("{raw:?} is not one separator character")),
+                };
+            }
+            MappingField::SeqColumn => format.seq_column = optional(text)?,
+            MappingField::TimeColumn => format.time_ms_column = optional(text)?,
+            MappingField::PositionColumn => format.position_column = column(text)?,
+            MappingField::PositionScale => format.position_scale = scale(text)?,
+            MappingField::CurrentColumn => format.current_column = column(text)?,
+            MappingField::CurrentScale => format.current_scale = scale(text)?,
+        }
+        Ok(format)
+    }
+}
+
 /// One sample line, in SI units.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ExoLine {
@@ -138,6 +256,13 @@ pub fn parse_line(line: &str, format: &LineFormat) -> Result<Line, LineError> {
     }))
 }
 
+/// A sample line of Handscope's own protocol (the default [`LineFormat`]), with its line ending:
+/// what the firmware sends, and what the simulated exoskeleton sends. Numbers are written in
+/// their shortest form that reads back to the same `f32`.
+pub fn sample_line(seq: u32, device_ms: u32, position_rad: f32, current_a: f32) -> String {
+    format!("T,{seq},{device_ms},{position_rad},{current_a}\n")
+}
+
 /// Cuts the bytes a serial port delivers, in chunks of any size, into lines.
 #[derive(Debug, Default)]
 pub struct LineSplitter {
@@ -226,6 +351,15 @@ impl Command {
             Command::Stop => b"C,stop\n",
         }
     }
+
+    /// What the command does, in words.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Command::StartCycle => "start the open–close cycle",
+            Command::StopCycle => "stop after this cycle",
+            Command::Stop => "stop the motor",
+        }
+    }
 }
 
 #[cfg(test)]
@@ -251,6 +385,28 @@ mod tests {
     }
 
     #[test]
+    fn sample_lines_read_back_exactly() {
+        let values = [0.0f32, 1.0e-7, 0.1, -0.333_333_34, 3.141_592_7, 1234.567];
+        for (idx, &position) in values.iter().enumerate() {
+            let current = -position / 7.0;
+            let line = sample_line(idx as u32, 50 * idx as u32, position, current);
+            let text = line.strip_suffix('\n').unwrap();
+            let Line::Sample(sample) = parse_line(text, &LineFormat::default()).unwrap() else {
+                panic!("{line:?} is not a sample");
+            };
+            assert_eq!(
+                (
+                    sample.seq,
+                    sample.device_ms,
+                    sample.position_rad,
+                    sample.current_a
+                ),
+                (Some(idx as u32), Some(50 * idx as u32), position, current)
+            );
+        }
+    }
+
+    #[test]
     fn another_devices_columns_and_units_are_mapped() {
         // pos in degrees, current in mA, no sequence number, semicolons.
         let format = LineFormat {
@@ -269,6 +425,38 @@ mod tests {
         assert_eq!((sample.seq, sample.device_ms), (None, Some(1000)));
         assert!((sample.position_rad - std::f32::consts::FRAC_PI_2).abs() < 1e-6);
         assert!((sample.current_a - 0.25).abs() < 1e-7);
+    }
+
+    #[test]
+    fn a_form_edits_the_mapping_field_by_field() {
+        let default = LineFormat::default();
+        for field in MappingField::ALL {
+            assert_eq!(
+                field.set(&default, &field.value(&default)),
+                Ok(default.clone())
+            );
+        }
+        let format = MappingField::SeqColumn.set(&default, " ").unwrap();
+        let format = MappingField::CurrentScale.set(&format, "0.001").unwrap();
+        let format = MappingField::Separator.set(&format, ";").unwrap();
+        assert_eq!(
+            (format.seq_column, format.current_scale, format.separator),
+            (None, 0.001, ';')
+        );
+        assert_eq!(
+            MappingField::PositionColumn.set(&default, "-1"),
+            Err("\"-1\" is not a column number (0 is the first column)".to_owned())
+        );
+        assert!(MappingField::PositionScale.set(&default, "0").is_err());
+        assert!(MappingField::CurrentScale.set(&default, "inf").is_err());
+        assert!(MappingField::Separator.set(&default, ",;").is_err());
+        assert_eq!(
+            MappingField::Separator
+                .set(&default, "\t")
+                .unwrap()
+                .separator,
+            '\t'
+        );
     }
 
     #[test]

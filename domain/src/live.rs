@@ -141,6 +141,11 @@ impl ExoIngest {
         }
     }
 
+    /// Reads the lines still to come with `format` (a therapist corrected the mapping).
+    pub fn set_format(&mut self, format: LineFormat) {
+        self.format = format;
+    }
+
     /// Takes the bytes of one read from the port, which arrived at `arrival`, and returns how many
     /// samples they completed. Every complete sample line is stamped with `arrival`; lines that
     /// do not parse are counted, gaps in the sequence numbers are counted as dropped.

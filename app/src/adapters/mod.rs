@@ -2,10 +2,12 @@
 //! (docs/design.md, Inside the app). A few UI files still call web-sys for their own element or
 //! the window: `state.rs` (the picked `File`s and `performance.now`), `route.rs` (the hash),
 //! `pages/progress.rs` (printing), `components/loader.rs` (the file and folder inputs) and
-//! `components/review_chart.rs` (its canvas, keys and animation frames).
+//! `components/review_chart/mod.rs` (its canvas, keys and animation frames).
 
 pub mod animation;
 pub mod bluetooth;
 pub mod files;
+pub mod serial;
+pub mod settings;
 pub mod storage;
 pub mod worker;

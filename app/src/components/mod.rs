@@ -1,7 +1,10 @@
-//! Components shared by several pages.
+//! Components shared by several pages, and the Live page's device panels.
 
+pub mod armband;
 pub mod chart;
+pub mod exoskeleton;
 pub mod loader;
 pub mod recordings;
 pub mod review_chart;
 pub mod scores;
+mod stream_counts;

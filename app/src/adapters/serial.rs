@@ -1,0 +1,171 @@
+//! The exoskeleton over Web Serial: the port chooser, opening the port at a baud rate, a read
+//! loop that hands every chunk of bytes on as it arrives, and writing commands. This file only
+//! moves bytes; what they mean is `domain::exo`'s (the protocol is in docs/exoskeleton.md).
+
+use std::cell::Cell;
+use std::rc::Rc;
+
+use js_sys::Uint8Array;
+use wasm_bindgen::JsCast as _;
+use wasm_bindgen::prelude::*;
+use wasm_bindgen_futures::{JsFuture, spawn_local};
+use web_sys::{
+    ReadableStreamDefaultReader, ReadableStreamReadResult, SerialOptions, SerialPort,
+    WritableStreamDefaultWriter,
+};
+
+/// Why the exoskeleton's port could not be used.
+#[derive(Clone, Debug, thiserror::Error)]
+pub enum SerialError {
+    /// The browser has no Web Serial (Firefox, Safari).
+    #[error(
+        "this browser has no Web Serial: use Chrome or Edge to connect the exoskeleton, or the \
+         simulated exoskeleton"
+    )]
+    Unsupported,
+    /// The user closed the chooser, or chose no port.
+    #[error("no serial port was chosen ({0})")]
+    NotChosen(String),
+    /// A step failed; the browser's message says why.
+    #[error("{step} failed: {detail}")]
+    Failed {
+        /// What was being done.
+        step: &'static str,
+        /// The browser's message.
+        detail: String,
+    },
+}
+
+/// Where the port's bytes go.
+pub struct PortHandlers {
+    /// Each chunk the port delivered, as it arrived.
+    pub on_bytes: Box<dyn FnMut(Vec<u8>)>,
+    /// The port stopped delivering (unplugged, or a read error): the browser's message, if any.
+    /// Not called when the port is closed by dropping [`ExoPort`].
+    pub on_end: Box<dyn FnMut(Option<String>)>,
+}
+
+/// An open port; dropping it stops the read loop and closes the port.
+pub struct ExoPort {
+    port: SerialPort,
+    reader: ReadableStreamDefaultReader,
+    writer: WritableStreamDefaultWriter,
+    /// Set when the port is being closed on purpose, so the read loop's end is not a fault.
+    closing: Rc<Cell<bool>>,
+    /// What the port says about itself, for the diagnostics strip.
+    pub description: String,
+}
+
+impl Drop for ExoPort {
+    fn drop(&mut self) {
+        self.closing.set(true);
+        let (port, reader, writer) = (self.port.clone(), self.reader.clone(), self.writer.clone());
+        spawn_local(async move {
+            // Each step may fail on a port that is already gone; closing goes on regardless.
+            JsFuture::from(reader.cancel()).await.ok();
+            reader.release_lock();
+            writer.release_lock();
+            JsFuture::from(port.close()).await.ok();
+        });
+    }
+}
+
+/// Whether this browser has Web Serial at all.
+pub fn supported() -> bool {
+    web_sys::window().is_some_and(|window| {
+        js_sys::Reflect::has(&window.navigator(), &JsValue::from_str("serial")).unwrap_or(false)
+    })
+}
+
+fn failed(step: &'static str) -> impl Fn(JsValue) -> SerialError {
+    move |error| SerialError::Failed {
+        step,
+        detail: describe(&error),
+    }
+}
+
+fn describe(error: &JsValue) -> String {
+    error
+        .dyn_ref::<js_sys::Error>()
+        .map(|error| String::from(error.message()))
+        .or_else(|| error.as_string())
+        .unwrap_or_else(|| format!("{error:?}"))
+}
+
+/// Opens the browser's port chooser, opens the chosen port at `baud` and starts reading; the
+/// bytes go to `handlers`. Must be called from a user's click.
+///
+/// Errors when the browser has no Web Serial, no port is chosen, or the port cannot be opened
+/// (in use by another program, or unplugged).
+pub async fn connect(baud: u32, handlers: PortHandlers) -> Result<ExoPort, SerialError> {
+    if !supported() {
+        return Err(SerialError::Unsupported);
+    }
+    let serial = web_sys::window()
+        .ok_or(SerialError::Unsupported)?
+        .navigator()
+        .serial();
+    let port: SerialPort = JsFuture::from(serial.request_port())
+        .await
+        .map_err(|error| SerialError::NotChosen(describe(&error)))?
+        .unchecked_into();
+    let options = SerialOptions::new(baud);
+    JsFuture::from(port.open(&options))
+        .await
+        .map_err(failed("opening the port"))?;
+    let reader: ReadableStreamDefaultReader = port.readable().get_reader().unchecked_into();
+    let writer = port
+        .writable()
+        .get_writer()
+        .map_err(failed("opening the port for writing"))?;
+    let info = port.get_info();
+    let description = match (info.get_usb_vendor_id(), info.get_usb_product_id()) {
+        (Some(vendor), Some(product)) => {
+            format!("USB serial {vendor:04x}:{product:04x}, {baud} baud")
+        }
+        _ => format!("serial port, {baud} baud"),
+    };
+    let closing = Rc::new(Cell::new(false));
+    spawn_local(read_loop(reader.clone(), Rc::clone(&closing), handlers));
+    Ok(ExoPort {
+        port,
+        reader,
+        writer,
+        closing,
+        description,
+    })
+}
+
+/// Hands each chunk on until the stream ends or fails; then says so unless the port is being
+/// closed on purpose.
+async fn read_loop(
+    reader: ReadableStreamDefaultReader,
+    closing: Rc<Cell<bool>>,
+    mut handlers: PortHandlers,
+) {
+    let end = loop {
+        let result: ReadableStreamReadResult = match JsFuture::from(reader.read()).await {
+            Ok(result) => result.unchecked_into(),
+            Err(error) => break Some(describe(&error)),
+        };
+        if result.get_done().unwrap_or(false) {
+            break None;
+        }
+        if let Some(chunk) = result.get_value().dyn_ref::<Uint8Array>() {
+            (handlers.on_bytes)(chunk.to_vec());
+        }
+    };
+    if !closing.get() {
+        (handlers.on_end)(end);
+    }
+}
+
+impl ExoPort {
+    /// Writes `bytes` (one command's line) and waits until the port has taken them.
+    pub async fn send(&self, bytes: &[u8]) -> Result<(), SerialError> {
+        JsFuture::from(self.writer.write_with_chunk(&Uint8Array::from(bytes)))
+            .await
+            .map_err(failed("sending a command"))?;
+        Ok(())
+    }
+}

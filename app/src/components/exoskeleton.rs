@@ -1,0 +1,104 @@
+//! The exoskeleton's panel: baud rate, connect and disconnect, the commands, the column mapping
+//! and its diagnostics strip.
+
+use handscope_domain::exo::{Command, LineFormat, MappingField};
+use leptos::prelude::*;
+
+use super::stream_counts::StreamCounts;
+use crate::live::{BAUD_RATES, ExoLive, LiveState};
+
+/// The exoskeleton (by Web Serial).
+#[component]
+pub fn ExoPanel() -> impl IntoView {
+    let exo = expect_context::<LiveState>().exo;
+    let connection = exo.connection;
+    let snapshot = exo.snapshot;
+    let on_baud = move |event: leptos::ev::Event| {
+        if let Ok(baud) = event_target_value(&event).parse() {
+            exo.set_baud(baud);
+        }
+    };
+    let command = move |id: &'static str, command: Command, label: &'static str| {
+        view! { <button id=id on:click=move |_| exo.send(command)>{label}</button> " " }
+    };
+    view! {
+        <div class="device exoskeleton">
+            <h3>"Exoskeleton (USB serial)"</h3>
+            {(!exo.supported()).then(|| view! {
+                <p class="hint" id="no-serial">
+                    "This browser has no Web Serial: open Handscope in Chrome or Edge to connect the exoskeleton."
+                </p>
+            })}
+            <label>
+                "baud "
+                <select id="exo-baud" on:change=on_baud>
+                    {BAUD_RATES.map(|baud| view! {
+                        <option value=baud.to_string() selected=move || exo.baud.get() == baud>{baud}</option>
+                    })}
+                </select>
+            </label>
+            " "
+            <button id="connect-exo" on:click=move |_| exo.connect()>"connect exoskeleton"</button>
+            " "
+            <button id="disconnect-exo" on:click=move |_| exo.disconnect()>"disconnect"</button>
+            <div class="commands">
+                {command("exo-start", Command::StartCycle, "start cycle")}
+                {command("exo-stop-cycle", Command::StopCycle, "stop after this cycle")}
+                {command("exo-stop", Command::Stop, "stop motor")}
+                <span class="hint" id="exo-command-note">{move || exo.command_note.get()}</span>
+            </div>
+            <MappingEditor exo=exo />
+            <dl
+                class="diagnostics"
+                id="exo-diagnostics"
+                data-state=move || connection.with(|c| c.word())
+                data-samples=move || snapshot.with(|s| s.samples)
+                data-malformed=move || snapshot.with(|s| s.malformed)
+                data-dropped=move || snapshot.with(|s| s.dropped)
+                data-last=move || snapshot.with(|s| s.last_text())
+            >
+                <div><dt>"connection"</dt><dd class="connection">{move || connection.with(|c| c.text())}</dd></div>
+                <StreamCounts snapshot=snapshot malformed="lines not understood" />
+            </dl>
+        </div>
+    }
+}
+
+/// The column mapping, one input per setting; a change is applied (and kept on this machine)
+/// when it reads, and otherwise says what is expected.
+#[component]
+fn MappingEditor(exo: ExoLive) -> impl IntoView {
+    let problem = RwSignal::new(None::<String>);
+    let fields = MappingField::ALL.map(|field| {
+        let on_change = move |event: leptos::ev::Event| match field
+            .set(&exo.format.get_untracked(), &event_target_value(&event))
+        {
+            Ok(format) => {
+                problem.set(None);
+                exo.set_format(format);
+            }
+            Err(message) => problem.set(Some(format!("{}: {message}", field.label()))),
+        };
+        view! {
+            <label>
+                {field.label()}
+                <input
+                    id=format!("exo-{}", field.key())
+                    prop:value=move || exo.format.with(|format| field.value(format))
+                    on:change=on_change
+                />
+            </label>
+        }
+    });
+    view! {
+        <details class="mapping" id="exo-mapping">
+            <summary>"line format (for another device's lines)"</summary>
+            <div class="fields">{fields}</div>
+            <p class="problem" id="exo-mapping-problem">{move || problem.get()}</p>
+            <button id="exo-mapping-reset" on:click=move |_| {
+                problem.set(None);
+                exo.set_format(LineFormat::default());
+            }>"Handscope's own protocol"</button>
+        </details>
+    }
+}

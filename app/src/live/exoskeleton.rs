@@ -1,0 +1,153 @@
+//! The exoskeleton's live state: its port, the baud rate and column mapping (both kept on this
+//! machine between visits), the motor stream and the commands sent.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use handscope_domain::exo::{Command, LineFormat};
+use handscope_domain::live::ExoIngest;
+use handscope_domain::stream::Stream;
+use leptos::prelude::*;
+use leptos::task::spawn_local;
+
+use super::{Connection, StreamSnapshot};
+use crate::adapters::serial::{self, ExoPort, PortHandlers};
+use crate::adapters::settings;
+use crate::state::now_secs;
+
+/// The baud rates offered; the exoskeleton's firmware runs at 115,200 (docs/exoskeleton.md).
+pub const BAUD_RATES: [u32; 6] = [9_600, 38_400, 57_600, 115_200, 230_400, 921_600];
+const DEFAULT_BAUD: u32 = 115_200;
+const BAUD_KEY: &str = "handscope.exo.baud";
+const FORMAT_KEY: &str = "handscope.exo.line-format";
+
+/// Handles to the exoskeleton's state.
+#[derive(Clone, Copy)]
+pub struct ExoLive {
+    /// The port's connection.
+    pub connection: RwSignal<Connection>,
+    /// The baud rate the port is opened at.
+    pub baud: RwSignal<u32>,
+    /// How the device's lines are read.
+    pub format: RwSignal<LineFormat>,
+    /// The motor stream's counts, refreshed by [`ExoLive::refresh`].
+    pub snapshot: RwSignal<StreamSnapshot>,
+    /// The last command sent, or why it could not be.
+    pub command_note: RwSignal<Option<String>>,
+    ingest: StoredValue<Rc<RefCell<ExoIngest>>, LocalStorage>,
+    port: StoredValue<Option<Rc<ExoPort>>, LocalStorage>,
+}
+
+impl ExoLive {
+    /// Not connected, with the baud rate and mapping saved on this machine (or the defaults).
+    pub fn new() -> ExoLive {
+        let baud = settings::load(BAUD_KEY)
+            .and_then(|text| text.parse().ok())
+            .unwrap_or(DEFAULT_BAUD);
+        let format: LineFormat = settings::load(FORMAT_KEY)
+            .and_then(|text| serde_json::from_str(&text).ok())
+            .unwrap_or_default();
+        ExoLive {
+            connection: RwSignal::new(Connection::Idle),
+            baud: RwSignal::new(baud),
+            snapshot: RwSignal::new(StreamSnapshot::default()),
+            command_note: RwSignal::new(None),
+            ingest: StoredValue::new_local(Rc::new(RefCell::new(ExoIngest::new(format.clone())))),
+            format: RwSignal::new(format),
+            port: StoredValue::new_local(None),
+        }
+    }
+
+    /// Whether the browser can open a serial port at all.
+    pub fn supported(self) -> bool {
+        serial::supported()
+    }
+
+    /// Sets the baud rate for the next connection and keeps it on this machine.
+    pub fn set_baud(self, baud: u32) {
+        self.baud.set(baud);
+        settings::save(BAUD_KEY, &baud.to_string());
+    }
+
+    /// Reads lines with `format` from now on (also on the open port) and keeps it on this
+    /// machine.
+    pub fn set_format(self, format: LineFormat) {
+        if let Ok(json) = serde_json::to_string(&format) {
+            settings::save(FORMAT_KEY, &json);
+        }
+        self.ingest
+            .get_value()
+            .borrow_mut()
+            .set_format(format.clone());
+        self.format.set(format);
+    }
+
+    /// Opens the port chooser and the chosen port; its lines are recorded from then on (a new
+    /// connection starts a new stream). Call from a click.
+    pub fn connect(self) {
+        self.port.set_value(None);
+        let ingest = Rc::new(RefCell::new(ExoIngest::new(self.format.get_untracked())));
+        self.ingest.set_value(Rc::clone(&ingest));
+        self.connection.set(Connection::Connecting);
+        let connection = self.connection;
+        let handlers = PortHandlers {
+            on_bytes: Box::new(move |bytes| {
+                ingest.borrow_mut().push(now_secs(), &bytes);
+            }),
+            on_end: Box::new(move |reason| {
+                connection.try_set(Connection::Lost(reason));
+            }),
+        };
+        let baud = self.baud.get_untracked();
+        spawn_local(async move {
+            match serial::connect(baud, handlers).await {
+                Ok(port) => {
+                    self.connection.set(Connection::Connected {
+                        name: port.description.clone(),
+                        firmware: None,
+                    });
+                    self.port.set_value(Some(Rc::new(port)));
+                }
+                Err(error) => self.connection.set(Connection::Failed(error.to_string())),
+            }
+        });
+    }
+
+    /// Closes the port, keeping what it recorded.
+    pub fn disconnect(self) {
+        self.port.set_value(None);
+        self.connection.set(Connection::Idle);
+    }
+
+    /// Sends `command` to the device; the note under the buttons says it was sent, or why not.
+    pub fn send(self, command: Command) {
+        let Some(port) = self.port.get_value() else {
+            self.command_note
+                .set(Some("connect the exoskeleton first".to_owned()));
+            return;
+        };
+        let note = self.command_note;
+        spawn_local(async move {
+            note.set(Some(match port.send(command.bytes()).await {
+                Ok(()) => format!("sent: {}", command.describe()),
+                Err(error) => error.to_string(),
+            }));
+        });
+    }
+
+    /// Takes a fresh snapshot of the counts for the strip.
+    pub fn refresh(self) {
+        let ingest = self.ingest.get_value();
+        let ingest = ingest.borrow();
+        self.snapshot.set(StreamSnapshot::of(
+            ingest.counts(),
+            ingest.stream(),
+            ingest.rate_hz(),
+        ));
+    }
+
+    /// A copy of the motor stream recorded since the last connection.
+    pub fn stream(self) -> Stream {
+        self.ingest.get_value().borrow().stream().clone()
+    }
+}

@@ -1,9 +1,12 @@
 //! Synchronisation: multi-rate streams become frames on one clock.
 //!
-//! The rules (docs/design.md, Streams): EMG envelopes and exoskeleton signals are interpolated linearly onto the
-//! frame clock; the tracker's ground truth is averaged over each frame; compliance is the label of
-//! the modality segment a frame falls in. Interpolation never bridges a gap longer than the
-//! stream's limit in [`SyncConfig`]: such frames hold NaN for that stream and the gap is reported.
+//! The rules (docs/design.md, Streams): frames are built causally, from what had arrived by the
+//! frame's time, so that a live session builds the very frames that a replay of its recording
+//! does. A frame takes each input stream's (EMG, exoskeleton) latest sample at or before its time
+//! ([`held_sample`]); a sample older than the stream's limit in [`SyncConfig`] is not held, and
+//! the frame holds NaN for that stream. The tracker's ground truth, never a model input, is
+//! averaged over each frame; compliance is the label of the modality segment a frame falls in.
+//! Every stretch without samples longer than the limit is reported as a gap.
 
 use std::collections::BTreeMap;
 
@@ -15,7 +18,8 @@ use crate::stream::{Stream, StreamKind, Timestamp};
 pub struct SyncConfig {
     /// Frames per second; models carry their own rate, the paper's data runs at 50 Hz.
     pub rate_hz: f64,
-    /// Longest stretch without samples that interpolation bridges, per stream, in seconds.
+    /// The oldest sample a frame still holds, and the longest stretch without samples that is
+    /// not reported as a gap, per stream, in seconds.
     /// Defaults: EMG 0.1 s (4 lost packets at 50 Hz), exoskeleton 0.25 s (4 lost lines at 20 Hz),
     /// tracker 0.1 s (8 lost frames at 90 Hz: a blink of tracking loss, not a hand out of view).
     pub max_gap_secs: BTreeMap<StreamKind, f64>,
@@ -121,7 +125,7 @@ pub fn synchronise(recording: &Recording, config: &SyncConfig) -> Option<Frames>
         frames.gaps.extend(find_gaps(stream, max_gap));
         let values = match kind {
             StreamKind::Tracker => average_onto(&frames, stream, max_gap),
-            StreamKind::Emg | StreamKind::Exo => interpolate_onto(&frames, stream, max_gap),
+            StreamKind::Emg | StreamKind::Exo => hold_onto(&frames, stream, max_gap),
         };
         frames.streams.insert(kind, values);
     }
@@ -147,7 +151,32 @@ fn find_gaps(stream: &Stream, max_gap: f64) -> impl Iterator<Item = Gap> + '_ {
         })
 }
 
-/// Linear interpolation of every channel at each frame time, one pass over the samples.
+/// The latest sample of `stream` at or before `time`, unless it is more than `max_gap` older:
+/// the value a frame at `time` takes, live or replayed.
+pub fn held_sample(stream: &Stream, time: Timestamp, max_gap: f64) -> Option<&[f32]> {
+    let idx = stream
+        .times()
+        .partition_point(|&t| t <= time)
+        .checked_sub(1)?;
+    (time - stream.times()[idx] <= max_gap)
+        .then(|| stream.sample(idx))
+        .flatten()
+}
+
+/// [`held_sample`] at every frame time; NaN where there is none.
+fn hold_onto(frames: &Frames, stream: &Stream, max_gap: f64) -> Vec<f32> {
+    let n_channels = stream.kind().n_channels();
+    let mut out = vec![f32::NAN; frames.n_frames * n_channels];
+    for (frame_idx, row) in out.chunks_exact_mut(n_channels).enumerate() {
+        if let Some(sample) = held_sample(stream, frames.time(frame_idx), max_gap) {
+            row.copy_from_slice(sample);
+        }
+    }
+    out
+}
+
+/// Linear interpolation of every channel at each frame time, one pass over the samples (for the
+/// ground truth's frames without a sample of their own).
 fn interpolate_onto(frames: &Frames, stream: &Stream, max_gap: f64) -> Vec<f32> {
     let n_channels = stream.kind().n_channels();
     let times = stream.times();
@@ -260,7 +289,7 @@ mod tests {
     }
 
     #[test]
-    fn interpolates_inputs_and_spans_their_overlap() {
+    fn holds_each_inputs_latest_sample_and_spans_their_overlap() {
         let exo = stream(
             StreamKind::Exo,
             &[(0.0, 0.0), (0.05, 1.0), (0.1, 2.0), (0.15, 3.0)],
@@ -271,20 +300,43 @@ mod tests {
         );
         let frames = check(vec![exo, emg], 100.0);
         assert_eq!((frames.start, frames.n_frames), (0.02, 14));
-        let exo = frames.stream(StreamKind::Exo).unwrap();
-        let current: Vec<f32> = exo.iter().skip(1).step_by(2).copied().collect();
-        for (frame_idx, value) in current.iter().enumerate() {
-            let expected = (0.02 + frame_idx as f32 * 0.01) / 0.05;
-            assert!(
-                (value - expected).abs() < 1e-5,
-                "frame {frame_idx}: {value} vs {expected}"
-            );
-        }
+        let position: Vec<f32> = frames
+            .stream(StreamKind::Exo)
+            .unwrap()
+            .iter()
+            .step_by(2)
+            .copied()
+            .collect();
+        // Frames at 0.02, 0.03, …: the exoskeleton's sample of 0.0 until 0.05, and so on; never
+        // a value from a sample still to come.
+        assert_eq!(position[0], 0.0);
+        assert_eq!(position[2], 0.0, "0.04 s holds the sample of 0.0 s");
+        assert_eq!(position[4], 1.0, "0.06 s holds the sample of 0.05 s");
+        assert_eq!(position[9], 2.0, "0.11 s");
+        assert_eq!(position[13], 3.0, "0.15 s, after the last");
+        let emg = frames.stream(StreamKind::Emg).unwrap();
+        assert_eq!(emg[8 * 5], 30.0, "0.07 s holds 0.06 s");
+        assert_eq!(emg[8 * 13], 30.0, "0.15 s still holds 0.06 s, 0.09 s old");
         assert_eq!(frames.compliance[0], -1.0);
     }
 
     #[test]
-    fn never_bridges_a_gap_longer_than_the_limit_and_reports_it() {
+    fn a_frame_takes_the_sample_at_its_time_or_the_latest_before_it() {
+        let exo = stream(StreamKind::Exo, &[(1.0, 1.0), (1.05, 2.0), (1.5, 3.0)]);
+        assert_eq!(
+            held_sample(&exo, 0.99, 0.25),
+            None,
+            "before the first sample"
+        );
+        assert_eq!(held_sample(&exo, 1.0, 0.25), Some(&[1.0, 1.0][..]));
+        assert_eq!(held_sample(&exo, 1.049, 0.25), Some(&[1.0, 1.0][..]));
+        assert_eq!(held_sample(&exo, 1.3, 0.25), Some(&[2.0, 2.0][..]));
+        assert_eq!(held_sample(&exo, 1.31, 0.25), None, "older than the limit");
+        assert_eq!(held_sample(&exo, 9.0, f64::INFINITY), Some(&[3.0, 3.0][..]));
+    }
+
+    #[test]
+    fn holds_no_sample_older_than_the_limit_and_reports_the_gap() {
         let exo = stream(
             StreamKind::Exo,
             &[(0.0, 0.0), (0.05, 1.0), (0.5, 2.0), (0.55, 3.0)],
@@ -297,9 +349,10 @@ mod tests {
             .step_by(2)
             .copied()
             .collect();
-        assert_eq!(position[..2], [0.0, 1.0]);
+        // Live, the first 0.25 s of a gap cannot be told from a late sample: they hold the last.
+        assert_eq!(position[..7], [0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]);
         assert!(
-            position[2..10].iter().all(|value| value.is_nan()),
+            position[7..10].iter().all(|value| value.is_nan()),
             "{position:?}"
         );
         assert_eq!(position[10..], [2.0, 3.0]);

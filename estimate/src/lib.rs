@@ -21,11 +21,12 @@
 use std::io::{self, Write};
 
 use handscope_domain::features::targets;
+use handscope_domain::live::LIVE_INPUTS;
 use handscope_domain::metrics::{Scores, scores};
 use handscope_domain::recording::{Recording, Segment};
 use handscope_domain::stream::StreamKind;
 use handscope_domain::sync::{SyncConfig, synchronise};
-use handscope_model_runtime::{HandStateModel, ModelError};
+use handscope_model_runtime::{HandStateModel, ModelError, State};
 
 /// Why a model could not run over a recording.
 #[derive(Debug, thiserror::Error)]
@@ -44,6 +45,14 @@ pub enum EstimateError {
         /// The feature's name.
         feature: String,
         /// The absent stream.
+        kind: StreamKind,
+    },
+    /// A feature comes from a stream a live session does not have.
+    #[error("the model's feature {feature:?} comes from the {kind} stream, which is not live")]
+    NotLive {
+        /// The feature's name.
+        feature: String,
+        /// Its stream.
         kind: StreamKind,
     },
     /// The recording's input streams do not overlap.
@@ -280,14 +289,7 @@ fn segment_rows(scores: &[SegmentScores]) -> impl Iterator<Item = ScoreRow> + '_
 
 /// The stream and channel index a feature comes from.
 fn column(feature: &str, recording: &Recording) -> Result<(StreamKind, usize), EstimateError> {
-    let Some((kind, channel)) = StreamKind::ALL.into_iter().find_map(|kind| {
-        let channel = kind.channels().iter().position(|name| *name == feature)?;
-        Some((kind, channel))
-    }) else {
-        return Err(EstimateError::UnknownFeature {
-            feature: feature.to_owned(),
-        });
-    };
+    let (kind, channel) = feature_channel(feature)?;
     if recording.stream(kind).is_none() {
         return Err(EstimateError::MissingStream {
             feature: feature.to_owned(),
@@ -297,19 +299,79 @@ fn column(feature: &str, recording: &Recording) -> Result<(StreamKind, usize), E
     Ok((kind, channel))
 }
 
-/// The model's estimate for every complete row of `raw`, NaN for the others.
-fn run(
+/// The stream and channel a feature's name denotes.
+fn feature_channel(feature: &str) -> Result<(StreamKind, usize), EstimateError> {
+    StreamKind::ALL
+        .into_iter()
+        .find_map(|kind| {
+            let channel = kind.channels().iter().position(|name| *name == feature)?;
+            Some((kind, channel))
+        })
+        .ok_or_else(|| EstimateError::UnknownFeature {
+            feature: feature.to_owned(),
+        })
+}
+
+/// What a live session needs to feed `model`: the streams its features come from, and where
+/// each feature sits in a row of [`LIVE_INPUTS`]' channels (`domain::live::frames`).
+///
+/// Errors when a feature is no channel of a live input (the tracker's ground truth is not one).
+pub fn live_columns(
     model: &HandStateModel,
-    raw: &[f32],
-    progress: &mut dyn FnMut(usize, usize),
-) -> Result<Vec<[f32; 2]>, ModelError> {
-    let width = model.width();
-    let n_frames = raw.len() / width;
-    let complete = |row: &[f32]| row.iter().all(|x| x.is_finite());
-    let rows = raw.chunks_exact(width);
-    if model.can_stream() {
+) -> Result<(Vec<StreamKind>, Vec<usize>), EstimateError> {
+    let mut needed = Vec::new();
+    let mut columns = Vec::new();
+    for feature in &model.metadata().features {
+        let (kind, channel) = feature_channel(feature)?;
+        let Some(position) = LIVE_INPUTS.iter().position(|&input| input == kind) else {
+            return Err(EstimateError::NotLive {
+                feature: feature.clone(),
+                kind,
+            });
+        };
+        let offset: usize = LIVE_INPUTS[..position]
+            .iter()
+            .map(|input| input.n_channels())
+            .sum();
+        if !needed.contains(&kind) {
+            needed.push(kind);
+        }
+        columns.push(offset + channel);
+    }
+    needed.sort_by_key(|kind| LIVE_INPUTS.iter().position(|input| input == kind));
+    Ok((needed, columns))
+}
+
+/// A streaming model run over frames as they come, its LSTM state carried from call to call:
+/// how a live session and a replay ([`estimate`]) run a model, with the same rule for frames
+/// with a gap (no estimate, state kept).
+#[derive(Debug)]
+pub struct StreamingRun {
+    state: State,
+}
+
+impl StreamingRun {
+    /// A run from the model's zero state.
+    pub fn new(model: &HandStateModel) -> StreamingRun {
+        StreamingRun {
+            state: model.zero_state(),
+        }
+    }
+
+    /// The estimate of each row of `raw` (`model.width()` raw features per frame), in stretches
+    /// of complete rows of at most [`CHUNK_FRAMES`]; NaN for a row with a NaN, which leaves the
+    /// state as it was. `progress(rows_done)` is called after each model call.
+    ///
+    /// Errors when the model fails.
+    pub fn push(
+        &mut self,
+        model: &HandStateModel,
+        raw: &[f32],
+        progress: &mut dyn FnMut(usize),
+    ) -> Result<Vec<[f32; 2]>, ModelError> {
+        let width = model.width();
+        let n_frames = raw.len() / width;
         let mut out = Vec::with_capacity(n_frames);
-        let mut state = model.zero_state();
         let mut frame_idx = 0;
         while frame_idx < n_frames {
             // A stretch of complete rows, at most one chunk long, or one incomplete row.
@@ -324,13 +386,31 @@ fn run(
                 continue;
             }
             let chunk = &raw[frame_idx * width..(frame_idx + stretch) * width];
-            let (estimates, after) = model.run_batch_from(chunk, &state)?;
+            let (estimates, after) = model.run_batch_from(chunk, &self.state)?;
             out.extend(estimates);
-            state = after;
+            self.state = after;
             frame_idx += stretch;
-            progress(frame_idx, n_frames);
+            progress(frame_idx);
         }
-        return Ok(out);
+        Ok(out)
+    }
+}
+
+fn complete(row: &[f32]) -> bool {
+    row.iter().all(|x| x.is_finite())
+}
+
+/// The model's estimate for every complete row of `raw`, NaN for the others.
+fn run(
+    model: &HandStateModel,
+    raw: &[f32],
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<Vec<[f32; 2]>, ModelError> {
+    let width = model.width();
+    let n_frames = raw.len() / width;
+    let rows = raw.chunks_exact(width);
+    if model.can_stream() {
+        return StreamingRun::new(model).push(model, raw, &mut |done| progress(done, n_frames));
     }
     let valid: Vec<f32> = rows
         .clone()
@@ -452,6 +532,51 @@ mod tests {
                 assert!(got.iter().all(|y| y.is_nan()));
             }
         }
+    }
+
+    #[test]
+    fn a_live_run_frame_by_frame_gives_the_replays_estimates() {
+        use handscope_domain::live::FrameBuilder;
+        use handscope_domain::sync::SyncConfig;
+
+        let model = lstm();
+        let recording = recording(30.0, 12.0..13.0);
+        let replayed = estimate(&model, &recording).unwrap();
+
+        let (needed, columns) = live_columns(&model).unwrap();
+        assert_eq!(
+            needed,
+            [StreamKind::Emg, StreamKind::Exo],
+            "in LIVE_INPUTS order"
+        );
+        let config = SyncConfig {
+            rate_hz: model.metadata().frame_rate_hz,
+            ..SyncConfig::default()
+        };
+        let mut builder = FrameBuilder::new(config, needed);
+        let mut run = StreamingRun::new(&model);
+        let mut live = Vec::new();
+        let streams = recording.streams.iter().map(|(&k, s)| (k, s)).collect();
+        // A few frames per call, as a live session's timer delivers them.
+        for tick in 1..=3_000 {
+            let frames = builder.advance(f64::from(tick) * 0.01, &streams);
+            let raw: Vec<f32> = frames
+                .values
+                .chunks_exact(FrameBuilder::WIDTH)
+                .flat_map(|row| columns.iter().map(|&column| row[column]))
+                .collect();
+            live.extend(run.push(&model, &raw, &mut |_| {}).unwrap());
+        }
+        assert!(live.len() >= replayed.n_frames());
+        for (frame_idx, (a, b)) in live.iter().zip(&replayed.estimates).enumerate() {
+            for (a, b) in a.iter().zip(b) {
+                assert!(
+                    (a - b).abs() < 1e-5 || (a.is_nan() && b.is_nan()),
+                    "frame {frame_idx}: {a} vs {b}"
+                );
+            }
+        }
+        assert!(replayed.n_estimated() < replayed.n_frames(), "the gap");
     }
 
     #[test]

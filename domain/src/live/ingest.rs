@@ -1,6 +1,5 @@
-//! Live streams from devices: the bytes each device delivers, time-stamped on arrival, decoded
-//! and appended to a [`Stream`], with everything that could not be stored counted. Sans IO: the
-//! app's adapters hand over bytes and the arrival time; nothing here reads a clock.
+//! The devices' bytes into streams: each notification or serial chunk decoded, stamped with
+//! its arrival time and appended, with what could not be stored counted.
 
 use crate::exo::{Line, LineFormat, LineSplitter, SequenceTracker, parse_line};
 use crate::myo::{EmgMode, decode_filtered_emg, decode_raw_emg};

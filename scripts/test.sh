@@ -25,17 +25,22 @@ step "native build, linted by clippy" cargo test "${native[@]}" --all-targets --
 # The house rules (tests/tidy.rs) are among these; the end-to-end tests run last, on the built app.
 step "native tests" cargo test "${native[@]}"
 
-# The browser crates, the wasm benchmark and model-runtime's browser tests, for wasm32.
-wasm=(--locked --target wasm32-unknown-unknown -p handscope-model-runtime -p handscope-app
-  -p handscope-app-worker -p handscope-wasm-bench)
-step "wasm32 build, linted by clippy" cargo test "${wasm[@]}" --all-targets --no-run
+# The browser crates, the wasm benchmark and model-runtime's browser tests, for wasm32, in the
+# release profile: the app's build below reuses every crate this step compiles (Cargo.toml,
+# profile.release), so tract is compiled once for wasm32.
+wasm=(--locked --release --target wasm32-unknown-unknown -p handscope-model-runtime
+  -p handscope-app -p handscope-app-worker -p handscope-wasm-bench)
+step "wasm32 build (release, shared with the app), linted by clippy" \
+  cargo test "${wasm[@]}" --all-targets --no-run
 # What only wasm32 shows: tract's simd128 kernels against onnxruntime's numbers, the components in
 # a real DOM and canvas (wasm-bindgen-test-runner is the runner in .cargo/config.toml).
 step "wasm tests in headless Chromium" env CHROMEDRIVER=/usr/bin/chromedriver \
   cargo test "${wasm[@]}" --test integration --test web
 
-# The shipped build is rustc's alone, never clippy-driver's.
-env -u RUSTC_WORKSPACE_WRAPPER -u CLIPPY_ARGS scripts/build-app.sh
+# The app from the crates the wasm32 step compiled. Still under clippy-driver, which is rustc with
+# lints added (the code it generates is rustc's): without it, cargo would compile our crates
+# again for a changed wrapper.
+scripts/build-app.sh
 # The CLI the native step built, by absolute path (the tests run in tests/).
 cli="$(cd "$TARGET_DIR" && pwd)/debug/handscope"
 step "end-to-end tests in headless Chromium" env HANDSCOPE_CLI="$cli" \

@@ -299,3 +299,68 @@ fn rust_files(dir: &Path) -> Vec<PathBuf> {
         .filter(|path| path.extension().is_some_and(|ext| ext == "rs"))
         .collect()
 }
+
+/// Each crate built for wasm32 by `packages` (with their dev-dependencies when `dev`), with the
+/// features it is built with: `name version features` per line.
+fn wasm_features(packages: &[&str], dev: bool) -> BTreeSet<String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
+    let mut command = Command::new(cargo);
+    command
+        .args(["tree", "--locked", "--prefix", "none", "--target", WASM])
+        .args(["--format", "{p} {f}", "-e"])
+        .arg(if dev {
+            "normal,build,dev"
+        } else {
+            "normal,build"
+        })
+        .current_dir(workspace());
+    for package in packages {
+        command.args(["-p", package]);
+    }
+    let output = command.output().unwrap();
+    assert!(
+        output.status.success(),
+        "cargo tree failed: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    String::from_utf8_lossy(&output.stdout)
+        .lines()
+        .map(|line| line.trim_end_matches(" (*)").to_owned())
+        .filter(|line| !line.contains("(proc-macro)"))
+        .collect()
+}
+
+/// The crate in a [`wasm_features`] line: its name and version.
+fn crate_of(line: &str) -> String {
+    line.split_whitespace()
+        .take(2)
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+#[test]
+fn the_app_reuses_the_wasm_tests_build() {
+    // scripts/test.sh builds these for the wasm tests, then scripts/build-app.sh the app alone:
+    // each crate the app needs must be resolved with the same features both times, or cargo
+    // compiles it (and all that depends on it) a second time.
+    let tests = wasm_features(
+        &[
+            "handscope-model-runtime",
+            "handscope-app",
+            "handscope-app-worker",
+            "handscope-wasm-bench",
+        ],
+        true,
+    );
+    let app = wasm_features(&["handscope-app", "handscope-app-worker"], false);
+    let tested: BTreeSet<String> = tests.iter().map(|line| crate_of(line)).collect();
+    let differ: Vec<&String> = app
+        .iter()
+        .filter(|line| tested.contains(&crate_of(line)) && !tests.contains(*line))
+        .collect();
+    assert!(
+        differ.is_empty(),
+        "built with other features for the wasm tests than for the app (add them to the \
+         unifying list in app-worker/Cargo.toml): {differ:#?}"
+    );
+}

@@ -9,33 +9,36 @@ RETRY="make dist"
 release=${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/release
 # Outside the clone, beside the pinned tools: every clone on this machine reuses the results.
 opt_cache="$TOOLS_DIR/wasm-opt-cache"
-opt_flags=(-O3 --enable-simd --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext
+features=(--enable-simd --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext
   --enable-mutable-globals --enable-reference-types --enable-multivalue)
 
-# optimise MODULE: wasm-opt -O3 in place. The worker takes about 200 s, so each result is kept
-# under the hash of its input (and of binaryen's version and flags) and reused while the module
-# is unchanged, in this clone or any other.
+# optimise LEVEL MODULE: wasm-opt at LEVEL in place. Each result is kept under the hash of its
+# input (and of binaryen's version and flags) and reused while the module is unchanged, in this
+# clone or any other.
 optimise() {
-  local key
-  key=$(cat "$1" <(printf '%s' "binaryen $BINARYEN_VERSION ${opt_flags[*]}") | sha256sum | cut -c1-32)
+  local level=$1 module=$2 key
+  key=$(cat "$module" <(printf '%s' "binaryen $BINARYEN_VERSION $level ${features[*]}") | sha256sum | cut -c1-32)
   if [ -f "$opt_cache/$key.wasm" ]; then
     echo "    unchanged since the last build: reusing its wasm-opt output"
-    cp "$opt_cache/$key.wasm" "$1"
+    cp "$opt_cache/$key.wasm" "$module"
     return
   fi
-  "$WASM_OPT" "${opt_flags[@]}" "$1" -o "$1"
+  "$WASM_OPT" "$level" "${features[@]}" "$module" -o "$module"
   mkdir -p "$opt_cache"
   find "$opt_cache" -name '*.wasm' -mtime +7 -delete
-  cp "$1" "$opt_cache/$key.wasm"
+  cp "$module" "$opt_cache/$key.wasm"
 }
 
 step "cargo build app and worker (release, wasm32)" \
   cargo build --locked --release --target wasm32-unknown-unknown -p handscope-app -p handscope-app-worker
-for pair in handscope_app:handscope-app handscope_worker:handscope_app_worker; do
-  module=${pair%%:*}
+# The worker at -O1: rustc has optimised it at opt-level 3 already, and on its 16 MB binaryen's
+# -O1 takes 86 s where -O3 took 446 s, for a module 2 % larger that gzips 2 % smaller (README,
+# Figures). The page, 1.4 MB, gets -O3 in half a minute.
+for triple in handscope_app:handscope-app:-O3 handscope_worker:handscope_app_worker:-O1; do
+  IFS=: read -r module crate level <<<"$triple"
   step "wasm-bindgen ($module)" wasm-bindgen --target web --no-typescript --out-dir dist \
-    --out-name "$module" "$release/${pair#*:}.wasm"
-  step "wasm-opt -O3 ($module)" optimise "dist/${module}_bg.wasm"
+    --out-name "$module" "$release/$crate.wasm"
+  step "wasm-opt $level ($module)" optimise "$level" "dist/${module}_bg.wasm"
 done
 step "copy static files" cp -r index.html assets app-worker/worker.js dist/
 for module in handscope_app handscope_worker; do

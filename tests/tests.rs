@@ -14,6 +14,9 @@ mod live;
 /// The Live page's exoskeleton over a shim of Web Serial.
 mod exoskeleton;
 
+/// The Live page's estimates on the simulated devices, against `handscope predict`.
+mod live_estimates;
+
 /// The Review and Progress pages: loading, inference in the worker, scores, playback, the
 /// report, reloading and deletion.
 mod review;

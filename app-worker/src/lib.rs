@@ -1,4 +1,5 @@
-//! The app's Web Worker: loads a model file and runs it over recordings, off the page's thread.
+//! The app's Web Worker: loads a model file and runs it over recordings, and frame by frame over
+//! a live session's frames, off the page's thread.
 //!
 //! Why a separate crate: the model runtime links tract, which is most of a megabyte of wasm and
 //! a few hundred milliseconds of inference over a long recording. In a worker of its own it
@@ -14,14 +15,23 @@ use std::cell::RefCell;
 
 use handscope_domain::format::csv::DirFile;
 use handscope_domain::format::named::read_named;
-use handscope_domain::worker_protocol::{Reply, Request, ScoreTable};
-use handscope_estimate::{EstimateError, estimate_with_progress};
+use handscope_domain::live::FrameBuilder;
+use handscope_domain::worker_protocol::{Reply, Request, ScoreTable, frames_from_bytes};
+use handscope_estimate::{EstimateError, StreamingRun, estimate_with_progress, live_columns};
 use handscope_model_runtime::HandStateModel;
 use wasm_bindgen::prelude::*;
 
 thread_local! {
     /// The model the page loaded last; a worker serves one page.
     static MODEL: RefCell<Option<HandStateModel>> = const { RefCell::new(None) };
+    /// The live session's run of that model, once the page started one.
+    static LIVE: RefCell<Option<LiveRun>> = const { RefCell::new(None) };
+}
+
+/// A live run: where the model's features sit in a live frame, and the LSTM state so far.
+struct LiveRun {
+    columns: Vec<usize>,
+    run: StreamingRun,
 }
 
 /// Answers one request from the page (`request`: a [`Request`] header; `bytes`: its file),
@@ -33,30 +43,42 @@ thread_local! {
 #[wasm_bindgen]
 pub fn handle(request: &str, bytes: &[u8], progress: &js_sys::Function) -> js_sys::Object {
     let answer = match Request::from_json(request) {
-        Ok(Request::LoadModel) => load_model(bytes).map(|summary| Answer {
-            reply: Reply::ModelLoaded { summary },
-            arrays: None,
-        }),
+        Ok(Request::LoadModel) => {
+            load_model(bytes).map(|summary| Answer::of(Reply::ModelLoaded { summary }))
+        }
         Ok(Request::Estimate { name }) => estimate(&name, bytes, progress),
+        Ok(Request::LiveStart) => live_start().map(Answer::of),
+        Ok(Request::LiveFrames { first_idx }) => live_frames(first_idx, bytes),
         Err(error) => Err(error.to_string()),
     };
-    let answer = answer.unwrap_or_else(|message| Answer {
-        reply: Reply::Failed { message },
-        arrays: None,
-    });
+    let answer = answer.unwrap_or_else(|message| Answer::of(Reply::Failed { message }));
     let message = js_sys::Object::new();
     set(&message, "reply", &answer.reply.to_json().into());
-    if let Some((times, estimates)) = answer.arrays {
+    if let Some(times) = answer.times {
         set(&message, "times", &times);
+    }
+    if let Some(estimates) = answer.estimates {
         set(&message, "estimates", &estimates);
     }
     message
 }
 
-/// A reply and, for estimates, its two typed arrays.
+/// A reply and, for estimates, its typed arrays.
 struct Answer {
     reply: Reply,
-    arrays: Option<(JsValue, JsValue)>,
+    times: Option<JsValue>,
+    estimates: Option<JsValue>,
+}
+
+impl Answer {
+    /// A reply without arrays.
+    fn of(reply: Reply) -> Answer {
+        Answer {
+            reply,
+            times: None,
+            estimates: None,
+        }
+    }
 }
 
 /// Loads the ONNX model in `bytes` for the next estimates and describes it in one line.
@@ -77,7 +99,57 @@ fn load_model(bytes: &[u8]) -> Result<String, String> {
         }
     );
     MODEL.with_borrow_mut(|slot| *slot = Some(model));
+    LIVE.with_borrow_mut(|live| *live = None);
     Ok(summary)
+}
+
+/// Starts a live run of the loaded model, and says at which rate and from which streams the
+/// page should build its frames.
+///
+/// Errors when no model is loaded, it cannot run one frame at a time, or a feature is not live.
+fn live_start() -> Result<Reply, String> {
+    MODEL.with_borrow(|model| {
+        let Some(model) = model else {
+            return Err("no model is loaded".to_owned());
+        };
+        if !model.can_stream() {
+            return Err("this model runs over whole recordings only, not live".to_owned());
+        }
+        let (needed, columns) = live_columns(model).map_err(|error| format!("{error:#}"))?;
+        let run = StreamingRun::new(model);
+        LIVE.with_borrow_mut(|live| *live = Some(LiveRun { columns, run }));
+        Ok(Reply::LiveStarted {
+            rate_hz: model.metadata().frame_rate_hz,
+            needed,
+        })
+    })
+}
+
+/// Runs the live model over the frames in `bytes` (see [`Request::LiveFrames`]).
+///
+/// Errors when no live run was started (or a new model replaced it) or the model fails.
+fn live_frames(first_idx: usize, bytes: &[u8]) -> Result<Answer, String> {
+    let values = frames_from_bytes(bytes);
+    MODEL.with_borrow(|model| {
+        LIVE.with_borrow_mut(|live| {
+            let (Some(model), Some(live)) = (model, live) else {
+                return Err("no live run: start one first".to_owned());
+            };
+            let raw: Vec<f32> = values
+                .chunks_exact(FrameBuilder::WIDTH)
+                .flat_map(|row| live.columns.iter().map(|&column| row[column]))
+                .collect();
+            let estimates = live
+                .run
+                .push(model, &raw, &mut |_| {})
+                .map_err(|error| format!("{error:#}"))?;
+            Ok(Answer {
+                reply: Reply::LiveEstimated { first_idx },
+                times: None,
+                estimates: Some(js_sys::Float32Array::from(estimates.as_flattened()).into()),
+            })
+        })
+    })
 }
 
 /// Runs the loaded model over the recording in `bytes` (its format from `name`), posting
@@ -106,7 +178,8 @@ fn estimate(name: &str, bytes: &[u8], progress: &js_sys::Function) -> Result<Ans
         let values = js_sys::Float32Array::from(estimates.estimates.as_flattened());
         Ok(Answer {
             reply: Reply::Estimated { scores },
-            arrays: Some((times.into(), values.into())),
+            times: Some(times.into()),
+            estimates: Some(values.into()),
         })
     })
 }

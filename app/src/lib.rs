@@ -18,8 +18,9 @@ pub use route::Page;
 /// The root component: header, navigation and the page the location's hash names.
 #[component]
 pub fn App() -> impl IntoView {
-    provide_context(state::AppState::new());
-    provide_context(live::LiveState::new());
+    let app = state::AppState::new();
+    provide_context(app);
+    provide_context(live::LiveState::new(app));
     let (page, set_page) = signal(route::current_page());
     let listener = window_event_listener(leptos::ev::hashchange, move |_| {
         set_page.set(route::current_page());

@@ -62,6 +62,11 @@ impl AppState {
         state
     }
 
+    /// The model worker, unless it could not start (a problem says why).
+    pub fn worker(self) -> Option<ModelWorker> {
+        self.worker.get_value()
+    }
+
     /// Reads every file: recordings are added (and run when a model is there), a model replaces
     /// the current one, and each bad file gets its own message. The per-stream CSV files of one
     /// folder (`emg.csv`, `exo.csv`, …, grouped by their path under a picked folder) are one
@@ -323,7 +328,7 @@ impl AppState {
                 self.set_status(&key, Status::Done(Rc::new(estimated)));
             }
             Reply::Error(message) => self.set_status(&key, Status::Failed(message)),
-            Reply::Model(_) => {}
+            _ => {}
         });
     }
 

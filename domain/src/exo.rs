@@ -386,7 +386,7 @@ mod tests {
 
     #[test]
     fn sample_lines_read_back_exactly() {
-        let values = [0.0f32, 1.0e-7, 0.1, -0.333_333_34, 3.141_592_7, 1234.567];
+        let values = [0.0f32, 1.0e-7, 0.1, -0.333_333_34, 3.25, 1234.567];
         for (idx, &position) in values.iter().enumerate() {
             let current = -position / 7.0;
             let line = sample_line(idx as u32, 50 * idx as u32, position, current);

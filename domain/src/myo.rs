@@ -152,6 +152,17 @@ pub fn decode_filtered_emg(bytes: &[u8]) -> Result<[f32; 8], PacketError> {
     Ok(std::array::from_fn(|ch| f32::from(u16_at(bytes, ch))))
 }
 
+/// The 50 Hz filtered EMG packet the armband sends for eight envelope values (rounded and held
+/// to the u16 scale): what the simulated armband sends.
+pub fn encode_filtered_emg(values: &[f32; 8]) -> [u8; 17] {
+    let mut bytes = [0; 17];
+    for (ch, value) in values.iter().enumerate() {
+        let level = value.round().clamp(0.0, f32::from(u16::MAX)) as u16;
+        bytes[2 * ch..2 * ch + 2].copy_from_slice(&level.to_le_bytes());
+    }
+    bytes
+}
+
 /// One raw EMG packet: two consecutive samples of eight signed bytes.
 ///
 /// Errors when it is not 16 bytes.
@@ -165,6 +176,15 @@ pub fn decode_raw_emg(bytes: &[u8]) -> Result<[[f32; 8]; 2], PacketError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_filtered_packet_decodes_to_what_was_encoded() {
+        let values = [0.0, 1.0, 2.4, 2.6, 300.0, 65_535.0, 70_000.0, -3.0];
+        assert_eq!(
+            decode_filtered_emg(&encode_filtered_emg(&values)),
+            Ok([0.0, 1.0, 2.0, 3.0, 300.0, 65_535.0, 65_535.0, 0.0])
+        );
+    }
 
     #[test]
     fn uuids_and_commands_are_the_armbands() {

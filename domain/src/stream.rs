@@ -8,8 +8,11 @@ use std::fmt;
 /// Seconds on the recording's clock (the host's clock at arrival, unless a format says otherwise).
 pub type Timestamp = f64;
 
-/// The devices a recording can hold a stream of.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+/// The devices a recording can hold a stream of. In messages (serde) by its [`StreamKind::name`].
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize, serde::Deserialize,
+)]
+#[serde(rename_all = "lowercase")]
 pub enum StreamKind {
     /// The armband's 8 filtered, rectified EMG envelopes, on its unsigned 16-bit scale, at 50 Hz.
     Emg,

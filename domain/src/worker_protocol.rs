@@ -5,7 +5,8 @@
 //! frame times (`Float64Array`) and estimates (`Float32Array`, `y_o, y_c` per frame) on the way
 //! out. On the wire, between `postMessage` calls:
 //!
-//! - page → worker: `{id, request: <Request JSON>, bytes: ArrayBuffer}`;
+//! - page → worker: `{id, request: <Request JSON>, bytes: ArrayBuffer}`, the bytes a file's, or
+//!   for [`Request::LiveFrames`] the frames' values as little-endian `f32`;
 //! - worker → page: `{id, reply: <Reply JSON>, times?, estimates?}`, any number of
 //!   [`Reply::Progress`] before the last reply of a request;
 //! - or, when the worker's wasm instance trapped (a Rust panic, which wasm32 cannot unwind) and can
@@ -15,6 +16,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::metrics::Scores;
+use crate::stream::StreamKind;
 
 /// What the page asks of the worker. The file's bytes travel beside it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -27,6 +29,14 @@ pub enum Request {
     Estimate {
         /// The recording's file name, or `folder/` for a folder of per-stream CSV files.
         name: String,
+    },
+    /// Start a live run of the loaded model from its zero state, replacing any earlier one.
+    LiveStart,
+    /// Run the live model over the frames in the bytes: [`crate::live::FrameBuilder::WIDTH`]
+    /// values per frame, as `crate::live::frames` builds them.
+    LiveFrames {
+        /// The first frame's index on the live frame clock, echoed in the reply.
+        first_idx: usize,
     },
 }
 
@@ -50,6 +60,19 @@ pub enum Reply {
     Estimated {
         /// R² and RMSE, over the whole recording and per modality segment.
         scores: ScoreTable,
+    },
+    /// A live run started: build frames at this rate once these streams have samples.
+    LiveStarted {
+        /// The model's frame rate.
+        rate_hz: f64,
+        /// The streams its features come from, in [`crate::live::LIVE_INPUTS`] order.
+        needed: Vec<StreamKind>,
+    },
+    /// The estimates of the frames sent, from `first_idx` on, are in the message's `estimates`
+    /// array (NaN for a frame with a gap).
+    LiveEstimated {
+        /// The first frame's index, as sent.
+        first_idx: usize,
     },
     /// The request failed; the message says why.
     Failed {
@@ -105,6 +128,22 @@ macro_rules! json_header {
 json_header!(Request);
 json_header!(Reply);
 
+/// The bytes of a [`Request::LiveFrames`]: each value as little-endian `f32`.
+pub fn frames_to_bytes(values: &[f32]) -> Vec<u8> {
+    values
+        .iter()
+        .flat_map(|value| value.to_le_bytes())
+        .collect()
+}
+
+/// The values in a [`Request::LiveFrames`]'s bytes; trailing bytes short of a value are dropped.
+pub fn frames_from_bytes(bytes: &[u8]) -> Vec<f32> {
+    bytes
+        .chunks_exact(4)
+        .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+        .collect()
+}
+
 /// The estimates array (`y_o, y_c` interleaved) as pairs; a trailing odd value is dropped.
 pub fn estimate_pairs(flat: &[f32]) -> Vec<[f32; 2]> {
     flat.chunks_exact(2)
@@ -125,6 +164,11 @@ mod tests {
                     name: "session-b/".into(),
                 },
                 r#"{"kind":"estimate","name":"session-b/"}"#,
+            ),
+            (Request::LiveStart, r#"{"kind":"live_start"}"#),
+            (
+                Request::LiveFrames { first_idx: 250 },
+                r#"{"kind":"live_frames","first_idx":250}"#,
             ),
         ] {
             assert_eq!(request.to_json(), json);
@@ -174,6 +218,11 @@ mod tests {
             Reply::Failed {
                 message: "no model is loaded".into(),
             },
+            Reply::LiveStarted {
+                rate_hz: 50.0,
+                needed: vec![StreamKind::Emg, StreamKind::Exo],
+            },
+            Reply::LiveEstimated { first_idx: 7 },
         ] {
             assert_eq!(Reply::from_json(&reply.to_json()).unwrap(), reply);
         }
@@ -184,6 +233,24 @@ mod tests {
         let error = Reply::from_json(r#"{"kind":"estimates","times":[]}"#).unwrap_err();
         assert!(error.to_string().contains("reload the page"), "{error}");
         assert!(Request::from_json("not json").is_err());
+    }
+
+    #[test]
+    fn frames_cross_as_bytes_bit_for_bit() {
+        let values = [0.0, -1.5, f32::NAN, 3.25, f32::MIN_POSITIVE];
+        let back = frames_from_bytes(&frames_to_bytes(&values));
+        assert_eq!(
+            back.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+            values.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+        );
+        assert_eq!(
+            Reply::LiveStarted {
+                rate_hz: 50.0,
+                needed: vec![StreamKind::Exo]
+            }
+            .to_json(),
+            r#"{"kind":"live_started","rate_hz":50.0,"needed":["exo"]}"#
+        );
     }
 
     #[test]

@@ -7,6 +7,7 @@ use std::cell::{Cell, RefCell};
 use std::collections::BTreeMap;
 use std::rc::Rc;
 
+use handscope_domain::stream::StreamKind;
 use handscope_domain::worker_protocol::{self as protocol, Request};
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::*;
@@ -27,6 +28,20 @@ pub enum Reply {
     Model(String),
     /// The estimates over the recording and their scores.
     Estimates(Estimated),
+    /// A live run started: build frames at `rate_hz` once the `needed` streams have samples.
+    LiveStarted {
+        /// The model's frame rate.
+        rate_hz: f64,
+        /// The streams its features come from.
+        needed: Vec<StreamKind>,
+    },
+    /// The estimates of live frames from `first_idx` on.
+    LiveEstimates {
+        /// The first frame's index, as sent.
+        first_idx: usize,
+        /// `[y_o, y_c]` per frame, NaN for a frame with a gap.
+        values: Vec<[f32; 2]>,
+    },
     /// The request failed; the message says why.
     Error(String),
 }
@@ -107,6 +122,28 @@ impl ModelWorker {
             name: name.to_owned(),
         };
         self.inner.post(&request, bytes, Box::new(on_reply));
+    }
+
+    /// Starts a live run of the loaded model; `on_reply` gets `LiveStarted` or `Error`.
+    pub fn live_start(&self, on_reply: impl FnMut(Reply) + 'static) {
+        self.inner
+            .post(&Request::LiveStart, &[], Box::new(on_reply));
+    }
+
+    /// Runs the live model over frames from `first_idx` (`FrameBuilder::WIDTH` values each);
+    /// `on_reply` gets `LiveEstimates` or `Error`.
+    pub fn live_frames(
+        &self,
+        first_idx: usize,
+        values: &[f32],
+        on_reply: impl FnMut(Reply) + 'static,
+    ) {
+        let request = Request::LiveFrames { first_idx };
+        self.inner.post(
+            &request,
+            &protocol::frames_to_bytes(values),
+            Box::new(on_reply),
+        );
     }
 }
 
@@ -221,6 +258,15 @@ fn reply_of(data: &JsValue) -> Reply {
             ),
             scores,
         }),
+        Ok(protocol::Reply::LiveStarted { rate_hz, needed }) => {
+            Reply::LiveStarted { rate_hz, needed }
+        }
+        Ok(protocol::Reply::LiveEstimated { first_idx }) => Reply::LiveEstimates {
+            first_idx,
+            values: protocol::estimate_pairs(
+                &js_sys::Float32Array::new(&get(data, "estimates")).to_vec(),
+            ),
+        },
         Ok(protocol::Reply::Failed { message }) => Reply::Error(message),
         Err(error) => Reply::Error(error.to_string()),
     }

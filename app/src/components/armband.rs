@@ -9,7 +9,8 @@ use crate::live::LiveState;
 /// The armband (Myo, by Web Bluetooth).
 #[component]
 pub fn ArmbandPanel() -> impl IntoView {
-    let armband = expect_context::<LiveState>().armband;
+    let live = expect_context::<LiveState>();
+    let armband = live.armband;
     let connection = armband.connection;
     let snapshot = armband.snapshot;
     let on_mode = move |event: leptos::ev::Event| {
@@ -39,6 +40,10 @@ pub fn ArmbandPanel() -> impl IntoView {
             <button id="connect-armband" on:click=move |_| armband.connect()>"connect armband"</button>
             " "
             <button id="disconnect-armband" on:click=move |_| armband.disconnect()>"disconnect"</button>
+            " "
+            <button id="simulate-armband" on:click=move |_| armband.connect_simulated(live.simulated_patient())>
+                "simulated armband"
+            </button>
             <dl
                 class="diagnostics"
                 id="armband-diagnostics"

@@ -10,7 +10,8 @@ use crate::live::{BAUD_RATES, ExoLive, LiveState};
 /// The exoskeleton (by Web Serial).
 #[component]
 pub fn ExoPanel() -> impl IntoView {
-    let exo = expect_context::<LiveState>().exo;
+    let live = expect_context::<LiveState>();
+    let exo = live.exo;
     let connection = exo.connection;
     let snapshot = exo.snapshot;
     let on_baud = move |event: leptos::ev::Event| {
@@ -41,6 +42,10 @@ pub fn ExoPanel() -> impl IntoView {
             <button id="connect-exo" on:click=move |_| exo.connect()>"connect exoskeleton"</button>
             " "
             <button id="disconnect-exo" on:click=move |_| exo.disconnect()>"disconnect"</button>
+            " "
+            <button id="simulate-exo" on:click=move |_| exo.connect_simulated(live.simulated_patient())>
+                "simulated exoskeleton"
+            </button>
             <div class="commands">
                 {command("exo-start", Command::StartCycle, "start cycle")}
                 {command("exo-stop-cycle", Command::StopCycle, "stop after this cycle")}

@@ -3,6 +3,7 @@
 pub mod armband;
 pub mod chart;
 pub mod exoskeleton;
+pub mod live_chart;
 pub mod loader;
 pub mod recordings;
 pub mod review_chart;

@@ -3,7 +3,7 @@
 use std::cell::RefCell;
 use std::rc::Rc;
 
-use handscope_domain::live::EmgIngest;
+use handscope_domain::live::{EmgIngest, SimulatedPatient};
 use handscope_domain::myo::{self, EmgMode};
 use handscope_domain::stream::Stream;
 use leptos::prelude::*;
@@ -26,6 +26,7 @@ pub struct ArmbandLive {
     pub snapshot: RwSignal<StreamSnapshot>,
     ingest: StoredValue<Rc<RefCell<EmgIngest>>, LocalStorage>,
     armband: StoredValue<Option<Armband>, LocalStorage>,
+    simulated: StoredValue<Option<Rc<RefCell<SimulatedPatient>>>, LocalStorage>,
 }
 
 impl ArmbandLive {
@@ -40,6 +41,7 @@ impl ArmbandLive {
                 EmgMode::Filtered50Hz,
             )))),
             armband: StoredValue::new_local(None),
+            simulated: StoredValue::new_local(None),
         }
     }
 
@@ -53,6 +55,7 @@ impl ArmbandLive {
     pub fn connect(self) {
         let mode = self.mode.get_untracked();
         self.armband.set_value(None);
+        self.simulated.set_value(None);
         let ingest = Rc::new(RefCell::new(EmgIngest::new(mode)));
         self.ingest.set_value(Rc::clone(&ingest));
         self.connection.set(Connection::Connecting);
@@ -86,10 +89,42 @@ impl ArmbandLive {
         });
     }
 
+    /// Connects the simulated armband worn by `patient`: its packets go through the same
+    /// ingest as a real armband's (in the 50 Hz filtered mode).
+    pub fn connect_simulated(self, patient: Rc<RefCell<SimulatedPatient>>) {
+        self.armband.set_value(None);
+        self.ingest
+            .set_value(Rc::new(RefCell::new(EmgIngest::new(EmgMode::Filtered50Hz))));
+        self.simulated.set_value(Some(patient));
+        self.battery.set(None);
+        self.connection.set(Connection::Connected {
+            name: "simulated armband".to_owned(),
+            firmware: None,
+        });
+    }
+
+    /// Takes the simulated armband's packets due by `now`, if it is the one connected.
+    pub(super) fn pump_simulated(self, now: f64) {
+        let Some(patient) = self.simulated.get_value() else {
+            return;
+        };
+        let ingest = self.ingest.get_value();
+        let mut ingest = ingest.borrow_mut();
+        for (time, packet) in patient.borrow_mut().emg_due(now) {
+            ingest.push(time, &packet);
+        }
+    }
+
     /// Disconnects the armband, keeping what it recorded.
     pub fn disconnect(self) {
         self.armband.set_value(None);
+        self.simulated.set_value(None);
         self.connection.set(Connection::Idle);
+    }
+
+    /// The stream as it grows, for the live frames.
+    pub(super) fn ingest(self) -> Rc<RefCell<EmgIngest>> {
+        self.ingest.get_value()
     }
 
     /// Takes a fresh snapshot of the counts for the strip.

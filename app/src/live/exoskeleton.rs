@@ -5,7 +5,7 @@ use std::cell::RefCell;
 use std::rc::Rc;
 
 use handscope_domain::exo::{Command, LineFormat};
-use handscope_domain::live::ExoIngest;
+use handscope_domain::live::{ExoIngest, SimulatedPatient};
 use handscope_domain::stream::Stream;
 use leptos::prelude::*;
 use leptos::task::spawn_local;
@@ -36,6 +36,7 @@ pub struct ExoLive {
     pub command_note: RwSignal<Option<String>>,
     ingest: StoredValue<Rc<RefCell<ExoIngest>>, LocalStorage>,
     port: StoredValue<Option<Rc<ExoPort>>, LocalStorage>,
+    simulated: StoredValue<Option<Rc<RefCell<SimulatedPatient>>>, LocalStorage>,
 }
 
 impl ExoLive {
@@ -55,6 +56,7 @@ impl ExoLive {
             ingest: StoredValue::new_local(Rc::new(RefCell::new(ExoIngest::new(format.clone())))),
             format: RwSignal::new(format),
             port: StoredValue::new_local(None),
+            simulated: StoredValue::new_local(None),
         }
     }
 
@@ -86,6 +88,7 @@ impl ExoLive {
     /// connection starts a new stream). Call from a click.
     pub fn connect(self) {
         self.port.set_value(None);
+        self.simulated.set_value(None);
         let ingest = Rc::new(RefCell::new(ExoIngest::new(self.format.get_untracked())));
         self.ingest.set_value(Rc::clone(&ingest));
         self.connection.set(Connection::Connecting);
@@ -113,17 +116,47 @@ impl ExoLive {
         });
     }
 
+    /// Connects the simulated exoskeleton worn by `patient`: its lines go through the same
+    /// ingest as a real port's, read with Handscope's own protocol.
+    pub fn connect_simulated(self, patient: Rc<RefCell<SimulatedPatient>>) {
+        self.port.set_value(None);
+        self.ingest
+            .set_value(Rc::new(RefCell::new(ExoIngest::new(LineFormat::default()))));
+        self.simulated.set_value(Some(patient));
+        self.connection.set(Connection::Connected {
+            name: "simulated exoskeleton".to_owned(),
+            firmware: None,
+        });
+    }
+
+    /// Takes the simulated exoskeleton's lines due by `now`, if it is the one connected.
+    pub(super) fn pump_simulated(self, now: f64) {
+        let Some(patient) = self.simulated.get_value() else {
+            return;
+        };
+        let ingest = self.ingest.get_value();
+        let mut ingest = ingest.borrow_mut();
+        for (time, line) in patient.borrow_mut().exo_due(now) {
+            ingest.push(time, &line);
+        }
+    }
+
     /// Closes the port, keeping what it recorded.
     pub fn disconnect(self) {
         self.port.set_value(None);
+        self.simulated.set_value(None);
         self.connection.set(Connection::Idle);
     }
 
     /// Sends `command` to the device; the note under the buttons says it was sent, or why not.
     pub fn send(self, command: Command) {
         let Some(port) = self.port.get_value() else {
-            self.command_note
-                .set(Some("connect the exoskeleton first".to_owned()));
+            let note = if self.simulated.with_value(Option::is_some) {
+                "the simulated exoskeleton runs its cycle by itself"
+            } else {
+                "connect the exoskeleton first"
+            };
+            self.command_note.set(Some(note.to_owned()));
             return;
         };
         let note = self.command_note;
@@ -133,6 +166,11 @@ impl ExoLive {
                 Err(error) => error.to_string(),
             }));
         });
+    }
+
+    /// The stream as it grows, for the live frames.
+    pub(super) fn ingest(self) -> Rc<RefCell<ExoIngest>> {
+        self.ingest.get_value()
     }
 
     /// Takes a fresh snapshot of the counts for the strip.

@@ -5,18 +5,31 @@
 //! strips read a snapshot of their counts a few times a second.
 
 mod armband;
+mod estimator;
 mod exoskeleton;
 
+use std::cell::RefCell;
+use std::collections::BTreeMap;
+use std::rc::Rc;
+use std::time::Duration;
+
 use handscope_domain::format::native::write_recording;
-use handscope_domain::live::Counts;
+use handscope_domain::live::{Counts, SimulatedPatient};
 use handscope_domain::recording::{Device, Recording};
 use handscope_domain::stream::{Stream, StreamKind};
 use leptos::prelude::*;
 
 use crate::adapters::files;
+use crate::state::{AppState, now_secs};
 
 pub use armband::ArmbandLive;
+pub use estimator::{Estimator, RunState};
 pub use exoskeleton::{BAUD_RATES, ExoLive};
+
+/// How often due frames are built and sent to the model: every frame at 50 Hz.
+const TICK: Duration = Duration::from_millis(20);
+/// The simulated patient's seed: every visit simulates the same session.
+const SIMULATION_SEED: u64 = 2024;
 
 /// Where a device's connection stands.
 #[derive(Clone, Debug, PartialEq)]
@@ -137,24 +150,88 @@ pub struct LiveState {
     pub armband: ArmbandLive,
     /// The exoskeleton, by Web Serial.
     pub exo: ExoLive,
+    /// The live run of the model in use.
+    pub estimator: Estimator,
     /// Why the last export failed, if it did.
     pub export_error: RwSignal<Option<String>>,
+    patient: StoredValue<Option<Rc<RefCell<SimulatedPatient>>>, LocalStorage>,
 }
 
 impl LiveState {
-    /// Nothing connected yet.
-    pub fn new() -> LiveState {
-        LiveState {
+    /// Nothing connected yet. The live run follows `app`'s model: each model that loads starts
+    /// a fresh run, which estimates the frames as they come due while the app is open.
+    pub fn new(app: AppState) -> LiveState {
+        let live = LiveState {
             armband: ArmbandLive::new(),
             exo: ExoLive::new(),
+            estimator: Estimator::new(),
             export_error: RwSignal::new(None),
+            patient: StoredValue::new_local(None),
+        };
+        Effect::new(move |_| {
+            if app.model.with(Option::is_some)
+                && let Some(worker) = app.worker()
+            {
+                live.estimator.restart(&worker);
+            }
+        });
+        if let Ok(handle) = set_interval_with_handle(move || live.tick(app), TICK) {
+            on_cleanup(move || handle.clear());
         }
+        live
     }
 
-    /// Takes fresh snapshots of every device's counts.
+    /// The simulated patient both simulated devices are worn by, made at the first use.
+    pub fn simulated_patient(self) -> Rc<RefCell<SimulatedPatient>> {
+        if let Some(patient) = self.patient.get_value() {
+            return patient;
+        }
+        let patient = Rc::new(RefCell::new(SimulatedPatient::new(
+            now_secs(),
+            SIMULATION_SEED,
+        )));
+        self.patient.set_value(Some(Rc::clone(&patient)));
+        patient
+    }
+
+    /// Takes what the simulated devices delivered by now, then sends the frames now due to the
+    /// model: in that order, so a frame is built only once every sample up to its time is in.
+    fn tick(self, app: AppState) {
+        let now = now_secs();
+        self.armband.pump_simulated(now);
+        self.exo.pump_simulated(now);
+        let Some(worker) = app.worker() else {
+            return;
+        };
+        let (emg, exo) = (self.armband.ingest(), self.exo.ingest());
+        let (emg, exo) = (emg.borrow(), exo.borrow());
+        let streams: BTreeMap<StreamKind, &Stream> = [
+            (StreamKind::Emg, emg.stream()),
+            (StreamKind::Exo, exo.stream()),
+        ]
+        .into();
+        self.estimator.tick(&worker, &streams, now);
+    }
+
+    /// Takes fresh snapshots of every device's counts and of the estimates.
     pub fn refresh(self) {
         self.armband.refresh();
         self.exo.refresh();
+        self.estimator.refresh();
+    }
+
+    /// Offers the live estimates so far as a CSV download (`time_s,y_o_hat,y_c_hat`).
+    pub fn export_estimates(self) {
+        let mut csv = Vec::new();
+        match self
+            .estimator
+            .with_estimates(|estimates| estimates.write_csv(&mut csv))
+        {
+            Ok(()) => files::download_bytes("live-estimates.csv", &csv),
+            Err(error) => self
+                .export_error
+                .set(Some(format!("the estimates could not be written: {error}"))),
+        }
     }
 
     /// Offers what was recorded from every device as one `.hsrec` download.

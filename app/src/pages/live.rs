@@ -1,31 +1,39 @@
 //! The Live page: the armband by Web Bluetooth and the exoskeleton by Web Serial, their streams
-//! recorded with every fault counted, and until estimates run live the embedded demo's trace.
+//! recorded with every fault counted, and the model in use estimating opening and compliance
+//! live, drawn over a sliding window and read out large.
 
+use std::f32::consts::FRAC_PI_2;
 use std::time::Duration;
 
 use handscope_domain::demo;
+use handscope_domain::live::compliance_word;
 use leptos::prelude::*;
 
 use crate::components::armband::ArmbandPanel;
 use crate::components::chart::HandStateChart;
 use crate::components::exoskeleton::ExoPanel;
-use crate::live::LiveState;
+use crate::components::live_chart::{LiveChart, WINDOWS};
+use crate::live::{LiveState, RunState};
+use crate::state::AppState;
 
-/// Seconds of demo session shown on the landing page: helping, passive and opposing, 30 s each.
+/// Seconds of demo session shown until a model runs: helping, passive and opposing, 30 s each.
 const DEMO_SECS: f64 = 90.0;
 /// The demo's frame rate, the armband's 50 Hz.
 const DEMO_RATE_HZ: f64 = 50.0;
-/// How often the diagnostics strips read the counts.
+/// How often the diagnostics strips and readouts read the counts.
 const REFRESH: Duration = Duration::from_millis(200);
 
 /// The landing page: the devices, and live estimates of opening and compliance.
 #[component]
 pub fn LivePage() -> impl IntoView {
     let live = expect_context::<LiveState>();
+    let app = expect_context::<AppState>();
     if let Ok(handle) = set_interval_with_handle(move || live.refresh(), REFRESH) {
         on_cleanup(move || handle.clear());
     }
-    let trace = demo::hand_state_trace(DEMO_SECS, DEMO_RATE_HZ);
+    let window_secs = RwSignal::new(30);
+    let run = live.estimator.state;
+    let no_model = move || run.with(|state| *state == RunState::NoModel);
     view! {
         <section class="page">
             <h2>"Live session"</h2>
@@ -34,11 +42,84 @@ pub fn LivePage() -> impl IntoView {
                 <ExoPanel />
             </div>
             <button id="export-live" on:click=move |_| live.export()>"export recording (.hsrec)"</button>
+            " "
+            <button id="export-estimates" on:click=move |_| live.export_estimates()>"export estimates (.csv)"</button>
             <span class="problem" id="export-problem">{move || live.export_error.get()}</span>
-            <p class="hint">
-                "No estimates yet: showing a simulated demo session (helping, passive, opposing)."
+            <p class="live-model" id="live-model" data-state=move || run.with(|s| s.word())>
+                {move || app.model.with(|model| model.as_ref().map(|m| format!("model: {} ({}). ", m.name, m.summary)))}
+                {move || run.with(|s| s.text())}
+                " "
+                {move || no_model().then(|| view! {
+                    <button id="live-demo-model" on:click=move |_| app.use_demo_model()>"use the demo model"</button>
+                    " "
+                    <button id="live-demo" on:click=move |_| {
+                        app.use_demo_model();
+                        live.armband.connect_simulated(live.simulated_patient());
+                        live.exo.connect_simulated(live.simulated_patient());
+                    }>"play the demo: the demo model on a simulated patient"</button>
+                })}
             </p>
-            <HandStateChart trace=trace />
+            <Readouts live=live />
+            <label>
+                "window "
+                <select id="live-window" on:change=move |event| {
+                    if let Ok(secs) = event_target_value(&event).parse() {
+                        window_secs.set(secs);
+                    }
+                }>
+                    {WINDOWS.map(|secs| view! {
+                        <option value=secs.to_string() selected=secs == 30>{format!("{secs} s")}</option>
+                    })}
+                </select>
+            </label>
+            <LiveChart estimator=live.estimator window_secs=window_secs />
+            {move || no_model().then(|| view! {
+                <p class="hint">
+                    "No model runs yet: below, a simulated demo session (helping, passive, opposing)."
+                </p>
+                <HandStateChart trace=demo::hand_state_trace(DEMO_SECS, DEMO_RATE_HZ) />
+            })}
         </section>
+    }
+}
+
+/// The current opening and compliance, large enough to read from across the room, and the
+/// delay from a frame to its estimate.
+#[component]
+fn Readouts(live: LiveState) -> impl IntoView {
+    let snapshot = live.estimator.snapshot;
+    let latest = move || snapshot.with(|s| s.latest);
+    let opening = move || {
+        latest().map_or("—".to_owned(), |[y_o, _]| {
+            format!(
+                "{:.0} % closed",
+                (y_o / FRAC_PI_2 * 100.0).clamp(0.0, 100.0)
+            )
+        })
+    };
+    let compliance = move || {
+        latest().map_or("—".to_owned(), |[_, y_c]| {
+            format!("{} ({y_c:+.2})", compliance_word(y_c))
+        })
+    };
+    let delay = move || {
+        snapshot.with(|s| {
+            s.delay.map_or("—".to_owned(), |(median, p99)| {
+                format!("{:.0} ms (99 %: {:.0} ms)", median * 1e3, p99 * 1e3)
+            })
+        })
+    };
+    view! {
+        <div
+            class="readouts"
+            id="live-estimates"
+            data-frames=move || snapshot.with(|s| s.frames)
+            data-opening=move || latest().map(|l| l[0].to_string()).unwrap_or_default()
+            data-compliance=move || latest().map(|l| l[1].to_string()).unwrap_or_default()
+        >
+            <div class="readout"><span class="label">"opening"</span><span class="value" id="readout-opening">{opening}</span></div>
+            <div class="readout"><span class="label">"compliance"</span><span class="value" id="readout-compliance">{compliance}</span></div>
+            <div class="readout small"><span class="label">"delay, frame to estimate"</span><span class="value">{delay}</span></div>
+        </div>
     }
 }

@@ -1,10 +1,15 @@
 //! Live streams from devices, sans IO: the bytes each device delivers, time-stamped on arrival,
 //! decoded into streams with everything that could not be stored counted ([`ingest`]), and the
-//! frames a model runs on, built as the samples arrive by the rule a replay uses ([`frames`]).
+//! frames a model runs on, built as the samples arrive by the rule a replay uses ([`frames`]),
+//! and the estimates that come back, for the live chart ([`estimates`]).
 //! The app's adapters hand over bytes and the arrival time; nothing here reads a clock.
 
+pub mod estimates;
 pub mod frames;
 pub mod ingest;
+pub mod simulated;
 
+pub use estimates::{LiveEstimates, compliance_word};
 pub use frames::{FrameBuilder, LIVE_INPUTS, LiveFrames};
 pub use ingest::{Counts, EmgIngest, ExoIngest};
+pub use simulated::SimulatedPatient;

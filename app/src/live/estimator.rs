@@ -1,0 +1,215 @@
+//! The live run of the model in use: frames built from the devices' streams as they grow
+//! (`domain::live::FrameBuilder`), sent to the model worker a batch at a time, and the estimates
+//! kept for the chart, the readouts and the recording.
+//!
+//! One batch is in flight at a time: frames that come due meanwhile wait for the next tick, so a
+//! slow worker delays estimates but never drops frames.
+
+use std::cell::RefCell;
+use std::collections::BTreeMap;
+use std::rc::Rc;
+
+use handscope_domain::live::{FrameBuilder, LiveEstimates};
+use handscope_domain::stream::{Stream, StreamKind};
+use handscope_domain::sync::SyncConfig;
+use leptos::prelude::*;
+
+use crate::adapters::worker::{ModelWorker, Reply};
+use crate::state::now_secs;
+
+/// Where the live run stands.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RunState {
+    /// No model is loaded.
+    NoModel,
+    /// The worker is starting the run.
+    Starting,
+    /// Running; waiting for these streams before the first frame.
+    Waiting(Vec<StreamKind>),
+    /// Frames are estimated as they come due.
+    Running,
+    /// The run failed; the message says why.
+    Failed(String),
+}
+
+impl RunState {
+    /// The state in a word, for `data-state`.
+    pub fn word(&self) -> &'static str {
+        match self {
+            RunState::NoModel => "no-model",
+            RunState::Starting => "starting",
+            RunState::Waiting(_) => "waiting",
+            RunState::Running => "running",
+            RunState::Failed(_) => "failed",
+        }
+    }
+
+    /// The state as the page says it.
+    pub fn text(&self) -> String {
+        match self {
+            RunState::NoModel => "no model: load one on Review, or use the demo model".to_owned(),
+            RunState::Starting => "starting the model…".to_owned(),
+            RunState::Waiting(needed) => {
+                let names: Vec<&str> = needed.iter().map(|kind| device_name(*kind)).collect();
+                format!("waiting for the {}", names.join(" and the "))
+            }
+            RunState::Running => "estimating live".to_owned(),
+            RunState::Failed(message) => format!("the live estimates stopped: {message}"),
+        }
+    }
+}
+
+fn device_name(kind: StreamKind) -> &'static str {
+    match kind {
+        StreamKind::Emg => "armband",
+        StreamKind::Exo => "exoskeleton",
+        StreamKind::Tracker => "hand tracker",
+    }
+}
+
+/// A snapshot of the run for the readouts and the diagnostics strip.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct EstimateSnapshot {
+    /// Frames estimated so far.
+    pub frames: usize,
+    /// The latest estimate `[y_o, y_c]`.
+    pub latest: Option<[f32; 2]>,
+    /// Median and 99th percentile of the delay from a frame's time to its estimate, s.
+    pub delay: Option<(f64, f64)>,
+}
+
+/// Handles to the live run.
+#[derive(Clone, Copy)]
+pub struct Estimator {
+    /// Where the run stands.
+    pub state: RwSignal<RunState>,
+    /// The counts and latest values, refreshed by [`Estimator::refresh`].
+    pub snapshot: RwSignal<EstimateSnapshot>,
+    inner: StoredValue<Rc<RefCell<Inner>>, LocalStorage>,
+}
+
+#[derive(Default)]
+struct Inner {
+    builder: Option<FrameBuilder>,
+    in_flight: bool,
+    estimates: LiveEstimates,
+    /// Bumped by every restart, so that a reply to an older run is ignored.
+    generation: u64,
+}
+
+impl Estimator {
+    /// No run yet.
+    pub fn new() -> Estimator {
+        Estimator {
+            state: RwSignal::new(RunState::NoModel),
+            snapshot: RwSignal::new(EstimateSnapshot::default()),
+            inner: StoredValue::new_local(Rc::default()),
+        }
+    }
+
+    /// Starts a fresh run of the model the worker holds (after a model loaded); the estimates
+    /// so far are dropped.
+    pub fn restart(self, worker: &ModelWorker) {
+        let inner = self.inner.get_value();
+        let generation = {
+            let mut inner = inner.borrow_mut();
+            *inner = Inner {
+                generation: inner.generation + 1,
+                ..Inner::default()
+            };
+            inner.generation
+        };
+        self.state.set(RunState::Starting);
+        let state = self.state;
+        worker.live_start(move |reply| {
+            if inner.borrow().generation != generation {
+                return;
+            }
+            match reply {
+                Reply::LiveStarted { rate_hz, needed } => {
+                    let config = SyncConfig {
+                        rate_hz,
+                        ..SyncConfig::default()
+                    };
+                    inner.borrow_mut().builder = Some(FrameBuilder::new(config, needed.clone()));
+                    state.set(RunState::Waiting(needed));
+                }
+                Reply::Error(message) => state.set(RunState::Failed(message)),
+                _ => {}
+            }
+        });
+    }
+
+    /// Builds the frames due by `now` from `streams` and sends them to `worker`, unless a batch
+    /// is still in flight.
+    pub fn tick(self, worker: &ModelWorker, streams: &BTreeMap<StreamKind, &Stream>, now: f64) {
+        let inner = self.inner.get_value();
+        let (frames, generation) = {
+            let mut guard = inner.borrow_mut();
+            if guard.in_flight {
+                return;
+            }
+            let generation = guard.generation;
+            let Some(builder) = guard.builder.as_mut() else {
+                return;
+            };
+            let frames = builder.advance(now, streams);
+            if frames.is_empty() {
+                return;
+            }
+            guard.in_flight = true;
+            (frames, generation)
+        };
+        if self
+            .state
+            .with_untracked(|state| matches!(state, RunState::Waiting(_)))
+        {
+            self.state.set(RunState::Running);
+        }
+        let state = self.state;
+        let first_idx = frames.first_idx;
+        let times = frames.times;
+        worker.live_frames(first_idx, &frames.values, move |reply| {
+            let mut inner = inner.borrow_mut();
+            if inner.generation != generation {
+                return;
+            }
+            inner.in_flight = false;
+            match reply {
+                Reply::LiveEstimates {
+                    first_idx: answered,
+                    values,
+                } if answered == first_idx && values.len() == times.len() => {
+                    inner.estimates.push(&times, &values, now_secs());
+                }
+                Reply::LiveEstimates { .. } => {
+                    inner.builder = None;
+                    state.set(RunState::Failed(
+                        "the model worker answered other frames than were sent".to_owned(),
+                    ));
+                }
+                Reply::Error(message) => {
+                    inner.builder = None;
+                    state.set(RunState::Failed(message));
+                }
+                _ => {}
+            }
+        });
+    }
+
+    /// Takes a fresh snapshot for the readouts.
+    pub fn refresh(self) {
+        let inner = self.inner.get_value();
+        let inner = inner.borrow();
+        self.snapshot.set(EstimateSnapshot {
+            frames: inner.estimates.len(),
+            latest: inner.estimates.latest().map(|(_, values)| values),
+            delay: inner.estimates.delay_percentiles(),
+        });
+    }
+
+    /// Calls `with` on the estimates so far (for drawing and exporting).
+    pub fn with_estimates<T>(self, with: impl FnOnce(&LiveEstimates) -> T) -> T {
+        with(&self.inner.get_value().borrow().estimates)
+    }
+}

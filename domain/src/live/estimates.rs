@@ -1,0 +1,177 @@
+//! A live session's estimates as they come back from the model: kept in full (for comparing with
+//! a replay, and for the recording), and shown as a chart over a sliding window.
+
+use std::ops::Range;
+
+use crate::chart::{HandStateView, Trace, TraceRole};
+use crate::stream::Timestamp;
+
+/// How many recent delays the median and 99th percentile look back over.
+const DELAY_WINDOW: usize = 500;
+
+/// Every estimate of a live run, in frame order.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct LiveEstimates {
+    /// Each frame's time.
+    pub times: Vec<Timestamp>,
+    /// Each frame's `[y_o, y_c]`; NaN for a frame with a gap.
+    pub values: Vec<[f32; 2]>,
+    opening: Vec<(f64, f64)>,
+    compliance: Vec<(f64, f64)>,
+    delays: std::collections::VecDeque<f64>,
+}
+
+impl LiveEstimates {
+    /// Appends the estimates of frames at `times`, which came back at `ready` (seconds on the
+    /// session clock). Returns how many were appended.
+    pub fn push(&mut self, times: &[Timestamp], values: &[[f32; 2]], ready: Timestamp) -> usize {
+        for (&time, value) in times.iter().zip(values) {
+            self.times.push(time);
+            self.values.push(*value);
+            if value.iter().all(|v| v.is_finite()) {
+                self.opening.push((time, f64::from(value[0])));
+                self.compliance.push((time, f64::from(value[1])));
+            }
+        }
+        if let Some(&last) = times.last() {
+            if self.delays.len() == DELAY_WINDOW {
+                self.delays.pop_front();
+            }
+            self.delays.push_back(ready - last);
+        }
+        times.len().min(values.len())
+    }
+
+    /// Number of frames estimated (with a gap or not).
+    pub fn len(&self) -> usize {
+        self.times.len()
+    }
+
+    /// Whether there are none.
+    pub fn is_empty(&self) -> bool {
+        self.times.is_empty()
+    }
+
+    /// The latest frame with an estimate: its time and `[y_o, y_c]`.
+    pub fn latest(&self) -> Option<(Timestamp, [f32; 2])> {
+        self.opening
+            .last()
+            .zip(self.compliance.last())
+            .map(|(&(time, y_o), &(_, y_c))| (time, [y_o as f32, y_c as f32]))
+    }
+
+    /// The median and 99th percentile of the recent delays from a frame's time to its estimate,
+    /// in seconds.
+    pub fn delay_percentiles(&self) -> Option<(f64, f64)> {
+        let mut sorted: Vec<f64> = self.delays.iter().copied().collect();
+        sorted.sort_by(f64::total_cmp);
+        let at = |q: f64| sorted[((sorted.len() - 1) as f64 * q).round() as usize];
+        (!sorted.is_empty()).then(|| (at(0.5), at(0.99)))
+    }
+
+    /// Writes one row per frame, `time_s,y_o_hat,y_c_hat`, at full precision (a frame with a gap
+    /// has empty estimates): the columns `handscope predict` writes for the same frames.
+    pub fn write_csv(&self, mut writer: impl std::io::Write) -> std::io::Result<()> {
+        writeln!(writer, "time_s,y_o_hat,y_c_hat")?;
+        for (time, value) in self.times.iter().zip(&self.values) {
+            let cell = |v: f32| {
+                if v.is_finite() {
+                    v.to_string()
+                } else {
+                    String::new()
+                }
+            };
+            writeln!(writer, "{time},{},{}", cell(value[0]), cell(value[1]))?;
+        }
+        writer.flush()
+    }
+
+    /// The chart of the `window_secs` ending at `now`.
+    pub fn view(&self, now: Timestamp, window_secs: f64) -> HandStateView<'_> {
+        let window = now - window_secs..now;
+        HandStateView {
+            opening: vec![trace(&self.opening, &window, "estimate")],
+            compliance: vec![trace(&self.compliance, &window, "estimate")],
+            window_secs: window,
+        }
+    }
+}
+
+/// The modality a compliance estimate is nearest to, in a word: opposing below -1/3, helping
+/// above 1/3, passive between.
+pub fn compliance_word(y_c: f32) -> &'static str {
+    if y_c > 1.0 / 3.0 {
+        "helping"
+    } else if y_c < -1.0 / 3.0 {
+        "opposing"
+    } else {
+        "passive"
+    }
+}
+
+fn trace<'a>(points: &'a [(f64, f64)], window: &Range<f64>, label: &'a str) -> Trace<'a> {
+    // One point either side of the window, so lines reach its edges.
+    let first = points
+        .partition_point(|p| p.0 < window.start)
+        .saturating_sub(1);
+    let last = (points.partition_point(|p| p.0 <= window.end) + 1).min(points.len());
+    Trace {
+        label,
+        role: TraceRole::Estimate,
+        points: &points[first..last.max(first)],
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn keeps_every_frame_and_draws_those_with_an_estimate_in_the_window() {
+        let mut estimates = LiveEstimates::default();
+        let times: Vec<f64> = (0..100).map(|idx| f64::from(idx) * 0.1).collect();
+        let values: Vec<[f32; 2]> = (0..100)
+            .map(|idx| {
+                if idx == 95 {
+                    [f32::NAN; 2]
+                } else {
+                    [idx as f32 / 100.0, 0.5]
+                }
+            })
+            .collect();
+        assert_eq!(estimates.push(&times[..50], &values[..50], 4.91), 50);
+        assert_eq!(estimates.push(&times[50..], &values[50..], 9.93), 50);
+        assert_eq!(estimates.len(), 100);
+        assert_eq!(estimates.latest(), Some((9.9, [0.99, 0.5])));
+        let view = estimates.view(9.95, 2.0);
+        let points = view.opening[0].points;
+        assert_eq!(
+            points.first().unwrap().0,
+            7.9,
+            "one point before the window"
+        );
+        assert_eq!(
+            points.len(),
+            20,
+            "7.9 to 9.9, without the frame that had a gap"
+        );
+        let mut csv = Vec::new();
+        estimates.write_csv(&mut csv).unwrap();
+        let csv = String::from_utf8(csv).unwrap();
+        let lines: Vec<&str> = csv.lines().collect();
+        assert_eq!(lines[0], "time_s,y_o_hat,y_c_hat");
+        assert_eq!(lines[2], "0.1,0.01,0.5");
+        assert_eq!(lines[96], "9.5,,");
+        assert_eq!(
+            [
+                compliance_word(0.9),
+                compliance_word(0.1),
+                compliance_word(-0.5)
+            ],
+            ["helping", "passive", "opposing"]
+        );
+        let (median, p99) = estimates.delay_percentiles().unwrap();
+        assert!((median - 0.01).abs() < 1e-9 || (median - 0.03).abs() < 1e-9);
+        assert!(p99 >= median);
+    }
+}

@@ -1,0 +1,178 @@
+//! Simulated devices for a live session without hardware: the session simulator (`crate::sim`)
+//! plays a patient in real time, and the simulated armband and exoskeleton deliver its samples
+//! as the real devices' bytes (17-byte EMG packets, protocol lines), so they go through the same
+//! ingests as real ones. The patient cycles helping, passive and opposing, 20 s each, one
+//! simulated minute after another.
+
+use crate::exo::sample_line;
+use crate::myo::encode_filtered_emg;
+use crate::recording::{Modality, Recording, Segment};
+use crate::sim::{SimConfig, simulate_sequence};
+use crate::stream::{StreamKind, Timestamp};
+
+/// Seconds of each simulated block; the next is simulated when it ends.
+const BLOCK_SECS: f64 = 60.0;
+/// Seconds of each modality in a block.
+const MODALITY_SECS: f64 = 20.0;
+
+/// A simulated patient wearing both devices, on the session clock.
+#[derive(Clone, Debug)]
+pub struct SimulatedPatient {
+    config: SimConfig,
+    seed: u64,
+    block: Recording,
+    /// The session time of the block's time 0.
+    offset: Timestamp,
+    emg_next: usize,
+    exo_next: usize,
+    /// The exoskeleton's sequence number of its next line.
+    exo_seq: u32,
+}
+
+impl SimulatedPatient {
+    /// A patient whose session starts at `start` on the session clock; `seed` makes it
+    /// reproducible.
+    pub fn new(start: Timestamp, seed: u64) -> SimulatedPatient {
+        let config = SimConfig::default();
+        SimulatedPatient {
+            block: simulate_block(&config, seed),
+            config,
+            seed,
+            offset: start,
+            emg_next: 0,
+            exo_next: 0,
+            exo_seq: 0,
+        }
+    }
+
+    /// The armband's packets due by `now`, each with its time on the session clock.
+    pub fn emg_due(&mut self, now: Timestamp) -> Vec<(Timestamp, [u8; 17])> {
+        self.next_block_by(now);
+        let mut due = Vec::new();
+        if let Some(stream) = self.block.stream(StreamKind::Emg) {
+            while let Some(&time) = stream.times().get(self.emg_next) {
+                let time = self.offset + time;
+                if time > now {
+                    break;
+                }
+                if let Some(sample) = stream.sample(self.emg_next) {
+                    let mut values = [0.0; 8];
+                    values.copy_from_slice(sample);
+                    due.push((time, encode_filtered_emg(&values)));
+                }
+                self.emg_next += 1;
+            }
+        }
+        due
+    }
+
+    /// The exoskeleton's lines due by `now`, each with its time on the session clock.
+    pub fn exo_due(&mut self, now: Timestamp) -> Vec<(Timestamp, Vec<u8>)> {
+        self.next_block_by(now);
+        let mut due = Vec::new();
+        if let Some(stream) = self.block.stream(StreamKind::Exo) {
+            while let Some(&time) = stream.times().get(self.exo_next) {
+                let session_time = self.offset + time;
+                if session_time > now {
+                    break;
+                }
+                if let Some(&[position, current]) = stream.sample(self.exo_next) {
+                    let device_ms = (session_time * 1e3).round() as u32;
+                    let line = sample_line(self.exo_seq, device_ms, position, current);
+                    due.push((session_time, line.into_bytes()));
+                    self.exo_seq = self.exo_seq.wrapping_add(1);
+                }
+                self.exo_next += 1;
+            }
+        }
+        due
+    }
+
+    /// The modality the patient is playing at `time`.
+    pub fn modality_at(&self, time: Timestamp) -> Option<Modality> {
+        self.block.modality_at(time - self.offset)
+    }
+
+    /// Moves on to a freshly simulated block once `now` is past the current one and both
+    /// devices have delivered all of it.
+    fn next_block_by(&mut self, now: Timestamp) {
+        let delivered = |kind: StreamKind, next: usize| {
+            self.block
+                .stream(kind)
+                .is_none_or(|stream| next >= stream.len())
+        };
+        if now < self.offset + BLOCK_SECS
+            || !delivered(StreamKind::Emg, self.emg_next)
+            || !delivered(StreamKind::Exo, self.exo_next)
+        {
+            return;
+        }
+        self.seed += 1;
+        self.block = simulate_block(&self.config, self.seed);
+        self.offset += BLOCK_SECS;
+        self.emg_next = 0;
+        self.exo_next = 0;
+    }
+}
+
+/// One minute of the first simulated user: helping, passive, opposing.
+fn simulate_block(config: &SimConfig, seed: u64) -> Recording {
+    let plan = [Modality::Helping, Modality::Passive, Modality::Opposing]
+        .iter()
+        .enumerate()
+        .map(|(idx, &modality)| Segment {
+            start: idx as f64 * MODALITY_SECS,
+            end: (idx + 1) as f64 * MODALITY_SECS,
+            modality,
+        })
+        .collect::<Vec<_>>();
+    simulate_sequence(
+        &config.user(0),
+        &config.session(0, 0),
+        &plan,
+        BLOCK_SECS,
+        seed,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::exo::LineFormat;
+    use crate::live::{EmgIngest, ExoIngest};
+    use crate::myo::EmgMode;
+
+    #[test]
+    fn the_simulated_devices_deliver_bytes_the_ingests_read_at_the_devices_rates() {
+        let mut patient = SimulatedPatient::new(100.0, 4);
+        let mut emg = EmgIngest::new(EmgMode::Filtered50Hz);
+        let mut exo = ExoIngest::new(LineFormat::default());
+        // 130 s in steps of 20 ms, across two block boundaries.
+        for step in 1..=6_500 {
+            let now = 100.0 + f64::from(step) * 0.02;
+            for (time, packet) in patient.emg_due(now) {
+                assert!(time <= now);
+                emg.push(time, &packet);
+            }
+            for (time, line) in patient.exo_due(now) {
+                exo.push(time, &line);
+            }
+        }
+        let (emg_counts, exo_counts) = (emg.counts(), exo.counts());
+        assert_eq!((emg_counts.malformed, exo_counts.malformed), (0, 0));
+        assert_eq!(
+            exo_counts.dropped, 0,
+            "sequence numbers run on across blocks"
+        );
+        let (emg_rate, exo_rate) = (emg.rate_hz().unwrap(), exo.rate_hz().unwrap());
+        assert!((emg_rate - 50.0).abs() < 2.0, "{emg_rate}");
+        assert!((exo_rate - 20.0).abs() < 1.0, "{exo_rate}");
+        assert!(
+            (6_300..=6_600).contains(&emg_counts.samples),
+            "{}",
+            emg_counts.samples
+        );
+        // The third block began at 220 s: 25 s into it, the second modality.
+        assert_eq!(patient.modality_at(245.0), Some(Modality::Passive));
+    }
+}

@@ -46,7 +46,6 @@ pub fn key(kind: &str, name: &str) -> String {
     }
 }
 
-/// The page's database.
 /// Why IndexedDB could not be used; the page keeps its files in memory then.
 #[derive(Clone, Debug, thiserror::Error)]
 pub enum StorageError {
@@ -67,6 +66,7 @@ pub enum StorageError {
     ReadFailed(String),
 }
 
+/// The page's database.
 #[derive(Clone, Debug)]
 pub struct Storage {
     db: std::rc::Rc<Database>,

@@ -103,6 +103,11 @@ impl ArmbandLive {
         });
     }
 
+    /// Whether the simulated device is the one connected.
+    pub(super) fn is_simulated(self) -> bool {
+        self.simulated.with_value(Option::is_some)
+    }
+
     /// Takes the simulated armband's packets due by `now`, if it is the one connected.
     pub(super) fn pump_simulated(self, now: f64) {
         let Some(patient) = self.simulated.get_value() else {

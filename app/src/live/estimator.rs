@@ -197,6 +197,15 @@ impl Estimator {
         });
     }
 
+    /// Adds ground truth (a simulated patient's) to draw beside the estimates.
+    pub fn push_truth(self, truth: &[(f64, f32, f32)]) {
+        let inner = self.inner.get_value();
+        let mut inner = inner.borrow_mut();
+        for &(time, opening, compliance) in truth {
+            inner.estimates.push_truth(time, opening, compliance);
+        }
+    }
+
     /// Takes a fresh snapshot for the readouts.
     pub fn refresh(self) {
         let inner = self.inner.get_value();

@@ -200,6 +200,14 @@ impl LiveState {
         let now = now_secs();
         self.armband.pump_simulated(now);
         self.exo.pump_simulated(now);
+        // With both devices simulated, the simulated patient's own hand is the ground truth.
+        if self.armband.is_simulated()
+            && self.exo.is_simulated()
+            && let Some(patient) = self.patient.get_value()
+        {
+            self.estimator
+                .push_truth(&patient.borrow_mut().truth_due(now));
+        }
         let Some(worker) = app.worker() else {
             return;
         };

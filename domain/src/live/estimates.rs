@@ -18,6 +18,8 @@ pub struct LiveEstimates {
     pub values: Vec<[f32; 2]>,
     opening: Vec<(f64, f64)>,
     compliance: Vec<(f64, f64)>,
+    truth_opening: Vec<(f64, f64)>,
+    truth_compliance: Vec<(f64, f64)>,
     delays: std::collections::VecDeque<f64>,
 }
 
@@ -40,6 +42,13 @@ impl LiveEstimates {
             self.delays.push_back(ready - last);
         }
         times.len().min(values.len())
+    }
+
+    /// Adds a ground-truth sample (a simulated patient's hand tracker and modality), drawn
+    /// beside the estimates.
+    pub fn push_truth(&mut self, time: Timestamp, opening: f32, compliance: f32) {
+        self.truth_opening.push((time, f64::from(opening)));
+        self.truth_compliance.push((time, f64::from(compliance)));
     }
 
     /// Number of frames estimated (with a gap or not).
@@ -87,11 +96,19 @@ impl LiveEstimates {
     }
 
     /// The chart of the `window_secs` ending at `now`.
-    pub fn view(&self, now: Timestamp, window_secs: f64) -> HandStateView<'_> {
+    pub fn view<'a>(&'a self, now: Timestamp, window_secs: f64) -> HandStateView<'a> {
         let window = now - window_secs..now;
+        let with_truth = |estimate: &'a [(f64, f64)], truth: &'a [(f64, f64)]| {
+            let mut traces = Vec::new();
+            if !truth.is_empty() {
+                traces.push(trace(truth, &window, "ground truth", TraceRole::Truth));
+            }
+            traces.push(trace(estimate, &window, "estimate", TraceRole::Estimate));
+            traces
+        };
         HandStateView {
-            opening: vec![trace(&self.opening, &window, "estimate")],
-            compliance: vec![trace(&self.compliance, &window, "estimate")],
+            opening: with_truth(&self.opening, &self.truth_opening),
+            compliance: with_truth(&self.compliance, &self.truth_compliance),
             window_secs: window,
         }
     }
@@ -109,7 +126,12 @@ pub fn compliance_word(y_c: f32) -> &'static str {
     }
 }
 
-fn trace<'a>(points: &'a [(f64, f64)], window: &Range<f64>, label: &'a str) -> Trace<'a> {
+fn trace<'a>(
+    points: &'a [(f64, f64)],
+    window: &Range<f64>,
+    label: &'a str,
+    role: TraceRole,
+) -> Trace<'a> {
     // One point either side of the window, so lines reach its edges.
     let first = points
         .partition_point(|p| p.0 < window.start)
@@ -117,7 +139,7 @@ fn trace<'a>(points: &'a [(f64, f64)], window: &Range<f64>, label: &'a str) -> T
     let last = (points.partition_point(|p| p.0 <= window.end) + 1).min(points.len());
     Trace {
         label,
-        role: TraceRole::Estimate,
+        role,
         points: &points[first..last.max(first)],
     }
 }
@@ -144,6 +166,7 @@ mod tests {
         assert_eq!(estimates.len(), 100);
         assert_eq!(estimates.latest(), Some((9.9, [0.99, 0.5])));
         let view = estimates.view(9.95, 2.0);
+        assert_eq!(view.opening.len(), 1, "no ground truth, no truth trace");
         let points = view.opening[0].points;
         assert_eq!(
             points.first().unwrap().0,
@@ -155,6 +178,17 @@ mod tests {
             20,
             "7.9 to 9.9, without the frame that had a gap"
         );
+        estimates.push_truth(9.0, 0.5, -1.0);
+        let view = estimates.view(9.95, 2.0);
+        assert_eq!(
+            (
+                view.opening.len(),
+                view.compliance[0].points,
+                view.compliance[0].role
+            ),
+            (2, &[(9.0, -1.0)][..], TraceRole::Truth)
+        );
+
         let mut csv = Vec::new();
         estimates.write_csv(&mut csv).unwrap();
         let csv = String::from_utf8(csv).unwrap();

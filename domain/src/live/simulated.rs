@@ -25,6 +25,7 @@ pub struct SimulatedPatient {
     offset: Timestamp,
     emg_next: usize,
     exo_next: usize,
+    tracker_next: usize,
     /// The exoskeleton's sequence number of its next line.
     exo_seq: u32,
 }
@@ -41,6 +42,7 @@ impl SimulatedPatient {
             offset: start,
             emg_next: 0,
             exo_next: 0,
+            tracker_next: 0,
             exo_seq: 0,
         }
     }
@@ -88,6 +90,29 @@ impl SimulatedPatient {
         due
     }
 
+    /// The hand tracker's ground truth due by `now`: each sample's time on the session clock,
+    /// the opening y_o and the compliance y_c of the modality being played.
+    pub fn truth_due(&mut self, now: Timestamp) -> Vec<(Timestamp, f32, f32)> {
+        self.next_block_by(now);
+        let mut due = Vec::new();
+        if let Some(stream) = self.block.stream(StreamKind::Tracker) {
+            while let Some(&time) = stream.times().get(self.tracker_next) {
+                let session_time = self.offset + time;
+                if session_time > now {
+                    break;
+                }
+                if let (Some(&[opening]), Some(modality)) = (
+                    stream.sample(self.tracker_next),
+                    self.block.modality_at(time),
+                ) {
+                    due.push((session_time, opening, modality.compliance() as f32));
+                }
+                self.tracker_next += 1;
+            }
+        }
+        due
+    }
+
     /// The modality the patient is playing at `time`.
     pub fn modality_at(&self, time: Timestamp) -> Option<Modality> {
         self.block.modality_at(time - self.offset)
@@ -112,6 +137,7 @@ impl SimulatedPatient {
         self.offset += BLOCK_SECS;
         self.emg_next = 0;
         self.exo_next = 0;
+        self.tracker_next = 0;
     }
 }
 
@@ -174,5 +200,20 @@ mod tests {
         );
         // The third block began at 220 s: 25 s into it, the second modality.
         assert_eq!(patient.modality_at(245.0), Some(Modality::Passive));
+        let truth = patient.truth_due(300.0);
+        assert!(
+            truth.len() > 1_000,
+            "the tracker's 90 Hz since the third block began"
+        );
+        assert!(
+            truth
+                .iter()
+                .all(|&(t, y_o, _)| t <= 300.0 && (-0.2..1.8).contains(&y_o))
+        );
+        assert_eq!(
+            truth.last().unwrap().2,
+            -1.0,
+            "opposing at the end of the block"
+        );
     }
 }

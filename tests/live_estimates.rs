@@ -1,7 +1,9 @@
 //! The Live page's estimates (issue #14): the demo model runs frame by frame on the simulated
 //! patient's armband and exoskeleton, whose bytes go through the same ingests as real devices'.
 //! The estimates appear and move, the chart is drawn, and the exported recording, run through
-//! `handscope predict`, gives the estimates drawn live, frame by frame, to 1e-5.
+//! `handscope predict`, gives the estimates drawn live, frame by frame, to 1e-5. Without Web
+//! Bluetooth and Web Serial (as in Firefox or Safari) the page names the browser to use, and the
+//! demo still runs.
 #![expect(clippy::unwrap_used, reason = "tests fail by panicking")]
 
 use std::collections::BTreeSet;
@@ -147,4 +149,64 @@ fn live_estimates_move_and_equal_handscope_predict_on_the_exported_recording() {
     let errors = browser.console_errors().unwrap();
     assert!(errors.is_empty(), "console errors: {errors:?}");
     std::fs::remove_dir_all(&downloads).ok();
+}
+
+#[test]
+fn without_web_bluetooth_and_web_serial_the_page_names_the_browser_to_use_and_the_demo_still_runs()
+{
+    let server = handscope_e2e::server::StaticServer::start(&crate::util::dist_dir()).unwrap();
+    let mut browser = handscope_e2e::browser::Browser::launch("live-unsupported").unwrap();
+    // Firefox and Safari have neither API: take both away before the page loads.
+    browser
+        .add_preload_script(
+            "() => { delete Navigator.prototype.bluetooth; delete Navigator.prototype.serial; }",
+        )
+        .unwrap();
+    browser
+        .navigate(&format!("{}/#/live", server.origin))
+        .unwrap();
+    browser
+        .wait_for("document.querySelector('#live-demo')")
+        .unwrap();
+    for (selector, sentence) in [
+        (
+            "#no-bluetooth",
+            "open Handscope in Chrome or Edge to connect the armband",
+        ),
+        (
+            "#no-serial",
+            "open Handscope in Chrome or Edge to connect the exoskeleton",
+        ),
+    ] {
+        let text = browser
+            .eval(&format!(
+                "document.querySelector({selector:?})?.textContent ?? ''"
+            ))
+            .unwrap();
+        assert!(
+            text.as_str().unwrap().contains(sentence),
+            "{selector}: {text}"
+        );
+    }
+    // A real exoskeleton cannot connect, and the strip says so; the simulated devices work.
+    browser
+        .eval("document.querySelector('#connect-exo').click()")
+        .unwrap();
+    browser
+        .wait_for("document.querySelector('#exo-diagnostics').dataset.state === 'failed'")
+        .unwrap();
+    browser
+        .eval("document.querySelector('#live-demo').click()")
+        .unwrap();
+    browser
+        .wait_for("Number(document.querySelector('#live-estimates').dataset.frames) > 100")
+        .unwrap();
+    assert_eq!(
+        browser
+            .eval("document.querySelector('#exo-diagnostics').dataset.state")
+            .unwrap(),
+        "connected"
+    );
+    let errors = browser.console_errors().unwrap();
+    assert!(errors.is_empty(), "console errors: {errors:?}");
 }

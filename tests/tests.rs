@@ -14,7 +14,8 @@ mod live;
 /// The Live page's exoskeleton over a shim of Web Serial.
 mod exoskeleton;
 
-/// The Live page's estimates on the simulated devices, against `handscope predict`.
+/// The Live page's estimates on the simulated devices, against `handscope predict`; a browser
+/// without Web Bluetooth and Web Serial.
 mod live_estimates;
 
 /// The Review and Progress pages: loading, inference in the worker, scores, playback, the

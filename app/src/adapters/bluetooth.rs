@@ -16,6 +16,8 @@ use web_sys::{
     BluetoothRemoteGattServer, BluetoothRemoteGattService, RequestDeviceOptions,
 };
 
+use super::js_message;
+
 /// Why the armband could not be connected.
 #[derive(Clone, Debug, thiserror::Error)]
 pub enum BluetoothError {
@@ -83,16 +85,8 @@ pub fn supported() -> bool {
 fn failed(step: &'static str) -> impl Fn(JsValue) -> BluetoothError {
     move |error| BluetoothError::Failed {
         step,
-        detail: describe(&error),
+        detail: js_message(&error),
     }
-}
-
-fn describe(error: &JsValue) -> String {
-    error
-        .dyn_ref::<js_sys::Error>()
-        .map(|error| String::from(error.message()))
-        .or_else(|| error.as_string())
-        .unwrap_or_else(|| format!("{error:?}"))
 }
 
 /// Opens the browser's chooser filtered on the armband's control service, connects, reads the
@@ -119,7 +113,7 @@ pub async fn connect(
     options.set_optional_services(&optional.map(JsString::from));
     let device: BluetoothDevice = JsFuture::from(bluetooth.request_device(&options))
         .await
-        .map_err(|error| BluetoothError::NotChosen(describe(&error)))?
+        .map_err(|error| BluetoothError::NotChosen(js_message(&error)))?
         .unchecked_into();
     let server = device.gatt().ok_or(BluetoothError::Failed {
         step: "connecting",

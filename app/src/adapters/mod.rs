@@ -11,3 +11,15 @@ pub mod serial;
 pub mod settings;
 pub mod storage;
 pub mod worker;
+
+use wasm_bindgen::{JsCast as _, JsValue};
+
+/// The message of a JS error or rejection: an `Error`'s message, a thrown string, or else the
+/// value as the console would show it.
+fn js_message(error: &JsValue) -> String {
+    error
+        .dyn_ref::<js_sys::Error>()
+        .map(|error| String::from(error.message()))
+        .or_else(|| error.as_string())
+        .unwrap_or_else(|| format!("{error:?}"))
+}

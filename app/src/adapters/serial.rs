@@ -14,6 +14,8 @@ use web_sys::{
     WritableStreamDefaultWriter,
 };
 
+use super::js_message;
+
 /// Why the exoskeleton's port could not be used.
 #[derive(Clone, Debug, thiserror::Error)]
 pub enum SerialError {
@@ -80,16 +82,8 @@ pub fn supported() -> bool {
 fn failed(step: &'static str) -> impl Fn(JsValue) -> SerialError {
     move |error| SerialError::Failed {
         step,
-        detail: describe(&error),
+        detail: js_message(&error),
     }
-}
-
-fn describe(error: &JsValue) -> String {
-    error
-        .dyn_ref::<js_sys::Error>()
-        .map(|error| String::from(error.message()))
-        .or_else(|| error.as_string())
-        .unwrap_or_else(|| format!("{error:?}"))
 }
 
 /// Opens the browser's port chooser, opens the chosen port at `baud` and starts reading; the
@@ -107,7 +101,7 @@ pub async fn connect(baud: u32, handlers: PortHandlers) -> Result<ExoPort, Seria
         .serial();
     let port: SerialPort = JsFuture::from(serial.request_port())
         .await
-        .map_err(|error| SerialError::NotChosen(describe(&error)))?
+        .map_err(|error| SerialError::NotChosen(js_message(&error)))?
         .unchecked_into();
     let options = SerialOptions::new(baud);
     JsFuture::from(port.open(&options))
@@ -146,7 +140,7 @@ async fn read_loop(
     let end = loop {
         let result: ReadableStreamReadResult = match JsFuture::from(reader.read()).await {
             Ok(result) => result.unchecked_into(),
-            Err(error) => break Some(describe(&error)),
+            Err(error) => break Some(js_message(&error)),
         };
         if result.get_done().unwrap_or(false) {
             break None;

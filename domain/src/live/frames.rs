@@ -90,19 +90,17 @@ impl FrameBuilder {
             return frames;
         };
         self.start = Some(start);
+        let max_gaps = LIVE_INPUTS.map(|kind| {
+            let max_gap = self.config.max_gap_secs.get(&kind).copied();
+            (kind, max_gap.unwrap_or(f64::INFINITY))
+        });
         loop {
             let time = start + self.next_idx as f64 / self.config.rate_hz;
             if time > now {
                 break;
             }
             frames.times.push(time);
-            for kind in LIVE_INPUTS {
-                let max_gap = self
-                    .config
-                    .max_gap_secs
-                    .get(&kind)
-                    .copied()
-                    .unwrap_or(f64::INFINITY);
+            for (kind, max_gap) in max_gaps {
                 match streams
                     .get(&kind)
                     .and_then(|stream| held_sample(stream, time, max_gap))

@@ -18,6 +18,9 @@ mod exoskeleton;
 /// without Web Bluetooth and Web Serial.
 mod live_estimates;
 
+/// The Live page's recordings: markers, segments, recovery after a reload, a full IndexedDB.
+mod recording;
+
 /// The Review and Progress pages: loading, inference in the worker, scores, playback, the
 /// report, reloading and deletion.
 mod review;

@@ -31,6 +31,18 @@ pub struct Entry {
     pub status: RwSignal<Status, LocalStorage>,
 }
 
+/// A recording that was being made when the page closed: its stored parts, in order, which
+/// can be recovered into a finished recording.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Unfinished {
+    /// The recording's name.
+    pub name: String,
+    /// The part numbers found, in order (to delete them once recovered).
+    pub seqs: Vec<u32>,
+    /// Their bytes, in the same order.
+    pub parts: Vec<Vec<u8>>,
+}
+
 /// How far the model has got with a recording.
 #[derive(Clone, Debug)]
 pub enum Status {
@@ -156,4 +168,21 @@ pub fn patients(entries: &[Entry]) -> Vec<String> {
     patients.sort();
     patients.dedup();
     patients
+}
+
+/// Stored parts `(recording name, part number, bytes)`, in any order, as the unfinished
+/// recordings they belong to, each with its parts in order.
+pub fn unfinished(parts: impl IntoIterator<Item = (String, u32, Vec<u8>)>) -> Vec<Unfinished> {
+    let mut by_name: std::collections::BTreeMap<String, Vec<(u32, Vec<u8>)>> = Default::default();
+    for (name, seq, bytes) in parts {
+        by_name.entry(name).or_default().push((seq, bytes));
+    }
+    by_name
+        .into_iter()
+        .map(|(name, mut parts)| {
+            parts.sort_by_key(|(seq, _)| *seq);
+            let (seqs, parts) = parts.into_iter().unzip();
+            Unfinished { name, seqs, parts }
+        })
+        .collect()
 }

@@ -12,11 +12,12 @@ use leptos::task::spawn_local;
 use handscope_domain::format::Imported;
 use handscope_domain::format::csv::{self, DirFile, Grouped};
 use handscope_domain::format::named::read_named;
+use handscope_domain::live::{Part, recover};
 
 use crate::adapters::files::{self, FileKind};
 use crate::adapters::storage::{self, Storage, StorageError, StoredFile};
 use crate::adapters::worker::{ModelWorker, Reply};
-use crate::library::{self, Entry, FileProblem, LoadedModel, Status};
+use crate::library::{self, Entry, FileProblem, LoadedModel, Status, Unfinished};
 
 /// The bundled demo model, trained by `scripts/make-demo.sh`.
 pub const DEMO_MODEL: &str = "assets/demo/model.onnx";
@@ -38,8 +39,12 @@ pub struct AppState {
     pub selected: RwSignal<Option<String>>,
     /// Whether files are kept in IndexedDB, or why not.
     pub storage_note: RwSignal<Option<String>>,
+    /// Recordings that were being made when the page last closed, offered for recovery.
+    pub unfinished: RwSignal<Vec<Unfinished>, LocalStorage>,
     worker: StoredValue<Option<ModelWorker>, LocalStorage>,
     storage: StoredValue<Option<Storage>, LocalStorage>,
+    /// The root's reactive owner, for what outlives the page that made it.
+    root: StoredValue<Owner, LocalStorage>,
 }
 
 impl AppState {
@@ -52,8 +57,10 @@ impl AppState {
             model: RwSignal::new_local(None),
             selected: RwSignal::new(None),
             storage_note: RwSignal::new(None),
+            unfinished: RwSignal::new_local(Vec::new()),
             worker: StoredValue::new_local(worker.as_ref().ok().cloned()),
             storage: StoredValue::new_local(None),
+            root: StoredValue::new_local(Owner::current().unwrap_or_default()),
         };
         if let Err(error) = worker {
             state.problem("model worker", error.to_string());
@@ -187,6 +194,97 @@ impl AppState {
         self.persist(move |storage| async move { storage.delete(&keys).await });
     }
 
+    /// Whether storage can be written: `None` while it is being opened, then whether it was.
+    pub fn storage_opened(self) -> Option<bool> {
+        if self.storage.with_value(Option::is_some) {
+            Some(true)
+        } else {
+            self.storage_note
+                .with_untracked(Option::is_some)
+                .then_some(false)
+        }
+    }
+
+    /// Stores part of the recording being made called `name`; `failed` hears why it could not
+    /// be (a full disk, for one), and then the recording goes on in memory only.
+    pub fn store_part(
+        self,
+        name: &str,
+        patient: &str,
+        part: Part,
+        failed: impl FnOnce(StorageError) + 'static,
+    ) {
+        let Some(storage) = self.storage.get_value() else {
+            failed(StorageError::Unavailable(
+                self.storage_note
+                    .get_untracked()
+                    .unwrap_or_else(|| "not open".to_owned()),
+            ));
+            return;
+        };
+        let file = StoredFile {
+            kind: "part".to_owned(),
+            name: name.to_owned(),
+            patient: patient.to_owned(),
+            part: Some(part.seq),
+            bytes: part.bytes,
+        };
+        spawn_local(async move {
+            if let Err(error) = storage.put(&file).await {
+                failed(error);
+            }
+        });
+    }
+
+    /// A recording made here, finished: added like a loaded file and stored whole, and then
+    /// its first `parts` parts deleted (in that order, so a crash in between loses nothing).
+    pub fn add_recorded(self, name: String, bytes: Vec<u8>, parts: u32) {
+        let Some(entry) = self.add_recording(name.clone(), bytes) else {
+            return;
+        };
+        let file = self.stored_recording(&entry);
+        let keys: Vec<String> = (0..parts)
+            .map(|seq| storage::part_key(&name, seq))
+            .collect();
+        self.persist(move |storage| async move {
+            storage.put(&file).await?;
+            storage.delete(&keys).await
+        });
+    }
+
+    /// Reads the unfinished recording called `name` back from its parts, then keeps it as a
+    /// finished one (on Review and Progress) and deletes the parts.
+    pub fn recover(self, name: &str) {
+        let Some(unfinished) = self
+            .unfinished
+            .with_untracked(|all| all.iter().find(|u| u.name == name).cloned())
+        else {
+            return;
+        };
+        match recover(&unfinished.parts) {
+            Ok(recovered) => {
+                if let Some(first) = recovered.warnings.first() {
+                    self.problem(name, format!("recovered in part: {first}"));
+                }
+                let Some(entry) = self.add_recording(name.to_owned(), recovered.bytes) else {
+                    return;
+                };
+                let file = self.stored_recording(&entry);
+                let keys: Vec<String> = unfinished
+                    .seqs
+                    .iter()
+                    .map(|&seq| storage::part_key(name, seq))
+                    .collect();
+                self.persist(move |storage| async move {
+                    storage.put(&file).await?;
+                    storage.delete(&keys).await
+                });
+            }
+            Err(error) => self.problem(name, format!("could not be recovered: {error}")),
+        }
+        self.unfinished.update(|all| all.retain(|u| u.name != name));
+    }
+
     /// A file the user picked or dropped: read, and kept in storage if it is usable.
     fn add_picked(self, name: String, bytes: Vec<u8>) {
         match files::kind_of(&name) {
@@ -249,7 +347,10 @@ impl AppState {
             bytes: Rc::new(bytes),
             recording: Rc::new(imported.recording),
             warnings: imported.warnings.iter().map(ToString::to_string).collect(),
-            status: RwSignal::new_local(Status::Waiting),
+            // Owned by the root, not by the page whose click added it: the entry outlives it.
+            status: self
+                .root
+                .with_value(|root| root.with(|| RwSignal::new_local(Status::Waiting))),
         };
         let added = entry.clone();
         self.entries
@@ -264,13 +365,18 @@ impl AppState {
     }
 
     fn store_recording(self, entry: &Entry) {
-        let file = StoredFile {
+        let file = self.stored_recording(entry);
+        self.persist(move |storage| async move { storage.put(&file).await });
+    }
+
+    fn stored_recording(self, entry: &Entry) -> StoredFile {
+        StoredFile {
             kind: "recording".to_owned(),
             name: entry.name.clone(),
             patient: entry.recording.metadata.patient.clone(),
+            part: None,
             bytes: entry.bytes.to_vec(),
-        };
-        self.persist(move |storage| async move { storage.put(&file).await });
+        }
     }
 
     fn store_model(self, name: &str, bytes: &[u8]) {
@@ -278,6 +384,7 @@ impl AppState {
             kind: "model".to_owned(),
             name: name.to_owned(),
             patient: String::new(),
+            part: None,
             bytes: bytes.to_vec(),
         };
         self.persist(move |storage| async move { storage.put(&file).await });
@@ -373,6 +480,13 @@ impl AppState {
                 return;
             }
         };
+        let (parts, stored): (Vec<_>, Vec<_>) =
+            stored.into_iter().partition(|file| file.kind == "part");
+        self.unfinished.set(library::unfinished(
+            parts
+                .into_iter()
+                .filter_map(|file| Some((file.name, file.part?, file.bytes))),
+        ));
         // The model first, so the recordings run as soon as it is there.
         let (models, recordings): (Vec<_>, Vec<_>) =
             stored.into_iter().partition(|file| file.kind == "model");

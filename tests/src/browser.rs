@@ -191,7 +191,16 @@ impl Browser {
             }
             std::thread::sleep(Duration::from_millis(50));
         }
-        bail!("waited {TIMEOUT:?} for {expression}")
+        let errors = self.console_errors().unwrap_or_default();
+        bail!("waited {TIMEOUT:?} for {expression} (console errors: {errors:?})")
+    }
+
+    /// Reloads the page, as the browser's reload button does, and waits for the load event.
+    pub fn reload(&mut self) -> Result<()> {
+        let params = json!({ "context": self.context, "wait": "complete" });
+        self.bidi
+            .command("browsingContext.reload", params, TIMEOUT)?;
+        Ok(())
     }
 
     /// Messages of every console error and uncaught exception so far.

@@ -6,7 +6,9 @@
 
 pub mod animation;
 pub mod bluetooth;
+pub mod clock;
 pub mod files;
+pub mod keys;
 pub mod serial;
 pub mod settings;
 pub mod storage;

@@ -2,7 +2,9 @@
 //!
 //! One object store, `files`, keyed `recording/<name>` or `model`, each value `{kind, name,
 //! patient, bytes}` with the file's own bytes: the stored form is the file itself, so nothing
-//! here is a second on-disk format. Through the `idb` crate (maintained, builds with our pinned
+//! here is a second on-disk format. A recording being made is stored as it grows, in parts
+//! keyed `part/<name>/<seq>` (`{kind: "part", name, patient, part, bytes}`): its parts in order
+//! are the file so far (`domain::live::recorder`). Through the `idb` crate (maintained, builds with our pinned
 //! wasm-bindgen and web-sys), which turns IndexedDB's request events into futures. A folder of
 //! per-stream CSV files has no one file to keep: it is stored as the project's `.hsrec` of what
 //! was read from it (`adapters::files::read_folder`).
@@ -20,12 +22,14 @@ const STORE: &str = "files";
 /// A file as stored.
 #[derive(Clone, Debug)]
 pub struct StoredFile {
-    /// `recording` or `model`.
+    /// `recording`, `model` or `part`.
     pub kind: String,
     /// The file's name.
     pub name: String,
     /// The patient a recording is of (empty for a model).
     pub patient: String,
+    /// For a part of a recording being made, its number.
+    pub part: Option<u32>,
     /// The file's bytes.
     pub bytes: Vec<u8>,
 }
@@ -33,8 +37,17 @@ pub struct StoredFile {
 impl StoredFile {
     /// The key the file is stored under.
     pub fn key(&self) -> String {
-        key(&self.kind, &self.name)
+        match self.part {
+            Some(seq) => part_key(&self.name, seq),
+            None => key(&self.kind, &self.name),
+        }
     }
+}
+
+/// The key of part `seq` of the recording being made called `name`; the number is padded so
+/// that the keys sort in order.
+pub fn part_key(name: &str, seq: u32) -> String {
+    format!("part/{name}/{seq:08}")
 }
 
 /// The key of a file of `kind` called `name`: a page keeps one model, so models share one key.
@@ -103,6 +116,10 @@ impl Storage {
         set("kind", &file.kind.as_str().into())
             .and_then(|_| set("name", &file.name.as_str().into()))
             .and_then(|_| set("patient", &file.patient.as_str().into()))
+            .and_then(|_| match file.part {
+                Some(seq) => set("part", &seq.into()),
+                None => Ok(true),
+            })
             .and_then(|_| {
                 set(
                     "bytes",
@@ -222,6 +239,7 @@ fn stored_file(value: &JsValue) -> Option<StoredFile> {
         kind: get("kind")?.as_string()?,
         name: get("name")?.as_string()?,
         patient: get("patient")?.as_string().unwrap_or_default(),
+        part: get("part")?.as_f64().map(|seq| seq as u32),
         bytes: js_sys::Uint8Array::new(&get("bytes")?).to_vec(),
     })
 }

@@ -5,6 +5,7 @@ pub mod chart;
 pub mod exoskeleton;
 pub mod live_chart;
 pub mod loader;
+pub mod recorder;
 pub mod recordings;
 pub mod review_chart;
 pub mod scores;

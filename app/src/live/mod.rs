@@ -7,6 +7,7 @@
 mod armband;
 mod estimator;
 mod exoskeleton;
+mod recorder;
 
 use std::cell::RefCell;
 use std::collections::BTreeMap;
@@ -15,7 +16,7 @@ use std::time::Duration;
 
 use handscope_domain::format::native::write_recording;
 use handscope_domain::live::{Counts, SimulatedPatient};
-use handscope_domain::recording::{Device, Recording};
+use handscope_domain::recording::{Device, Metadata, Modality, Recording};
 use handscope_domain::stream::{Stream, StreamKind};
 use leptos::prelude::*;
 
@@ -25,6 +26,7 @@ use crate::state::{AppState, now_secs};
 pub use armband::ArmbandLive;
 pub use estimator::{Estimator, RunState};
 pub use exoskeleton::{BAUD_RATES, ExoLive};
+pub use recorder::RecorderLive;
 
 /// How often due frames are built and sent to the model: every frame at 50 Hz.
 const TICK: Duration = Duration::from_millis(20);
@@ -152,6 +154,8 @@ pub struct LiveState {
     pub exo: ExoLive,
     /// The live run of the model in use.
     pub estimator: Estimator,
+    /// The recording being made.
+    pub recorder: RecorderLive,
     /// Why the last export failed, if it did.
     pub export_error: RwSignal<Option<String>>,
     patient: StoredValue<Option<Rc<RefCell<SimulatedPatient>>>, LocalStorage>,
@@ -165,6 +169,7 @@ impl LiveState {
             armband: ArmbandLive::new(),
             exo: ExoLive::new(),
             estimator: Estimator::new(),
+            recorder: RecorderLive::new(),
             export_error: RwSignal::new(None),
             patient: StoredValue::new_local(None),
         };
@@ -173,6 +178,14 @@ impl LiveState {
                 && let Some(worker) = app.worker()
             {
                 live.estimator.restart(&worker);
+            }
+        });
+        // A device connected while recording: the recording names it from then on.
+        Effect::new(move |_| {
+            let connected = [live.armband.connection, live.exo.connection]
+                .map(|connection| connection.with(|c| c.device().is_some()));
+            if connected.contains(&true) {
+                live.recorder.set_devices(live.metadata().devices);
             }
         });
         if let Ok(handle) = set_interval_with_handle(move || live.tick(app), TICK) {
@@ -208,11 +221,12 @@ impl LiveState {
             self.estimator
                 .push_truth(&patient.borrow_mut().truth_due(now));
         }
+        let (emg, exo) = (self.armband.ingest(), self.exo.ingest());
+        let (emg, exo) = (emg.borrow(), exo.borrow());
+        self.recorder.tick(app, &[emg.stream(), exo.stream()], now);
         let Some(worker) = app.worker() else {
             return;
         };
-        let (emg, exo) = (self.armband.ingest(), self.exo.ingest());
-        let (emg, exo) = (emg.borrow(), exo.borrow());
         let streams: BTreeMap<StreamKind, &Stream> = [
             (StreamKind::Emg, emg.stream()),
             (StreamKind::Exo, exo.stream()),
@@ -226,6 +240,45 @@ impl LiveState {
         self.armband.refresh();
         self.exo.refresh();
         self.estimator.refresh();
+        self.recorder.refresh();
+    }
+
+    /// Starts recording what the devices stream from now on.
+    pub fn start_recording(self) {
+        self.recorder.start(self.metadata(), now_secs());
+    }
+
+    /// Stops the recording; it joins the loaded recordings.
+    pub fn stop_recording(self, app: AppState) {
+        self.recorder.stop(app, now_secs());
+    }
+
+    /// Sets a marker now, numbered in the recording.
+    pub fn mark(self) {
+        let label = format!(
+            "marker {}",
+            self.recorder.summary.get_untracked().markers + 1
+        );
+        self.recorder.mark(now_secs(), label);
+    }
+
+    /// The modality the patient is asked for from now on (`None`: no label).
+    pub fn set_modality(self, modality: Option<Modality>) {
+        self.recorder.set_modality(now_secs(), modality);
+    }
+
+    /// The devices connected, for a recording's metadata.
+    fn metadata(self) -> Metadata {
+        let mut metadata = Metadata::default();
+        for (kind, connection) in [
+            (StreamKind::Emg, self.armband.connection.get_untracked()),
+            (StreamKind::Exo, self.exo.connection.get_untracked()),
+        ] {
+            if let Some(device) = connection.device() {
+                metadata.devices.insert(kind, device);
+            }
+        }
+        metadata
     }
 
     /// Offers the live estimates so far as a CSV download (`time_s,y_o_hat,y_c_hat`).
@@ -244,25 +297,14 @@ impl LiveState {
 
     /// Offers what was recorded from every device as one `.hsrec` download.
     pub fn export(self) {
-        let mut recording = Recording::default();
+        let mut recording = Recording {
+            metadata: self.metadata(),
+            ..Recording::default()
+        };
         recording.metadata.notes = "recorded live in Handscope".to_owned();
-        for (kind, connection, stream) in [
-            (
-                StreamKind::Emg,
-                self.armband.connection.get_untracked(),
-                self.armband.stream(),
-            ),
-            (
-                StreamKind::Exo,
-                self.exo.connection.get_untracked(),
-                self.exo.stream(),
-            ),
-        ] {
-            if let Some(device) = connection.device() {
-                recording.metadata.devices.insert(kind, device);
-            }
+        for stream in [self.armband.stream(), self.exo.stream()] {
             if !stream.is_empty() {
-                recording.streams.insert(kind, stream);
+                recording.streams.insert(stream.kind(), stream);
             }
         }
         match write_recording(&recording, Vec::new()) {

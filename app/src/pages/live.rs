@@ -13,6 +13,7 @@ use crate::components::armband::ArmbandPanel;
 use crate::components::chart::HandStateChart;
 use crate::components::exoskeleton::ExoPanel;
 use crate::components::live_chart::{LiveChart, WINDOWS};
+use crate::components::recorder::RecorderPanel;
 use crate::live::{LiveState, RunState};
 use crate::state::AppState;
 
@@ -41,7 +42,8 @@ pub fn LivePage() -> impl IntoView {
                 <ArmbandPanel />
                 <ExoPanel />
             </div>
-            <button id="export-live" on:click=move |_| live.export()>"export recording (.hsrec)"</button>
+            <RecorderPanel />
+            <button id="export-live" on:click=move |_| live.export()>"export everything streamed (.hsrec)"</button>
             " "
             <button id="export-estimates" on:click=move |_| live.export_estimates()>"export estimates (.csv)"</button>
             <span class="problem" id="export-problem">{move || live.export_error.get()}</span>

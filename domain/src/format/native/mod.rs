@@ -16,7 +16,7 @@ mod read;
 mod write;
 
 pub use read::read_recording;
-pub use write::{RecordingWriter, write_recording};
+pub use write::{RecordingWriter, end_chunk, write_recording};
 
 /// The first 8 bytes of every file; the CR LF and Ctrl-Z catch text-mode mangling, as PNG's do.
 pub const MAGIC: [u8; 8] = *b"HSREC\r\n\x1a";

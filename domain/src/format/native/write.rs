@@ -104,6 +104,11 @@ impl<W: Write> RecordingWriter<W> {
         self.writer.flush()
     }
 
+    /// The writer, for reading what was written so far.
+    pub fn get_ref(&self) -> &W {
+        &self.writer
+    }
+
     /// Writes what is buffered and the end chunk, and returns the writer.
     pub fn finish(mut self) -> io::Result<W> {
         self.flush()?;
@@ -111,6 +116,15 @@ impl<W: Write> RecordingWriter<W> {
         self.writer.flush()?;
         Ok(self.writer)
     }
+}
+
+/// The end chunk's bytes, which close a file: appended to a copy of a file still being written,
+/// they make it a finished file as of now.
+pub fn end_chunk() -> Vec<u8> {
+    let mut bytes = Vec::new();
+    // Writing to a Vec cannot fail.
+    write_chunk(&mut bytes, TAG_END, &[]).ok();
+    bytes
 }
 
 /// Writes a whole recording.

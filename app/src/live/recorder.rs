@@ -1,0 +1,199 @@
+//! The recording being made: started and stopped by the therapist, with markers and the
+//! modality asked for, and stored in IndexedDB as it grows (a part every half second), so that
+//! a reload, a crash or a closed tab loses at most the last half second. The next load offers
+//! what was kept for recovery (`AppState::recover`). A full IndexedDB is said on the page, and
+//! recording goes on in memory with an export offered.
+
+use std::collections::BTreeMap;
+use std::time::Duration;
+
+use handscope_domain::live::{LiveRecorder, RecorderSummary};
+use handscope_domain::recording::{Device, Marker, Metadata, Modality};
+use handscope_domain::stream::{Stream, StreamKind};
+use leptos::prelude::*;
+
+use crate::adapters::{clock, files, settings};
+use crate::state::AppState;
+
+/// How often the recording's new bytes are stored.
+const PART_INTERVAL: Duration = Duration::from_millis(500);
+const PATIENT_KEY: &str = "handscope.live.patient";
+
+/// Handles to the recording.
+#[derive(Clone, Copy)]
+pub struct RecorderLive {
+    /// The name of the recording being made, while one is.
+    pub recording: RwSignal<Option<String>>,
+    /// What it holds, refreshed a few times a second.
+    pub summary: RwSignal<RecorderSummary>,
+    /// The patient's pseudonym for the next recording (kept on this machine).
+    pub patient: RwSignal<String>,
+    /// Why the recording is kept in memory only, if it is.
+    pub storage_problem: RwSignal<Option<String>>,
+    active: StoredValue<Option<Active>, LocalStorage>,
+}
+
+/// A recording being made, with where its storing stands.
+struct Active {
+    name: String,
+    patient: String,
+    metadata: Metadata,
+    recorder: LiveRecorder,
+    parts: u32,
+    last_part_at: f64,
+}
+
+impl RecorderLive {
+    /// Not recording; the patient's pseudonym as last typed on this machine.
+    pub fn new() -> RecorderLive {
+        RecorderLive {
+            recording: RwSignal::new(None),
+            summary: RwSignal::new(RecorderSummary::default()),
+            patient: RwSignal::new(settings::load(PATIENT_KEY).unwrap_or_default()),
+            storage_problem: RwSignal::new(None),
+            active: StoredValue::new_local(None),
+        }
+    }
+
+    /// Sets the patient's pseudonym for the next recording and keeps it on this machine.
+    pub fn set_patient(self, patient: String) {
+        settings::save(PATIENT_KEY, &patient);
+        self.patient.set(patient);
+    }
+
+    /// Starts a recording at `now` of what the devices stream from then on, described by
+    /// `metadata` (the devices connected); the patient and date are filled in here.
+    pub fn start(self, mut metadata: Metadata, now: f64) {
+        if self.active.with_value(Option::is_some) {
+            return;
+        }
+        let (date, time) = clock::local_date_time();
+        let patient = self.patient.get_untracked().trim().to_owned();
+        metadata.patient.clone_from(&patient);
+        metadata.date.clone_from(&date);
+        metadata.session = format!("live {}", time.replace('-', ":"));
+        metadata.notes = "recorded live in Handscope".to_owned();
+        let name = if patient.is_empty() {
+            format!("live {date} {time}.hsrec")
+        } else {
+            format!("live {patient} {date} {time}.hsrec")
+        };
+        self.active.set_value(Some(Active {
+            name: name.clone(),
+            patient,
+            recorder: LiveRecorder::start(&metadata, now),
+            metadata,
+            parts: 0,
+            last_part_at: f64::NEG_INFINITY,
+        }));
+        self.storage_problem.set(None);
+        self.recording.set(Some(name));
+    }
+
+    /// Records what the streams gained, and stores the new bytes when a part is due.
+    pub(super) fn tick(self, app: AppState, streams: &[&Stream], now: f64) {
+        let storage_problem = self.storage_problem;
+        self.active.update_value(|active| {
+            let Some(active) = active else {
+                return;
+            };
+            for stream in streams {
+                // A live ingest stores only samples the format accepts.
+                active.recorder.record(stream).ok();
+            }
+            // Until storage is open (at the page's start) the bytes wait for the next part.
+            if now - active.last_part_at < PART_INTERVAL.as_secs_f64()
+                || app.storage_opened().is_none()
+            {
+                return;
+            }
+            active.last_part_at = now;
+            if storage_problem.with_untracked(Option::is_some) {
+                return;
+            }
+            if let Some(part) = active.recorder.take_part() {
+                active.parts = part.seq + 1;
+                app.store_part(&active.name, &active.patient, part, move |error| {
+                    storage_problem.try_set(Some(format!(
+                        "{error}: the recording goes on in memory only; export it before closing the tab (stopping offers it too)"
+                    )));
+                });
+            }
+        });
+    }
+
+    /// Sets a marker at `now`, labelled `label`.
+    pub fn mark(self, now: f64, label: String) {
+        self.active.update_value(|active| {
+            if let Some(active) = active {
+                active.recorder.mark(Marker { time: now, label });
+            }
+        });
+        self.refresh();
+    }
+
+    /// The modality asked for from `now` on (`None`: no label).
+    pub fn set_modality(self, now: f64, modality: Option<Modality>) {
+        self.active.update_value(|active| {
+            if let Some(active) = active {
+                active.recorder.set_modality(now, modality);
+            }
+        });
+        self.refresh();
+    }
+
+    /// Names the devices now connected in the recording (one connected while recording).
+    pub(super) fn set_devices(self, devices: BTreeMap<StreamKind, Device>) {
+        self.active.update_value(|active| {
+            if let Some(active) = active
+                && active.metadata.devices != devices
+            {
+                active.metadata.devices.extend(devices);
+                active.recorder.set_metadata(&active.metadata);
+            }
+        });
+    }
+
+    /// Offers the recording so far as a download, a finished file as of now; recording goes on.
+    pub fn export(self) {
+        let snapshot = self.active.try_update_value(|active| {
+            active
+                .as_mut()
+                .map(|active| (active.name.clone(), active.recorder.snapshot()))
+        });
+        if let Some(Some((name, bytes))) = snapshot {
+            files::download_bytes(&name, &bytes);
+        }
+    }
+
+    /// Stops at `now`: the finished recording joins the loaded ones (on Review and Progress)
+    /// and is stored whole in place of its parts.
+    pub fn stop(self, app: AppState, now: f64) {
+        let Some(active) = self.active.try_update_value(Option::take).flatten() else {
+            return;
+        };
+        self.recording.set(None);
+        match active.recorder.finish(now) {
+            Ok(bytes) => {
+                // Kept in memory only: the file is offered at once, as well as kept on the pages.
+                if self.storage_problem.with_untracked(Option::is_some) {
+                    files::download_bytes(&active.name, &bytes);
+                }
+                app.add_recorded(active.name, bytes, active.parts);
+            }
+            Err(error) => self.storage_problem.set(Some(format!(
+                "the recording could not be finished: {error}"
+            ))),
+        }
+    }
+
+    /// Takes a fresh summary for the page.
+    pub fn refresh(self) {
+        if let Some(summary) = self
+            .active
+            .with_value(|active| active.as_ref().map(|a| a.recorder.summary()))
+        {
+            self.summary.set(summary);
+        }
+    }
+}

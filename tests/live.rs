@@ -2,7 +2,9 @@
 //! simulated Myo with its services; the test answers the chooser and the connection, checks the
 //! exact command bytes the page writes and its subscriptions, then streams 30 s of EMG packets
 //! (with some of the wrong length) and checks the page's counts and the exported recording value
-//! for value, and that a dropped connection is shown with the samples kept.
+//! for value. A dropped connection is shown with the samples kept and tried again; the armband
+//! comes back as a fresh simulation, is connected again with its mode set again, and the stream
+//! goes on with the gap marked in the recording and shaded on the chart.
 #![expect(clippy::unwrap_used, reason = "tests fail by panicking")]
 
 use std::collections::BTreeSet;
@@ -24,6 +26,8 @@ const BATTERY_LEVEL: &str = "00002a19-0000-1000-8000-00805f9b34fb";
 const N_PACKETS: usize = 1_500;
 /// Packets of 16 bytes instead of 17, sent among the others: counted, never stored.
 const N_MALFORMED: usize = 5;
+/// Packets sent after the armband came back.
+const N_AFTER: usize = 100;
 
 fn myo(short: u16) -> String {
     format!("d506{short:04x}-a904-deb9-4748-2c7f4a124842")
@@ -139,11 +143,15 @@ fn answer_events(
         .bidi
         .take_events("bluetooth.gattConnectionAttempted")
     {
-        bluetooth(
-            browser,
-            "simulateGattConnectionResponse",
-            json!({ "address": ADDRESS, "code": 0 }),
-        );
+        // An attempt on a simulation that was just replaced may be refused: the page tries again.
+        let params = json!({ "context": browser.context, "address": ADDRESS, "code": 0 });
+        if let Err(error) =
+            browser
+                .bidi
+                .command("bluetooth.simulateGattConnectionResponse", params, TIMEOUT)
+        {
+            eprintln!("answering a connection attempt: {error:#}");
+        }
     }
     let mut reads = 0;
     for event in browser
@@ -179,6 +187,37 @@ fn answer_events(
         bluetooth(browser, "simulateCharacteristicResponse", response);
     }
     reads
+}
+
+/// The EMG values a packet holds: its eight little-endian u16.
+fn emg_values(packet: &[u8]) -> Vec<f32> {
+    packet[..16]
+        .chunks_exact(2)
+        .map(|pair| f32::from(u16::from_le_bytes([pair[0], pair[1]])))
+        .collect()
+}
+
+/// Delivers `packets` to the page's EMG listener, one answered read at a time.
+fn deliver(browser: &mut Browser, seen: &mut Seen, packets: &[Vec<u8>]) {
+    let read = format!("window.__subscribed['{}'].readValue()", myo(0x0104));
+    let context = browser.context.clone();
+    for (idx, bytes) in packets.iter().enumerate() {
+        browser
+            .bidi
+            .send(
+                "script.evaluate",
+                json!({ "expression": read, "target": { "context": context }, "awaitPromise": false }),
+            )
+            .unwrap();
+        let deadline = Instant::now() + TIMEOUT;
+        let mut data = |_: &str| bytes.clone();
+        while answer_events(browser, seen, &mut data) == 0 {
+            assert!(
+                Instant::now() < deadline,
+                "the page's read {idx} was never asked"
+            );
+        }
+    }
 }
 
 /// The diagnostics strip's `data-<name>`.
@@ -274,33 +313,18 @@ fn the_armband_connects_streams_and_its_recording_holds_exactly_the_samples_sent
         .unwrap();
 
     // 30 s of EMG, one read answered at a time; a few packets of the wrong length among them.
-    let emg = myo(0x0104);
-    let read = format!("window.__subscribed['{emg}'].readValue()");
     let mut sent = Vec::new();
+    let mut packets = Vec::new();
     for idx in 0..N_PACKETS + N_MALFORMED {
         let malformed = idx % 300 == 150 && idx / 300 < N_MALFORMED;
-        let bytes = if malformed {
-            vec![7; 16]
+        if malformed {
+            packets.push(vec![7; 16]);
         } else {
             sent.push(packet(idx));
-            packet(idx)
-        };
-        browser
-            .bidi
-            .send(
-                "script.evaluate",
-                json!({ "expression": read, "target": { "context": context }, "awaitPromise": false }),
-            )
-            .unwrap();
-        let deadline = Instant::now() + TIMEOUT;
-        let mut data = |_: &str| bytes.clone();
-        while answer_events(&mut browser, &mut seen, &mut data) == 0 {
-            assert!(
-                Instant::now() < deadline,
-                "the page's read {idx} was never asked"
-            );
+            packets.push(packet(idx));
         }
     }
+    deliver(&mut browser, &mut seen, &packets);
     let samples = N_PACKETS.to_string();
     browser
         .wait_for(&format!(
@@ -318,11 +342,11 @@ fn the_armband_connects_streams_and_its_recording_holds_exactly_the_samples_sent
     let stream = imported.recording.stream(StreamKind::Emg).unwrap();
     assert_eq!(stream.len(), N_PACKETS);
     for (idx, bytes) in sent.iter().enumerate() {
-        let expected: Vec<f32> = bytes[..16]
-            .chunks_exact(2)
-            .map(|pair| f32::from(u16::from_le_bytes([pair[0], pair[1]])))
-            .collect();
-        assert_eq!(stream.sample(idx).unwrap(), expected, "sample {idx}");
+        assert_eq!(
+            stream.sample(idx).unwrap(),
+            emg_values(bytes),
+            "sample {idx}"
+        );
     }
     assert!(stream.times().windows(2).all(|pair| pair[0] <= pair[1]));
     assert_eq!(
@@ -330,16 +354,112 @@ fn the_armband_connects_streams_and_its_recording_holds_exactly_the_samples_sent
         "1.5.1970 (hardware rev. 2)"
     );
 
-    // A dropped connection is shown, and what was recorded stays.
+    // A dropped connection is shown, with what was recorded kept, and tried again by itself.
     bluetooth(
         &mut browser,
         "simulateGattDisconnection",
         json!({ "address": ADDRESS }),
     );
     browser
-        .wait_for("document.querySelector('#armband-diagnostics').dataset.state === 'lost'")
+        .wait_for("document.querySelector('#armband-diagnostics').dataset.state === 'reconnecting'")
         .unwrap();
     assert_eq!(strip(&mut browser, "samples"), samples);
+    // The page's own attempts find no services on the simulated armband (docs/design.md,
+    // Testing in a real browser), and then it asks for the armband again.
+    let mut seen = Seen::default();
+    let deadline = Instant::now() + TIMEOUT;
+    while strip(&mut browser, "state") != "lost" {
+        assert!(
+            Instant::now() < deadline,
+            "still {:?} after the reconnection attempts",
+            strip(&mut browser, "state")
+        );
+        answer_events(&mut browser, &mut seen, &mut setup_reads);
+    }
+    let text = browser
+        .eval("document.querySelector('#armband-diagnostics .connection').textContent")
+        .unwrap();
+    assert_eq!(
+        text,
+        "connection lost (the armband did not answer: connect it again): the samples so far are kept"
+    );
+    // The armband comes back, as a fresh simulation, and is chosen again.
+    bluetooth(&mut browser, "disableSimulation", json!({}));
+    simulate_armband(&mut browser);
+    std::thread::sleep(Duration::from_millis(300));
+    let mut seen = Seen::default();
+    browser
+        .bidi
+        .send(
+            "script.evaluate",
+            json!({ "expression": "document.querySelector('#connect-armband').click()",
+                    "target": { "context": context }, "awaitPromise": false, "userActivation": true }),
+        )
+        .unwrap();
+    let deadline = Instant::now() + TIMEOUT;
+    while strip(&mut browser, "state") != "connected" {
+        assert!(Instant::now() < deadline, "the armband did not reconnect");
+        answer_events(&mut browser, &mut seen, &mut setup_reads);
+    }
+    assert_eq!(
+        seen.commands,
+        [vec![0x09, 0x01, 0x01], vec![0x01, 0x03, 0x01, 0x01, 0x00]],
+        "never-sleep and the 50 Hz mode, set again"
+    );
+    let after: Vec<Vec<u8>> = (N_PACKETS..N_PACKETS + N_AFTER).map(packet).collect();
+    deliver(&mut browser, &mut seen, &after);
+    let samples = (N_PACKETS + N_AFTER).to_string();
+    browser
+        .wait_for(&format!(
+            "document.querySelector('#armband-diagnostics').dataset.samples === '{samples}'"
+        ))
+        .unwrap();
+
+    // The stream went on across the gap, which is marked in the recording and shaded on the chart.
+    browser
+        .eval("document.querySelector('#export-live').click()")
+        .unwrap();
+    let file = browser.next_download().unwrap();
+    let imported = read_recording(std::fs::File::open(&file).unwrap(), &Limits::default()).unwrap();
+    let stream = imported.recording.stream(StreamKind::Emg).unwrap();
+    assert_eq!(stream.len(), N_PACKETS + N_AFTER);
+    for (idx, bytes) in sent.iter().chain(&after).enumerate() {
+        assert_eq!(
+            stream.sample(idx).unwrap(),
+            emg_values(bytes),
+            "sample {idx}"
+        );
+    }
+    let markers: Vec<(f64, &str)> = imported
+        .recording
+        .markers
+        .iter()
+        .map(|m| (m.time, m.label.as_str()))
+        .collect();
+    assert_eq!(
+        markers.iter().map(|m| m.1).collect::<Vec<_>>(),
+        ["armband: connection lost", "armband: back"]
+    );
+    let (lost, back) = (markers[0].0, markers[1].0);
+    let times = stream.times();
+    assert!(
+        times[N_PACKETS - 1] <= lost && back <= times[N_PACKETS],
+        "gap {lost}..{back}"
+    );
+    let shaded = browser
+        .eval(
+            "(() => { const canvas = document.querySelector('#live-chart'); \
+               const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data; \
+               let shaded = 0; \
+               for (let i = 0; i < data.length; i += 4) \
+                 if (data[i] === 253 && data[i + 1] === 226 && data[i + 2] === 200) shaded++; \
+               return shaded; })()",
+        )
+        .unwrap();
+    assert!(
+        shaded.as_u64().unwrap() > 100,
+        "gap shaded on {shaded} pixels"
+    );
 
     let errors = browser.console_errors().unwrap();
     assert!(errors.is_empty(), "console errors: {errors:?}");

@@ -84,6 +84,7 @@ pub fn view(trace: &HandStateTrace) -> HandStateView<'_> {
                 points: &trace.compliance_estimate,
             },
         ],
+        gaps: Vec::new(),
     }
 }
 

@@ -6,6 +6,8 @@
 //! CCCD descriptor is on Web Bluetooth's blocklist): docs/design.md, "Myo armband over
 //! Bluetooth LE".
 
+use std::rc::Rc;
+
 use handscope_domain::myo::{self, EmgMode, Firmware};
 use js_sys::{JsString, Uint8Array};
 use wasm_bindgen::JsCast as _;
@@ -52,19 +54,23 @@ pub struct ArmbandInfo {
     pub battery: Option<u8>,
 }
 
-/// Where the armband's notifications go.
+/// Where the armband's notifications go; shared, so a reconnection sends them to the same place.
+#[derive(Clone)]
 pub struct ArmbandHandlers {
     /// Each EMG notification's bytes.
-    pub on_emg: Box<dyn FnMut(Vec<u8>)>,
+    pub on_emg: Rc<dyn Fn(Vec<u8>)>,
     /// Each battery notification's bytes.
-    pub on_battery: Box<dyn FnMut(Vec<u8>)>,
+    pub on_battery: Rc<dyn Fn(Vec<u8>)>,
     /// The connection was lost.
-    pub on_disconnect: Box<dyn FnMut()>,
+    pub on_disconnect: Rc<dyn Fn()>,
 }
 
 /// A connected armband; dropping it disconnects and frees its listeners.
 pub struct Armband {
     device: BluetoothDevice,
+    mode: EmgMode,
+    handlers: ArmbandHandlers,
+    /// Kept for the connection's life: the browser calls them.
     _listeners: Vec<Closure<dyn FnMut(web_sys::Event)>>,
 }
 
@@ -115,79 +121,95 @@ pub async fn connect(
         .await
         .map_err(|error| BluetoothError::NotChosen(js_message(&error)))?
         .unchecked_into();
-    let server = device.gatt().ok_or(BluetoothError::Failed {
-        step: "connecting",
-        detail: "the device has no GATT server".to_owned(),
-    })?;
-    let server: BluetoothRemoteGattServer = JsFuture::from(server.connect())
-        .await
-        .map_err(failed("connecting"))?
-        .unchecked_into();
-
-    let control = service(&server, &myo::uuid(myo::CONTROL_SERVICE)).await?;
-    let firmware = match characteristic(&control, &myo::uuid(myo::FIRMWARE_CHARACTERISTIC)).await {
-        Ok(characteristic) => read(&characteristic)
-            .await
-            .ok()
-            .and_then(|bytes| myo::decode_firmware(&bytes).ok()),
-        Err(_) => None,
+    let mut armband = Armband {
+        device,
+        mode,
+        handlers,
+        _listeners: Vec::new(),
     };
-    let command = characteristic(&control, &myo::uuid(myo::COMMAND_CHARACTERISTIC)).await?;
-    write(&command, &myo::NEVER_SLEEP, "keeping the armband awake").await?;
-    write(&command, &myo::set_mode(mode), "setting the EMG mode").await?;
+    let info = armband.set_up().await?;
+    Ok((armband, info))
+}
 
-    let ArmbandHandlers {
-        on_emg,
-        on_battery,
-        mut on_disconnect,
-    } = handlers;
-    let mut listeners = Vec::new();
-    let emg_characteristics: Vec<(String, u16)> = match mode {
-        EmgMode::Filtered50Hz => vec![(
-            myo::uuid(myo::FILTERED_EMG_SERVICE),
-            myo::FILTERED_EMG_CHARACTERISTIC,
-        )],
-        EmgMode::Raw200Hz => myo::RAW_EMG_CHARACTERISTICS
-            .iter()
-            .map(|&id| (myo::uuid(myo::RAW_EMG_SERVICE), id))
-            .collect(),
-    };
-    let on_emg = std::rc::Rc::new(std::cell::RefCell::new(on_emg));
-    for (service_uuid, id) in emg_characteristics {
-        let emg_service = service(&server, &service_uuid).await?;
-        let emg = characteristic(&emg_service, &myo::uuid(id)).await?;
-        let on_emg = std::rc::Rc::clone(&on_emg);
-        listeners.push(subscribe(&emg, move |bytes| (on_emg.borrow_mut())(bytes)).await?);
+impl Armband {
+    /// Connects again to the same armband after its connection was lost, without the chooser:
+    /// the armband is kept awake, the mode set and the notifications subscribed again, to the
+    /// same handlers.
+    ///
+    /// Errors when the armband does not answer or a step fails; it can be tried again.
+    pub async fn reconnect(&mut self) -> Result<ArmbandInfo, BluetoothError> {
+        self.set_up().await
     }
 
-    let mut battery = None;
-    if let Ok(battery_service) = service(&server, myo::BATTERY_SERVICE).await
-        && let Ok(level) = characteristic(&battery_service, myo::BATTERY_LEVEL).await
-    {
-        battery = read(&level)
+    /// Connects the GATT server and sets the armband up; the listeners replace the old ones
+    /// only once every step has worked.
+    async fn set_up(&mut self) -> Result<ArmbandInfo, BluetoothError> {
+        let server = self.device.gatt().ok_or(BluetoothError::Failed {
+            step: "connecting",
+            detail: "the device has no GATT server".to_owned(),
+        })?;
+        let server: BluetoothRemoteGattServer = JsFuture::from(server.connect())
             .await
-            .ok()
-            .and_then(|bytes| myo::decode_battery(&bytes).ok());
-        if let Ok(listener) = subscribe(&level, on_battery).await {
-            listeners.push(listener);
+            .map_err(failed("connecting"))?
+            .unchecked_into();
+
+        let control = service(&server, &myo::uuid(myo::CONTROL_SERVICE)).await?;
+        let firmware =
+            match characteristic(&control, &myo::uuid(myo::FIRMWARE_CHARACTERISTIC)).await {
+                Ok(characteristic) => read(&characteristic)
+                    .await
+                    .ok()
+                    .and_then(|bytes| myo::decode_firmware(&bytes).ok()),
+                Err(_) => None,
+            };
+        let command = characteristic(&control, &myo::uuid(myo::COMMAND_CHARACTERISTIC)).await?;
+        write(&command, &myo::NEVER_SLEEP, "keeping the armband awake").await?;
+        write(&command, &myo::set_mode(self.mode), "setting the EMG mode").await?;
+
+        let mut listeners = Vec::new();
+        let emg_characteristics: Vec<(String, u16)> = match self.mode {
+            EmgMode::Filtered50Hz => vec![(
+                myo::uuid(myo::FILTERED_EMG_SERVICE),
+                myo::FILTERED_EMG_CHARACTERISTIC,
+            )],
+            EmgMode::Raw200Hz => myo::RAW_EMG_CHARACTERISTICS
+                .iter()
+                .map(|&id| (myo::uuid(myo::RAW_EMG_SERVICE), id))
+                .collect(),
+        };
+        for (service_uuid, id) in emg_characteristics {
+            let emg_service = service(&server, &service_uuid).await?;
+            let emg = characteristic(&emg_service, &myo::uuid(id)).await?;
+            let on_emg = Rc::clone(&self.handlers.on_emg);
+            listeners.push(subscribe(&emg, move |bytes| on_emg(bytes)).await?);
         }
-    }
 
-    let disconnected = Closure::<dyn FnMut(web_sys::Event)>::new(move |_| on_disconnect());
-    device.set_ongattserverdisconnected(Some(disconnected.as_ref().unchecked_ref()));
-    listeners.push(disconnected);
-    let info = ArmbandInfo {
-        name: device.name().unwrap_or_else(|| "armband".to_owned()),
-        firmware,
-        battery,
-    };
-    Ok((
-        Armband {
-            device,
-            _listeners: listeners,
-        },
-        info,
-    ))
+        let mut battery = None;
+        if let Ok(battery_service) = service(&server, myo::BATTERY_SERVICE).await
+            && let Ok(level) = characteristic(&battery_service, myo::BATTERY_LEVEL).await
+        {
+            battery = read(&level)
+                .await
+                .ok()
+                .and_then(|bytes| myo::decode_battery(&bytes).ok());
+            let on_battery = Rc::clone(&self.handlers.on_battery);
+            if let Ok(listener) = subscribe(&level, move |bytes| on_battery(bytes)).await {
+                listeners.push(listener);
+            }
+        }
+
+        let on_disconnect = Rc::clone(&self.handlers.on_disconnect);
+        let disconnected = Closure::<dyn FnMut(web_sys::Event)>::new(move |_| on_disconnect());
+        self.device
+            .set_ongattserverdisconnected(Some(disconnected.as_ref().unchecked_ref()));
+        listeners.push(disconnected);
+        self._listeners = listeners;
+        Ok(ArmbandInfo {
+            name: self.device.name().unwrap_or_else(|| "armband".to_owned()),
+            firmware,
+            battery,
+        })
+    }
 }
 
 async fn service(

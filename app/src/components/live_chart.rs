@@ -8,7 +8,7 @@ use plotters::prelude::IntoDrawingArea as _;
 use plotters_canvas::CanvasBackend;
 
 use crate::adapters::animation::use_animation_frame;
-use crate::live::Estimator;
+use crate::live::LiveState;
 use crate::state::now_secs;
 
 /// Canvas size in CSS pixels.
@@ -18,9 +18,10 @@ const HEIGHT: u32 = 420;
 /// The window lengths offered, in seconds.
 pub const WINDOWS: [u32; 3] = [10, 30, 60];
 
-/// The opening and compliance estimated live, over the last `window_secs`.
+/// The opening and compliance estimated live, over the last `window_secs`, with the stretches
+/// where a device was lost shaded.
 #[component]
-pub fn LiveChart(estimator: Estimator, window_secs: RwSignal<u32>) -> impl IntoView {
+pub fn LiveChart(live: LiveState, window_secs: RwSignal<u32>) -> impl IntoView {
     let canvas = NodeRef::<Canvas>::new();
     let frames = use_animation_frame(move |_| {
         let Some(element) = canvas.get_untracked() else {
@@ -31,10 +32,12 @@ pub fn LiveChart(estimator: Estimator, window_secs: RwSignal<u32>) -> impl IntoV
             return false;
         };
         let window = f64::from(window_secs.get_untracked());
-        let drawn = estimator.with_estimates(|estimates| {
+        let now = now_secs();
+        let gaps = live.gap_ranges(now);
+        let drawn = live.estimator.with_estimates(|estimates| {
             chart::draw_hand_state(
                 &backend.into_drawing_area(),
-                &estimates.view(now_secs(), window),
+                &estimates.view(now, window, gaps),
             )
         });
         if let Err(error) = drawn {

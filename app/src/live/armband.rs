@@ -1,17 +1,32 @@
 //! The armband's live state: its connection, the EMG mode, the battery and the EMG stream.
+//!
+//! A lost connection is tried again by itself, a few times with growing pauses, setting the
+//! mode again; if the armband does not answer, the page asks for it to be connected again. The
+//! stream goes on across both: the time it was away is a gap, marked in the recording and on
+//! the chart.
 
 use std::cell::RefCell;
 use std::rc::Rc;
+use std::time::Duration;
 
-use handscope_domain::live::{EmgIngest, SimulatedPatient};
+use handscope_domain::live::{EmgIngest, GapLog, SimulatedPatient};
 use handscope_domain::myo::{self, EmgMode};
-use handscope_domain::stream::Stream;
+use handscope_domain::stream::{Stream, StreamKind};
 use leptos::prelude::*;
 use leptos::task::spawn_local;
 
 use super::{Connection, StreamSnapshot};
-use crate::adapters::bluetooth::{self, Armband, ArmbandHandlers};
+use crate::adapters::bluetooth::{self, Armband, ArmbandHandlers, ArmbandInfo};
+use crate::adapters::clock;
 use crate::state::now_secs;
+
+/// The pauses before each automatic reconnection attempt; after the last, the user is asked.
+pub(super) const RECONNECT_PAUSES: [Duration; 4] = [
+    Duration::from_millis(500),
+    Duration::from_secs(1),
+    Duration::from_secs(2),
+    Duration::from_secs(4),
+];
 
 /// Handles to the armband's state.
 #[derive(Clone, Copy)]
@@ -27,11 +42,15 @@ pub struct ArmbandLive {
     ingest: StoredValue<Rc<RefCell<EmgIngest>>, LocalStorage>,
     armband: StoredValue<Option<Armband>, LocalStorage>,
     simulated: StoredValue<Option<Rc<RefCell<SimulatedPatient>>>, LocalStorage>,
+    gaps: StoredValue<Rc<RefCell<GapLog>>, LocalStorage>,
+    /// Counts the user's connects and disconnects: a reconnection loop started before one
+    /// stops.
+    generation: StoredValue<u64>,
 }
 
 impl ArmbandLive {
-    /// Not connected.
-    pub fn new() -> ArmbandLive {
+    /// Not connected; its losses and returns go to `gaps`.
+    pub fn new(gaps: Rc<RefCell<GapLog>>) -> ArmbandLive {
         ArmbandLive {
             connection: RwSignal::new(Connection::Idle),
             mode: RwSignal::new(EmgMode::Filtered50Hz),
@@ -42,6 +61,8 @@ impl ArmbandLive {
             )))),
             armband: StoredValue::new_local(None),
             simulated: StoredValue::new_local(None),
+            gaps: StoredValue::new_local(gaps),
+            generation: StoredValue::new(0),
         }
     }
 
@@ -50,48 +71,123 @@ impl ArmbandLive {
         bluetooth::supported()
     }
 
-    /// Opens the chooser and connects the armband; its EMG is recorded from then on (a new
-    /// connection starts a new stream). Call from a click.
+    /// Opens the chooser and connects the armband; its EMG is recorded from then on. After a
+    /// lost connection in the same mode the stream goes on (the time away is a gap); otherwise
+    /// a new stream starts. Call from a click.
     pub fn connect(self) {
         let mode = self.mode.get_untracked();
+        let generation = self.new_generation();
         self.armband.set_value(None);
-        self.simulated.set_value(None);
-        let ingest = Rc::new(RefCell::new(EmgIngest::new(mode)));
-        self.ingest.set_value(Rc::clone(&ingest));
+        let was_simulated = self
+            .simulated
+            .try_update_value(Option::take)
+            .flatten()
+            .is_some();
+        let ingest = self.ingest.get_value();
+        let ingest = if was_simulated || ingest.borrow().mode() != mode {
+            let fresh = Rc::new(RefCell::new(EmgIngest::new(mode)));
+            self.ingest.set_value(Rc::clone(&fresh));
+            fresh
+        } else {
+            ingest
+        };
         self.connection.set(Connection::Connecting);
         let battery = self.battery;
-        let connection = self.connection;
         let handlers = ArmbandHandlers {
-            on_emg: Box::new(move |bytes| {
+            on_emg: Rc::new(move |bytes| {
                 ingest.borrow_mut().push(now_secs(), &bytes);
             }),
-            on_battery: Box::new(move |bytes| {
+            on_battery: Rc::new(move |bytes| {
                 if let Ok(level) = myo::decode_battery(&bytes) {
                     battery.try_set(Some(level));
                 }
             }),
-            on_disconnect: Box::new(move || {
-                connection.try_set(Connection::Lost(None));
-            }),
+            on_disconnect: Rc::new(move || self.lost()),
         };
         spawn_local(async move {
-            match bluetooth::connect(mode, handlers).await {
+            let connected = bluetooth::connect(mode, handlers).await;
+            if self.generation.get_value() != generation {
+                return;
+            }
+            match connected {
                 Ok((armband, info)) => {
                     self.armband.set_value(Some(armband));
-                    self.battery.set(info.battery);
-                    self.connection.set(Connection::Connected {
-                        name: info.name,
-                        firmware: info.firmware.map(|firmware| firmware.to_string()),
-                    });
+                    self.connected(info);
                 }
                 Err(error) => self.connection.set(Connection::Failed(error.to_string())),
             }
         });
     }
 
+    /// Starts a new generation of connections, ending the reconnection of the last one.
+    fn new_generation(self) -> u64 {
+        self.generation.update_value(|generation| *generation += 1);
+        self.generation.get_value()
+    }
+
+    /// The armband is connected and set up (again): a gap it left is closed.
+    fn connected(self, info: ArmbandInfo) {
+        self.battery.set(info.battery);
+        self.gaps
+            .get_value()
+            .borrow_mut()
+            .back(StreamKind::Emg, now_secs());
+        self.connection.set(Connection::Connected {
+            name: info.name,
+            firmware: info.firmware.map(|firmware| firmware.to_string()),
+        });
+    }
+
+    /// The connection was lost: a gap opens, and the armband is tried again after each of
+    /// [`RECONNECT_PAUSES`]; if it never answers, the user is asked to connect it again.
+    fn lost(self) {
+        if matches!(
+            self.connection.get_untracked(),
+            Connection::Reconnecting { .. } | Connection::Idle
+        ) {
+            return;
+        }
+        self.gaps
+            .get_value()
+            .borrow_mut()
+            .lost(StreamKind::Emg, now_secs());
+        let generation = self.generation.get_value();
+        let current = move || self.generation.get_value() == generation;
+        spawn_local(async move {
+            for (attempt, pause) in RECONNECT_PAUSES.into_iter().enumerate() {
+                self.connection.try_set(Connection::Reconnecting {
+                    attempt: attempt + 1,
+                    of: RECONNECT_PAUSES.len(),
+                });
+                clock::sleep(pause).await;
+                let Some(mut armband) = self
+                    .armband
+                    .try_update_value(Option::take)
+                    .flatten()
+                    .filter(|_| current())
+                else {
+                    return;
+                };
+                let reconnected = armband.reconnect().await;
+                if !current() {
+                    return;
+                }
+                self.armband.set_value(Some(armband));
+                if let Ok(info) = reconnected {
+                    self.connected(info);
+                    return;
+                }
+            }
+            self.connection.try_set(Connection::Lost(Some(
+                "the armband did not answer: connect it again".to_owned(),
+            )));
+        });
+    }
+
     /// Connects the simulated armband worn by `patient`: its packets go through the same
     /// ingest as a real armband's (in the 50 Hz filtered mode).
     pub fn connect_simulated(self, patient: Rc<RefCell<SimulatedPatient>>) {
+        self.new_generation();
         self.armband.set_value(None);
         self.ingest
             .set_value(Rc::new(RefCell::new(EmgIngest::new(EmgMode::Filtered50Hz))));
@@ -122,6 +218,7 @@ impl ArmbandLive {
 
     /// Disconnects the armband, keeping what it recorded.
     pub fn disconnect(self) {
+        self.new_generation();
         self.armband.set_value(None);
         self.simulated.set_value(None);
         self.connection.set(Connection::Idle);

@@ -15,7 +15,7 @@ use std::rc::Rc;
 use std::time::Duration;
 
 use handscope_domain::format::native::write_recording;
-use handscope_domain::live::{Counts, SimulatedPatient};
+use handscope_domain::live::{Counts, GapLog, SimulatedPatient};
 use handscope_domain::recording::{Device, Metadata, Modality, Recording};
 use handscope_domain::stream::{Stream, StreamKind};
 use leptos::prelude::*;
@@ -47,6 +47,13 @@ pub enum Connection {
         /// Its firmware, when it could be read.
         firmware: Option<String>,
     },
+    /// The connection was lost and is being tried again: attempt `attempt` of `of`.
+    Reconnecting {
+        /// The attempt under way, from 1.
+        attempt: usize,
+        /// How many are made before the user is asked.
+        of: usize,
+    },
     /// The connection was lost; what was recorded is kept. The browser's reason, if it gave one.
     Lost(Option<String>),
     /// The connection could not be made; the message says why.
@@ -60,6 +67,7 @@ impl Connection {
             Connection::Idle => "idle",
             Connection::Connecting => "connecting",
             Connection::Connected { .. } => "connected",
+            Connection::Reconnecting { .. } => "reconnecting",
             Connection::Lost(_) => "lost",
             Connection::Failed(_) => "failed",
         }
@@ -74,6 +82,9 @@ impl Connection {
                 Some(firmware) => format!("{name}, firmware {firmware}"),
                 None => name.clone(),
             },
+            Connection::Reconnecting { attempt, of } => {
+                format!("connection lost: reconnecting (attempt {attempt} of {of})…")
+            }
             Connection::Lost(None) => "connection lost: the samples so far are kept".to_owned(),
             Connection::Lost(Some(reason)) => {
                 format!("connection lost ({reason}): the samples so far are kept")
@@ -159,19 +170,22 @@ pub struct LiveState {
     /// Why the last export failed, if it did.
     pub export_error: RwSignal<Option<String>>,
     patient: StoredValue<Option<Rc<RefCell<SimulatedPatient>>>, LocalStorage>,
+    gaps: StoredValue<Rc<RefCell<GapLog>>, LocalStorage>,
 }
 
 impl LiveState {
     /// Nothing connected yet. The live run follows `app`'s model: each model that loads starts
     /// a fresh run, which estimates the frames as they come due while the app is open.
     pub fn new(app: AppState) -> LiveState {
+        let gaps = Rc::new(RefCell::new(GapLog::default()));
         let live = LiveState {
-            armband: ArmbandLive::new(),
+            armband: ArmbandLive::new(Rc::clone(&gaps)),
             exo: ExoLive::new(),
             estimator: Estimator::new(),
             recorder: RecorderLive::new(),
             export_error: RwSignal::new(None),
             patient: StoredValue::new_local(None),
+            gaps: StoredValue::new_local(gaps),
         };
         Effect::new(move |_| {
             if app.model.with(Option::is_some)
@@ -223,7 +237,13 @@ impl LiveState {
         }
         let (emg, exo) = (self.armband.ingest(), self.exo.ingest());
         let (emg, exo) = (emg.borrow(), exo.borrow());
-        self.recorder.tick(app, &[emg.stream(), exo.stream()], now);
+        let gaps = self.gaps.get_value();
+        self.recorder.tick(
+            app,
+            &[emg.stream(), exo.stream()],
+            gaps.borrow().markers(),
+            now,
+        );
         let Some(worker) = app.worker() else {
             return;
         };
@@ -241,6 +261,11 @@ impl LiveState {
         self.exo.refresh();
         self.estimator.refresh();
         self.recorder.refresh();
+    }
+
+    /// Where a device's connection was lost, until `now` for one still lost: shaded on the chart.
+    pub fn gap_ranges(self, now: f64) -> Vec<std::ops::Range<f64>> {
+        self.gaps.get_value().borrow().ranges(now)
     }
 
     /// Starts recording what the devices stream from now on.
@@ -302,6 +327,7 @@ impl LiveState {
             ..Recording::default()
         };
         recording.metadata.notes = "recorded live in Handscope".to_owned();
+        recording.markers = self.gaps.get_value().borrow().markers().to_vec();
         for stream in [self.armband.stream(), self.exo.stream()] {
             if !stream.is_empty() {
                 recording.streams.insert(stream.kind(), stream);

@@ -41,6 +41,8 @@ struct Active {
     recorder: LiveRecorder,
     parts: u32,
     last_part_at: f64,
+    /// Device events (lost, back) already looked at.
+    events_seen: usize,
 }
 
 impl RecorderLive {
@@ -85,13 +87,15 @@ impl RecorderLive {
             metadata,
             parts: 0,
             last_part_at: f64::NEG_INFINITY,
+            events_seen: 0,
         }));
         self.storage_problem.set(None);
         self.recording.set(Some(name));
     }
 
-    /// Records what the streams gained, and stores the new bytes when a part is due.
-    pub(super) fn tick(self, app: AppState, streams: &[&Stream], now: f64) {
+    /// Records what the streams gained and the device `events` (a connection lost, back) of
+    /// the recording's time, and stores the new bytes when a part is due.
+    pub(super) fn tick(self, app: AppState, streams: &[&Stream], events: &[Marker], now: f64) {
         let storage_problem = self.storage_problem;
         self.active.update_value(|active| {
             let Some(active) = active else {
@@ -101,6 +105,13 @@ impl RecorderLive {
                 // A live ingest stores only samples the format accepts.
                 active.recorder.record(stream).ok();
             }
+            let started = active.recorder.started();
+            for event in &events[active.events_seen.min(events.len())..] {
+                if event.time >= started {
+                    active.recorder.mark(event.clone());
+                }
+            }
+            active.events_seen = events.len();
             // Until storage is open (at the page's start) the bytes wait for the next part.
             if now - active.last_part_at < PART_INTERVAL.as_secs_f64()
                 || app.storage_opened().is_none()

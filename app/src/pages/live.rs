@@ -74,7 +74,7 @@ pub fn LivePage() -> impl IntoView {
                     })}
                 </select>
             </label>
-            <LiveChart estimator=live.estimator window_secs=window_secs />
+            <LiveChart live=live window_secs=window_secs />
             {move || no_model().then(|| view! {
                 <p class="hint">
                     "No model runs yet: below, a simulated demo session (helping, passive, opposing)."

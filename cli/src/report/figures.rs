@@ -194,6 +194,7 @@ fn hand_state(traces: &Traces) -> Result<String> {
         window_secs: 0.0..end,
         opening: panel(0),
         compliance: panel(1),
+        gaps: Vec::new(),
     };
     let mut svg = String::new();
     {

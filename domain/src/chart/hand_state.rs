@@ -52,6 +52,8 @@ pub struct HandStateView<'a> {
     pub opening: Vec<Trace<'a>>,
     /// Traces of the compliance y_c (-1 stiff, 0 passive, 1 helping).
     pub compliance: Vec<Trace<'a>>,
+    /// Stretches where a device's connection was lost, shaded behind the traces.
+    pub gaps: Vec<Range<f64>>,
 }
 
 /// Draws the opening panel above the compliance panel on `area`.
@@ -97,13 +99,26 @@ fn draw_panel<DB: DrawingBackend>(
         .margin(8)
         .x_label_area_size(40)
         .y_label_area_size(44)
-        .build_cartesian_2d(view.window_secs.clone(), y_range)?;
+        .build_cartesian_2d(view.window_secs.clone(), y_range.clone())?;
     theme::mesh(&mut chart, 13)
         .x_desc("time (s)")
         .y_desc(y_label)
         .x_labels(8)
         .y_labels(5)
         .draw()?;
+    let (y_low, y_high) = (y_range.start, y_range.end);
+    for gap in &view.gaps {
+        let (from, to) = (
+            gap.start.max(view.window_secs.start),
+            gap.end.min(view.window_secs.end),
+        );
+        if from < to {
+            chart.draw_series(std::iter::once(Rectangle::new(
+                [(from, y_low), (to, y_high)],
+                theme::GAP.filled(),
+            )))?;
+        }
+    }
     for trace in traces {
         let color = trace.role.color();
         let visible: Vec<(f64, f64)> = trace
@@ -185,6 +200,7 @@ mod tests {
                 role: TraceRole::Truth,
                 points: &label,
             }],
+            gaps: vec![],
         });
         let strokes: Vec<String> = data_lines(&svg)
             .into_iter()
@@ -204,6 +220,7 @@ mod tests {
                 points: &points,
             }],
             compliance: vec![],
+            gaps: vec![],
         });
         let lines = data_lines(&svg);
         assert_eq!(lines.len(), 2, "{lines:?}");
@@ -226,9 +243,29 @@ mod tests {
                 points: &points,
             }],
             compliance: vec![],
+            gaps: vec![],
         });
         let lines = data_lines(&svg);
         assert_eq!(lines.len(), 1);
         assert_eq!(lines[0].1.split_whitespace().count(), 1, "{:?}", lines[0].1);
+    }
+
+    #[test]
+    fn a_lost_connection_is_shaded_where_it_is_in_the_window() {
+        let points = [(0.0, 0.2), (4.0, 0.4)];
+        let view = |gaps| HandStateView {
+            window_secs: 0.0..4.0,
+            opening: vec![Trace {
+                label: "x",
+                role: TraceRole::Estimate,
+                points: &points,
+            }],
+            compliance: vec![],
+            gaps,
+        };
+        // GAP's colour, #FDE2C8, once per panel for the gap in the window, never for one outside.
+        let shaded = |svg: &str| svg.matches("fill=\"#FDE2C8\"").count();
+        assert_eq!(shaded(&render(&view(vec![1.0..2.0, 5.0..6.0]))), 2);
+        assert_eq!(shaded(&render(&view(vec![]))), 0);
     }
 }

@@ -23,6 +23,8 @@ pub const ESTIMATE: RGBColor = RGBColor(20, 24, 32);
 pub const LINE_WIDTH: u32 = 2;
 /// Font family of all chart text; the browser and the SVG viewer resolve it.
 pub const FONT: &str = "sans-serif";
+/// The shading of a stretch where a device's connection was lost.
+pub const GAP: RGBColor = RGBColor(253, 226, 200);
 /// Marker lines.
 pub const MARKER: RGBColor = RGBColor(120, 60, 160);
 /// Time spent stiff (opposing), neutral and compliant (helping) on the progress chart.

@@ -95,8 +95,14 @@ impl LiveEstimates {
         writer.flush()
     }
 
-    /// The chart of the `window_secs` ending at `now`.
-    pub fn view<'a>(&'a self, now: Timestamp, window_secs: f64) -> HandStateView<'a> {
+    /// The chart of the `window_secs` ending at `now`, with `gaps` (where a device was lost)
+    /// shaded.
+    pub fn view<'a>(
+        &'a self,
+        now: Timestamp,
+        window_secs: f64,
+        gaps: Vec<std::ops::Range<Timestamp>>,
+    ) -> HandStateView<'a> {
         let window = now - window_secs..now;
         let with_truth = |estimate: &'a [(f64, f64)], truth: &'a [(f64, f64)]| {
             let mut traces = Vec::new();
@@ -110,6 +116,7 @@ impl LiveEstimates {
             opening: with_truth(&self.opening, &self.truth_opening),
             compliance: with_truth(&self.compliance, &self.truth_compliance),
             window_secs: window,
+            gaps,
         }
     }
 }
@@ -165,7 +172,7 @@ mod tests {
         assert_eq!(estimates.push(&times[50..], &values[50..], 9.93), 50);
         assert_eq!(estimates.len(), 100);
         assert_eq!(estimates.latest(), Some((9.9, [0.99, 0.5])));
-        let view = estimates.view(9.95, 2.0);
+        let view = estimates.view(9.95, 2.0, Vec::new());
         assert_eq!(view.opening.len(), 1, "no ground truth, no truth trace");
         let points = view.opening[0].points;
         assert_eq!(
@@ -179,7 +186,7 @@ mod tests {
             "7.9 to 9.9, without the frame that had a gap"
         );
         estimates.push_truth(9.0, 0.5, -1.0);
-        let view = estimates.view(9.95, 2.0);
+        let view = estimates.view(9.95, 2.0, Vec::new());
         assert_eq!(
             (
                 view.opening.len(),

@@ -103,6 +103,11 @@ impl EmgIngest {
         &self.stream
     }
 
+    /// The mode its notifications are read in.
+    pub fn mode(&self) -> EmgMode {
+        self.mode
+    }
+
     /// What arrived and what was refused.
     pub fn counts(&self) -> &Counts {
         &self.counts

@@ -115,6 +115,11 @@ impl LiveRecorder {
         self.writer.push_metadata(metadata).ok();
     }
 
+    /// When the recording started, on the session clock.
+    pub fn started(&self) -> Timestamp {
+        self.started
+    }
+
     /// The markers set so far.
     pub fn markers(&self) -> &[Marker] {
         &self.markers

@@ -3,7 +3,9 @@
 //! port delivers 30 s of a simulated session's protocol lines in chunks that cut lines anywhere,
 //! with lines missing and lines that do not parse among them; the test checks the baud rate the
 //! port is opened at, the bytes of the commands the page sends, the page's counts, the exported
-//! recording value for value, a changed column mapping kept over a reload, and an unplugged port.
+//! recording value for value, a changed column mapping kept over a reload, and an unplugged
+//! port: opened again by itself when it comes back, asked for when it does not, the stream going
+//! on with each gap marked.
 #![expect(clippy::unwrap_used, reason = "tests fail by panicking")]
 
 use handscope_domain::exo::{self, Command};
@@ -24,16 +26,19 @@ const DROP_EVERY: usize = 97;
 const GARBAGE_EVERY: usize = 151;
 
 /// A `navigator.serial` with one port, recording what the page does with it. The page's bytes
-/// written are kept in `__serial.written`; `__serial.feed(text)` delivers text, and
-/// `__serial.unplug()` fails the read as an unplugged USB device does.
+/// written are kept in `__serial.written`; `__serial.feed(text)` delivers text,
+/// `__serial.unplug()` fails the read as an unplugged USB device does, and while `__serial.gone`
+/// the port cannot be opened, as one that is not plugged back in.
 const SHIM: &str = r#"() => {
-  const shim = { written: [], baud: null, requested: 0, closed: false };
+  const shim = { written: [], baud: null, requested: 0, opened: 0, closed: false, gone: false };
   window.__serial = shim;
   const port = {
     readable: null,
     writable: null,
     getInfo: () => ({ usbVendorId: 0x2341, usbProductId: 0x0043 }),
     async open(options) {
+      if (shim.gone) throw new DOMException('Failed to open serial port.', 'NetworkError');
+      shim.opened += 1;
       shim.baud = options.baudRate;
       this.readable = new ReadableStream({ start(controller) { shim.controller = controller; } });
       this.writable = new WritableStream({ write(chunk) { shim.written.push(...chunk); } });
@@ -216,8 +221,19 @@ fn the_exoskeleton_streams_over_serial_and_its_recording_holds_exactly_the_lines
         ))
         .unwrap();
 
-    // Unplugged: shown, and what was recorded stays.
+    // Unplugged and plugged back in: opened again by itself, and the stream goes on.
     browser.eval("__serial.unplug()").unwrap();
+    browser
+        .wait_for("document.querySelector('#exo-diagnostics').dataset.state === 'reconnecting'")
+        .unwrap();
+    assert_eq!(strip(&mut browser, "samples"), (sent.len() + 1).to_string());
+    browser
+        .wait_for("document.querySelector('#exo-diagnostics').dataset.state === 'connected' && __serial.opened === 2")
+        .unwrap();
+    // Unplugged for good: after its attempts the page asks for the port, keeping the samples.
+    browser
+        .eval("__serial.gone = true, __serial.unplug()")
+        .unwrap();
     browser
         .wait_for("document.querySelector('#exo-diagnostics').dataset.state === 'lost'")
         .unwrap();
@@ -227,7 +243,50 @@ fn the_exoskeleton_streams_over_serial_and_its_recording_holds_exactly_the_lines
         .unwrap();
     assert_eq!(
         reason,
-        "connection lost (The device has been lost.): the samples so far are kept"
+        "connection lost (The device has been lost.; the port did not come back: connect it \
+         again): the samples so far are kept"
+    );
+    // Connected again by the user: the same stream goes on, and both gaps are marked.
+    browser
+        .eval("__serial.gone = false, document.querySelector('#connect-exo').click()")
+        .unwrap();
+    browser
+        .wait_for("document.querySelector('#exo-diagnostics').dataset.state === 'connected'")
+        .unwrap();
+    browser
+        .eval(&format!(
+            "__serial.feed('T,{},45000,1.25,500\\n')",
+            motor.len() + 1
+        ))
+        .unwrap();
+    browser
+        .wait_for(&format!(
+            "document.querySelector('#exo-diagnostics').dataset.samples === '{}'",
+            sent.len() + 2
+        ))
+        .unwrap();
+    browser
+        .eval("document.querySelector('#export-live').click()")
+        .unwrap();
+    let file = browser.next_download().unwrap();
+    let imported = read_recording(std::fs::File::open(&file).unwrap(), &Limits::default()).unwrap();
+    let stream = imported.recording.stream(StreamKind::Exo).unwrap();
+    assert_eq!(stream.len(), sent.len() + 2);
+    assert_eq!(stream.sample(sent.len() + 1).unwrap(), [1.25, 0.5]);
+    let labels: Vec<&str> = imported
+        .recording
+        .markers
+        .iter()
+        .map(|m| m.label.as_str())
+        .collect();
+    assert_eq!(
+        labels,
+        [
+            "exoskeleton: connection lost",
+            "exoskeleton: back",
+            "exoskeleton: connection lost",
+            "exoskeleton: back"
+        ]
     );
 
     browser

@@ -38,18 +38,27 @@ pub enum SerialError {
     },
 }
 
-/// Where the port's bytes go.
+/// Where the port's bytes go; shared, so a reopened port sends them to the same place.
+#[derive(Clone)]
 pub struct PortHandlers {
     /// Each chunk the port delivered, as it arrived.
-    pub on_bytes: Box<dyn FnMut(Vec<u8>)>,
+    pub on_bytes: Rc<dyn Fn(Vec<u8>)>,
     /// The port stopped delivering (unplugged, or a read error): the browser's message, if any.
     /// Not called when the port is closed by dropping [`ExoPort`].
-    pub on_end: Box<dyn FnMut(Option<String>)>,
+    pub on_end: Rc<dyn Fn(Option<String>)>,
+}
+
+/// A port the user chose, with how to open it: kept to open it again after it was lost.
+#[derive(Clone)]
+pub struct ChosenPort {
+    port: SerialPort,
+    baud: u32,
+    handlers: PortHandlers,
 }
 
 /// An open port; dropping it stops the read loop and closes the port.
 pub struct ExoPort {
-    port: SerialPort,
+    chosen: ChosenPort,
     reader: ReadableStreamDefaultReader,
     writer: WritableStreamDefaultWriter,
     /// Set when the port is being closed on purpose, so the read loop's end is not a fault.
@@ -61,7 +70,11 @@ pub struct ExoPort {
 impl Drop for ExoPort {
     fn drop(&mut self) {
         self.closing.set(true);
-        let (port, reader, writer) = (self.port.clone(), self.reader.clone(), self.writer.clone());
+        let (port, reader, writer) = (
+            self.chosen.port.clone(),
+            self.reader.clone(),
+            self.writer.clone(),
+        );
         spawn_local(async move {
             // Each step may fail on a port that is already gone; closing goes on regardless.
             JsFuture::from(reader.cancel()).await.ok();
@@ -103,31 +116,52 @@ pub async fn connect(baud: u32, handlers: PortHandlers) -> Result<ExoPort, Seria
         .await
         .map_err(|error| SerialError::NotChosen(js_message(&error)))?
         .unchecked_into();
-    let options = SerialOptions::new(baud);
-    JsFuture::from(port.open(&options))
-        .await
-        .map_err(failed("opening the port"))?;
-    let reader: ReadableStreamDefaultReader = port.readable().get_reader().unchecked_into();
-    let writer = port
-        .writable()
-        .get_writer()
-        .map_err(failed("opening the port for writing"))?;
-    let info = port.get_info();
-    let description = match (info.get_usb_vendor_id(), info.get_usb_product_id()) {
-        (Some(vendor), Some(product)) => {
-            format!("USB serial {vendor:04x}:{product:04x}, {baud} baud")
-        }
-        _ => format!("serial port, {baud} baud"),
-    };
-    let closing = Rc::new(Cell::new(false));
-    spawn_local(read_loop(reader.clone(), Rc::clone(&closing), handlers));
-    Ok(ExoPort {
+    ChosenPort {
         port,
-        reader,
-        writer,
-        closing,
-        description,
-    })
+        baud,
+        handlers,
+    }
+    .open()
+    .await
+}
+
+impl ChosenPort {
+    /// Opens the port (again: after it was unplugged and plugged back in) and starts reading.
+    ///
+    /// Errors when the port cannot be opened (gone, or in use by another program).
+    pub async fn open(&self) -> Result<ExoPort, SerialError> {
+        let port = &self.port;
+        let options = SerialOptions::new(self.baud);
+        JsFuture::from(port.open(&options))
+            .await
+            .map_err(failed("opening the port"))?;
+        let reader: ReadableStreamDefaultReader = port.readable().get_reader().unchecked_into();
+        let writer = port
+            .writable()
+            .get_writer()
+            .map_err(failed("opening the port for writing"))?;
+        let info = port.get_info();
+        let baud = self.baud;
+        let description = match (info.get_usb_vendor_id(), info.get_usb_product_id()) {
+            (Some(vendor), Some(product)) => {
+                format!("USB serial {vendor:04x}:{product:04x}, {baud} baud")
+            }
+            _ => format!("serial port, {baud} baud"),
+        };
+        let closing = Rc::new(Cell::new(false));
+        spawn_local(read_loop(
+            reader.clone(),
+            Rc::clone(&closing),
+            self.handlers.clone(),
+        ));
+        Ok(ExoPort {
+            chosen: self.clone(),
+            reader,
+            writer,
+            closing,
+            description,
+        })
+    }
 }
 
 /// Hands each chunk on until the stream ends or fails; then says so unless the port is being
@@ -135,7 +169,7 @@ pub async fn connect(baud: u32, handlers: PortHandlers) -> Result<ExoPort, Seria
 async fn read_loop(
     reader: ReadableStreamDefaultReader,
     closing: Rc<Cell<bool>>,
-    mut handlers: PortHandlers,
+    handlers: PortHandlers,
 ) {
     let end = loop {
         let result: ReadableStreamReadResult = match JsFuture::from(reader.read()).await {
@@ -155,6 +189,11 @@ async fn read_loop(
 }
 
 impl ExoPort {
+    /// The port, to open it again once it is lost.
+    pub fn chosen(&self) -> ChosenPort {
+        self.chosen.clone()
+    }
+
     /// Writes `bytes` (one command's line) and waits until the port has taken them.
     pub async fn send(&self, bytes: &[u8]) -> Result<(), SerialError> {
         JsFuture::from(self.writer.write_with_chunk(&Uint8Array::from(bytes)))

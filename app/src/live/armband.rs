@@ -7,7 +7,6 @@
 
 use std::cell::RefCell;
 use std::rc::Rc;
-use std::time::Duration;
 
 use handscope_domain::live::{EmgIngest, GapLog, SimulatedPatient};
 use handscope_domain::myo::{self, EmgMode};
@@ -15,18 +14,9 @@ use handscope_domain::stream::{Stream, StreamKind};
 use leptos::prelude::*;
 use leptos::task::spawn_local;
 
-use super::{Connection, StreamSnapshot};
+use super::{Connection, StreamSnapshot, reconnect};
 use crate::adapters::bluetooth::{self, Armband, ArmbandHandlers, ArmbandInfo};
-use crate::adapters::clock;
 use crate::state::now_secs;
-
-/// The pauses before each automatic reconnection attempt; after the last, the user is asked.
-pub(super) const RECONNECT_PAUSES: [Duration; 4] = [
-    Duration::from_millis(500),
-    Duration::from_secs(1),
-    Duration::from_secs(2),
-    Duration::from_secs(4),
-];
 
 /// Handles to the armband's state.
 #[derive(Clone, Copy)]
@@ -139,7 +129,7 @@ impl ArmbandLive {
     }
 
     /// The connection was lost: a gap opens, and the armband is tried again after each of
-    /// [`RECONNECT_PAUSES`]; if it never answers, the user is asked to connect it again.
+    /// [`reconnect::PAUSES`]; if it never answers, the user is asked to connect it again.
     fn lost(self) {
         if matches!(
             self.connection.get_untracked(),
@@ -154,33 +144,22 @@ impl ArmbandLive {
         let generation = self.generation.get_value();
         let current = move || self.generation.get_value() == generation;
         spawn_local(async move {
-            for (attempt, pause) in RECONNECT_PAUSES.into_iter().enumerate() {
-                self.connection.try_set(Connection::Reconnecting {
-                    attempt: attempt + 1,
-                    of: RECONNECT_PAUSES.len(),
-                });
-                clock::sleep(pause).await;
-                let Some(mut armband) = self
-                    .armband
-                    .try_update_value(Option::take)
-                    .flatten()
-                    .filter(|_| current())
-                else {
-                    return;
-                };
+            let attempt = move || async move {
+                let mut armband = self.armband.try_update_value(Option::take).flatten()?;
                 let reconnected = armband.reconnect().await;
-                if !current() {
-                    return;
+                // Kept for the next attempt, unless the user has moved on (then dropped).
+                if current() {
+                    self.armband.set_value(Some(armband));
                 }
-                self.armband.set_value(Some(armband));
-                if let Ok(info) = reconnected {
-                    self.connected(info);
-                    return;
-                }
+                reconnected.ok()
+            };
+            match reconnect::reconnect(self.connection, current, attempt).await {
+                Some(info) => self.connected(info),
+                None if current() => self.connection.set(Connection::Lost(Some(
+                    "the armband did not answer: connect it again".to_owned(),
+                ))),
+                None => {}
             }
-            self.connection.try_set(Connection::Lost(Some(
-                "the armband did not answer: connect it again".to_owned(),
-            )));
         });
     }
 

@@ -1,17 +1,21 @@
 //! The exoskeleton's live state: its port, the baud rate and column mapping (both kept on this
 //! machine between visits), the motor stream and the commands sent.
+//!
+//! A port that stops delivering (unplugged, a read error) is opened again by itself, a few
+//! times with growing pauses; then the page asks for it to be connected again. The stream goes
+//! on across both, the time away marked as a gap.
 
 use std::cell::RefCell;
 use std::rc::Rc;
 
 use handscope_domain::exo::{Command, LineFormat};
-use handscope_domain::live::{ExoIngest, SimulatedPatient};
-use handscope_domain::stream::Stream;
+use handscope_domain::live::{ExoIngest, GapLog, SimulatedPatient};
+use handscope_domain::stream::{Stream, StreamKind};
 use leptos::prelude::*;
 use leptos::task::spawn_local;
 
-use super::{Connection, StreamSnapshot};
-use crate::adapters::serial::{self, ExoPort, PortHandlers};
+use super::{Connection, StreamSnapshot, reconnect};
+use crate::adapters::serial::{self, ChosenPort, ExoPort, PortHandlers};
 use crate::adapters::settings;
 use crate::state::now_secs;
 
@@ -36,12 +40,18 @@ pub struct ExoLive {
     pub command_note: RwSignal<Option<String>>,
     ingest: StoredValue<Rc<RefCell<ExoIngest>>, LocalStorage>,
     port: StoredValue<Option<Rc<ExoPort>>, LocalStorage>,
+    /// The port last opened, to open it again once it is lost.
+    chosen: StoredValue<Option<ChosenPort>, LocalStorage>,
     simulated: StoredValue<Option<Rc<RefCell<SimulatedPatient>>>, LocalStorage>,
+    gaps: StoredValue<Rc<RefCell<GapLog>>, LocalStorage>,
+    /// Counts the user's connects and disconnects: a reconnection started before one stops.
+    generation: StoredValue<u64>,
 }
 
 impl ExoLive {
-    /// Not connected, with the baud rate and mapping saved on this machine (or the defaults).
-    pub fn new() -> ExoLive {
+    /// Not connected, with the baud rate and mapping saved on this machine (or the defaults);
+    /// its losses and returns go to `gaps`.
+    pub fn new(gaps: Rc<RefCell<GapLog>>) -> ExoLive {
         let baud = settings::load(BAUD_KEY)
             .and_then(|text| text.parse().ok())
             .unwrap_or(DEFAULT_BAUD);
@@ -56,7 +66,10 @@ impl ExoLive {
             ingest: StoredValue::new_local(Rc::new(RefCell::new(ExoIngest::new(format.clone())))),
             format: RwSignal::new(format),
             port: StoredValue::new_local(None),
+            chosen: StoredValue::new_local(None),
             simulated: StoredValue::new_local(None),
+            gaps: StoredValue::new_local(gaps),
+            generation: StoredValue::new(0),
         }
     }
 
@@ -84,34 +97,89 @@ impl ExoLive {
         self.format.set(format);
     }
 
-    /// Opens the port chooser and the chosen port; its lines are recorded from then on (a new
-    /// connection starts a new stream). Call from a click.
+    /// Opens the port chooser and the chosen port; its lines are recorded from then on. After a
+    /// lost port the stream goes on (the time away is a gap); after the simulated exoskeleton a
+    /// new stream starts. Call from a click.
     pub fn connect(self) {
+        let generation = self.new_generation();
         self.port.set_value(None);
-        self.simulated.set_value(None);
-        let ingest = Rc::new(RefCell::new(ExoIngest::new(self.format.get_untracked())));
-        self.ingest.set_value(Rc::clone(&ingest));
+        self.chosen.set_value(None);
+        if self
+            .simulated
+            .try_update_value(Option::take)
+            .flatten()
+            .is_some()
+        {
+            self.ingest.set_value(Rc::new(RefCell::new(ExoIngest::new(
+                self.format.get_untracked(),
+            ))));
+        }
+        let ingest = self.ingest.get_value();
         self.connection.set(Connection::Connecting);
-        let connection = self.connection;
         let handlers = PortHandlers {
-            on_bytes: Box::new(move |bytes| {
+            on_bytes: Rc::new(move |bytes| {
                 ingest.borrow_mut().push(now_secs(), &bytes);
             }),
-            on_end: Box::new(move |reason| {
-                connection.try_set(Connection::Lost(reason));
-            }),
+            on_end: Rc::new(move |reason| self.lost(reason)),
         };
         let baud = self.baud.get_untracked();
         spawn_local(async move {
-            match serial::connect(baud, handlers).await {
-                Ok(port) => {
-                    self.connection.set(Connection::Connected {
-                        name: port.description.clone(),
-                        firmware: None,
-                    });
-                    self.port.set_value(Some(Rc::new(port)));
-                }
+            let opened = serial::connect(baud, handlers).await;
+            if self.generation.get_value() != generation {
+                return;
+            }
+            match opened {
+                Ok(port) => self.opened(port),
                 Err(error) => self.connection.set(Connection::Failed(error.to_string())),
+            }
+        });
+    }
+
+    /// Starts a new generation of connections, ending the reconnection of the last one.
+    fn new_generation(self) -> u64 {
+        self.generation.update_value(|generation| *generation += 1);
+        self.generation.get_value()
+    }
+
+    /// The port is open (again): a gap it left is closed.
+    fn opened(self, port: ExoPort) {
+        self.gaps
+            .get_value()
+            .borrow_mut()
+            .back(StreamKind::Exo, now_secs());
+        self.connection.set(Connection::Connected {
+            name: port.description.clone(),
+            firmware: None,
+        });
+        self.chosen.set_value(Some(port.chosen()));
+        self.port.set_value(Some(Rc::new(port)));
+    }
+
+    /// The port stopped delivering, for `reason`: a gap opens, the port is closed and opened
+    /// again after each of [`reconnect::PAUSES`]; if it never opens, the user is asked.
+    fn lost(self, reason: Option<String>) {
+        self.gaps
+            .get_value()
+            .borrow_mut()
+            .lost(StreamKind::Exo, now_secs());
+        self.port.set_value(None);
+        let Some(chosen) = self.chosen.get_value() else {
+            self.connection.set(Connection::Lost(reason));
+            return;
+        };
+        let generation = self.generation.get_value();
+        let current = move || self.generation.get_value() == generation;
+        spawn_local(async move {
+            let attempt = || async { chosen.open().await.ok() };
+            match reconnect::reconnect(self.connection, current, attempt).await {
+                Some(port) => self.opened(port),
+                None if current() => {
+                    let why = reason.map_or(String::new(), |reason| format!("{reason}; "));
+                    self.connection.set(Connection::Lost(Some(format!(
+                        "{why}the port did not come back: connect it again"
+                    ))));
+                }
+                None => {}
             }
         });
     }
@@ -119,7 +187,9 @@ impl ExoLive {
     /// Connects the simulated exoskeleton worn by `patient`: its lines go through the same
     /// ingest as a real port's, read with Handscope's own protocol.
     pub fn connect_simulated(self, patient: Rc<RefCell<SimulatedPatient>>) {
+        self.new_generation();
         self.port.set_value(None);
+        self.chosen.set_value(None);
         self.ingest
             .set_value(Rc::new(RefCell::new(ExoIngest::new(LineFormat::default()))));
         self.simulated.set_value(Some(patient));
@@ -148,7 +218,9 @@ impl ExoLive {
 
     /// Closes the port, keeping what it recorded.
     pub fn disconnect(self) {
+        self.new_generation();
         self.port.set_value(None);
+        self.chosen.set_value(None);
         self.simulated.set_value(None);
         self.connection.set(Connection::Idle);
     }

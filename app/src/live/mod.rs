@@ -7,6 +7,7 @@
 mod armband;
 mod estimator;
 mod exoskeleton;
+mod reconnect;
 mod recorder;
 
 use std::cell::RefCell;
@@ -180,7 +181,7 @@ impl LiveState {
         let gaps = Rc::new(RefCell::new(GapLog::default()));
         let live = LiveState {
             armband: ArmbandLive::new(Rc::clone(&gaps)),
-            exo: ExoLive::new(),
+            exo: ExoLive::new(Rc::clone(&gaps)),
             estimator: Estimator::new(),
             recorder: RecorderLive::new(),
             export_error: RwSignal::new(None),

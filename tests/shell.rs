@@ -1,11 +1,50 @@
-//! The app's shell in a real browser: issue #2.
+//! The app's shell in a real browser (issue #2), and its landing page, which plays the demo
+//! recording through the demo model with its ground truth drawn (issue #14).
 
-use crate::util::{drawn_fraction, open_app};
+use handscope_e2e::browser::Browser;
+use handscope_e2e::server::StaticServer;
+
+use crate::util::{dist_dir, drawn_fraction};
 
 #[test]
-fn shell_loads_navigates_and_draws_without_errors_or_foreign_requests() {
-    let (server, mut browser) = open_app("shell");
+fn shell_loads_plays_the_demo_navigates_and_draws_without_errors_or_foreign_requests() {
+    let server = StaticServer::start(&dist_dir()).unwrap();
+    let mut browser = Browser::launch("shell").unwrap();
+    browser.navigate(&format!("{}/", server.origin)).unwrap();
 
+    // The landing page: the demo recording replayed through the devices' bytes into the demo
+    // model, its estimates and the recording's ground truth drawn.
+    browser
+        .wait_for(
+            "document.querySelector('#live-model')?.dataset.state === 'running' && \
+             Number(document.querySelector('#live-estimates').dataset.frames) > 100",
+        )
+        .unwrap();
+    for device in ["armband", "exo"] {
+        let state = browser
+            .eval(&format!(
+                "document.querySelector('#{device}-diagnostics').dataset.state"
+            ))
+            .unwrap();
+        assert_eq!(state, "connected", "{device}");
+    }
+    // The ground truth's grey (theme::TRUTH) and the estimate's near-black are both on the chart.
+    let colours = browser
+        .eval(
+            "(() => { const canvas = document.querySelector('#live-chart'); \
+               const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data; \
+               let truth = 0, estimate = 0; \
+               for (let i = 0; i < data.length; i += 4) { \
+                 if (data[i] === 150 && data[i + 1] === 150 && data[i + 2] === 150) truth++; \
+                 if (data[i] === 20 && data[i + 1] === 24 && data[i + 2] === 32) estimate++; \
+               } \
+               return [truth, estimate]; })()",
+        )
+        .unwrap();
+    assert!(
+        colours[0].as_u64().unwrap() > 200 && colours[1].as_u64().unwrap() > 200,
+        "truth and estimate pixels: {colours}"
+    );
     browser
         .wait_for(&format!("{} > 0.01", drawn_fraction("canvas.chart")))
         .unwrap();

@@ -20,12 +20,13 @@ pub fn dist_dir() -> PathBuf {
     dir
 }
 
-/// The app, served on loopback and opened at its landing page, for the test called `name`.
+/// The app, served on loopback and opened at its Live page, for the test called `name`. (At
+/// the bare address the demo would play by itself: `shell.rs` tests that.)
 pub fn open_app(name: &str) -> (StaticServer, Browser) {
     let server = StaticServer::start(&dist_dir()).expect("serving the app");
     let mut browser = Browser::launch(name).expect("launching Chromium");
     browser
-        .navigate(&format!("{}/", server.origin))
+        .navigate(&format!("{}/#/live", server.origin))
         .expect("opening the app");
     (server, browser)
 }

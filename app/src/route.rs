@@ -62,3 +62,14 @@ pub fn current_page() -> Page {
         .unwrap_or_default();
     Page::from_hash(&hash)
 }
+
+/// Whether the window was opened at the app's bare address, with no page named: the landing.
+pub fn is_bare_address() -> bool {
+    web_sys::window()
+        .and_then(|window| window.location().hash().ok())
+        .is_none_or(|hash| {
+            hash.trim_start_matches('#')
+                .trim_start_matches('/')
+                .is_empty()
+        })
+}

@@ -41,6 +41,8 @@ pub struct AppState {
     pub storage_note: RwSignal<Option<String>>,
     /// Recordings that were being made when the page last closed, offered for recovery.
     pub unfinished: RwSignal<Vec<Unfinished>, LocalStorage>,
+    /// Whether what storage holds has been read back (or could not be).
+    pub restored: RwSignal<bool>,
     worker: StoredValue<Option<ModelWorker>, LocalStorage>,
     storage: StoredValue<Option<Storage>, LocalStorage>,
     /// The root's reactive owner, for what outlives the page that made it.
@@ -58,6 +60,7 @@ impl AppState {
             selected: RwSignal::new(None),
             storage_note: RwSignal::new(None),
             unfinished: RwSignal::new_local(Vec::new()),
+            restored: RwSignal::new(false),
             worker: StoredValue::new_local(worker.as_ref().ok().cloned()),
             storage: StoredValue::new_local(None),
             root: StoredValue::new_local(Owner::current().unwrap_or_default()),
@@ -65,7 +68,10 @@ impl AppState {
         if let Err(error) = worker {
             state.problem("model worker", error.to_string());
         }
-        spawn_local(async move { state.restore().await });
+        spawn_local(async move {
+            state.restore().await;
+            state.restored.set(true);
+        });
         state
     }
 

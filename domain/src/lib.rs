@@ -10,14 +10,20 @@
 //! SVG reports come from the same functions:
 //!
 //! ```
-//! use handscope_domain::{chart, demo};
+//! use handscope_domain::chart::{self, HandStateView, Trace, TraceRole};
 //! use plotters::prelude::*;
 //!
-//! let trace = demo::hand_state_trace(20.0, 50.0);
+//! let opening = [(0.0, 0.2), (1.0, 1.4), (2.0, 0.3)];
+//! let view = HandStateView {
+//!     window_secs: 0.0..2.0,
+//!     opening: vec![Trace { label: "estimate", role: TraceRole::Estimate, points: &opening }],
+//!     compliance: vec![],
+//!     gaps: vec![],
+//! };
 //! let mut svg = String::new();
 //! {
 //!     let area = plotters_svg::SVGBackend::with_string(&mut svg, (640, 360)).into_drawing_area();
-//!     chart::draw_hand_state(&area, &demo::view(&trace)).unwrap();
+//!     chart::draw_hand_state(&area, &view).unwrap();
 //! }
 //! assert!(svg.contains("<polyline"));
 //! ```
@@ -25,7 +31,6 @@
 
 pub mod chart;
 pub mod clock;
-pub mod demo;
 pub mod exo;
 pub mod features;
 pub mod format;

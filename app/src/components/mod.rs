@@ -1,7 +1,6 @@
 //! Components shared by several pages, and the Live page's device panels.
 
 pub mod armband;
-pub mod chart;
 pub mod exoskeleton;
 pub mod live_chart;
 pub mod loader;

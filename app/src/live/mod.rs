@@ -15,13 +15,15 @@ use std::collections::BTreeMap;
 use std::rc::Rc;
 use std::time::Duration;
 
-use handscope_domain::format::native::write_recording;
+use handscope_domain::format::native::{Limits, read_recording, write_recording};
 use handscope_domain::live::{Counts, GapLog, SimulatedPatient};
 use handscope_domain::recording::{Device, Metadata, Modality, Recording};
 use handscope_domain::stream::{Stream, StreamKind};
 use leptos::prelude::*;
+use leptos::task::spawn_local;
 
 use crate::adapters::files;
+use crate::route;
 use crate::state::{AppState, now_secs};
 
 pub use armband::ArmbandLive;
@@ -33,6 +35,8 @@ pub use recorder::RecorderLive;
 const TICK: Duration = Duration::from_millis(20);
 /// The simulated patient's seed: every visit simulates the same session.
 const SIMULATION_SEED: u64 = 2024;
+/// The demo recording the landing page plays, with its ground truth, through the demo model.
+const DEMO_RECORDING: &str = "assets/demo/online.hsrec";
 
 /// Where a device's connection stands.
 #[derive(Clone, Debug, PartialEq)]
@@ -170,6 +174,8 @@ pub struct LiveState {
     pub recorder: RecorderLive,
     /// Why the last export failed, if it did.
     pub export_error: RwSignal<Option<String>>,
+    /// Why the demo recording could not be played, if it could not.
+    pub demo_problem: RwSignal<Option<String>>,
     patient: StoredValue<Option<Rc<RefCell<SimulatedPatient>>>, LocalStorage>,
     gaps: StoredValue<Rc<RefCell<GapLog>>, LocalStorage>,
 }
@@ -185,6 +191,7 @@ impl LiveState {
             estimator: Estimator::new(),
             recorder: RecorderLive::new(),
             export_error: RwSignal::new(None),
+            demo_problem: RwSignal::new(None),
             patient: StoredValue::new_local(None),
             gaps: StoredValue::new_local(gaps),
         };
@@ -203,6 +210,28 @@ impl LiveState {
                 live.recorder.set_devices(live.metadata().devices);
             }
         });
+        // A newcomer opening the app's address, with nothing stored, sees the real pipeline at
+        // work: the demo recording played through the demo model.
+        let landing = route::is_bare_address();
+        Effect::new(move |played: Option<bool>| {
+            if played == Some(true) || !app.restored.get() {
+                return played.unwrap_or(false);
+            }
+            let nothing_here = app.model.with_untracked(Option::is_none)
+                && app.entries.with_untracked(Vec::is_empty)
+                && live
+                    .armband
+                    .connection
+                    .with_untracked(|c| *c == Connection::Idle)
+                && live
+                    .exo
+                    .connection
+                    .with_untracked(|c| *c == Connection::Idle);
+            if landing && nothing_here {
+                live.play_demo(app);
+            }
+            true
+        });
         if let Ok(handle) = set_interval_with_handle(move || live.tick(app), TICK) {
             on_cleanup(move || handle.clear());
         }
@@ -220,6 +249,34 @@ impl LiveState {
         )));
         self.patient.set_value(Some(Rc::clone(&patient)));
         patient
+    }
+
+    /// Plays the demo recording through the demo model: both simulated devices replay its
+    /// EMG and motor samples as the devices' bytes, in real time and again and again, and its
+    /// hand tracker is the ground truth drawn.
+    pub fn play_demo(self, app: AppState) {
+        app.use_demo_model();
+        spawn_local(async move {
+            let bytes = match files::fetch_bundled(DEMO_RECORDING).await {
+                Ok(bytes) => bytes,
+                Err(error) => return self.demo_problem.set(Some(error.to_string())),
+            };
+            match read_recording(bytes.as_slice(), &Limits::default()) {
+                Ok(imported) => {
+                    let patient = Rc::new(RefCell::new(SimulatedPatient::replaying(
+                        imported.recording,
+                        now_secs(),
+                    )));
+                    self.patient.set_value(Some(Rc::clone(&patient)));
+                    self.armband.connect_simulated(Rc::clone(&patient));
+                    self.exo.connect_simulated(patient);
+                    self.demo_problem.set(None);
+                }
+                Err(error) => self
+                    .demo_problem
+                    .set(Some(format!("{DEMO_RECORDING}: {error}"))),
+            }
+        });
     }
 
     /// Takes what the simulated devices delivered by now, then sends the frames now due to the

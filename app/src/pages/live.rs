@@ -5,22 +5,16 @@
 use std::f32::consts::FRAC_PI_2;
 use std::time::Duration;
 
-use handscope_domain::demo;
 use handscope_domain::live::compliance_word;
 use leptos::prelude::*;
 
 use crate::components::armband::ArmbandPanel;
-use crate::components::chart::HandStateChart;
 use crate::components::exoskeleton::ExoPanel;
 use crate::components::live_chart::{LiveChart, WINDOWS};
 use crate::components::recorder::RecorderPanel;
 use crate::live::{LiveState, RunState};
 use crate::state::AppState;
 
-/// Seconds of demo session shown until a model runs: helping, passive and opposing, 30 s each.
-const DEMO_SECS: f64 = 90.0;
-/// The demo's frame rate, the armband's 50 Hz.
-const DEMO_RATE_HZ: f64 = 50.0;
 /// How often the diagnostics strips and readouts read the counts.
 const REFRESH: Duration = Duration::from_millis(200);
 
@@ -54,11 +48,9 @@ pub fn LivePage() -> impl IntoView {
                 {move || no_model().then(|| view! {
                     <button id="live-demo-model" on:click=move |_| app.use_demo_model()>"use the demo model"</button>
                     " "
-                    <button id="live-demo" on:click=move |_| {
-                        app.use_demo_model();
-                        live.armband.connect_simulated(live.simulated_patient());
-                        live.exo.connect_simulated(live.simulated_patient());
-                    }>"play the demo: the demo model on a simulated patient"</button>
+                    <button id="live-demo" on:click=move |_| live.play_demo(app)>
+                        "play the demo: the demo model on a recorded session"
+                    </button>
                 })}
             </p>
             <Readouts live=live />
@@ -74,13 +66,8 @@ pub fn LivePage() -> impl IntoView {
                     })}
                 </select>
             </label>
+            <span class="problem" id="demo-problem">{move || live.demo_problem.get()}</span>
             <LiveChart live=live window_secs=window_secs />
-            {move || no_model().then(|| view! {
-                <p class="hint">
-                    "No model runs yet: below, a simulated demo session (helping, passive, opposing)."
-                </p>
-                <HandStateChart trace=demo::hand_state_trace(DEMO_SECS, DEMO_RATE_HZ) />
-            })}
         </section>
     }
 }

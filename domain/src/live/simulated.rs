@@ -1,8 +1,9 @@
-//! Simulated devices for a live session without hardware: the session simulator (`crate::sim`)
-//! plays a patient in real time, and the simulated armband and exoskeleton deliver its samples
-//! as the real devices' bytes (17-byte EMG packets, protocol lines), so they go through the same
-//! ingests as real ones. The patient cycles helping, passive and opposing, 20 s each, one
-//! simulated minute after another.
+//! Simulated devices for a live session without hardware: a patient played in real time, either
+//! by the session simulator (`crate::sim`) or by replaying a recording, and the simulated armband
+//! and exoskeleton deliver its samples as the real devices' bytes (17-byte EMG packets, protocol
+//! lines), so they go through the same ingests as real ones. The simulated patient cycles
+//! helping, passive and opposing, 20 s each, one simulated minute after another; a replayed one
+//! plays its recording again and again.
 
 use crate::exo::sample_line;
 use crate::myo::encode_filtered_emg;
@@ -18,9 +19,12 @@ const MODALITY_SECS: f64 = 20.0;
 /// A simulated patient wearing both devices, on the session clock.
 #[derive(Clone, Debug)]
 pub struct SimulatedPatient {
-    config: SimConfig,
-    seed: u64,
+    source: Source,
     block: Recording,
+    /// The block's length: the next one starts this long after it.
+    block_secs: f64,
+    /// The block's start on its own clock (0 for a simulated one).
+    block_start: Timestamp,
     /// The session time of the block's time 0.
     offset: Timestamp,
     emg_next: usize,
@@ -28,6 +32,18 @@ pub struct SimulatedPatient {
     tracker_next: usize,
     /// The exoskeleton's sequence number of its next line.
     exo_seq: u32,
+    /// Which devices have asked for their samples: a block waits only for those to deliver it.
+    emg_used: bool,
+    exo_used: bool,
+}
+
+/// Where the blocks come from.
+#[derive(Clone, Debug)]
+enum Source {
+    /// A freshly simulated minute each, with the next seed.
+    Simulator { config: Box<SimConfig>, seed: u64 },
+    /// The same recording each time.
+    Replay,
 }
 
 impl SimulatedPatient {
@@ -37,18 +53,53 @@ impl SimulatedPatient {
         let config = SimConfig::default();
         SimulatedPatient {
             block: simulate_block(&config, seed),
-            config,
-            seed,
+            block_secs: BLOCK_SECS,
+            block_start: 0.0,
+            source: Source::Simulator {
+                config: Box::new(config),
+                seed,
+            },
             offset: start,
             emg_next: 0,
             exo_next: 0,
             tracker_next: 0,
             exo_seq: 0,
+            emg_used: false,
+            exo_used: false,
+        }
+    }
+
+    /// A patient who plays `recording` from `start` on the session clock, again and again: its
+    /// first sample at `start`, the next round one sample period after its last.
+    pub fn replaying(recording: Recording, start: Timestamp) -> SimulatedPatient {
+        let spans = || recording.streams.values().filter_map(|s| s.time_span());
+        let first = spans()
+            .map(|(first, _)| first)
+            .reduce(f64::min)
+            .unwrap_or(0.0);
+        let last = spans()
+            .map(|(_, last)| last)
+            .reduce(f64::max)
+            .unwrap_or(first);
+        let period = 1.0 / StreamKind::Emg.nominal_rate_hz();
+        SimulatedPatient {
+            block_secs: (last - first + period).max(period),
+            block_start: first,
+            block: recording,
+            source: Source::Replay,
+            offset: start - first,
+            emg_next: 0,
+            exo_next: 0,
+            tracker_next: 0,
+            exo_seq: 0,
+            emg_used: false,
+            exo_used: false,
         }
     }
 
     /// The armband's packets due by `now`, each with its time on the session clock.
     pub fn emg_due(&mut self, now: Timestamp) -> Vec<(Timestamp, [u8; 17])> {
+        self.emg_used = true;
         self.next_block_by(now);
         let mut due = Vec::new();
         if let Some(stream) = self.block.stream(StreamKind::Emg) {
@@ -70,6 +121,7 @@ impl SimulatedPatient {
 
     /// The exoskeleton's lines due by `now`, each with its time on the session clock.
     pub fn exo_due(&mut self, now: Timestamp) -> Vec<(Timestamp, Vec<u8>)> {
+        self.exo_used = true;
         self.next_block_by(now);
         let mut due = Vec::new();
         if let Some(stream) = self.block.stream(StreamKind::Exo) {
@@ -118,23 +170,25 @@ impl SimulatedPatient {
         self.block.modality_at(time - self.offset)
     }
 
-    /// Moves on to a freshly simulated block once `now` is past the current one and both
-    /// devices have delivered all of it.
+    /// Moves on to the next block once `now` is past the current one and each device in use
+    /// has delivered all of it (a device alone, the other never asked, does not wait for it).
     fn next_block_by(&mut self, now: Timestamp) {
         let delivered = |kind: StreamKind, next: usize| {
             self.block
                 .stream(kind)
                 .is_none_or(|stream| next >= stream.len())
         };
-        if now < self.offset + BLOCK_SECS
-            || !delivered(StreamKind::Emg, self.emg_next)
-            || !delivered(StreamKind::Exo, self.exo_next)
+        if now < self.offset + self.block_start + self.block_secs
+            || (self.emg_used && !delivered(StreamKind::Emg, self.emg_next))
+            || (self.exo_used && !delivered(StreamKind::Exo, self.exo_next))
         {
             return;
         }
-        self.seed += 1;
-        self.block = simulate_block(&self.config, self.seed);
-        self.offset += BLOCK_SECS;
+        if let Source::Simulator { config, seed } = &mut self.source {
+            *seed += 1;
+            self.block = simulate_block(config, *seed);
+        }
+        self.offset += self.block_secs;
         self.emg_next = 0;
         self.exo_next = 0;
         self.tracker_next = 0;
@@ -215,5 +269,57 @@ mod tests {
             -1.0,
             "opposing at the end of the block"
         );
+    }
+
+    #[test]
+    fn a_replayed_recording_is_played_again_and_again_sample_for_sample() {
+        let mut recording = simulate_block(&SimConfig::default(), 9);
+        // Shift it to start at 5 s, as a recording on another clock does.
+        for stream in recording.streams.values_mut() {
+            let mut shifted = crate::stream::Stream::new(stream.kind());
+            for (idx, &time) in stream.times().iter().enumerate() {
+                shifted
+                    .push(time + 5.0, stream.sample(idx).unwrap())
+                    .unwrap();
+            }
+            *stream = shifted;
+        }
+        for segment in &mut recording.segments {
+            segment.start += 5.0;
+            segment.end += 5.0;
+        }
+        let emg_len = recording.stream(StreamKind::Emg).unwrap().len();
+        let first_value = recording
+            .stream(StreamKind::Emg)
+            .unwrap()
+            .sample(0)
+            .unwrap()[0];
+        let mut patient = SimulatedPatient::replaying(recording, 100.0);
+        let mut emg = EmgIngest::new(EmgMode::Filtered50Hz);
+        let mut truth = Vec::new();
+        let mut step = 0;
+        // Two rounds and a bit, in 20 ms steps.
+        while f64::from(step) * 0.02 < 125.0 {
+            step += 1;
+            let now = 100.0 + f64::from(step) * 0.02;
+            for (time, packet) in patient.emg_due(now) {
+                emg.push(time, &packet);
+            }
+            truth.extend(patient.truth_due(now));
+        }
+        let times = emg.stream().times();
+        assert!((times[0] - 100.0).abs() < 0.03, "starts at {}", times[0]);
+        assert_eq!(emg.counts().clock_back, 0);
+        assert!(
+            emg.stream().len() > 2 * emg_len,
+            "{} samples",
+            emg.stream().len()
+        );
+        // The second round starts with the recording's first sample again.
+        assert_eq!(
+            emg.stream().sample(emg_len).unwrap()[0],
+            first_value.round()
+        );
+        assert!(truth.iter().any(|&(_, _, y_c)| y_c == -1.0));
     }
 }

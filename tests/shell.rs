@@ -45,8 +45,9 @@ fn shell_loads_plays_the_demo_navigates_and_draws_without_errors_or_foreign_requ
         colours[0].as_u64().unwrap() > 200 && colours[1].as_u64().unwrap() > 200,
         "truth and estimate pixels: {colours}"
     );
+    // The devices' EMG and motor streams are drawn below, over the same window.
     browser
-        .wait_for(&format!("{} > 0.01", drawn_fraction("canvas.chart")))
+        .wait_for(&format!("{} > 0.03", drawn_fraction("#live-inputs")))
         .unwrap();
     let title = browser
         .eval("document.querySelector('.brand').textContent")

@@ -194,6 +194,19 @@ impl Stream {
             .copied()
     }
 
+    /// A copy of the samples whose times fall in `window` (found by binary search: the cost is
+    /// the window's, not the stream's), for drawing the last seconds of a growing stream.
+    pub fn window(&self, window: &std::ops::Range<Timestamp>) -> Stream {
+        let from = self.times.partition_point(|&time| time < window.start);
+        let to = self.times.partition_point(|&time| time < window.end);
+        let n = self.kind.n_channels();
+        Stream {
+            kind: self.kind,
+            times: self.times[from..to].to_vec(),
+            values: self.values[from * n..to * n].to_vec(),
+        }
+    }
+
     /// Time of the first and last sample, if any.
     pub fn time_span(&self) -> Option<(Timestamp, Timestamp)> {
         Some((*self.times.first()?, *self.times.last()?))
@@ -270,5 +283,18 @@ mod tests {
         assert_eq!(exo.times(), [0.0, 0.1]);
         assert_eq!(exo.channel(1).collect::<Vec<_>>(), [0.2, 0.4]);
         assert_eq!(exo.sample(1), Some(&[0.3, 0.4][..]));
+    }
+
+    #[test]
+    fn a_window_copies_the_samples_in_it() {
+        let mut exo = Stream::new(StreamKind::Exo);
+        for idx in 0..10 {
+            exo.push(f64::from(idx) * 0.5, &[idx as f32, -(idx as f32)])
+                .unwrap();
+        }
+        let window = exo.window(&(1.0..2.5));
+        assert_eq!(window.times(), [1.0, 1.5, 2.0]);
+        assert_eq!(window.values(), [2.0, -2.0, 3.0, -3.0, 4.0, -4.0]);
+        assert!(exo.window(&(10.0..11.0)).is_empty());
     }
 }

@@ -1,5 +1,6 @@
-//! The live chart: both estimates over a sliding window ending now, redrawn on every animation
-//! frame from the estimates buffer (never through signals, sample by sample).
+//! The live charts: both estimates, and the devices' EMG, motor position and current, over one
+//! sliding window ending now, redrawn on every animation frame from the live buffers (never
+//! through signals, sample by sample).
 
 use handscope_domain::chart;
 use leptos::html::Canvas;
@@ -11,28 +12,35 @@ use crate::adapters::animation::use_animation_frame;
 use crate::live::LiveState;
 use crate::state::now_secs;
 
-/// Canvas size in CSS pixels.
+/// Canvas sizes in CSS pixels.
 const WIDTH: u32 = 960;
 const HEIGHT: u32 = 420;
+const INPUTS_HEIGHT: u32 = 480;
 
 /// The window lengths offered, in seconds.
 pub const WINDOWS: [u32; 3] = [10, 30, 60];
 
-/// The opening and compliance estimated live, over the last `window_secs`, with the stretches
-/// where a device was lost shaded.
+/// The opening and compliance estimated live over the last `window_secs`, with the stretches
+/// where a device was lost shaded, and below them the devices' streams over the same window.
 #[component]
 pub fn LiveChart(live: LiveState, window_secs: RwSignal<u32>) -> impl IntoView {
     let canvas = NodeRef::<Canvas>::new();
+    let inputs_canvas = NodeRef::<Canvas>::new();
     let frames = use_animation_frame(move |_| {
-        let Some(element) = canvas.get_untracked() else {
+        let (Some(element), Some(inputs_element)) =
+            (canvas.get_untracked(), inputs_canvas.get_untracked())
+        else {
             return false;
         };
-        let Some(backend) = CanvasBackend::with_canvas_object(element) else {
-            leptos::logging::error!("the live chart's canvas has no 2D context");
+        let (Some(backend), Some(inputs_backend)) = (
+            CanvasBackend::with_canvas_object(element),
+            CanvasBackend::with_canvas_object(inputs_element),
+        ) else {
+            leptos::logging::error!("a live chart's canvas has no 2D context");
             return false;
         };
-        let window = f64::from(window_secs.get_untracked());
         let now = now_secs();
+        let window = f64::from(window_secs.get_untracked());
         let gaps = live.gap_ranges(now);
         let drawn = live.estimator.with_estimates(|estimates| {
             chart::draw_hand_state(
@@ -40,18 +48,32 @@ pub fn LiveChart(live: LiveState, window_secs: RwSignal<u32>) -> impl IntoView {
                 &estimates.view(now, window, gaps),
             )
         });
+        let span = now - window..now;
+        let inputs = live.inputs(&span);
+        let inputs_drawn = chart::draw_recording(
+            &inputs_backend.into_drawing_area(),
+            &chart::RecordingView {
+                recording: &inputs,
+                window_secs: span,
+            },
+        );
         if let Err(error) = drawn {
             leptos::logging::error!("drawing the live chart failed: {error:?}");
+            return false;
+        }
+        if let Err(error) = inputs_drawn {
+            leptos::logging::error!("drawing the live inputs failed: {error:?}");
             return false;
         }
         true
     });
     Effect::new(move |_| {
-        if canvas.get().is_some() {
+        if canvas.get().is_some() && inputs_canvas.get().is_some() {
             frames.start();
         }
     });
     view! {
         <canvas node_ref=canvas class="chart" id="live-chart" width=WIDTH height=HEIGHT aria-label="live hand-state chart"></canvas>
+        <canvas node_ref=inputs_canvas class="chart" id="live-inputs" width=WIDTH height=INPUTS_HEIGHT aria-label="live EMG and motor chart"></canvas>
     }
 }

@@ -326,6 +326,22 @@ impl LiveState {
         self.gaps.get_value().borrow().ranges(now)
     }
 
+    /// The devices' streams over `window`, with the losses and returns as markers: what the
+    /// live chart of the inputs draws.
+    pub fn inputs(self, window: &std::ops::Range<f64>) -> Recording {
+        let mut inputs = Recording::default();
+        for stream in [
+            self.armband.ingest().borrow().stream().window(window),
+            self.exo.ingest().borrow().stream().window(window),
+        ] {
+            if !stream.is_empty() {
+                inputs.streams.insert(stream.kind(), stream);
+            }
+        }
+        inputs.markers = self.gaps.get_value().borrow().markers().to_vec();
+        inputs
+    }
+
     /// Starts recording what the devices stream from now on.
     pub fn start_recording(self) {
         self.recorder.start(self.metadata(), now_secs());

@@ -27,11 +27,11 @@ step "copy the bench page" cp tests/bench/bench.html model-runtime/tests/data/ls
   "$ort_dir"/node_modules/onnxruntime-web/dist/ort.wasm.min.mjs \
   "$ort_dir"/node_modules/onnxruntime-web/dist/ort-wasm-simd-threaded.wasm \
   "$ort_dir"/node_modules/onnxruntime-web/dist/ort-wasm-simd-threaded.mjs "$page"/
-step "bench: read and synchronise one hour" cargo bench --locked -p handscope-domain
+step "bench: read and synchronise one hour; a two-hour live session's memory" cargo bench --locked -p handscope-domain
 step "bench: inference natively" cargo bench --locked -p handscope-model-runtime
 HANDSCOPE_WASM_TRAINER="$(realpath "$TARGET_DIR")/bench-node/handscope_wasm_bench.js" \
   step "bench: LSTM training natively, in wasm32 (Node) and in PyTorch" \
   cargo bench --locked -p handscope-trainer
 # The Review page's benchmark (tests/benches/review.rs) runs the built app in dist/.
 scripts/build-app.sh
-HANDSCOPE_BENCH_DIST="$(realpath "$page")" step "bench: inference in headless Chromium" cargo bench --locked -p handscope-e2e
+HANDSCOPE_BENCH_DIST="$(realpath "$page")" step "bench: in headless Chromium (inference, Review page, Live page)" cargo bench --locked -p handscope-e2e

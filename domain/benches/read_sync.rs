@@ -8,6 +8,12 @@
 //! Peak memory is counted by this binary's own allocator: heap bytes live at once (a realloc
 //! counts its change in size), beyond what the input file already holds, compared with the
 //! recording's raw sample data (timestamps and values). Run with `cargo bench -p handscope-domain`.
+//!
+//! Then a two-hour live session, time-compressed (the pipeline takes the session time as an
+//! argument): the simulated patient's bytes through the ingests, the frames built every 20 ms,
+//! estimates kept for the chart and the recording written with a part taken every half second,
+//! as the Live page does. It prints the heap in use after 5 minutes and at the end, beside the
+//! raw sample data the session holds, and the samples delivered and stored.
 #![expect(clippy::unwrap_used, reason = "a benchmark fails by panicking")]
 #![expect(
     unsafe_code,
@@ -27,8 +33,14 @@ use std::time::Instant;
 use handscope_domain::format::csv::read_long_csv;
 use handscope_domain::format::native::{Limits, read_recording, write_recording};
 use handscope_domain::format::xdf::{XdfMapping, read_xdf, write_xdf};
+use handscope_domain::live::{
+    EmgIngest, ExoIngest, FrameBuilder, LIVE_INPUTS, LiveEstimates, LiveRecorder, SimulatedPatient,
+};
+use handscope_domain::myo::EmgMode;
+use handscope_domain::recording::Metadata;
 use handscope_domain::recording::{Modality, Recording, Segment};
 use handscope_domain::sim::{SimConfig, simulate_sequence};
+use handscope_domain::stream::{Stream, StreamKind};
 use handscope_domain::sync::{SyncConfig, synchronise};
 
 struct Counting;
@@ -122,10 +134,98 @@ fn main() {
     measure("XDF (write_xdf)", &xdf, raw_mb, pyxdf_secs, |bytes| {
         read_xdf(bytes, &XdfMapping::default()).unwrap().recording
     });
+    live_session();
 }
 
 /// pyxdf's best time to load `xdf` from a temporary file, or `None` (with a note) without pyxdf;
 /// panics unless pyxdf finds the `expected` streams, e.g. `emg=180000 markers=240`.
+/// Two hours of a live session in 20 ms steps; prints the heap in use after 5 minutes and at
+/// the end.
+fn live_session() {
+    const STEP: f64 = 0.02;
+    const SESSION_SECS: f64 = 7200.0;
+    let started = Instant::now();
+    let base = LIVE.load(Ordering::Relaxed);
+    let mut patient = SimulatedPatient::new(0.0, 7);
+    let mut emg = EmgIngest::new(EmgMode::Filtered50Hz);
+    let mut exo = ExoIngest::new(Default::default());
+    let mut frames = FrameBuilder::new(SyncConfig::default(), LIVE_INPUTS.to_vec());
+    let mut estimates = LiveEstimates::default();
+    let mut recorder = LiveRecorder::start(&Metadata::default(), 0.0);
+    let (mut packets, mut lines, mut stored_parts) = (0u64, 0u64, 0usize);
+    let mut after_5_min = None;
+    let mut step = 0u32;
+    loop {
+        step += 1;
+        let now = f64::from(step) * STEP;
+        if now > SESSION_SECS {
+            break;
+        }
+        for (time, packet) in patient.emg_due(now) {
+            emg.push(time, &packet);
+            packets += 1;
+        }
+        for (time, line) in patient.exo_due(now) {
+            exo.push(time, &line);
+            lines += 1;
+        }
+        let streams: std::collections::BTreeMap<StreamKind, &Stream> = [
+            (StreamKind::Emg, emg.stream()),
+            (StreamKind::Exo, exo.stream()),
+        ]
+        .into();
+        let built = frames.advance(now, &streams);
+        let values = vec![[0.5_f32, 0.0]; built.len()];
+        estimates.push(&built.times, &values, now);
+        for stream in [emg.stream(), exo.stream()] {
+            recorder.record(stream).unwrap();
+        }
+        if step.is_multiple_of(25)
+            && let Some(part) = recorder.take_part()
+        {
+            // Handed to IndexedDB and dropped, as the page does.
+            stored_parts += part.bytes.len();
+        }
+        if after_5_min.is_none() && now >= 300.0 {
+            after_5_min = Some((LIVE.load(Ordering::Relaxed) - base, raw_bytes(&emg, &exo)));
+        }
+    }
+    let (heap_5, raw_5) = after_5_min.unwrap();
+    let (heap_end, raw_end) = (LIVE.load(Ordering::Relaxed) - base, raw_bytes(&emg, &exo));
+    let mb = |bytes: usize| bytes as f64 / 1e6;
+    println!();
+    println!(
+        "a two-hour live session, time-compressed ({:.1} s here): heap in use, beside the raw sample data it holds",
+        started.elapsed().as_secs_f64()
+    );
+    println!("| after | heap in use | raw sample data | estimates kept |");
+    println!("|---|---|---|---|");
+    println!("| 5 min | {:.1} MB | {:.1} MB | |", mb(heap_5), mb(raw_5));
+    println!(
+        "| 120 min | {:.1} MB | {:.1} MB | {} |",
+        mb(heap_end),
+        mb(raw_end),
+        estimates.len()
+    );
+    println!(
+        "growth after the first 5 minutes: {:.0} % of the heap then (target < 10 %); {:.1} MB stored as parts",
+        (heap_end as f64 / heap_5 as f64 - 1.0) * 100.0,
+        mb(stored_parts)
+    );
+    let counts = (emg.counts(), exo.counts());
+    println!(
+        "delivered {packets} EMG packets and {lines} exoskeleton lines; stored {} and {}; refused {} and {}",
+        counts.0.samples,
+        counts.1.samples,
+        counts.0.malformed + counts.0.clock_back,
+        counts.1.malformed + counts.1.clock_back + counts.1.dropped
+    );
+}
+
+fn raw_bytes(emg: &EmgIngest, exo: &ExoIngest) -> usize {
+    emg.stream().sample_bytes() + exo.stream().sample_bytes()
+}
+
 fn pyxdf_load_secs(xdf: &[u8], expected: &str) -> Option<f64> {
     let has_pyxdf = Command::new("python3")
         .args(["-c", "import pyxdf"])

@@ -105,6 +105,8 @@ fn Readouts(live: LiveState) -> impl IntoView {
             data-frames=move || snapshot.with(|s| s.frames)
             data-opening=move || latest().map(|l| l[0].to_string()).unwrap_or_default()
             data-compliance=move || latest().map(|l| l[1].to_string()).unwrap_or_default()
+            data-delay-median=move || snapshot.with(|s| s.delay.map(|d| d.0.to_string()).unwrap_or_default())
+            data-delay-p99=move || snapshot.with(|s| s.delay.map(|d| d.1.to_string()).unwrap_or_default())
         >
             <div class="readout"><span class="label">"opening"</span><span class="value" id="readout-opening">{opening}</span></div>
             <div class="readout"><span class="label">"compliance"</span><span class="value" id="readout-compliance">{compliance}</span></div>

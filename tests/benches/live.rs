@@ -1,0 +1,101 @@
+//! The Live page on the demo, in headless Chromium (issue #14's targets): the redraw of every
+//! series in a 60 s window (at least 60 frames a second: a redraw within the 16.7 ms of a frame)
+//! and the delay from a frame's last sample to its estimate (20 ms at the median, 50 ms at the
+//! 99th percentile), beside the same browser's animation-frame rate on a page that draws nothing.
+//!
+//! Needs the built app (`HANDSCOPE_DIST`, or `dist/`). The landing page plays the demo
+//! recording through the demo model; the window fills for 60 s before anything is measured.
+
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+use anyhow::{Context as _, Result};
+use handscope_e2e::browser::Browser;
+use handscope_e2e::server::StaticServer;
+
+/// Times every animation-frame callback the page runs (the live charts draw in theirs).
+const TIME_FRAMES: &str = "() => { \
+  const request = window.requestAnimationFrame.bind(window); \
+  window.__frameMs = []; \
+  window.requestAnimationFrame = (callback) => request((time) => { \
+    const start = performance.now(); callback(time); \
+    window.__frameMs.push(performance.now() - start); }); }";
+
+/// JavaScript: animation frames per second over `secs`, counted by a loop of its own.
+fn frame_rate(secs: f64) -> String {
+    format!(
+        "new Promise((resolve) => {{ let n = 0; const t0 = performance.now(); \
+           const tick = () => {{ n++; const t = performance.now() - t0; \
+             if (t < {ms}) requestAnimationFrame(tick); else resolve(n / (t / 1000)); }}; \
+           requestAnimationFrame(tick); }})",
+        ms = secs * 1000.0
+    )
+}
+
+fn percentile(sorted: &[f64], p: f64) -> f64 {
+    sorted[((sorted.len() - 1) as f64 * p).round() as usize]
+}
+
+fn main() -> Result<()> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let dist = std::env::var_os("HANDSCOPE_DIST")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root.join("dist"));
+    let server = StaticServer::start(&dist)?;
+
+    // The peer: the browser's own frame rate on the Calibrate page, which draws nothing.
+    let mut idle = Browser::launch("bench-live-idle")?;
+    idle.navigate(&format!("{}/#/calibrate", server.origin))?;
+    let idle_fps = idle.eval(&frame_rate(5.0))?.as_f64().context("idle rate")?;
+    drop(idle);
+
+    let mut browser = Browser::launch("bench-live")?;
+    browser.add_preload_script(TIME_FRAMES)?;
+    browser.navigate(&format!("{}/", server.origin))?;
+    browser.wait_for("document.querySelector('#live-model')?.dataset.state === 'running'")?;
+    browser.eval(
+        "(select => (select.value = '60', select.dispatchEvent(new Event('change'))))\
+         (document.querySelector('#live-window'))",
+    )?;
+    std::thread::sleep(Duration::from_secs(62));
+    browser.eval("window.__frameMs.length = 0")?;
+    let live_fps = browser
+        .eval(&frame_rate(10.0))?
+        .as_f64()
+        .context("live rate")?;
+    let mut draw_ms: Vec<f64> = serde_json::from_value(browser.eval("window.__frameMs")?)?;
+    draw_ms.sort_by(f64::total_cmp);
+    let delay = |name: &str, browser: &mut Browser| -> Result<f64> {
+        Ok(browser
+            .eval(&format!(
+                "Number(document.querySelector('#live-estimates').dataset.{name})"
+            ))?
+            .as_f64()
+            .context("no delay yet")?
+            * 1e3)
+    };
+    let (median, p99) = (
+        delay("delayMedian", &mut browser)?,
+        delay("delayP99", &mut browser)?,
+    );
+    let frames =
+        browser.eval("Number(document.querySelector('#live-estimates').dataset.frames)")?;
+
+    println!("Live page, demo recording through the demo model, 60 s window (headless Chromium):");
+    println!(
+        "  frames per second      {live_fps:6.1}   (target ≥ 60; the same browser drawing nothing: {idle_fps:.1})"
+    );
+    println!(
+        "  animation-frame work   median {:.2} ms, 99 % {:.2} ms, max {:.2} ms over {} frames   (a 60 fps frame: 16.7 ms)",
+        percentile(&draw_ms, 0.5),
+        percentile(&draw_ms, 0.99),
+        draw_ms.last().copied().unwrap_or(f64::NAN),
+        draw_ms.len()
+    );
+    println!(
+        "  frame to estimate      median {median:.1} ms, 99 % {p99:.1} ms   (target 20 / 50 ms; drawn at the next animation frame, ≤ {:.1} ms later)",
+        1000.0 / live_fps
+    );
+    println!("  frames estimated       {frames}");
+    Ok(())
+}

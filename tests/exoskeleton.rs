@@ -9,14 +9,13 @@
 #![expect(clippy::unwrap_used, reason = "tests fail by panicking")]
 
 use handscope_domain::exo::{self, Command};
-use handscope_domain::format::native::{Limits, read_recording};
 use handscope_domain::recording::{Modality, Segment};
 use handscope_domain::sim::{SimConfig, simulate_sequence};
 use handscope_domain::stream::StreamKind;
 use handscope_e2e::browser::Browser;
 use handscope_e2e::server::StaticServer;
 
-use crate::util::dist_dir;
+use crate::util::{dist_dir, export_recording};
 
 /// The session's length: 600 lines at 20 Hz.
 const SECS: f64 = 30.0;
@@ -186,11 +185,7 @@ fn the_exoskeleton_streams_over_serial_and_its_recording_holds_exactly_the_lines
     }
 
     // The exported recording holds exactly the samples sent, value for value, in order.
-    browser
-        .eval("document.querySelector('#export-live').click()")
-        .unwrap();
-    let file = browser.next_download().unwrap();
-    let imported = read_recording(std::fs::File::open(&file).unwrap(), &Limits::default()).unwrap();
+    let imported = export_recording(&mut browser, "#export-live");
     let stream = imported.recording.stream(StreamKind::Exo).unwrap();
     assert_eq!(stream.len(), sent.len());
     for (idx, values) in sent.iter().enumerate() {
@@ -265,11 +260,7 @@ fn the_exoskeleton_streams_over_serial_and_its_recording_holds_exactly_the_lines
             sent.len() + 2
         ))
         .unwrap();
-    browser
-        .eval("document.querySelector('#export-live').click()")
-        .unwrap();
-    let file = browser.next_download().unwrap();
-    let imported = read_recording(std::fs::File::open(&file).unwrap(), &Limits::default()).unwrap();
+    let imported = export_recording(&mut browser, "#export-live");
     let stream = imported.recording.stream(StreamKind::Exo).unwrap();
     assert_eq!(stream.len(), sent.len() + 2);
     assert_eq!(stream.sample(sent.len() + 1).unwrap(), [1.25, 0.5]);

@@ -10,13 +10,12 @@
 use std::collections::BTreeSet;
 use std::time::{Duration, Instant};
 
-use handscope_domain::format::native::{Limits, read_recording};
 use handscope_domain::stream::StreamKind;
 use handscope_e2e::browser::{Browser, TIMEOUT};
 use handscope_e2e::server::StaticServer;
 use serde_json::{Value, json};
 
-use crate::util::dist_dir;
+use crate::util::{dist_dir, export_recording};
 
 const ADDRESS: &str = "09:09:09:01:02:03";
 const CCCD: &str = "00002902-0000-1000-8000-00805f9b34fb";
@@ -220,6 +219,38 @@ fn deliver(browser: &mut Browser, seen: &mut Seen, packets: &[Vec<u8>]) {
     }
 }
 
+/// Answers the simulated armband's events until the strip's state is `state`.
+fn answer_until(
+    browser: &mut Browser,
+    seen: &mut Seen,
+    read_data: &mut dyn FnMut(&str) -> Vec<u8>,
+    state: &str,
+) {
+    let deadline = Instant::now() + TIMEOUT;
+    while strip(browser, "state") != state {
+        assert!(
+            Instant::now() < deadline,
+            "the armband is {:?}, not {state:?}",
+            strip(browser, "state")
+        );
+        answer_events(browser, seen, read_data);
+    }
+}
+
+/// Clicks *connect armband* as a user would (the chooser needs a user's gesture), without
+/// waiting: the page's promise waits for the test's answers.
+fn click_connect(browser: &mut Browser) {
+    let context = browser.context.clone();
+    browser
+        .bidi
+        .send(
+            "script.evaluate",
+            json!({ "expression": "document.querySelector('#connect-armband').click()",
+                    "target": { "context": context }, "awaitPromise": false, "userActivation": true }),
+        )
+        .unwrap();
+}
+
 /// The diagnostics strip's `data-<name>`.
 fn strip(browser: &mut Browser, name: &str) -> String {
     browser
@@ -266,15 +297,7 @@ fn the_armband_connects_streams_and_its_recording_holds_exactly_the_samples_sent
     // A fresh session sometimes refuses the first gesture (docs/design.md, Testing in a real
     // browser): wait a moment first.
     std::thread::sleep(Duration::from_millis(300));
-    let context = browser.context.clone();
-    browser
-        .bidi
-        .send(
-            "script.evaluate",
-            json!({ "expression": "document.querySelector('#connect-armband').click()",
-                    "target": { "context": context }, "awaitPromise": false, "userActivation": true }),
-        )
-        .unwrap();
+    click_connect(&mut browser);
 
     let mut seen = Seen::default();
     let firmware = [1u8, 0, 5, 0, 0xb2, 0x07, 2, 0];
@@ -285,15 +308,7 @@ fn the_armband_connects_streams_and_its_recording_holds_exactly_the_samples_sent
             firmware.to_vec()
         }
     };
-    let deadline = Instant::now() + TIMEOUT;
-    while strip(&mut browser, "state") != "connected" {
-        assert!(
-            Instant::now() < deadline,
-            "the armband did not connect: {:?}",
-            strip(&mut browser, "state")
-        );
-        answer_events(&mut browser, &mut seen, &mut setup_reads);
-    }
+    answer_until(&mut browser, &mut seen, &mut setup_reads, "connected");
     assert_eq!(
         seen.commands,
         [vec![0x09, 0x01, 0x01], vec![0x01, 0x03, 0x01, 0x01, 0x00]],
@@ -334,11 +349,7 @@ fn the_armband_connects_streams_and_its_recording_holds_exactly_the_samples_sent
     assert_eq!(strip(&mut browser, "malformed"), N_MALFORMED.to_string());
 
     // The exported recording holds exactly the samples sent, value for value, in order.
-    browser
-        .eval("document.querySelector('#export-live').click()")
-        .unwrap();
-    let file = browser.next_download().unwrap();
-    let imported = read_recording(std::fs::File::open(&file).unwrap(), &Limits::default()).unwrap();
+    let imported = export_recording(&mut browser, "#export-live");
     let stream = imported.recording.stream(StreamKind::Emg).unwrap();
     assert_eq!(stream.len(), N_PACKETS);
     for (idx, bytes) in sent.iter().enumerate() {
@@ -367,15 +378,7 @@ fn the_armband_connects_streams_and_its_recording_holds_exactly_the_samples_sent
     // The page's own attempts find no services on the simulated armband (docs/design.md,
     // Testing in a real browser), and then it asks for the armband again.
     let mut seen = Seen::default();
-    let deadline = Instant::now() + TIMEOUT;
-    while strip(&mut browser, "state") != "lost" {
-        assert!(
-            Instant::now() < deadline,
-            "still {:?} after the reconnection attempts",
-            strip(&mut browser, "state")
-        );
-        answer_events(&mut browser, &mut seen, &mut setup_reads);
-    }
+    answer_until(&mut browser, &mut seen, &mut setup_reads, "lost");
     let text = browser
         .eval("document.querySelector('#armband-diagnostics .connection').textContent")
         .unwrap();
@@ -388,19 +391,8 @@ fn the_armband_connects_streams_and_its_recording_holds_exactly_the_samples_sent
     simulate_armband(&mut browser);
     std::thread::sleep(Duration::from_millis(300));
     let mut seen = Seen::default();
-    browser
-        .bidi
-        .send(
-            "script.evaluate",
-            json!({ "expression": "document.querySelector('#connect-armband').click()",
-                    "target": { "context": context }, "awaitPromise": false, "userActivation": true }),
-        )
-        .unwrap();
-    let deadline = Instant::now() + TIMEOUT;
-    while strip(&mut browser, "state") != "connected" {
-        assert!(Instant::now() < deadline, "the armband did not reconnect");
-        answer_events(&mut browser, &mut seen, &mut setup_reads);
-    }
+    click_connect(&mut browser);
+    answer_until(&mut browser, &mut seen, &mut setup_reads, "connected");
     assert_eq!(
         seen.commands,
         [vec![0x09, 0x01, 0x01], vec![0x01, 0x03, 0x01, 0x01, 0x00]],
@@ -416,11 +408,7 @@ fn the_armband_connects_streams_and_its_recording_holds_exactly_the_samples_sent
         .unwrap();
 
     // The stream went on across the gap, which is marked in the recording and shaded on the chart.
-    browser
-        .eval("document.querySelector('#export-live').click()")
-        .unwrap();
-    let file = browser.next_download().unwrap();
-    let imported = read_recording(std::fs::File::open(&file).unwrap(), &Limits::default()).unwrap();
+    let imported = export_recording(&mut browser, "#export-live");
     let stream = imported.recording.stream(StreamKind::Emg).unwrap();
     assert_eq!(stream.len(), N_PACKETS + N_AFTER);
     for (idx, bytes) in sent.iter().chain(&after).enumerate() {

@@ -4,6 +4,8 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use handscope_domain::format::Imported;
+use handscope_domain::format::native::{Limits, read_recording};
 use handscope_e2e::browser::Browser;
 use handscope_e2e::server::StaticServer;
 
@@ -99,4 +101,14 @@ pub fn simulate_user(name: &str, secs: u32, online_secs: u32) -> PathBuf {
 /// The workspace root.
 pub fn workspace() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+/// Clicks the button `selector` and reads the recording it downloads (the downloads must be
+/// saved: `Browser::save_downloads_to`).
+pub fn export_recording(browser: &mut Browser, selector: &str) -> Imported {
+    browser
+        .eval(&format!("document.querySelector({selector:?}).click()"))
+        .unwrap();
+    let file = browser.next_download().unwrap();
+    read_recording(std::fs::File::open(&file).unwrap(), &Limits::default()).unwrap()
 }

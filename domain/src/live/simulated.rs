@@ -51,22 +51,12 @@ impl SimulatedPatient {
     /// reproducible.
     pub fn new(start: Timestamp, seed: u64) -> SimulatedPatient {
         let config = SimConfig::default();
-        SimulatedPatient {
-            block: simulate_block(&config, seed),
-            block_secs: BLOCK_SECS,
-            block_start: 0.0,
-            source: Source::Simulator {
-                config: Box::new(config),
-                seed,
-            },
-            offset: start,
-            emg_next: 0,
-            exo_next: 0,
-            tracker_next: 0,
-            exo_seq: 0,
-            emg_used: false,
-            exo_used: false,
-        }
+        let block = simulate_block(&config, seed);
+        let source = Source::Simulator {
+            config: Box::new(config),
+            seed,
+        };
+        SimulatedPatient::playing(source, block, 0.0, BLOCK_SECS, start)
     }
 
     /// A patient who plays `recording` from `start` on the session clock, again and again: its
@@ -82,12 +72,25 @@ impl SimulatedPatient {
             .reduce(f64::max)
             .unwrap_or(first);
         let period = 1.0 / StreamKind::Emg.nominal_rate_hz();
+        let block_secs = (last - first + period).max(period);
+        SimulatedPatient::playing(Source::Replay, recording, first, block_secs, start)
+    }
+
+    /// Plays `block` (which starts at `block_start` on its own clock and lasts `block_secs`)
+    /// from `start` on the session clock, nothing delivered yet.
+    fn playing(
+        source: Source,
+        block: Recording,
+        block_start: Timestamp,
+        block_secs: f64,
+        start: Timestamp,
+    ) -> SimulatedPatient {
         SimulatedPatient {
-            block_secs: (last - first + period).max(period),
-            block_start: first,
-            block: recording,
-            source: Source::Replay,
-            offset: start - first,
+            source,
+            block,
+            block_secs,
+            block_start,
+            offset: start - block_start,
             emg_next: 0,
             exo_next: 0,
             tracker_next: 0,

@@ -1,8 +1,8 @@
 //! The Live page's recordings (issue #14): recorded from the simulated devices with a marker and
 //! a modality segment set by keys and buttons, stored as they grow; a reload in the middle
-//! offers the recording for recovery with at most the last second missing, value for value,
-//! and the recovered recording is on Review and Progress. With IndexedDB full, the page says so
-//! and the recording goes on in memory, exported when stopped.
+//! offers the recording for recovery with at most the last second missing, value for value;
+//! the recovered recording is on Review and Progress, and replays as if it were live. With
+//! IndexedDB full, the page says so and the recording goes on in memory, exported when stopped.
 #![expect(clippy::unwrap_used, reason = "tests fail by panicking")]
 
 use std::path::{Path, PathBuf};
@@ -233,6 +233,28 @@ fn a_reload_mid_recording_offers_it_for_recovery_with_at_most_the_last_second_mi
     browser.navigate(&url).unwrap();
     browser
         .wait_for("document.querySelector('#unfinished')?.dataset.count === '0'")
+        .unwrap();
+
+    // Replayed as if it were live, through the model in use (the demo model, kept in storage).
+    browser
+        .wait_for(&format!(
+            "[...document.querySelectorAll('#live-replay option')].some((o) => o.value === {name:?})"
+        ))
+        .unwrap();
+    browser
+        .eval(&format!(
+            "(select => (select.value = {name:?}, select.dispatchEvent(new Event('change'))))\
+             (document.querySelector('#live-replay'))"
+        ))
+        .unwrap();
+    browser
+        .eval("document.querySelector('#live-replay-start').click()")
+        .unwrap();
+    browser
+        .wait_for(
+            "Number(document.querySelector('#armband-diagnostics').dataset.samples) > 100 && \
+             Number(document.querySelector('#live-estimates').dataset.frames) > 50",
+        )
         .unwrap();
 
     // On Progress, scored by the demo model.

@@ -174,7 +174,7 @@ pub struct LiveState {
     pub recorder: RecorderLive,
     /// Why the last export failed, if it did.
     pub export_error: RwSignal<Option<String>>,
-    /// Why the demo recording could not be played, if it could not.
+    /// Why the demo or another recording could not be replayed, if it could not.
     pub demo_problem: RwSignal<Option<String>>,
     patient: StoredValue<Option<Rc<RefCell<SimulatedPatient>>>, LocalStorage>,
     gaps: StoredValue<Rc<RefCell<GapLog>>, LocalStorage>,
@@ -262,21 +262,42 @@ impl LiveState {
                 Err(error) => return self.demo_problem.set(Some(error.to_string())),
             };
             match read_recording(bytes.as_slice(), &Limits::default()) {
-                Ok(imported) => {
-                    let patient = Rc::new(RefCell::new(SimulatedPatient::replaying(
-                        imported.recording,
-                        now_secs(),
-                    )));
-                    self.patient.set_value(Some(Rc::clone(&patient)));
-                    self.armband.connect_simulated(Rc::clone(&patient));
-                    self.exo.connect_simulated(patient);
-                    self.demo_problem.set(None);
-                }
+                Ok(imported) => self.replay(imported.recording),
                 Err(error) => self
                     .demo_problem
                     .set(Some(format!("{DEMO_RECORDING}: {error}"))),
             }
         });
+    }
+
+    /// Plays the loaded recording called `name` as if it were live, through the model in use:
+    /// both simulated devices replay its samples as the devices' bytes, again and again, with its
+    /// hand tracker (if it has one) as the ground truth.
+    pub fn replay_loaded(self, app: AppState, name: &str) {
+        let recording = app.entries.with_untracked(|entries| {
+            entries
+                .iter()
+                .find(|entry| entry.name == name)
+                .map(|entry| Recording::clone(&entry.recording))
+        });
+        match recording {
+            Some(recording) => self.replay(recording),
+            None => self
+                .demo_problem
+                .set(Some(format!("{name} is no longer loaded"))),
+        }
+    }
+
+    /// Both simulated devices replay `recording` from now on.
+    fn replay(self, recording: Recording) {
+        let patient = Rc::new(RefCell::new(SimulatedPatient::replaying(
+            recording,
+            now_secs(),
+        )));
+        self.patient.set_value(Some(Rc::clone(&patient)));
+        self.armband.connect_simulated(Rc::clone(&patient));
+        self.exo.connect_simulated(patient);
+        self.demo_problem.set(None);
     }
 
     /// Takes what the simulated devices delivered by now, then sends the frames now due to the

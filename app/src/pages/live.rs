@@ -66,6 +66,7 @@ pub fn LivePage() -> impl IntoView {
                     })}
                 </select>
             </label>
+            <ReplayChooser live=live app=app />
             <span class="problem" id="demo-problem">{move || live.demo_problem.get()}</span>
             <LiveChart live=live window_secs=window_secs />
         </section>
@@ -112,5 +113,39 @@ fn Readouts(live: LiveState) -> impl IntoView {
             <div class="readout"><span class="label">"compliance"</span><span class="value" id="readout-compliance">{compliance}</span></div>
             <div class="readout small"><span class="label">"delay, frame to estimate"</span><span class="value">{delay}</span></div>
         </div>
+    }
+}
+
+/// A loaded recording to replay as if it were live, through the model in use (shown once a
+/// recording is loaded).
+#[component]
+fn ReplayChooser(live: LiveState, app: AppState) -> impl IntoView {
+    let names = move || {
+        app.entries
+            .with(|entries| entries.iter().map(|e| e.name.clone()).collect::<Vec<_>>())
+    };
+    let chosen = RwSignal::new(String::new());
+    view! {
+        <Show when=move || app.entries.with(|entries| !entries.is_empty())>
+            <p class="replay">
+                <label>
+                    "replay a loaded recording as if it were live: "
+                    <select id="live-replay" on:change=move |event| chosen.set(event_target_value(&event))>
+                        <option value="">"choose…"</option>
+                        {move || names().into_iter().map(|name| view! {
+                            <option value=name.clone()>{name.clone()}</option>
+                        }).collect_view()}
+                    </select>
+                </label>
+                " "
+                <button
+                    id="live-replay-start"
+                    disabled=move || chosen.with(String::is_empty)
+                    on:click=move |_| live.replay_loaded(app, &chosen.get_untracked())
+                >
+                    "replay"
+                </button>
+            </p>
+        </Show>
     }
 }

@@ -21,10 +21,15 @@ use crate::util::dist_dir;
 /// exoskeleton's 20 Hz.
 const SAMPLES: u64 = 350;
 
-fn downloads(name: &str) -> PathBuf {
+/// The app served, and a browser for the test called `name` whose downloads go to the returned
+/// directory. Nothing is opened yet, so a preload script can still be added.
+fn launch(name: &str) -> (StaticServer, Browser, PathBuf) {
+    let server = StaticServer::start(&dist_dir()).unwrap();
+    let mut browser = Browser::launch(name).unwrap();
     let dir = std::env::temp_dir().join(format!("handscope-{name}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    dir
+    browser.save_downloads_to(&dir).unwrap();
+    (server, browser, dir)
 }
 
 fn read(path: &Path) -> Recording {
@@ -116,10 +121,7 @@ fn stored_bytes_now(browser: &mut Browser, key: &str) -> Option<Vec<u8>> {
 
 #[test]
 fn a_reload_mid_recording_offers_it_for_recovery_with_at_most_the_last_second_missing() {
-    let server = StaticServer::start(&dist_dir()).unwrap();
-    let mut browser = Browser::launch("live-recording").unwrap();
-    let downloads = downloads("recording");
-    browser.save_downloads_to(&downloads).unwrap();
+    let (server, mut browser, downloads) = launch("live-recording");
     let url = format!("{}/#/live", server.origin);
     browser.navigate(&url).unwrap();
     // The demo model, so the recovered recording is scored on Progress.
@@ -272,10 +274,7 @@ fn a_reload_mid_recording_offers_it_for_recovery_with_at_most_the_last_second_mi
 
 #[test]
 fn with_indexeddb_full_recording_goes_on_in_memory_and_stopping_offers_the_file() {
-    let server = StaticServer::start(&dist_dir()).unwrap();
-    let mut browser = Browser::launch("live-recording-full").unwrap();
-    let downloads = downloads("recording-full");
-    browser.save_downloads_to(&downloads).unwrap();
+    let (server, mut browser, downloads) = launch("live-recording-full");
     // At the browser boundary only: every write is refused as a full disk refuses it.
     browser
         .add_preload_script(

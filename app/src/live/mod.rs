@@ -207,7 +207,7 @@ impl LiveState {
             let connected = [live.armband.connection, live.exo.connection]
                 .map(|connection| connection.with(|c| c.device().is_some()));
             if connected.contains(&true) {
-                live.recorder.set_devices(live.metadata().devices);
+                live.recorder.set_devices(live.devices());
             }
         });
         // A newcomer opening the app's address, with nothing stored, sees the real pipeline at
@@ -365,7 +365,7 @@ impl LiveState {
 
     /// Starts recording what the devices stream from now on.
     pub fn start_recording(self) {
-        self.recorder.start(self.metadata(), now_secs());
+        self.recorder.start(self.devices(), now_secs());
     }
 
     /// Stops the recording; it joins the loaded recordings.
@@ -388,17 +388,14 @@ impl LiveState {
     }
 
     /// The devices connected, for a recording's metadata.
-    fn metadata(self) -> Metadata {
-        let mut metadata = Metadata::default();
-        for (kind, connection) in [
+    fn devices(self) -> BTreeMap<StreamKind, Device> {
+        [
             (StreamKind::Emg, self.armband.connection.get_untracked()),
             (StreamKind::Exo, self.exo.connection.get_untracked()),
-        ] {
-            if let Some(device) = connection.device() {
-                metadata.devices.insert(kind, device);
-            }
-        }
-        metadata
+        ]
+        .into_iter()
+        .filter_map(|(kind, connection)| Some((kind, connection.device()?)))
+        .collect()
     }
 
     /// Offers the live estimates so far as a CSV download (`time_s,y_o_hat,y_c_hat`).
@@ -418,10 +415,13 @@ impl LiveState {
     /// Offers what was recorded from every device as one `.hsrec` download.
     pub fn export(self) {
         let mut recording = Recording {
-            metadata: self.metadata(),
+            metadata: Metadata {
+                devices: self.devices(),
+                notes: "recorded live in Handscope".to_owned(),
+                ..Metadata::default()
+            },
             ..Recording::default()
         };
-        recording.metadata.notes = "recorded live in Handscope".to_owned();
         recording.markers = self.gaps.get_value().borrow().markers().to_vec();
         for stream in [self.armband.stream(), self.exo.stream()] {
             if !stream.is_empty() {

@@ -36,7 +36,6 @@ pub struct RecorderLive {
 /// A recording being made, with where its storing stands.
 struct Active {
     name: String,
-    patient: String,
     metadata: Metadata,
     recorder: LiveRecorder,
     parts: u32,
@@ -63,26 +62,29 @@ impl RecorderLive {
         self.patient.set(patient);
     }
 
-    /// Starts a recording at `now` of what the devices stream from then on, described by
-    /// `metadata` (the devices connected); the patient and date are filled in here.
-    pub fn start(self, mut metadata: Metadata, now: f64) {
+    /// Starts a recording at `now` of what the devices stream from then on, naming `devices`
+    /// (those connected); the patient and date are filled in here.
+    pub fn start(self, devices: BTreeMap<StreamKind, Device>, now: f64) {
         if self.active.with_value(Option::is_some) {
             return;
         }
         let (date, time) = clock::local_date_time();
         let patient = self.patient.get_untracked().trim().to_owned();
-        metadata.patient.clone_from(&patient);
-        metadata.date.clone_from(&date);
-        metadata.session = format!("live {}", time.replace('-', ":"));
-        metadata.notes = "recorded live in Handscope".to_owned();
         let name = if patient.is_empty() {
             format!("live {date} {time}.hsrec")
         } else {
             format!("live {patient} {date} {time}.hsrec")
         };
+        let metadata = Metadata {
+            patient,
+            session: format!("live {}", time.replace('-', ":")),
+            date,
+            devices,
+            notes: "recorded live in Handscope".to_owned(),
+            ..Metadata::default()
+        };
         self.active.set_value(Some(Active {
             name: name.clone(),
-            patient,
             recorder: LiveRecorder::start(&metadata, now),
             metadata,
             parts: 0,
@@ -124,7 +126,7 @@ impl RecorderLive {
             }
             if let Some(part) = active.recorder.take_part() {
                 active.parts = part.seq + 1;
-                app.store_part(&active.name, &active.patient, part, move |error| {
+                app.store_part(&active.name, &active.metadata.patient, part, move |error| {
                     storage_problem.try_set(Some(format!(
                         "{error}: the recording goes on in memory only; export it before closing the tab (stopping offers it too)"
                     )));
@@ -156,10 +158,13 @@ impl RecorderLive {
     /// Names the devices now connected in the recording (one connected while recording).
     pub(super) fn set_devices(self, devices: BTreeMap<StreamKind, Device>) {
         self.active.update_value(|active| {
-            if let Some(active) = active
-                && active.metadata.devices != devices
-            {
-                active.metadata.devices.extend(devices);
+            let Some(active) = active else {
+                return;
+            };
+            let mut named = active.metadata.devices.clone();
+            named.extend(devices);
+            if named != active.metadata.devices {
+                active.metadata.devices = named;
                 active.recorder.set_metadata(&active.metadata);
             }
         });

@@ -4,6 +4,8 @@
 # installed) and in headless Chromium (vs onnxruntime-web in the same page), and LSTM training
 # natively and in wasm32 under Node (vs PyTorch when installed).
 . "$(dirname "$0")/lib.sh"
+track_processes
+trap '[ "$?" = 0 ] || leftovers || true' EXIT
 scripts/setup.sh test
 RETRY="make bench"
 ORT_WEB_VERSION=1.31.1
@@ -35,3 +37,5 @@ HANDSCOPE_WASM_TRAINER="$(realpath "$TARGET_DIR")/bench-node/handscope_wasm_benc
 # The Review page's benchmark (tests/benches/review.rs) runs the built app in dist/.
 scripts/build-app.sh
 HANDSCOPE_BENCH_DIST="$(realpath "$page")" step "bench: in headless Chromium (inference, Review page, Live page)" cargo bench --locked -p handscope-e2e
+# Last: the benchmarks ended everything they started (browsers, Node, Python).
+step "nothing left running: no process of this run, no browser profile" leftovers

@@ -33,3 +33,39 @@ print_step_times() {
 as_root() {
   if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi
 }
+
+# Every process a run starts inherits HANDSCOPE_RUN, so the run can find the ones that outlive it
+# (a browser the tests did not end, a static server, Node) wherever they were reparented.
+# The end-to-end browsers name their profiles after it too (tests/src/browser.rs).
+track_processes() {
+  HANDSCOPE_RUN="$$-$(date +%s%N)"
+  export HANDSCOPE_RUN
+}
+
+# leftovers: fails, naming each, when a process of this run (other than this shell) is still
+# running or a browser profile of this run is still in the temp folder;
+# kills and removes them, so a failed check leaves the machine clean for the next run. Only bash
+# builtins read /proc, so the check starts no process of its own that it could find.
+leftovers() {
+  local found=0 proc pid vars args
+  for proc in /proc/[0-9]*; do
+    pid=${proc#/proc/}
+    [ "$pid" = $$ ] || [ "$pid" = "$BASHPID" ] && continue
+    mapfile -d '' -t vars 2>/dev/null <"$proc/environ" || vars=()
+    mapfile -d '' -t args 2>/dev/null <"$proc/cmdline" || args=()
+    # Chromium's zygote-forked helpers do not keep the environment; they name the profile.
+    [[ " ${vars[*]} " == *" HANDSCOPE_RUN=$HANDSCOPE_RUN "* ||
+      "${args[*]}" == *"handscope-e2e-$HANDSCOPE_RUN-"* ]] || continue
+    printf 'left running: pid %s: %.160s\n' "$pid" "${args[*]}" >&2
+    kill -KILL "$pid" 2>/dev/null || true
+    found=1
+  done
+  local profile
+  for profile in "${TMPDIR:-/tmp}/handscope-e2e-$HANDSCOPE_RUN-"*; do
+    [ -e "$profile" ] || continue
+    printf 'left behind: browser profile %s\n' "$profile" >&2
+    rm -rf "$profile"
+    found=1
+  done
+  return "$found"
+}

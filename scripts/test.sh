@@ -4,7 +4,10 @@
 . "$(dirname "$0")/lib.sh"
 STEP_LOG=$(mktemp)
 export STEP_LOG
-trap 'print_step_times; printf "make test: %ss in all\n" "$SECONDS"; rm -f "$STEP_LOG"' EXIT
+track_processes
+# A failed run cleans up too: whatever it left running is named and killed.
+trap 'status=$?; [ "$status" = 0 ] || leftovers || true
+  print_step_times; printf "make test: %ss in all\n" "$SECONDS"; rm -f "$STEP_LOG"' EXIT
 scripts/setup.sh test
 RETRY="make test"
 
@@ -45,3 +48,5 @@ scripts/build-app.sh
 cli="$(cd "$TARGET_DIR" && pwd)/debug/handscope"
 step "end-to-end tests in headless Chromium" env HANDSCOPE_CLI="$cli" \
   cargo test "${native[@]}" --test e2e
+# Last: the run ended everything it started (browsers, chromedriver, the wasm tests' runner).
+step "nothing left running: no process of this run, no browser profile" leftovers

@@ -1,7 +1,8 @@
-//! The app's shell in a real browser (issue #2), and its landing page, which plays the demo
-//! recording through the demo model with its ground truth drawn (issue #14).
+//! The app's shell in a real browser (issue #2), its landing page, which plays the demo
+//! recording through the demo model with its ground truth drawn (issue #14), and a browser that
+//! ends with nothing left running (issue #20).
 
-use handscope_e2e::browser::Browser;
+use handscope_e2e::browser::{Browser, processes_using};
 use handscope_e2e::server::StaticServer;
 
 use crate::util::{dist_dir, drawn_fraction};
@@ -98,4 +99,12 @@ fn shell_loads_plays_the_demo_navigates_and_draws_without_errors_or_foreign_requ
         "requests beyond {}: {foreign:?}",
         server.origin
     );
+
+    // Ending the browser ends all of it (issue #20): no process uses its profile, which is gone.
+    let profile = browser.profile().to_owned();
+    assert!(!processes_using(&profile).is_empty(), "no process found for {profile:?}");
+    drop(browser);
+    let left = processes_using(&profile);
+    assert!(left.is_empty(), "processes left running: {left:?}");
+    assert!(!profile.exists(), "profile left behind: {profile:?}");
 }

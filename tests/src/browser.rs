@@ -2,11 +2,13 @@
 
 use std::net::TcpListener;
 use std::path::{Path, PathBuf};
+use std::os::unix::process::CommandExt as _;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
 use anyhow::{Context as _, Result, bail};
 use base64::Engine as _;
+use rustix::process::{Pid, Signal};
 use serde_json::{Value, json};
 
 use crate::bidi::Bidi;
@@ -15,6 +17,8 @@ const CHROMIUM: &str = "/usr/bin/chromium";
 const CHROMEDRIVER: &str = "/usr/bin/chromedriver";
 /// How long a page action may take before the test fails.
 pub const TIMEOUT: Duration = Duration::from_secs(30);
+/// How long Chromium may take to quit after its session ends before its processes are killed.
+const QUIT_TIMEOUT: Duration = Duration::from_secs(10);
 
 /// A headless Chromium session with one browsing context.
 pub struct Browser {
@@ -41,14 +45,22 @@ impl Browser {
             }
         }
         let port = free_port()?;
+        // In a process group of its own, which the Chromium it starts joins: ending the browser
+        // can then kill every process of it, and none of the test runner's.
         let driver = Command::new(CHROMEDRIVER)
             .arg(format!("--port={port}"))
             .stdout(Stdio::null())
             .stderr(Stdio::null())
+            .process_group(0)
             .spawn()
             .context("starting chromedriver")?;
-        let profile =
-            std::env::temp_dir().join(format!("handscope-e2e-{}-{port}", std::process::id()));
+        // Named after the run (`make test` sets HANDSCOPE_RUN), which checks at its end that none
+        // is left.
+        let run = std::env::var("HANDSCOPE_RUN").unwrap_or_else(|_| "dev".into());
+        let profile = std::env::temp_dir().join(format!(
+            "handscope-e2e-{run}-{}-{port}",
+            std::process::id()
+        ));
         let endpoint = format!("http://127.0.0.1:{port}");
         wait_ready(&endpoint)?;
         let session: Value = ureq::post(format!("{endpoint}/session"))
@@ -83,6 +95,11 @@ impl Browser {
             bidi,
             context,
         })
+    }
+
+    /// The browser's profile directory (its `--user-data-dir`), removed when it ends.
+    pub fn profile(&self) -> &Path {
+        &self.profile
     }
 
     /// Opens `url` and waits for the load event.
@@ -269,15 +286,86 @@ impl Drop for Browser {
                 Err(error) => eprintln!("no screenshot of the failed test: {error:#}"),
             }
         }
-        // Killing chromedriver alone leaves its Chromium running (and using the cores) after the
-        // test: ending the session closes the browser first.
-        ureq::delete(format!("{}/session/{}", self.endpoint, self.session_id))
-            .call()
-            .ok();
+        self.quit();
+    }
+}
+
+impl Browser {
+    /// Ends the WebDriver session, so chromedriver asks Chromium to quit; waits up to
+    /// [`QUIT_TIMEOUT`] for every process using this browser's profile to exit, then kills the
+    /// process group chromedriver and Chromium share; stops chromedriver and removes the profile.
+    /// (Killing chromedriver alone leaves its Chromium running, and using the cores, after the
+    /// test.)
+    fn quit(&mut self) {
+        let agent: ureq::Agent = ureq::Agent::config_builder()
+            .timeout_global(Some(QUIT_TIMEOUT))
+            .build()
+            .into();
+        let ended = agent
+            .delete(format!("{}/session/{}", self.endpoint, self.session_id))
+            .call();
+        let deadline = Instant::now() + QUIT_TIMEOUT;
+        while !processes_using(&self.profile).is_empty() && Instant::now() < deadline {
+            std::thread::sleep(Duration::from_millis(50));
+        }
+        let left = processes_using(&self.profile);
+        if !left.is_empty() {
+            eprintln!(
+                "Chromium did not quit within {QUIT_TIMEOUT:?} of ending its session ({}): \
+                 killing its {} processes",
+                ended.map_or_else(|error| error.to_string(), |_| "ended".into()),
+                left.len()
+            );
+            kill_group(self.driver.id());
+            for pid in left {
+                kill(pid);
+            }
+        }
         self.driver.kill().ok();
         self.driver.wait().ok();
-        std::fs::remove_dir_all(&self.profile).ok();
+        // A renderer that has just exited may still be closing files in the profile.
+        for _ in 0..20 {
+            if std::fs::remove_dir_all(&self.profile).is_ok() || !self.profile.exists() {
+                break;
+            }
+            std::thread::sleep(Duration::from_millis(50));
+        }
     }
+}
+
+/// The processes whose command line names `profile` (Chromium's browser, zygotes, renderers and
+/// helpers all carry its `--user-data-dir`), read from `/proc`.
+pub fn processes_using(profile: &Path) -> Vec<u32> {
+    let needle = profile.as_os_str().as_encoded_bytes();
+    let Ok(entries) = std::fs::read_dir("/proc") else {
+        return Vec::new();
+    };
+    entries
+        .filter_map(|entry| entry.ok()?.file_name().to_str()?.parse::<u32>().ok())
+        .filter(|pid| {
+            std::fs::read(format!("/proc/{pid}/cmdline"))
+                .is_ok_and(|cmdline| cmdline.windows(needle.len()).any(|part| part == needle))
+        })
+        .collect()
+}
+
+/// SIGKILL to the process group `group` (chromedriver's, which its Chromium inherits). A group
+/// that has already exited is no error.
+fn kill_group(group: u32) {
+    if let Some(group) = pid(group) {
+        rustix::process::kill_process_group(group, Signal::KILL).ok();
+    }
+}
+
+/// SIGKILL to one process (a helper that left the group, as a crash handler does with setsid).
+fn kill(process: u32) {
+    if let Some(process) = pid(process) {
+        rustix::process::kill_process(process, Signal::KILL).ok();
+    }
+}
+
+fn pid(raw: u32) -> Option<Pid> {
+    Pid::from_raw(i32::try_from(raw).ok()?)
 }
 
 fn capabilities(profile: &Path) -> Value {

@@ -102,7 +102,10 @@ fn shell_loads_plays_the_demo_navigates_and_draws_without_errors_or_foreign_requ
 
     // Ending the browser ends all of it (issue #20): no process uses its profile, which is gone.
     let profile = browser.profile().to_owned();
-    assert!(!processes_using(&profile).is_empty(), "no process found for {profile:?}");
+    assert!(
+        !processes_using(&profile).is_empty(),
+        "no process found for {profile:?}"
+    );
     drop(browser);
     let left = processes_using(&profile);
     assert!(left.is_empty(), "processes left running: {left:?}");

@@ -212,20 +212,20 @@ impl AppState {
     }
 
     /// Stores part of the recording being made called `name`; `failed` hears why it could not
-    /// be (a full disk, for one), and then the recording goes on in memory only.
+    /// be (a full disk, for one) and gets the part back, which is then kept in memory.
     pub fn store_part(
         self,
         name: &str,
         patient: &str,
         part: Part,
-        failed: impl FnOnce(StorageError) + 'static,
+        failed: impl FnOnce(StorageError, Part) + 'static,
     ) {
         let Some(storage) = self.storage.get_value() else {
-            failed(StorageError::Unavailable(
-                self.storage_note
-                    .get_untracked()
-                    .unwrap_or_else(|| "not open".to_owned()),
-            ));
+            let why = self.storage_note.get_untracked();
+            failed(
+                StorageError::Unavailable(why.unwrap_or_else(|| "not open".to_owned())),
+                part,
+            );
             return;
         };
         let file = StoredFile {
@@ -237,9 +237,37 @@ impl AppState {
         };
         spawn_local(async move {
             if let Err(error) = storage.put(&file).await {
-                failed(error);
+                let seq = file.part.unwrap_or_default();
+                failed(
+                    error,
+                    Part {
+                        seq,
+                        bytes: file.bytes,
+                    },
+                );
             }
         });
+    }
+
+    /// The parts of the recording being made called `name` that are stored, in order (none
+    /// without storage). A read started after a part's [`AppState::store_part`] sees it.
+    ///
+    /// Errors when storage cannot be read.
+    pub async fn stored_parts(self, name: &str) -> Result<Vec<Part>, StorageError> {
+        let Some(storage) = self.storage.get_value() else {
+            return Ok(Vec::new());
+        };
+        Ok(storage
+            .parts(name)
+            .await?
+            .into_iter()
+            .filter_map(|file| {
+                Some(Part {
+                    seq: file.part?,
+                    bytes: file.bytes,
+                })
+            })
+            .collect())
     }
 
     /// A recording made here, finished: added like a loaded file and stored whole, and then

@@ -26,6 +26,7 @@
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::fmt::Write as _;
+use std::io::Write as _;
 use std::process::Command;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
@@ -34,7 +35,8 @@ use handscope_domain::format::csv::read_long_csv;
 use handscope_domain::format::native::{Limits, read_recording, write_recording};
 use handscope_domain::format::xdf::{XdfMapping, read_xdf, write_xdf};
 use handscope_domain::live::{
-    EmgIngest, ExoIngest, FrameBuilder, LIVE_INPUTS, LiveEstimates, LiveRecorder, SimulatedPatient,
+    EmgIngest, ExoIngest, FrameBuilder, LIVE_INPUTS, LIVE_MEMORY_SECS, LiveEstimates, LiveRecorder,
+    SimulatedPatient,
 };
 use handscope_domain::myo::EmgMode;
 use handscope_domain::recording::Metadata;
@@ -153,6 +155,11 @@ fn live_session() {
     let mut estimates = LiveEstimates::default();
     let mut recorder = LiveRecorder::start(&Metadata::default(), 0.0);
     let (mut packets, mut lines, mut stored_parts) = (0u64, 0u64, 0usize);
+    // The parts go to a file, as the page's go to IndexedDB: read back at the end, they show
+    // that nothing was dropped.
+    let parts_path =
+        std::env::temp_dir().join(format!("handscope-bench-live-{}.hsrec", std::process::id()));
+    let mut parts_file = std::io::BufWriter::new(std::fs::File::create(&parts_path).unwrap());
     let mut after_5_min = None;
     let mut step = 0u32;
     loop {
@@ -176,15 +183,24 @@ fn live_session() {
         .into();
         let built = frames.advance(now, &streams);
         let values = vec![[0.5_f32, 0.0]; built.len()];
-        estimates.push(&built.times, &values, now);
+        estimates.push(&built.times, &built.newest_inputs, &values);
+        estimates.drawn(now);
         for stream in [emg.stream(), exo.stream()] {
             recorder.record(stream).unwrap();
         }
         if step.is_multiple_of(25)
             && let Some(part) = recorder.take_part()
         {
-            // Handed to IndexedDB and dropped, as the page does.
+            // Stored and dropped, as the page does.
             stored_parts += part.bytes.len();
+            parts_file.write_all(&part.bytes).unwrap();
+        }
+        // What the page keeps of the recent past, forgotten every 10 s as the page does.
+        if step.is_multiple_of(500) {
+            let before = now - LIVE_MEMORY_SECS;
+            emg.forget_before(before);
+            exo.forget_before(before);
+            estimates.forget_before(before);
         }
         if after_5_min.is_none() && now >= 300.0 {
             after_5_min = Some((LIVE.load(Ordering::Relaxed) - base, raw_bytes(&emg, &exo)));
@@ -208,9 +224,26 @@ fn live_session() {
         estimates.len()
     );
     println!(
-        "growth after the first 5 minutes: {:.0} % of the heap then (target < 10 %); {:.1} MB stored as parts",
+        "growth after the first 5 minutes: {:+.1} % of the heap then (target < 10 %); {:.1} MB stored as parts",
         (heap_end as f64 / heap_5 as f64 - 1.0) * 100.0,
         mb(stored_parts)
+    );
+    parts_file
+        .write_all(&recorder.finish(SESSION_SECS).unwrap().bytes)
+        .unwrap();
+    drop(parts_file);
+    let recorded = read_recording(
+        std::fs::File::open(&parts_path).unwrap(),
+        &Limits::default(),
+    )
+    .unwrap()
+    .recording;
+    std::fs::remove_file(&parts_path).ok();
+    let recorded_samples = |kind| recorded.stream(kind).map_or(0, Stream::len);
+    println!(
+        "the recording's parts, read back: {} EMG and {} exoskeleton samples",
+        recorded_samples(StreamKind::Emg),
+        recorded_samples(StreamKind::Exo)
     );
     let counts = (emg.counts(), exo.counts());
     println!(

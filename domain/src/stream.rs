@@ -148,6 +148,14 @@ impl Stream {
         Ok(())
     }
 
+    /// Forgets the samples before `time`: a live stream keeps only its recent past, the
+    /// recording keeps the rest.
+    pub fn forget_before(&mut self, time: Timestamp) {
+        let n_samples = self.times.partition_point(|&t| t < time);
+        self.times.drain(..n_samples);
+        self.values.drain(..n_samples * self.kind.n_channels());
+    }
+
     /// Releases the room that growing by `push` left over; readers call it when a stream is complete.
     pub fn shrink_to_fit(&mut self) {
         self.times.shrink_to_fit();
@@ -296,5 +304,14 @@ mod tests {
         assert_eq!(window.times(), [1.0, 1.5, 2.0]);
         assert_eq!(window.values(), [2.0, -2.0, 3.0, -3.0, 4.0, -4.0]);
         assert!(exo.window(&(10.0..11.0)).is_empty());
+        // Forgetting keeps the samples from the time on, channel for channel.
+        exo.forget_before(3.2);
+        assert_eq!(exo.times(), [3.5, 4.0, 4.5]);
+        assert_eq!(exo.values(), [7.0, -7.0, 8.0, -8.0, 9.0, -9.0]);
+        exo.push(5.0, &[10.0, -10.0]).unwrap();
+        assert!(
+            exo.push(4.0, &[0.0, 0.0]).is_err(),
+            "time still may not go back"
+        );
     }
 }

@@ -1,8 +1,8 @@
 //! Debian's Chromium under chromedriver, with one BiDi connection and one page.
 
 use std::net::TcpListener;
-use std::path::{Path, PathBuf};
 use std::os::unix::process::CommandExt as _;
+use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
@@ -57,10 +57,8 @@ impl Browser {
         // Named after the run (`make test` sets HANDSCOPE_RUN), which checks at its end that none
         // is left.
         let run = std::env::var("HANDSCOPE_RUN").unwrap_or_else(|_| "dev".into());
-        let profile = std::env::temp_dir().join(format!(
-            "handscope-e2e-{run}-{}-{port}",
-            std::process::id()
-        ));
+        let profile =
+            std::env::temp_dir().join(format!("handscope-e2e-{run}-{}-{port}", std::process::id()));
         let endpoint = format!("http://127.0.0.1:{port}");
         wait_ready(&endpoint)?;
         let session: Value = ureq::post(format!("{endpoint}/session"))

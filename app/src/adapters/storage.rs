@@ -168,6 +168,38 @@ impl Storage {
         Ok(values.iter().filter_map(stored_file).collect())
     }
 
+    /// The stored parts of the recording being made called `name`, in order.
+    ///
+    /// Errors when the read fails.
+    pub async fn parts(&self, name: &str) -> Result<Vec<StoredFile>, StorageError> {
+        let fail = |error: idb::Error| StorageError::ReadFailed(error.to_string());
+        let prefix = format!("part/{name}/");
+        let range = idb::KeyRange::bound(
+            &JsValue::from_str(&prefix),
+            // Above every part number's digits.
+            &JsValue::from_str(&format!("{prefix}~")),
+            None,
+            None,
+        )
+        .map_err(fail)?;
+        let transaction = self
+            .db
+            .transaction(&[STORE], TransactionMode::ReadOnly)
+            .map_err(fail)?;
+        let store = transaction.object_store(STORE).map_err(fail)?;
+        let values = store
+            .get_all(Some(idb::Query::KeyRange(range)), None)
+            .map_err(fail)?
+            .await
+            .map_err(fail)?;
+        // A recording whose name continues this one's with a `/` shares the key prefix.
+        Ok(values
+            .iter()
+            .filter_map(stored_file)
+            .filter(|file| file.name == name && file.part.is_some())
+            .collect())
+    }
+
     /// Runs `ops` in one read-write transaction and waits until it is committed.
     ///
     /// Errors when it fails, naming a full disk (`QuotaExceededError`, thrown by `put` or

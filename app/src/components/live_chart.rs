@@ -65,6 +65,7 @@ pub fn LiveChart(live: LiveState, window_secs: RwSignal<u32>) -> impl IntoView {
             leptos::logging::error!("drawing the live inputs failed: {error:?}");
             return false;
         }
+        live.estimator.drawn(now_secs());
         true
     });
     Effect::new(move |_| {

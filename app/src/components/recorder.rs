@@ -101,7 +101,7 @@ pub fn RecorderPanel() -> impl IntoView {
                 )))}
             </p>
             {move || recording().then(|| view! {
-                <button id="record-export" on:click=move |_| recorder.export()>"export the recording so far"</button>
+                <button id="record-export" on:click=move |_| recorder.export(app)>"export the recording so far"</button>
             })}
             <p class="problem" id="record-problem">{move || recorder.storage_problem.get()}</p>
         </div>

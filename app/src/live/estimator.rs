@@ -1,6 +1,6 @@
 //! The live run of the model in use: frames built from the devices' streams as they grow
-//! (`domain::live::FrameBuilder`), sent to the model worker a batch at a time, and the estimates
-//! kept for the chart, the readouts and the recording.
+//! (`domain::live::FrameBuilder`), sent to the model worker a batch at a time, and the recent
+//! estimates kept for the chart, the readouts and an export.
 //!
 //! One batch is in flight at a time: frames that come due meanwhile wait for the next tick, so a
 //! slow worker delays estimates but never drops frames.
@@ -15,7 +15,6 @@ use handscope_domain::sync::SyncConfig;
 use leptos::prelude::*;
 
 use crate::adapters::worker::{ModelWorker, Reply};
-use crate::state::now_secs;
 
 /// Where the live run stands.
 #[derive(Clone, Debug, PartialEq)]
@@ -74,7 +73,8 @@ pub struct EstimateSnapshot {
     pub frames: usize,
     /// The latest estimate `[y_o, y_c]`.
     pub latest: Option<[f32; 2]>,
-    /// Median and 99th percentile of the delay from a frame's time to its estimate, s.
+    /// Median and 99th percentile of the delay from a frame's newest input sample to its
+    /// estimate drawn, s.
     pub delay: Option<(f64, f64)>,
 }
 
@@ -169,6 +169,7 @@ impl Estimator {
         let state = self.state;
         let first_idx = frames.first_idx;
         let times = frames.times;
+        let newest_inputs = frames.newest_inputs;
         worker.live_frames(first_idx, &frames.values, move |reply| {
             let mut inner = inner.borrow_mut();
             if inner.generation != generation {
@@ -180,7 +181,7 @@ impl Estimator {
                     first_idx: answered,
                     values,
                 } if answered == first_idx && values.len() == times.len() => {
-                    inner.estimates.push(&times, &values, now_secs());
+                    inner.estimates.push(&times, &newest_inputs, &values);
                 }
                 Reply::LiveEstimates { .. } => {
                     inner.builder = None;
@@ -211,13 +212,27 @@ impl Estimator {
         let inner = self.inner.get_value();
         let inner = inner.borrow();
         self.snapshot.set(EstimateSnapshot {
-            frames: inner.estimates.len(),
+            frames: inner.estimates.estimated(),
             latest: inner.estimates.latest().map(|(_, values)| values),
             delay: inner.estimates.delay_percentiles(),
         });
     }
 
-    /// Calls `with` on the estimates so far (for drawing and exporting).
+    /// The chart was drawn at `now` with every estimate so far (their delays are measured).
+    pub fn drawn(self, now: f64) {
+        self.inner.get_value().borrow_mut().estimates.drawn(now);
+    }
+
+    /// Forgets the estimates of frames before `time`.
+    pub fn forget_before(self, time: f64) {
+        self.inner
+            .get_value()
+            .borrow_mut()
+            .estimates
+            .forget_before(time);
+    }
+
+    /// Calls `with` on the estimates kept (for drawing and exporting).
     pub fn with_estimates<T>(self, with: impl FnOnce(&LiveEstimates) -> T) -> T {
         with(&self.inner.get_value().borrow().estimates)
     }

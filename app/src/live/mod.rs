@@ -16,7 +16,7 @@ use std::rc::Rc;
 use std::time::Duration;
 
 use handscope_domain::format::native::{Limits, read_recording, write_recording};
-use handscope_domain::live::{Counts, GapLog, SimulatedPatient};
+use handscope_domain::live::{Counts, GapLog, LIVE_MEMORY_SECS, SimulatedPatient};
 use handscope_domain::recording::{Device, Metadata, Modality, Recording};
 use handscope_domain::stream::{Stream, StreamKind};
 use leptos::prelude::*;
@@ -33,6 +33,8 @@ pub use recorder::RecorderLive;
 
 /// How often due frames are built and sent to the model: every frame at 50 Hz.
 const TICK: Duration = Duration::from_millis(20);
+/// How often the old past is forgotten, s: each time costs a copy of what is kept.
+const FORGET_EVERY: f64 = 10.0;
 /// The simulated patient's seed: every visit simulates the same session.
 const SIMULATION_SEED: u64 = 2024;
 /// The demo recording the landing page plays, with its ground truth, through the demo model.
@@ -178,6 +180,8 @@ pub struct LiveState {
     pub demo_problem: RwSignal<Option<String>>,
     patient: StoredValue<Option<Rc<RefCell<SimulatedPatient>>>, LocalStorage>,
     gaps: StoredValue<Rc<RefCell<GapLog>>, LocalStorage>,
+    /// When the streams and estimates last forgot their old past, on the session clock.
+    forgotten_at: StoredValue<f64>,
 }
 
 impl LiveState {
@@ -194,6 +198,7 @@ impl LiveState {
             demo_problem: RwSignal::new(None),
             patient: StoredValue::new_local(None),
             gaps: StoredValue::new_local(gaps),
+            forgotten_at: StoredValue::new(0.0),
         };
         Effect::new(move |_| {
             if app.model.with(Option::is_some)
@@ -304,6 +309,7 @@ impl LiveState {
     /// model: in that order, so a frame is built only once every sample up to its time is in.
     fn tick(self, app: AppState) {
         let now = now_secs();
+        self.forget_old(now);
         self.armband.pump_simulated(now);
         self.exo.pump_simulated(now);
         // With both devices simulated, the simulated patient's own hand is the ground truth.
@@ -332,6 +338,19 @@ impl LiveState {
         ]
         .into();
         self.estimator.tick(&worker, &streams, now);
+    }
+
+    /// Every [`FORGET_EVERY`] seconds, forgets the streams' and estimates' past beyond
+    /// [`LIVE_MEMORY_SECS`], long since recorded: memory stays flat over a long session.
+    fn forget_old(self, now: f64) {
+        if now - self.forgotten_at.get_value() < FORGET_EVERY {
+            return;
+        }
+        self.forgotten_at.set_value(now);
+        let before = now - LIVE_MEMORY_SECS;
+        self.armband.ingest().borrow_mut().forget_before(before);
+        self.exo.ingest().borrow_mut().forget_before(before);
+        self.estimator.forget_before(before);
     }
 
     /// Takes fresh snapshots of every device's counts and of the estimates.
@@ -398,7 +417,8 @@ impl LiveState {
         .collect()
     }
 
-    /// Offers the live estimates so far as a CSV download (`time_s,y_o_hat,y_c_hat`).
+    /// Offers the live estimates kept (the last [`LIVE_MEMORY_SECS`]) as a CSV download
+    /// (`time_s,y_o_hat,y_c_hat`).
     pub fn export_estimates(self) {
         let mut csv = Vec::new();
         match self
@@ -412,7 +432,8 @@ impl LiveState {
         }
     }
 
-    /// Offers what was recorded from every device as one `.hsrec` download.
+    /// Offers what every device streamed in the last [`LIVE_MEMORY_SECS`] as one `.hsrec`
+    /// download (a recording keeps a whole session).
     pub fn export(self) {
         let mut recording = Recording {
             metadata: Metadata {

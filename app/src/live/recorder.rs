@@ -1,16 +1,21 @@
 //! The recording being made: started and stopped by the therapist, with markers and the
 //! modality asked for, and stored in IndexedDB as it grows (a part every half second), so that
-//! a reload, a crash or a closed tab loses at most the last half second. The next load offers
-//! what was kept for recovery (`AppState::recover`). A full IndexedDB is said on the page, and
-//! recording goes on in memory with an export offered.
+//! a reload, a crash or a closed tab loses at most the last half second. A stored part leaves
+//! memory: stopping, or exporting while recording, reads the parts back into the file. The next
+//! load offers what was kept for recovery (`AppState::recover`). A full IndexedDB is said on
+//! the page, and recording goes on with the parts kept in memory and an export offered.
 
+use std::cell::RefCell;
 use std::collections::BTreeMap;
+use std::rc::Rc;
 use std::time::Duration;
 
-use handscope_domain::live::{LiveRecorder, RecorderSummary};
+use handscope_domain::format::native::end_chunk;
+use handscope_domain::live::{LiveRecorder, Part, RecorderSummary};
 use handscope_domain::recording::{Device, Marker, Metadata, Modality};
 use handscope_domain::stream::{Stream, StreamKind};
 use leptos::prelude::*;
+use leptos::task::spawn_local;
 
 use crate::adapters::{clock, files, settings};
 use crate::state::AppState;
@@ -38,7 +43,8 @@ struct Active {
     name: String,
     metadata: Metadata,
     recorder: LiveRecorder,
-    parts: u32,
+    /// Parts that are not in IndexedDB (it failed or is missing), in order.
+    in_memory: Rc<RefCell<Vec<Part>>>,
     last_part_at: f64,
     /// Device events (lost, back) already looked at.
     events_seen: usize,
@@ -87,7 +93,7 @@ impl RecorderLive {
             name: name.clone(),
             recorder: LiveRecorder::start(&metadata, now),
             metadata,
-            parts: 0,
+            in_memory: Rc::default(),
             last_part_at: f64::NEG_INFINITY,
             events_seen: 0,
         }));
@@ -121,16 +127,8 @@ impl RecorderLive {
                 return;
             }
             active.last_part_at = now;
-            if storage_problem.with_untracked(Option::is_some) {
-                return;
-            }
             if let Some(part) = active.recorder.take_part() {
-                active.parts = part.seq + 1;
-                app.store_part(&active.name, &active.metadata.patient, part, move |error| {
-                    storage_problem.try_set(Some(format!(
-                        "{error}: the recording goes on in memory only; export it before closing the tab (stopping offers it too)"
-                    )));
-                });
+                keep(app, active, part, storage_problem);
             }
         });
     }
@@ -171,36 +169,61 @@ impl RecorderLive {
     }
 
     /// Offers the recording so far as a download, a finished file as of now; recording goes on.
-    pub fn export(self) {
-        let snapshot = self.active.try_update_value(|active| {
-            active
-                .as_mut()
-                .map(|active| (active.name.clone(), active.recorder.snapshot()))
+    pub fn export(self, app: AppState) {
+        let storage_problem = self.storage_problem;
+        let pending = self.active.try_update_value(|active| {
+            let active = active.as_mut()?;
+            if let Some(part) = active.recorder.take_part() {
+                keep(app, active, part, storage_problem);
+            }
+            Some((active.name.clone(), Rc::clone(&active.in_memory)))
         });
-        if let Some(Some((name, bytes))) = snapshot {
-            files::download_bytes(&name, &bytes);
-        }
+        let Some(Some((name, in_memory))) = pending else {
+            return;
+        };
+        spawn_local(async move {
+            match assemble(app, &name, &in_memory, end_chunk()).await {
+                Ok(bytes) => files::download_bytes(&name, &bytes),
+                Err(problem) => storage_problem.set(Some(format!(
+                    "the recording so far could not be exported: {problem}"
+                ))),
+            }
+        });
     }
 
-    /// Stops at `now`: the finished recording joins the loaded ones (on Review and Progress)
-    /// and is stored whole in place of its parts.
+    /// Stops at `now`: the finished recording, read back from its parts, joins the loaded ones
+    /// (on Review and Progress) and is stored whole in place of its parts.
     pub fn stop(self, app: AppState, now: f64) {
         let Some(active) = self.active.try_update_value(Option::take).flatten() else {
             return;
         };
         self.recording.set(None);
-        match active.recorder.finish(now) {
-            Ok(bytes) => {
-                // Kept in memory only: the file is offered at once, as well as kept on the pages.
-                if self.storage_problem.with_untracked(Option::is_some) {
-                    files::download_bytes(&active.name, &bytes);
-                }
-                app.add_recorded(active.name, bytes, active.parts);
+        let storage_problem = self.storage_problem;
+        let last = match active.recorder.finish(now) {
+            Ok(last) => last,
+            Err(error) => {
+                storage_problem.set(Some(format!(
+                    "the recording could not be finished: {error}"
+                )));
+                return;
             }
-            Err(error) => self.storage_problem.set(Some(format!(
-                "the recording could not be finished: {error}"
-            ))),
-        }
+        };
+        let parts = last.seq + 1;
+        spawn_local(async move {
+            match assemble(app, &active.name, &active.in_memory, last.bytes).await {
+                Ok(bytes) => {
+                    // Kept in memory only: the file is offered at once, as well as kept on the
+                    // pages.
+                    if storage_problem.with_untracked(Option::is_some) {
+                        files::download_bytes(&active.name, &bytes);
+                    }
+                    app.add_recorded(active.name, bytes, parts);
+                }
+                Err(problem) => storage_problem.set(Some(format!(
+                    "the recording could not be finished: {problem}; its stored parts are offered for recovery on the next load"
+                ))),
+            }
+        });
     }
 
     /// Takes a fresh summary for the page.
@@ -212,4 +235,45 @@ impl RecorderLive {
             self.summary.set(summary);
         }
     }
+}
+
+/// Stores `part` of `active`, or keeps it in memory when storage has failed before or fails
+/// now (said through `storage_problem`).
+fn keep(app: AppState, active: &Active, part: Part, storage_problem: RwSignal<Option<String>>) {
+    if storage_problem.with_untracked(Option::is_some) {
+        active.in_memory.borrow_mut().push(part);
+        return;
+    }
+    let in_memory = Rc::clone(&active.in_memory);
+    app.store_part(&active.name, &active.metadata.patient, part, move |error, part| {
+        in_memory.borrow_mut().push(part);
+        storage_problem.try_set(Some(format!(
+            "{error}: the recording goes on in memory only; export it before closing the tab (stopping offers it too)"
+        )));
+    });
+}
+
+/// The recording called `name` as a file: its stored parts and those `in_memory`, in order,
+/// then `tail` (the last part, or an end chunk for a file as of now).
+///
+/// Errors, naming it, when storage cannot be read or a part is missing.
+async fn assemble(
+    app: AppState,
+    name: &str,
+    in_memory: &RefCell<Vec<Part>>,
+    tail: Vec<u8>,
+) -> Result<Vec<u8>, String> {
+    let mut parts = app
+        .stored_parts(name)
+        .await
+        .map_err(|error| error.to_string())?;
+    parts.extend(in_memory.borrow().iter().cloned());
+    parts.sort_by_key(|part| part.seq);
+    parts.dedup_by_key(|part| part.seq);
+    if let Some(missing) = (0..).zip(&parts).find(|(seq, part)| part.seq != *seq) {
+        return Err(format!("part {} of it is missing", missing.0));
+    }
+    let mut bytes: Vec<u8> = parts.into_iter().flat_map(|part| part.bytes).collect();
+    bytes.extend(tail);
+    Ok(bytes)
 }

@@ -5,7 +5,7 @@
 use std::f32::consts::FRAC_PI_2;
 use std::time::Duration;
 
-use handscope_domain::live::compliance_word;
+use handscope_domain::live::{LIVE_MEMORY_SECS, compliance_word};
 use leptos::prelude::*;
 
 use crate::components::armband::ArmbandPanel;
@@ -17,6 +17,8 @@ use crate::state::AppState;
 
 /// How often the diagnostics strips and readouts read the counts.
 const REFRESH: Duration = Duration::from_millis(200);
+/// What the page keeps of the recent past, for the exports' labels.
+const KEPT_MINUTES: f64 = LIVE_MEMORY_SECS / 60.0;
 
 /// The landing page: the devices, and live estimates of opening and compliance.
 #[component]
@@ -37,9 +39,9 @@ pub fn LivePage() -> impl IntoView {
                 <ExoPanel />
             </div>
             <RecorderPanel />
-            <button id="export-live" on:click=move |_| live.export()>"export everything streamed (.hsrec)"</button>
+            <button id="export-live" on:click=move |_| live.export()>{format!("export the last {KEPT_MINUTES} minutes streamed (.hsrec)")}</button>
             " "
-            <button id="export-estimates" on:click=move |_| live.export_estimates()>"export estimates (.csv)"</button>
+            <button id="export-estimates" on:click=move |_| live.export_estimates()>{format!("export the last {KEPT_MINUTES} minutes' estimates (.csv)")}</button>
             <span class="problem" id="export-problem">{move || live.export_error.get()}</span>
             <p class="live-model" id="live-model" data-state=move || run.with(|s| s.word())>
                 {move || app.model.with(|model| model.as_ref().map(|m| format!("model: {} ({}). ", m.name, m.summary)))}

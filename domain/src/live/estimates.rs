@@ -1,5 +1,7 @@
-//! A live session's estimates as they come back from the model: kept in full (for comparing with
-//! a replay, and for the recording), and shown as a chart over a sliding window.
+//! A live session's estimates as they come back from the model: kept for the last
+//! [`LIVE_MEMORY_SECS`](crate::live::LIVE_MEMORY_SECS) (for the chart and an export of the
+//! recent past; a recording run through the model gives the rest), and shown as a chart over a
+//! sliding window, with the delay from each frame's newest input sample to its drawn estimate.
 
 use std::ops::Range;
 
@@ -9,7 +11,7 @@ use crate::stream::Timestamp;
 /// How many recent delays the median and 99th percentile look back over.
 const DELAY_WINDOW: usize = 500;
 
-/// Every estimate of a live run, in frame order.
+/// The estimates of a live run's recent frames, in frame order.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct LiveEstimates {
     /// Each frame's time.
@@ -20,13 +22,23 @@ pub struct LiveEstimates {
     compliance: Vec<(f64, f64)>,
     truth_opening: Vec<(f64, f64)>,
     truth_compliance: Vec<(f64, f64)>,
+    /// Frames estimated in all, forgotten or not.
+    estimated: usize,
+    /// The newest input's arrival of each estimate not yet drawn.
+    undrawn: Vec<Timestamp>,
+    /// From a frame's newest input sample to its estimate on the chart, in seconds.
     delays: std::collections::VecDeque<f64>,
 }
 
 impl LiveEstimates {
-    /// Appends the estimates of frames at `times`, which came back at `ready` (seconds on the
-    /// session clock). Returns how many were appended.
-    pub fn push(&mut self, times: &[Timestamp], values: &[[f32; 2]], ready: Timestamp) -> usize {
+    /// Appends the estimates of frames at `times`, whose newest input samples arrived at
+    /// `newest_inputs` ([`LiveFrames`](crate::live::LiveFrames)). Returns how many were appended.
+    pub fn push(
+        &mut self,
+        times: &[Timestamp],
+        newest_inputs: &[Timestamp],
+        values: &[[f32; 2]],
+    ) -> usize {
         for (&time, value) in times.iter().zip(values) {
             self.times.push(time);
             self.values.push(*value);
@@ -35,13 +47,36 @@ impl LiveEstimates {
                 self.compliance.push((time, f64::from(value[1])));
             }
         }
-        if let Some(&last) = times.last() {
+        self.undrawn.extend_from_slice(newest_inputs);
+        let added = times.len().min(values.len());
+        self.estimated += added;
+        added
+    }
+
+    /// The chart was drawn at `now` with every estimate so far: their delays are measured.
+    pub fn drawn(&mut self, now: Timestamp) {
+        for arrival in self.undrawn.drain(..) {
             if self.delays.len() == DELAY_WINDOW {
                 self.delays.pop_front();
             }
-            self.delays.push_back(ready - last);
+            self.delays.push_back(now - arrival);
         }
-        times.len().min(values.len())
+    }
+
+    /// Forgets the estimates and ground truth of frames before `time`.
+    pub fn forget_before(&mut self, time: Timestamp) {
+        let frames = self.times.partition_point(|&t| t < time);
+        self.times.drain(..frames);
+        self.values.drain(..frames);
+        for points in [
+            &mut self.opening,
+            &mut self.compliance,
+            &mut self.truth_opening,
+            &mut self.truth_compliance,
+        ] {
+            let before = points.partition_point(|p| p.0 < time);
+            points.drain(..before);
+        }
     }
 
     /// Adds a ground-truth sample (a simulated patient's hand tracker and modality), drawn
@@ -51,9 +86,14 @@ impl LiveEstimates {
         self.truth_compliance.push((time, f64::from(compliance)));
     }
 
-    /// Number of frames estimated (with a gap or not).
+    /// Number of frames kept (with a gap or not).
     pub fn len(&self) -> usize {
         self.times.len()
+    }
+
+    /// Frames estimated in all, including those forgotten.
+    pub fn estimated(&self) -> usize {
+        self.estimated
     }
 
     /// Whether there are none.
@@ -69,8 +109,8 @@ impl LiveEstimates {
             .map(|(&(time, y_o), &(_, y_c))| (time, [y_o as f32, y_c as f32]))
     }
 
-    /// The median and 99th percentile of the recent delays from a frame's time to its estimate,
-    /// in seconds.
+    /// The median and 99th percentile of the recent delays from a frame's newest input sample
+    /// to its estimate drawn, in seconds.
     pub fn delay_percentiles(&self) -> Option<(f64, f64)> {
         let mut sorted: Vec<f64> = self.delays.iter().copied().collect();
         sorted.sort_by(f64::total_cmp);
@@ -168,8 +208,19 @@ mod tests {
                 }
             })
             .collect();
-        assert_eq!(estimates.push(&times[..50], &values[..50], 4.91), 50);
-        assert_eq!(estimates.push(&times[50..], &values[50..], 9.93), 50);
+        // Each frame's newest input arrived 5 ms before the frame's time.
+        let inputs: Vec<f64> = times.iter().map(|t| t - 0.005).collect();
+        assert_eq!(
+            estimates.push(&times[..50], &inputs[..50], &values[..50]),
+            50
+        );
+        assert_eq!(estimates.delay_percentiles(), None, "none drawn yet");
+        estimates.drawn(4.91);
+        assert_eq!(
+            estimates.push(&times[50..], &inputs[50..], &values[50..]),
+            50
+        );
+        estimates.drawn(9.93);
         assert_eq!(estimates.len(), 100);
         assert_eq!(estimates.latest(), Some((9.9, [0.99, 0.5])));
         let view = estimates.view(9.95, 2.0, Vec::new());
@@ -211,8 +262,29 @@ mod tests {
             ],
             ["helping", "passive", "opposing"]
         );
+        // From each newest input to the chart that first showed its estimate: the first
+        // batch's 50 delays from 4.915 s down to 0.015 s, the second's from 4.935 s to 0.035 s.
         let (median, p99) = estimates.delay_percentiles().unwrap();
-        assert!((median - 0.01).abs() < 1e-9 || (median - 0.03).abs() < 1e-9);
-        assert!(p99 >= median);
+        assert!((median - 2.485).abs() < 0.11, "median {median}");
+        assert!((p99 - 4.935).abs() < 0.11, "p99 {p99}");
+
+        // Forgetting keeps the frames from 5 s on, with their ground truth.
+        estimates.forget_before(5.0);
+        assert_eq!((estimates.len(), estimates.estimated()), (50, 100));
+        assert_eq!(estimates.times.first(), Some(&5.0));
+        assert_eq!(estimates.latest(), Some((9.9, [0.99, 0.5])));
+        let view = estimates.view(9.95, 10.0, Vec::new());
+        assert_eq!(
+            view.opening[0].points,
+            &[(9.0, 0.5)][..],
+            "the truth at 9 s kept"
+        );
+        assert_eq!(view.opening[1].points.first().unwrap().0, 5.0);
+        estimates.forget_before(9.5);
+        assert_eq!(
+            estimates.view(9.95, 10.0, Vec::new()).opening.len(),
+            1,
+            "truth forgotten"
+        );
     }
 }

@@ -27,6 +27,10 @@ pub struct LiveFrames {
     /// [`FrameBuilder::WIDTH`] values per frame, the channels of [`LIVE_INPUTS`] in order; NaN
     /// for a stream with no sample to hold.
     pub values: Vec<f32>,
+    /// Each frame's newest input: the arrival time of the latest sample at or before the
+    /// frame's time over its streams (the frame's own time when it has none), from which the
+    /// page measures the delay to the drawn estimate.
+    pub newest_inputs: Vec<Timestamp>,
 }
 
 impl LiveFrames {
@@ -100,6 +104,9 @@ impl FrameBuilder {
                 break;
             }
             frames.times.push(time);
+            frames
+                .newest_inputs
+                .push(newest_input(streams, time).unwrap_or(time));
             for (kind, max_gap) in max_gaps {
                 match streams
                     .get(&kind)
@@ -126,6 +133,18 @@ impl FrameBuilder {
             .map(|kind| streams.get(kind)?.times().first().copied())
             .try_fold(f64::NEG_INFINITY, |latest, first| Some(latest.max(first?)))
     }
+}
+
+/// The time of the latest sample at or before `time` over `streams`.
+fn newest_input(streams: &BTreeMap<StreamKind, &Stream>, time: Timestamp) -> Option<Timestamp> {
+    streams
+        .values()
+        .filter_map(|stream| {
+            let times = stream.times();
+            let idx = times.partition_point(|&t| t <= time).checked_sub(1)?;
+            Some(times[idx])
+        })
+        .reduce(f64::max)
 }
 
 #[cfg(test)]
@@ -238,6 +257,10 @@ mod tests {
         let both = [(StreamKind::Emg, &emg), (StreamKind::Exo, &exo)].into();
         let frames = builder.advance(1.55, &both);
         assert_eq!(frames.times, [1.5, 1.52, 1.54]);
+        assert_eq!(
+            frames.newest_inputs, [1.5; 3],
+            "the exoskeleton's sample is the newest"
+        );
         assert_eq!(
             frames.values[..10],
             [0.5; 8]

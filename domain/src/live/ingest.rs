@@ -98,9 +98,14 @@ impl EmgIngest {
         0
     }
 
-    /// The samples stored so far.
+    /// The samples stored so far (those not forgotten).
     pub fn stream(&self) -> &Stream {
         &self.stream
+    }
+
+    /// Forgets the samples before `time` (the counts keep counting them).
+    pub fn forget_before(&mut self, time: Timestamp) {
+        self.stream.forget_before(time);
     }
 
     /// The mode its notifications are read in.
@@ -182,9 +187,14 @@ impl ExoIngest {
         added
     }
 
-    /// The samples stored so far.
+    /// The samples stored so far (those not forgotten).
     pub fn stream(&self) -> &Stream {
         &self.stream
+    }
+
+    /// Forgets the samples before `time` (the counts keep counting them).
+    pub fn forget_before(&mut self, time: Timestamp) {
+        self.stream.forget_before(time);
     }
 
     /// What arrived and what was refused.

@@ -4,6 +4,14 @@
 //! the estimates that come back, for the live chart ([`estimates`]), and the recording being
 //! made, stored as it grows ([`recorder`]), with the gaps where a device was lost ([`gaps`]).
 //! The app's adapters hand over bytes and the arrival time; nothing here reads a clock.
+//!
+//! A live session runs for hours: the streams and estimates in memory keep only the last
+//! [`LIVE_MEMORY_SECS`], the recording's parts leave memory as they are stored, so the page's
+//! memory stays flat however long it runs (`make bench` measures two hours).
+
+/// How much of its recent past a live session keeps in memory, in seconds: twice the longest
+/// chart window. What is older lives on only in the recording.
+pub const LIVE_MEMORY_SECS: f64 = 120.0;
 
 pub mod estimates;
 pub mod frames;

@@ -1,27 +1,28 @@
 //! A recording while it is made: the samples the live streams gain, the markers a therapist
 //! sets and the modality being asked for, written as `.hsrec` as they come.
 //!
-//! The file grows in memory; [`LiveRecorder::take_part`] hands out what was written since the
-//! last call, which the page stores at once (every half second), so a reload, a crash or a
-//! closed tab loses at most the samples of the last part. The parts of an unfinished recording,
-//! concatenated, are a `.hsrec` file without its end chunk: [`recover`] reads them back into a
-//! finished file. Nothing here reads a clock: the caller passes the session time.
+//! [`LiveRecorder::take_part`] hands out what was written since the last call, which the page
+//! stores at once (every half second) and which the recorder then forgets, so a two-hour
+//! recording does not grow the page's memory, and a reload, a crash or a closed tab loses at
+//! most the samples of the last part. The parts in order, with [`LiveRecorder::finish`]'s last
+//! one, are the finished `.hsrec` file; the parts of an unfinished recording are one without its
+//! end chunk, which [`recover`] reads back into a finished file. Nothing here reads a clock: the
+//! caller passes the session time.
 
 use std::collections::BTreeMap;
 use std::io;
 
 use crate::format::ImportWarning;
 use crate::format::native::{
-    Limits, NativeError, RecordingWriter, WriteError, end_chunk, read_recording, write_recording,
+    Limits, NativeError, RecordingWriter, WriteError, read_recording, write_recording,
 };
 use crate::recording::{Marker, Metadata, Modality, Recording};
 use crate::stream::{Stream, StreamKind, Timestamp};
 
 /// A recording being made.
 pub struct LiveRecorder {
+    /// Writes into the bytes not yet handed out as a part.
     writer: RecordingWriter<Vec<u8>>,
-    /// Bytes of the file already handed out by [`LiveRecorder::take_part`].
-    handed_out: usize,
     /// The next part's number.
     next_part: u32,
     started: Timestamp,
@@ -63,7 +64,6 @@ impl LiveRecorder {
             // Writing to a Vec cannot fail.
             writer: RecordingWriter::new(Vec::new(), metadata)
                 .unwrap_or_else(|_| unreachable!("writing to a Vec")),
-            handed_out: 0,
             next_part: 0,
             started,
             recorded_until: BTreeMap::new(),
@@ -137,33 +137,27 @@ impl LiveRecorder {
         }
     }
 
-    /// Writes every sample recorded so far and returns the bytes written since the last part,
-    /// or `None` when there are none.
+    /// Writes every sample recorded so far and hands out the bytes written since the last part,
+    /// or `None` when there are none. The recorder keeps nothing of them.
     pub fn take_part(&mut self) -> Option<Part> {
         self.writer.flush().ok();
-        let written = self.writer.get_ref();
-        if written.len() == self.handed_out {
-            return None;
-        }
-        let bytes = written[self.handed_out..].to_vec();
-        self.handed_out = written.len();
+        let bytes = std::mem::take(self.writer.get_mut());
+        (!bytes.is_empty()).then(|| self.part(bytes))
+    }
+
+    /// Stops at `time`: ends the open segment and returns the last part, which ends with the end
+    /// chunk. The parts before it and it, in order, are the finished file.
+    pub fn finish(mut self, time: Timestamp) -> io::Result<Part> {
+        self.set_modality(time, None);
+        let seq = self.next_part;
+        let bytes = self.writer.finish()?;
+        Ok(Part { seq, bytes })
+    }
+
+    fn part(&mut self, bytes: Vec<u8>) -> Part {
         let seq = self.next_part;
         self.next_part += 1;
-        Some(Part { seq, bytes })
-    }
-
-    /// The file as it would be if stopped now, for an export while recording.
-    pub fn snapshot(&mut self) -> Vec<u8> {
-        self.writer.flush().ok();
-        let mut bytes = self.writer.get_ref().clone();
-        bytes.extend_from_slice(&end_chunk());
-        bytes
-    }
-
-    /// Stops at `time`: ends the open segment and returns the finished file.
-    pub fn finish(mut self, time: Timestamp) -> io::Result<Vec<u8>> {
-        self.set_modality(time, None);
-        self.writer.finish()
+        Part { seq, bytes }
     }
 }
 
@@ -205,6 +199,7 @@ pub fn recover(parts: &[Vec<u8>]) -> Result<Recovered, NativeError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::format::native::end_chunk;
     use crate::recording::Segment;
 
     fn streams_until(secs: f64) -> (Stream, Stream) {
@@ -234,7 +229,7 @@ mod tests {
     }
 
     /// Records 10 s of growing streams, taking a part every half second, with a segment and a
-    /// marker; returns the parts, the finished file and the streams.
+    /// marker; returns the parts, the finished file (the parts and the last one) and the streams.
     fn record_ten_seconds() -> (Vec<Vec<u8>>, Vec<u8>, Stream, Stream) {
         let (emg, exo) = streams_until(10.0);
         let mut recorder = LiveRecorder::start(&Metadata::default(), 2.0);
@@ -255,7 +250,9 @@ mod tests {
                 parts.push(part.bytes);
             }
         }
-        let finished = recorder.finish(10.0).unwrap();
+        let last = recorder.finish(10.0).unwrap();
+        assert_eq!(last.seq as usize, parts.len());
+        let finished = [parts.concat(), last.bytes].concat();
         (parts, finished, emg, exo)
     }
 
@@ -332,16 +329,29 @@ mod tests {
     }
 
     #[test]
-    fn the_snapshot_is_a_finished_file_and_recording_goes_on() {
+    fn a_part_is_forgotten_once_taken_and_the_parts_so_far_with_an_end_chunk_are_a_finished_file() {
         let (emg, _) = streams_until(3.0);
         let mut recorder = LiveRecorder::start(&Metadata::default(), 0.0);
         recorder.record(&prefix(&emg, 1.0)).unwrap();
-        let snapshot = recorder.snapshot();
-        let read = read_recording(snapshot.as_slice(), &Limits::default()).unwrap();
+        let first = recorder.take_part().unwrap();
+        assert_eq!(
+            recorder.take_part(),
+            None,
+            "nothing new, nothing handed out"
+        );
+        let so_far = [first.bytes.clone(), end_chunk()].concat();
+        let read = read_recording(so_far.as_slice(), &Limits::default()).unwrap();
         assert_eq!(read.warnings, []);
         assert_eq!(read.recording.stream(StreamKind::Emg).unwrap().len(), 51);
         assert_eq!(recorder.record(&emg).unwrap(), 100);
         assert_eq!(recorder.summary().samples, 151);
         assert!((recorder.summary().secs - 3.0).abs() < 1e-9);
+        let second = recorder.take_part().unwrap();
+        assert_eq!(second.seq, 1);
+        let last = recorder.finish(3.0).unwrap();
+        let whole = [first.bytes, second.bytes, last.bytes].concat();
+        let read = read_recording(whole.as_slice(), &Limits::default()).unwrap();
+        assert_eq!(read.warnings, []);
+        assert_eq!(read.recording.stream(StreamKind::Emg).unwrap().len(), 151);
     }
 }

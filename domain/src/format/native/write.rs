@@ -104,9 +104,10 @@ impl<W: Write> RecordingWriter<W> {
         self.writer.flush()
     }
 
-    /// The writer, for reading what was written so far.
-    pub fn get_ref(&self) -> &W {
-        &self.writer
+    /// The writer, for taking what was written so far (a live recording hands its bytes out
+    /// in parts).
+    pub fn get_mut(&mut self) -> &mut W {
+        &mut self.writer
     }
 
     /// Writes what is buffered and the end chunk, and returns the writer.

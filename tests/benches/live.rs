@@ -93,8 +93,7 @@ fn main() -> Result<()> {
         draw_ms.len()
     );
     println!(
-        "  frame to estimate      median {median:.1} ms, 99 % {p99:.1} ms   (target 20 / 50 ms; drawn at the next animation frame, ≤ {:.1} ms later)",
-        1000.0 / live_fps
+        "  sample to drawn estimate median {median:.1} ms, 99 % {p99:.1} ms   (target 20 / 50 ms; from a frame's newest input sample to the animation frame that draws its estimate)"
     );
     println!("  frames estimated       {frames}");
     Ok(())

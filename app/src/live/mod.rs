@@ -31,8 +31,10 @@ pub use estimator::{Estimator, RunState};
 pub use exoskeleton::{BAUD_RATES, ExoLive};
 pub use recorder::RecorderLive;
 
-/// How often due frames are built and sent to the model: every frame at 50 Hz.
-const TICK: Duration = Duration::from_millis(20);
+/// How often the simulated devices deliver and due frames are built and sent to the model: a
+/// quarter of a 50 Hz frame, so a frame waits at most 5 ms past its time (and a batch that was
+/// in flight no longer than that) before it goes to the model.
+const TICK: Duration = Duration::from_millis(5);
 /// How often the old past is forgotten, s: each time costs a copy of what is kept.
 const FORGET_EVERY: f64 = 10.0;
 /// The simulated patient's seed: every visit simulates the same session.

@@ -6,14 +6,19 @@ use std::fmt;
 use crate::stream::StreamKind;
 use crate::sync::Frames;
 
-/// The paper's feature sets.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+/// The paper's feature sets (in messages by their paper's names).
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize, serde::Deserialize,
+)]
 pub enum FeatureSet {
     /// The exoskeleton's motor position and current.
+    #[serde(rename = "f_exo")]
     Exo,
     /// The armband's 8 EMG envelopes.
+    #[serde(rename = "f_emg")]
     Emg,
     /// Both: f = (f_exo, f_emg).
+    #[serde(rename = "f")]
     All,
 }
 

@@ -29,6 +29,7 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod calibration_protocol;
 pub mod chart;
 pub mod clock;
 pub mod exo;

@@ -46,7 +46,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut rows = Vec::new();
 
     let start = Instant::now();
-    let (lstm, report) = initial.clone().train(&config, &plan);
+    let (lstm, report) = initial.clone().train(&config, &plan, &mut |_| {});
     rows.push(Row {
         model: "LSTM 2×32",
         implementation: "handscope (Rust, f32)",

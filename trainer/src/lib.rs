@@ -35,4 +35,5 @@ pub use export::{OnnxError, to_onnx};
 pub use model::{FitConfig, FitDetail, FitReport, Model, ModelKind, Trained};
 pub use pipeline::{
     Framed, NamedRecording, PipelineError, TrainConfig, Training, train, train_framed,
+    train_framed_observed,
 };

@@ -42,6 +42,11 @@ impl ModelKind {
             ModelKind::Lstm => "lstm",
         }
     }
+
+    /// The kind called `name` (as [`ModelKind::name`] writes it).
+    pub fn from_name(name: &str) -> Option<ModelKind> {
+        ModelKind::ALL.into_iter().find(|kind| kind.name() == name)
+    }
 }
 
 /// Which model to fit and the settings of each; the defaults are the paper's.
@@ -139,6 +144,17 @@ impl Model {
         train: &[Sequence],
         seed: u64,
     ) -> Result<(Model, FitReport), TrainError> {
+        Model::fit_observed(config, train, seed, &mut |_| {})
+    }
+
+    /// [`Model::fit`], calling `on_epoch` after every epoch of an LSTM's fit (the other kinds
+    /// have no epochs to report).
+    pub fn fit_observed(
+        config: &FitConfig,
+        train: &[Sequence],
+        seed: u64,
+        on_epoch: &mut dyn FnMut(&LstmReport),
+    ) -> Result<(Model, FitReport), TrainError> {
         let n_features = common_width(train)?;
         let n_frames_total = train.iter().map(Sequence::n_frames).sum();
         let mut report = FitReport {
@@ -149,7 +165,7 @@ impl Model {
         };
         let trained = match config.kind {
             ModelKind::Lstm => {
-                let (lstm, detail) = Lstm::fit(&config.lstm, train, seed)?;
+                let (lstm, detail) = Lstm::fit_observed(&config.lstm, train, seed, on_epoch)?;
                 report.detail = FitDetail::Lstm(detail);
                 Trained::Lstm(lstm)
             }

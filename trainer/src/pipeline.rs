@@ -14,6 +14,7 @@ use handscope_domain::sync::{Frames, SyncConfig, synchronise};
 use handscope_model_runtime::ModelMetadata;
 
 use crate::export::{OnnxError, to_onnx};
+use crate::lstm::LstmReport;
 use crate::{FitConfig, FitReport, Model, Sequence, TrainError};
 
 /// A recording and the name it goes by in messages (typically its path).
@@ -189,6 +190,17 @@ pub fn train(
 /// Errors when there is no recording, one lacks a stream the feature set needs, a feature is
 /// constant, or the fit fails.
 pub fn train_framed(framed: &[&Framed], config: &TrainConfig) -> Result<Training, PipelineError> {
+    train_framed_observed(framed, config, &mut |_| {})
+}
+
+/// [`train_framed`], calling `on_epoch` after every epoch of an LSTM's fit.
+///
+/// Errors as [`train_framed`].
+pub fn train_framed_observed(
+    framed: &[&Framed],
+    config: &TrainConfig,
+    on_epoch: &mut dyn FnMut(&LstmReport),
+) -> Result<Training, PipelineError> {
     if framed.is_empty() {
         return Err(PipelineError::NoRecordings);
     }
@@ -204,7 +216,7 @@ pub fn train_framed(framed: &[&Framed], config: &TrainConfig) -> Result<Training
             Sequence::from_matrix(matrix, &normaliser, targets(&recording.frames))
         })
         .collect::<Result<Vec<_>, _>>()?;
-    let (model, report) = Model::fit(&config.fit, &sequences, config.seed)?;
+    let (model, report) = Model::fit_observed(&config.fit, &sequences, config.seed, on_epoch)?;
     let patients: BTreeSet<&str> = framed
         .iter()
         .map(|recording| recording.patient.as_str())

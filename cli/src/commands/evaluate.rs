@@ -9,6 +9,8 @@ use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 use anyhow::{Result, bail};
+use handscope_domain::features::FeatureSet;
+use handscope_trainer::ModelKind;
 use handscope_trainer::evaluate::{
     EvalConfig, EvalDataset, Evaluation, JobOutput, Plan, Protocol, assemble, plan,
 };
@@ -36,6 +38,21 @@ pub struct Args {
     /// Threads to fit on (default: every core).
     #[arg(long)]
     jobs: Option<usize>,
+    /// Only these models, comma-separated: dummy, linear, mlp, svr, lstm (default: all).
+    #[arg(long, value_delimiter = ',', value_parser = parse_kind)]
+    models: Vec<ModelKind>,
+    /// Only these feature sets, comma-separated: f, f_exo, f_emg (default: all).
+    #[arg(long, value_delimiter = ',', value_parser = parse_feature_set)]
+    features: Vec<FeatureSet>,
+}
+
+fn parse_kind(name: &str) -> Result<ModelKind, String> {
+    ModelKind::from_name(name)
+        .ok_or_else(|| format!("{name:?} is not one of dummy, linear, mlp, svr, lstm"))
+}
+
+fn parse_feature_set(name: &str) -> Result<FeatureSet, String> {
+    FeatureSet::from_name(name).ok_or_else(|| format!("{name:?} is not one of f, f_exo, f_emg"))
 }
 
 /// Runs the evaluation and writes the report.
@@ -45,7 +62,8 @@ pub fn run(args: &Args) -> Result<()> {
         EvalConfig::quick(args.seed)
     } else {
         EvalConfig::paper(args.seed)
-    };
+    }
+    .restricted(&args.models, &args.features);
     let recordings = load::recordings_under(&args.data)?;
     let provenance = Provenance::new(&args.data, &recordings, args.quick, args.seed);
     let dataset = EvalDataset::new(&recordings, &config.sync);

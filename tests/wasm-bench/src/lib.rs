@@ -26,7 +26,7 @@ pub fn bench_lstm_training() -> Result<String, JsError> {
     let (train, test) = simulated_user::simulated_user().map_err(error)?;
     let (config, plan, initial) = simulated_user::paper_lstm(&train).map_err(error)?;
     let started = performance_now();
-    let (lstm, report) = initial.train(&config, &plan);
+    let (lstm, report) = initial.train(&config, &plan, &mut |_| {});
     let secs = (performance_now() - started) / 1e3;
     let val_loss: Vec<String> = report.val_loss.iter().map(f64::to_string).collect();
     Ok(format!(

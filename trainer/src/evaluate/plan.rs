@@ -10,7 +10,8 @@ use handscope_domain::sync::SyncConfig;
 
 use super::dataset::EvalDataset;
 use super::results::Table;
-use crate::pipeline::{Framed, TrainConfig, train_framed};
+use crate::lstm::LstmReport;
+use crate::pipeline::{Framed, TrainConfig, train_framed_observed};
 use crate::{FitConfig, ModelKind};
 
 /// What to evaluate and how; [`EvalConfig::paper`] is the paper's protocol.
@@ -50,6 +51,27 @@ impl EvalConfig {
             interval_level: 0.8,
             seed,
         }
+    }
+
+    /// Only `kinds` and `feature_sets` (each as given; empty for all), also across users and
+    /// online where they leave out the paper's choice there (then the last kind and the first
+    /// feature set, so the LSTM on f when it is in them).
+    pub fn restricted(mut self, kinds: &[ModelKind], feature_sets: &[FeatureSet]) -> EvalConfig {
+        if !kinds.is_empty() {
+            self.kinds = kinds.to_vec();
+        }
+        if !feature_sets.is_empty() {
+            self.feature_sets = feature_sets.to_vec();
+        }
+        let last_kind = *self.kinds.last().unwrap_or(&ModelKind::Lstm);
+        let first_features = *self.feature_sets.first().unwrap_or(&FeatureSet::All);
+        if !self.kinds.contains(&self.across_users_kind) {
+            self.across_users_kind = last_kind;
+        }
+        if !self.kinds.contains(&self.online.0) || !self.feature_sets.contains(&self.online.1) {
+            self.online = (last_kind, first_features);
+        }
+        self
     }
 
     /// The same protocol with short fits, for a first look and for tests: the LSTM stops after 4
@@ -267,6 +289,16 @@ impl Job {
     /// Fits the job's model and predicts its recordings. Never panics on bad data: a fit or
     /// prediction that fails, or estimates that are not finite, come back as the reason.
     pub fn run(&self, dataset: &EvalDataset, config: &EvalConfig) -> JobOutput {
+        self.run_observed(dataset, config, &mut |_| {})
+    }
+
+    /// [`Job::run`], calling `on_epoch` after every epoch of an LSTM's fit.
+    pub fn run_observed(
+        &self,
+        dataset: &EvalDataset,
+        config: &EvalConfig,
+        on_epoch: &mut dyn FnMut(&LstmReport),
+    ) -> JobOutput {
         let train: Vec<&Framed> = self
             .train
             .iter()
@@ -281,7 +313,7 @@ impl Job {
             seed: self.seed(dataset, config.seed),
             patients: Vec::new(),
         };
-        let training = match train_framed(&train, &train_config) {
+        let training = match train_framed_observed(&train, &train_config, on_epoch) {
             Ok(training) => training,
             Err(error) => {
                 return JobOutput {

@@ -167,7 +167,20 @@ fn training_lowers_the_validation_loss_and_is_deterministic() {
         report.best_val_loss() < 0.5 * report.val_loss[0],
         "{report:?}"
     );
-    let (again, _) = Lstm::fit(&config, &sequences, 9).unwrap();
+    // Observed, the fit is the same, and the observer saw every epoch's losses as they came.
+    let mut seen: Vec<(usize, f64, f64)> = Vec::new();
+    let (again, _) = Lstm::fit_observed(&config, &sequences, 9, &mut |so_far| {
+        seen.push((
+            so_far.val_loss.len(),
+            *so_far.train_loss.last().unwrap(),
+            *so_far.val_loss.last().unwrap(),
+        ));
+    })
+    .unwrap();
     assert_eq!(model, again);
+    let expected: Vec<(usize, f64, f64)> = (0..report.val_loss.len())
+        .map(|epoch| (epoch + 1, report.train_loss[epoch], report.val_loss[epoch]))
+        .collect();
+    assert_eq!(seen, expected);
     assert_ne!(Lstm::fit(&config, &sequences, 10).unwrap().0, model);
 }

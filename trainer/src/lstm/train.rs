@@ -225,17 +225,34 @@ impl Lstm {
         sequences: &[Sequence],
         seed: u64,
     ) -> Result<(Lstm, LstmReport), TrainError> {
+        Lstm::fit_observed(config, sequences, seed, &mut |_| {})
+    }
+
+    /// [`Lstm::fit`], calling `on_epoch` with the report so far after every epoch (a progress
+    /// bar and live loss curves).
+    pub fn fit_observed(
+        config: &LstmConfig,
+        sequences: &[Sequence],
+        seed: u64,
+        on_epoch: &mut dyn FnMut(&LstmReport),
+    ) -> Result<(Lstm, LstmReport), TrainError> {
         let plan = TbpttPlan::new(config, sequences)?;
         let shape = Shape {
             n_in: common_width(sequences)?,
             hidden: config.hidden,
             n_layers: config.n_layers,
         };
-        Ok(Lstm::init(shape, seed).train(config, &plan))
+        Ok(Lstm::init(shape, seed).train(config, &plan, on_epoch))
     }
 
-    /// Trains from the current weights over `plan`.
-    pub fn train(mut self, config: &LstmConfig, plan: &TbpttPlan) -> (Lstm, LstmReport) {
+    /// Trains from the current weights over `plan`, calling `on_epoch` with the report so far
+    /// after every epoch.
+    pub fn train(
+        mut self,
+        config: &LstmConfig,
+        plan: &TbpttPlan,
+        on_epoch: &mut dyn FnMut(&LstmReport),
+    ) -> (Lstm, LstmReport) {
         let mut adam = Adam::new(config.adam, self.params.len());
         let mut grads = vec![0.0; self.params.len()];
         let (mut trace, mut dy) = (Trace::default(), Vec::new());
@@ -270,10 +287,15 @@ impl Lstm {
             report.train_loss.push(sum / f64::from(n_batches.max(1)));
             let val = batch_loss(&self, &plan.validation);
             report.val_loss.push(val);
-            if val < report.best_val_loss() || epoch == 0 {
+            let stop = if val < report.best_val_loss() || epoch == 0 {
                 report.best_epoch = epoch;
                 best.clone_from(&self.params);
-            } else if epoch - report.best_epoch >= config.patience {
+                false
+            } else {
+                epoch - report.best_epoch >= config.patience
+            };
+            on_epoch(&report);
+            if stop {
                 break;
             }
         }

@@ -1,0 +1,424 @@
+//! The Calibrate page's Web Worker: trains a patient's model and validates it by the paper's
+//! protocol, with the trainer `handscope train` and `handscope evaluate` use.
+//!
+//! Why a worker of its own (not the model worker's): training holds a core for seconds to
+//! minutes. Here the page and the model worker (live estimates, Review) go on meanwhile, and the
+//! page cancels by ending this worker. The model worker stays free of training code, and this
+//! module loads only when a calibration starts. `worker.js` beside this crate is its script; the
+//! messages are [`handscope_domain::calibration_protocol`]'s.
+//!
+//! What it runs is [`calibrate`]'s, plain Rust tested natively: the folds are
+//! `handscope evaluate`'s cross-validation jobs (same plan, same per-job seeds), the scores its
+//! tables, the final model `handscope train`'s fit on every calibration sequence.
+
+use handscope_domain::calibration_protocol::{
+    Calibration, CalibrationReply, CalibrationRequest, HeldOut, ValidationRow,
+};
+use handscope_domain::features::targets;
+use handscope_domain::format::named::read_named;
+use handscope_domain::recording::Modality;
+use handscope_trainer::evaluate::{
+    EvalConfig, EvalDataset, Evaluation, Patient, Plan, Protocol, Role, Table, assemble, plan,
+};
+use handscope_trainer::lstm::LstmReport;
+use handscope_trainer::{
+    Framed, ModelKind, NamedRecording, TrainConfig, Training, train_framed_observed,
+};
+use wasm_bindgen::prelude::*;
+
+/// The least share of a calibration sequence's frames that must have ground truth.
+const MIN_TRUTH_SHARE: f64 = 0.5;
+
+/// Answers one calibration request from the page: `names` and `files` are the patient's
+/// recordings, progress headers go out through `progress` as the work goes.
+///
+/// Returns `{reply: <CalibrationReply JSON>, model?: Uint8Array}`: the model beside a
+/// [`CalibrationReply::Done`]. A failure is a [`CalibrationReply::Failed`], never a thrown
+/// error; only a trap (a panic) throws, and `worker.js` reports it.
+#[wasm_bindgen(js_name = calibrate)]
+pub fn calibrate_in_worker(
+    request: &str,
+    names: Vec<String>,
+    files: Vec<js_sys::Uint8Array>,
+    progress: &js_sys::Function,
+) -> js_sys::Object {
+    let files: Vec<(String, Vec<u8>)> = names
+        .into_iter()
+        .zip(files.iter().map(js_sys::Uint8Array::to_vec))
+        .collect();
+    let mut report = |reply: CalibrationReply| {
+        progress.call1(&JsValue::NULL, &reply.to_json().into()).ok();
+    };
+    let outcome = CalibrationRequest::from_json(request)
+        .map_err(|error| format!("the page's request could not be read ({error}); reload the page"))
+        .and_then(|request| calibrate(&request, &files, &mut report));
+    let message = js_sys::Object::new();
+    let (reply, model) = match outcome {
+        Ok((calibration, model)) => (CalibrationReply::Done(Box::new(calibration)), Some(model)),
+        Err(message) => (CalibrationReply::Failed { message }, None),
+    };
+    js_sys::Reflect::set(&message, &"reply".into(), &reply.to_json().into()).ok();
+    if let Some(model) = model {
+        let bytes = js_sys::Uint8Array::from(model.as_slice());
+        js_sys::Reflect::set(&message, &"model".into(), &bytes.into()).ok();
+    }
+    message
+}
+
+/// Calibrates `request.patient`'s model from `files` (name and bytes of each recording),
+/// reporting the plan, every epoch and every fit through `report`. Returns the validation and
+/// the final model's ONNX file.
+///
+/// Errors, naming what is missing, before any training when the data cannot make a calibration
+/// (a file that does not read, no ground truth, a modality missing or too few sequences for the
+/// folds, ground truth missing for most of a sequence); and when a fit fails or diverges.
+pub fn calibrate(
+    request: &CalibrationRequest,
+    files: &[(String, Vec<u8>)],
+    report: &mut dyn FnMut(CalibrationReply),
+) -> Result<(Calibration, Vec<u8>), String> {
+    let kind = ModelKind::from_name(&request.model)
+        .filter(|kind| matches!(kind, ModelKind::Lstm | ModelKind::Mlp | ModelKind::Linear))
+        .ok_or_else(|| {
+            format!(
+                "{:?} cannot be calibrated here: choose lstm, mlp or linear",
+                request.model
+            )
+        })?;
+    let (recordings, warnings) = read_all(files)?;
+    let base = if request.quick {
+        EvalConfig::quick(request.seed)
+    } else {
+        EvalConfig::paper(request.seed)
+    };
+    let config = base.restricted(&[kind], &[request.features]);
+    let dataset = EvalDataset::new(&recordings, &config.sync);
+    drop(recordings);
+    let patient_idx = dataset
+        .patients
+        .iter()
+        .position(|patient| patient.id == request.patient)
+        .ok_or_else(|| no_patient(&dataset, &request.patient))?;
+    let patient = &dataset.patients[patient_idx];
+    check_calibration(&dataset, patient)?;
+    let plan = folds_plan(&dataset, &config, patient_idx)?;
+    let mut fits: Vec<String> = (1..=plan.jobs.len())
+        .map(|fold| format!("fold {fold} of {}", plan.jobs.len()))
+        .collect();
+    fits.push("final model".to_owned());
+    let names = |indices: &[usize]| -> Vec<String> {
+        indices
+            .iter()
+            .map(|&idx| dataset.recordings[idx].framed.name.clone())
+            .collect()
+    };
+    report(CalibrationReply::Planned {
+        fits,
+        max_epochs: if kind == ModelKind::Lstm {
+            config.fit.lstm.max_epochs
+        } else {
+            1
+        },
+        calibration: names(&patient.calibration),
+        later_day: names(&patient.later_day),
+        left_out: dataset
+            .left_out
+            .iter()
+            .map(|left| format!("{}: {}", left.name, left.reason))
+            .collect(),
+        warnings,
+    });
+
+    let mut outputs = Vec::new();
+    for (fit, job) in plan.jobs.iter().enumerate() {
+        let output = job.run_observed(&dataset, &config, &mut epochs_to(fit, report));
+        if let Err(reason) = &output.result {
+            return Err(format!("fold {} of {}: {reason}", fit + 1, plan.jobs.len()));
+        }
+        report(CalibrationReply::FitDone {
+            fit,
+            summary: output.fit_summary.clone(),
+        });
+        outputs.push(output);
+    }
+    let evaluation = assemble(&dataset, &config, &plan, &outputs);
+
+    let final_fit = plan.jobs.len();
+    let training = final_model(
+        &dataset,
+        &config,
+        patient,
+        &mut epochs_to(final_fit, report),
+    )?;
+    report(CalibrationReply::FitDone {
+        fit: final_fit,
+        summary: training.report.summary(),
+    });
+    let model = training
+        .to_onnx()
+        .map_err(|error| format!("the model could not be written as ONNX: {error}"))?;
+    let calibration = Calibration {
+        rows: validation_rows(&evaluation, kind, request)?,
+        held_out: held_out(&dataset, &plan, &outputs, &evaluation),
+        summary: training.summary(),
+        n_frames: training.n_frames,
+    };
+    Ok((calibration, model))
+}
+
+/// Reads every file by its name's format; returns the recordings and what could be read only
+/// in part (e.g. `name: …cut short…`).
+fn read_all(files: &[(String, Vec<u8>)]) -> Result<(Vec<NamedRecording>, Vec<String>), String> {
+    if files.is_empty() {
+        return Err("no recordings: choose the patient's calibration recordings".to_owned());
+    }
+    let mut warnings = Vec::new();
+    let recordings = files
+        .iter()
+        .map(|(name, bytes)| {
+            let imported =
+                read_named(name, bytes.as_slice()).map_err(|error| format!("{name}: {error}"))?;
+            warnings.extend(
+                imported
+                    .warnings
+                    .iter()
+                    .map(|warning| format!("{name}: {}", warning.message)),
+            );
+            Ok(NamedRecording {
+                name: name.clone(),
+                recording: imported.recording,
+            })
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    Ok((recordings, warnings))
+}
+
+/// Why `patient` is not among the dataset's patients.
+fn no_patient(dataset: &EvalDataset, patient: &str) -> String {
+    let mut message = format!("no recording of {patient:?} has ground truth to calibrate on");
+    for left in &dataset.left_out {
+        message.push_str(&format!("; {}: {}", left.name, left.reason));
+    }
+    message
+}
+
+/// The paper's calibration: every modality, each with ground truth for most of its frames.
+fn check_calibration(dataset: &EvalDataset, patient: &Patient) -> Result<(), String> {
+    let have: Vec<Modality> = patient
+        .calibration
+        .iter()
+        .filter_map(|&idx| dataset.modality(idx))
+        .collect();
+    let missing: Vec<&str> = Modality::ALL
+        .iter()
+        .filter(|modality| !have.contains(modality))
+        .map(|modality| modality.name())
+        .collect();
+    if !missing.is_empty() {
+        return Err(format!(
+            "the calibration of {} has no {} sequence: it needs sequences of helping, passive and opposing (the paper: 3 of each)",
+            patient.id,
+            missing.join(" or ")
+        ));
+    }
+    for &idx in &patient.calibration {
+        let framed = &dataset.recordings[idx].framed;
+        let truth = targets(&framed.frames);
+        let with_truth = truth.iter().filter(|pair| pair[0].is_finite()).count();
+        let share = with_truth as f64 / truth.len().max(1) as f64;
+        if share < MIN_TRUTH_SHARE {
+            return Err(format!(
+                "{} has hand-tracker ground truth for only {:.0} % of its frames (at least {:.0} % needed): import the tracker's file or leave it out",
+                framed.name,
+                share * 100.0,
+                MIN_TRUTH_SHARE * 100.0
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The evaluation's cross-validation jobs of one patient (one per fold).
+fn folds_plan(
+    dataset: &EvalDataset,
+    config: &EvalConfig,
+    patient_idx: usize,
+) -> Result<Plan, String> {
+    let mut whole = plan(dataset, config);
+    if let Some(skip) = whole
+        .skips
+        .iter()
+        .find(|skip| skip.table == Table::CrossValidation)
+    {
+        return Err(skip.reason.clone());
+    }
+    whole
+        .jobs
+        .retain(|job| job.protocol == Protocol::CrossValidation && job.patient_idx == patient_idx);
+    whole
+        .skips
+        .retain(|skip| skip.table == Table::CrossValidation || skip.table == Table::LaterDay);
+    Ok(whole)
+}
+
+/// Reports each finished epoch of fit `fit` (only finite losses: a fit whose loss is not a
+/// number ends with its estimates, which the job refuses as diverged).
+fn epochs_to<'a>(
+    fit: usize,
+    report: &'a mut dyn FnMut(CalibrationReply),
+) -> impl FnMut(&LstmReport) + 'a {
+    move |so_far: &LstmReport| {
+        let (Some(&train_loss), Some(&val_loss)) =
+            (so_far.train_loss.last(), so_far.val_loss.last())
+        else {
+            return;
+        };
+        if train_loss.is_finite() && val_loss.is_finite() {
+            report(CalibrationReply::Epoch {
+                fit,
+                epoch: so_far.val_loss.len(),
+                train_loss,
+                val_loss,
+            });
+        }
+    }
+}
+
+/// The model to use: trained on every calibration sequence, as `handscope train` does with the
+/// same settings and seed.
+fn final_model(
+    dataset: &EvalDataset,
+    config: &EvalConfig,
+    patient: &Patient,
+    on_epoch: &mut dyn FnMut(&LstmReport),
+) -> Result<Training, String> {
+    let framed: Vec<&Framed> = patient
+        .calibration
+        .iter()
+        .map(|&idx| &dataset.recordings[idx].framed)
+        .collect();
+    let mut fit = config.fit.clone();
+    fit.kind = config.kinds[0];
+    let train_config = TrainConfig {
+        fit,
+        features: config.feature_sets[0],
+        sync: config.sync.clone(),
+        seed: config.seed,
+        patients: vec![patient.id.clone()],
+    };
+    let training = train_framed_observed(&framed, &train_config, on_epoch)
+        .map_err(|error| format!("the final model could not be trained: {error}"))?;
+    for &recording in &framed {
+        let estimates = training.predict(recording).map_err(|error| {
+            format!("the final model cannot run on {}: {error}", recording.name)
+        })?;
+        if estimates.iter().flatten().any(|value| !value.is_finite()) {
+            return Err("the final model's fit diverged (its estimates are not numbers): try again with another seed".to_owned());
+        }
+    }
+    Ok(training)
+}
+
+/// The cross-validation and later-day scores of the model kind and feature set asked for.
+fn validation_rows(
+    evaluation: &Evaluation,
+    kind: ModelKind,
+    request: &CalibrationRequest,
+) -> Result<Vec<ValidationRow>, String> {
+    let rows: Vec<ValidationRow> = [Table::CrossValidation, Table::LaterDay]
+        .into_iter()
+        .filter_map(|table| {
+            let row = evaluation.row(table, kind, request.features)?;
+            let (_, scores) = row
+                .per_patient
+                .iter()
+                .find(|(id, _)| *id == request.patient)?;
+            let finite = scores
+                .iter()
+                .all(|s| s.r2.is_finite() && s.rmse.is_finite());
+            finite.then(|| ValidationRow {
+                table: table.name().to_owned(),
+                scores: *scores,
+            })
+        })
+        .collect();
+    if rows.is_empty() {
+        let why: Vec<&str> = evaluation
+            .skips
+            .iter()
+            .map(|skip| skip.reason.as_str())
+            .collect();
+        return Err(format!("the folds could not be scored: {}", why.join("; ")));
+    }
+    Ok(rows)
+}
+
+/// Each held-out calibration sequence with its fold model's estimate, and each later-day
+/// sequence with the fold models' mean (what the later-day scores score).
+fn held_out(
+    dataset: &EvalDataset,
+    plan: &Plan,
+    outputs: &[handscope_trainer::evaluate::JobOutput],
+    evaluation: &Evaluation,
+) -> Vec<HeldOut> {
+    let mut held = Vec::new();
+    for output in &outputs[..plan.jobs.len().min(outputs.len())] {
+        let Ok(estimates) = &output.result else {
+            continue;
+        };
+        for (idx, values) in estimates {
+            let recording = &dataset.recordings[*idx];
+            if !matches!(recording.role, Role::Calibration(_)) {
+                continue;
+            }
+            let frames = &recording.framed.frames;
+            let times: Vec<f64> = (0..frames.n_frames)
+                .map(|frame| frame as f64 / frames.rate_hz)
+                .collect();
+            held.push(traces(
+                &recording.framed.name,
+                Table::CrossValidation,
+                &times,
+                &targets(frames),
+                values,
+            ));
+        }
+    }
+    held.sort_by(|a, b| a.recording.cmp(&b.recording));
+    for trace in &evaluation.later_day_traces {
+        if let Some(estimate) = trace.estimates.first() {
+            held.push(traces(
+                &trace.recording,
+                Table::LaterDay,
+                &trace.times,
+                &trace.truth,
+                &estimate.values,
+            ));
+        }
+    }
+    held
+}
+
+/// A held-out recording's points, the non-finite ones left out.
+fn traces(
+    recording: &str,
+    table: Table,
+    times: &[f64],
+    truth: &[[f32; 2]],
+    estimates: &[[f32; 2]],
+) -> HeldOut {
+    let points = |values: &[[f32; 2]], target: usize| -> Vec<(f64, f64)> {
+        times
+            .iter()
+            .zip(values)
+            .filter(|(_, pair)| pair[target].is_finite())
+            .map(|(&time, pair)| (time, f64::from(pair[target])))
+            .collect()
+    };
+    HeldOut {
+        recording: recording.to_owned(),
+        table: table.name().to_owned(),
+        opening: [points(truth, 0), points(estimates, 0)],
+        compliance: [points(truth, 1), points(estimates, 1)],
+    }
+}

@@ -3,7 +3,8 @@
 #
 # These are the steps trunk would run; we call them directly because installing trunk takes 10 to
 # 17 minutes on 2 cores (docs/design.md, Toolchain), a third of CI's budget, for no output we need.
-# Two modules: the page (app/) and its model worker (app-worker/), so tract never weighs on the page.
+# Three modules: the page (app/), its model worker (app-worker/), so tract never weighs on the
+# page, and the calibration worker (calibrate-worker/), loaded only when a calibration starts.
 . "$(dirname "$0")/lib.sh"
 RETRY="make dist"
 release=${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/release
@@ -29,19 +30,25 @@ optimise() {
   cp "$module" "$opt_cache/$key.wasm"
 }
 
-step "cargo build app and worker (release, wasm32)" \
-  cargo build --locked --release --target wasm32-unknown-unknown -p handscope-app -p handscope-app-worker
+step "cargo build app and workers (release, wasm32)" \
+  cargo build --locked --release --target wasm32-unknown-unknown -p handscope-app -p handscope-app-worker \
+  -p handscope-calibrate-worker
 # The worker at -O1: rustc has optimised it at opt-level 3 already, and on its 16 MB binaryen's
 # -O1 takes 86 s where -O3 took 446 s, for a module 2 % larger that gzips 2 % smaller (README,
-# Figures). The page, 1.4 MB, gets -O3 in half a minute.
-for triple in handscope_app:handscope-app:-O3 handscope_worker:handscope_app_worker:-O1; do
+# Figures). The page, 1.4 MB, gets -O3 in half a minute. The calibration worker, as large, -O1.
+for triple in handscope_app:handscope-app:-O3 handscope_worker:handscope_app_worker:-O1 \
+  handscope_calibrate:handscope_calibrate_worker:-O1; do
   IFS=: read -r module crate level <<<"$triple"
   step "wasm-bindgen ($module)" wasm-bindgen --target web --no-typescript --out-dir dist \
     --out-name "$module" "$release/$crate.wasm"
   step "wasm-opt $level ($module)" optimise "$level" "dist/${module}_bg.wasm"
 done
-step "copy static files" cp -r index.html assets app-worker/worker.js dist/
-for module in handscope_app handscope_worker; do
+copy_static() {
+  cp -r index.html assets app-worker/worker.js dist/
+  cp calibrate-worker/worker.js dist/calibrate.js
+}
+step "copy static files" copy_static
+for module in handscope_app handscope_worker handscope_calibrate; do
   printf '\ndist/%s_bg.wasm: %s bytes, %s gzipped' "$module" \
     "$(stat -c %s "dist/${module}_bg.wasm")" "$(gzip -9c "dist/${module}_bg.wasm" | wc -c)"
 done

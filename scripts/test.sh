@@ -32,7 +32,7 @@ step "native tests" cargo test "${native[@]}"
 # release profile: the app's build below reuses every crate this step compiles (Cargo.toml,
 # profile.release), so tract is compiled once for wasm32.
 wasm=(--locked --release --target wasm32-unknown-unknown -p handscope-model-runtime
-  -p handscope-app -p handscope-app-worker -p handscope-wasm-bench)
+  -p handscope-app -p handscope-app-worker -p handscope-calibrate-worker -p handscope-wasm-bench)
 step "wasm32 build (release, shared with the app), linted by clippy" \
   cargo test "${wasm[@]}" --all-targets --no-run
 # What only wasm32 shows: tract's simd128 kernels against onnxruntime's numbers, the components in

@@ -13,52 +13,10 @@ use std::path::Path;
 
 use handscope_e2e::browser::Browser;
 
-use crate::util::{drawn_fraction, handscope, open_app, simulate_user, workspace};
-
-/// The CLI's full-precision scores of `recording` under the demo model, keyed
-/// `(scope, target, metric)` with scope `recording` or `segment-<idx>`.
-fn cli_scores(recording: &Path, dir: &Path) -> BTreeMap<(String, String, String), f64> {
-    let scores = dir.join("scores.csv");
-    let model = workspace().join("assets/demo/model.onnx");
-    handscope(&[
-        "predict",
-        "--model",
-        model.to_str().unwrap(),
-        recording.to_str().unwrap(),
-        "--out",
-        dir.join("estimates.csv").to_str().unwrap(),
-        "--scores",
-        scores.to_str().unwrap(),
-    ]);
-    let text = std::fs::read_to_string(&scores).unwrap();
-    let mut out = BTreeMap::new();
-    let mut n_segment_rows = 0;
-    for line in text.lines().skip(1) {
-        let cells: Vec<&str> = line.split(',').collect();
-        let scope = if cells[0] == "recording" {
-            "recording".to_owned()
-        } else {
-            // Two rows (y_o, y_c) per segment.
-            n_segment_rows += 1;
-            format!("segment-{}", (n_segment_rows - 1) / 2)
-        };
-        for (metric, cell) in [("r2", cells[6]), ("rmse", cells[7])] {
-            if let Ok(value) = cell.parse::<f64>() {
-                out.insert(
-                    (scope.clone(), cells[4].to_owned(), metric.to_owned()),
-                    value,
-                );
-            }
-        }
-    }
-    assert!(n_segment_rows > 0, "the recording has segments: {text}");
-    out
-}
-
-/// JavaScript: the scores the page shows, as `[[scope, target, metric, value], …]`.
-const PAGE_SCORES: &str = "[...document.querySelectorAll('#scores td.score')]\
-    .filter((td) => td.dataset.value !== '')\
-    .map((td) => [td.dataset.scope, td.dataset.target, td.dataset.metric, Number(td.dataset.value)])";
+use crate::util::{
+    check_shown, cli_scores, demo_model, drawn_fraction, handscope, open_app, simulate_user,
+    workspace,
+};
 
 #[test]
 fn review_loads_recordings_and_model_scores_like_the_cli_and_keeps_them_until_deleted() {
@@ -67,7 +25,7 @@ fn review_loads_recordings_and_model_scores_like_the_cli_and_keeps_them_until_de
     let second = dir.join("user1/online.hsrec");
     let expected: Vec<_> = [&first, &second]
         .iter()
-        .map(|path| cli_scores(path, &dir))
+        .map(|path| cli_scores(&demo_model(), path, &dir))
         .collect();
     // Bad files: text named as a recording, a truncated recording, one without the EMG the
     // model needs.
@@ -369,45 +327,6 @@ fn check_progress_csv(browser: &mut Browser, downloads: &Path, secs: &[f64]) {
     }
 }
 
-/// Selects the recording `name` and checks its chart is drawn and its scores are the CLI's.
-fn check_shown(
-    browser: &mut Browser,
-    name: &str,
-    expected: &BTreeMap<(String, String, String), f64>,
-) {
-    browser
-        .eval(&format!(
-            "document.querySelector('li.recording[data-file=\"{name}\"]').click()"
-        ))
-        .unwrap();
-    browser
-        .wait_for(&format!(
-            "document.querySelector('h3.shown')?.dataset.file === '{name}' && document.querySelector('#scores')"
-        ))
-        .unwrap();
-    browser
-        .wait_for(&format!("{} > 0.05", drawn_fraction("canvas.review-chart")))
-        .unwrap();
-    let shown = browser.eval(PAGE_SCORES).unwrap();
-    let mut page = BTreeMap::new();
-    for row in shown.as_array().unwrap() {
-        let text = |idx: usize| row[idx].as_str().unwrap().to_owned();
-        page.insert((text(0), text(1), text(2)), row[3].as_f64().unwrap());
-    }
-    assert_eq!(
-        page.keys().collect::<Vec<_>>(),
-        expected.keys().collect::<Vec<_>>(),
-        "{name}: the page scores what the CLI scores"
-    );
-    for (key, value) in expected {
-        let got = page[key];
-        assert!(
-            (got - value).abs() < 1e-6,
-            "{name} {key:?}: page {got}, CLI {value}"
-        );
-    }
-}
-
 /// A `secs`-long session as per-stream CSV files (`docs/csv.md`): the hand opens and closes every
 /// 4 s, the exoskeleton follows it, the EMG rises as it closes, helping then opposing.
 fn csv_session(secs: f64) -> Vec<(&'static str, String)> {
@@ -471,7 +390,7 @@ fn a_folder_of_csv_files_loads_by_picker_and_by_drop_and_scores_like_the_cli() {
     write_files(&picked.join("session-b"), &broken);
     // session-c: segments but no stream file at all.
     write_files(&picked.join("session-c"), &session[3..]);
-    let expected = cli_scores(&picked.join("session-a"), &dir);
+    let expected = cli_scores(&demo_model(), &picked.join("session-a"), &dir);
 
     let (server, mut browser) = open_app("review-folders");
     browser

@@ -21,6 +21,9 @@ mod live_estimates;
 /// The Live page's recordings: markers, segments, recovery after a reload, a full IndexedDB.
 mod recording;
 
+/// The Calibrate page: a patient's model trained in its worker, validated like the CLI, used.
+mod calibrate;
+
 /// The Review and Progress pages: loading, inference in the worker, scores, playback, the
 /// report, reloading and deletion.
 mod review;

@@ -142,6 +142,13 @@ const RULES: &[Rule] = &[
         None,
         &["handscope-trainer", "leptos*", "smartcore"],
     ),
+    // The calibration worker trains; it draws nothing and has no UI.
+    rule(
+        "handscope-calibrate-worker",
+        &[WASM],
+        None,
+        &["leptos*", "plotters-canvas"],
+    ),
     // The page never loads tract: models run in the worker.
     rule(
         "handscope-app",
@@ -348,11 +355,19 @@ fn the_app_reuses_the_wasm_tests_build() {
             "handscope-model-runtime",
             "handscope-app",
             "handscope-app-worker",
+            "handscope-calibrate-worker",
             "handscope-wasm-bench",
         ],
         true,
     );
-    let app = wasm_features(&["handscope-app", "handscope-app-worker"], false);
+    let app = wasm_features(
+        &[
+            "handscope-app",
+            "handscope-app-worker",
+            "handscope-calibrate-worker",
+        ],
+        false,
+    );
     let tested: BTreeSet<String> = tests.iter().map(|line| crate_of(line)).collect();
     let differ: Vec<&String> = app
         .iter()

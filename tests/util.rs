@@ -1,6 +1,7 @@
 //! Helpers shared by the end-to-end tests.
 #![expect(clippy::unwrap_used, reason = "the helpers fail the test by panicking")]
 
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -111,4 +112,96 @@ pub fn export_recording(browser: &mut Browser, selector: &str) -> Imported {
         .unwrap();
     let file = browser.next_download().unwrap();
     read_recording(std::fs::File::open(&file).unwrap(), &Limits::default()).unwrap()
+}
+
+/// The bundled demo model.
+pub fn demo_model() -> PathBuf {
+    workspace().join("assets/demo/model.onnx")
+}
+
+/// The CLI's full-precision scores of `recording` under `model`, keyed `(scope, target, metric)`
+/// with scope `recording` or `segment-<idx>`.
+pub fn cli_scores(
+    model: &Path,
+    recording: &Path,
+    dir: &Path,
+) -> BTreeMap<(String, String, String), f64> {
+    let scores = dir.join("scores.csv");
+    handscope(&[
+        "predict",
+        "--model",
+        model.to_str().unwrap(),
+        recording.to_str().unwrap(),
+        "--out",
+        dir.join("estimates.csv").to_str().unwrap(),
+        "--scores",
+        scores.to_str().unwrap(),
+    ]);
+    let text = std::fs::read_to_string(&scores).unwrap();
+    let mut out = BTreeMap::new();
+    let mut n_segment_rows = 0;
+    for line in text.lines().skip(1) {
+        let cells: Vec<&str> = line.split(',').collect();
+        let scope = if cells[0] == "recording" {
+            "recording".to_owned()
+        } else {
+            // Two rows (y_o, y_c) per segment.
+            n_segment_rows += 1;
+            format!("segment-{}", (n_segment_rows - 1) / 2)
+        };
+        for (metric, cell) in [("r2", cells[6]), ("rmse", cells[7])] {
+            if let Ok(value) = cell.parse::<f64>() {
+                out.insert(
+                    (scope.clone(), cells[4].to_owned(), metric.to_owned()),
+                    value,
+                );
+            }
+        }
+    }
+    assert!(n_segment_rows > 0, "the recording has segments: {text}");
+    out
+}
+
+/// JavaScript: the scores the page shows, as `[[scope, target, metric, value], …]`.
+const PAGE_SCORES: &str = "[...document.querySelectorAll('#scores td.score')]\
+    .filter((td) => td.dataset.value !== '')\
+    .map((td) => [td.dataset.scope, td.dataset.target, td.dataset.metric, Number(td.dataset.value)])";
+
+/// Selects the recording `name` and checks its chart is drawn and its scores are the CLI's.
+pub fn check_shown(
+    browser: &mut Browser,
+    name: &str,
+    expected: &BTreeMap<(String, String, String), f64>,
+) {
+    browser
+        .eval(&format!(
+            "document.querySelector('li.recording[data-file=\"{name}\"]').click()"
+        ))
+        .unwrap();
+    browser
+        .wait_for(&format!(
+            "document.querySelector('h3.shown')?.dataset.file === '{name}' && document.querySelector('#scores')"
+        ))
+        .unwrap();
+    browser
+        .wait_for(&format!("{} > 0.05", drawn_fraction("canvas.review-chart")))
+        .unwrap();
+    let shown = browser.eval(PAGE_SCORES).unwrap();
+    let mut page = BTreeMap::new();
+    for row in shown.as_array().unwrap() {
+        let text = |idx: usize| row[idx].as_str().unwrap().to_owned();
+        page.insert((text(0), text(1), text(2)), row[3].as_f64().unwrap());
+    }
+    assert_eq!(
+        page.keys().collect::<Vec<_>>(),
+        expected.keys().collect::<Vec<_>>(),
+        "{name}: the page scores what the CLI scores"
+    );
+    for (key, value) in expected {
+        let got = page[key];
+        assert!(
+            (got - value).abs() < 1e-6,
+            "{name} {key:?}: page {got}, CLI {value}"
+        );
+    }
 }

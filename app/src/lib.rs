@@ -4,6 +4,7 @@
 //! `handscope-domain`. The browser's own APIs are reached only through the adapters of this crate.
 
 mod adapters;
+mod calibrate;
 mod components;
 mod library;
 mod live;
@@ -21,6 +22,7 @@ pub fn App() -> impl IntoView {
     let app = state::AppState::new();
     provide_context(app);
     provide_context(live::LiveState::new(app));
+    provide_context(calibrate::CalibrateState::new());
     let (page, set_page) = signal(route::current_page());
     let listener = window_event_listener(leptos::ev::hashchange, move |_| {
         set_page.set(route::current_page());

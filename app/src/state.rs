@@ -162,6 +162,12 @@ impl AppState {
         self.store_recording(&entry);
     }
 
+    /// Loads `bytes` (a model file called `name`, e.g. one calibrated here) as the model in use,
+    /// and stores it.
+    pub fn use_model(self, name: String, bytes: Vec<u8>) {
+        self.load_model(name, bytes, Self::store_model);
+    }
+
     /// Loads the bundled demo model.
     pub fn use_demo_model(self) {
         spawn_local(async move {

@@ -156,7 +156,9 @@ fn bad_calibration_data_is_refused_before_training_saying_what_is_missing() {
         let outcome = calibrate(request, files, &mut |reply| {
             trained |= matches!(reply, CalibrationReply::Epoch { .. });
         });
-        outcome.err().unwrap_or_else(|| panic!("calibrated on bad data"))
+        outcome
+            .err()
+            .unwrap_or_else(|| panic!("calibrated on bad data"))
     };
 
     let no_opposing: Vec<_> = files
@@ -201,7 +203,9 @@ fn a_file_cut_short_is_named_and_the_rest_calibrates() {
     });
     assert!(outcome.is_ok(), "{:?}", outcome.err());
     assert!(
-        notes.iter().any(|note| note.starts_with("user1/day1-helping-4.hsrec")),
+        notes
+            .iter()
+            .any(|note| note.starts_with("user1/day1-helping-4.hsrec")),
         "{notes:?}"
     );
 }

@@ -6,6 +6,7 @@
 
 pub mod animation;
 pub mod bluetooth;
+pub mod calibration;
 pub mod clock;
 pub mod files;
 pub mod keys;

@@ -1,16 +1,320 @@
-//! The Calibrate page: training a patient's model from recordings with ground truth.
+//! The Calibrate page: a patient's model trained from their recordings with ground truth, in a
+//! worker of its own, validated by the paper's protocol, and used once the therapist accepts it.
 
+use handscope_domain::calibration_protocol::{Calibration, HeldOut, ValidationRow};
+use handscope_domain::chart::{self, HandStateView, LossesView, Trace, TraceRole};
+use handscope_domain::features::FeatureSet;
+use leptos::html::Canvas;
 use leptos::prelude::*;
+use plotters::prelude::IntoDrawingArea as _;
+use plotters_canvas::CanvasBackend;
+
+use crate::calibrate::{CalibrateState, CalibrationState};
+use crate::library;
+use crate::state::AppState;
+
+/// The models offered, by the trainer's names.
+const MODELS: [(&str, &str); 3] = [
+    ("lstm", "LSTM (the paper's)"),
+    ("mlp", "MLP"),
+    ("linear", "linear"),
+];
+
+/// The feature sets offered.
+const FEATURE_SETS: [(FeatureSet, &str); 3] = [
+    (FeatureSet::All, "exoskeleton and EMG (f)"),
+    (FeatureSet::Exo, "exoskeleton only (f_exo)"),
+    (FeatureSet::Emg, "EMG only (f_emg)"),
+];
 
 /// Calibrating a patient's model from recorded sessions.
 #[component]
 pub fn CalibratePage() -> impl IntoView {
+    let app = expect_context::<AppState>();
+    let calibrate = expect_context::<CalibrateState>();
+    let patients = Memo::new(move |_| {
+        app.entries.with(|entries| {
+            library::patients(entries)
+                .into_iter()
+                .filter(|patient| !patient.is_empty())
+                .collect::<Vec<_>>()
+        })
+    });
+    let settings = calibrate.settings;
+    let chosen = move || {
+        let picked = settings.patient.get();
+        patients.with(|all| {
+            picked
+                .filter(|patient| all.contains(patient))
+                .or_else(|| all.first().cloned())
+        })
+    };
+    let running = move || matches!(calibrate.state.get(), CalibrationState::Running { .. });
+    let recordings = move || {
+        let Some(patient) = chosen() else {
+            return Vec::new();
+        };
+        app.entries.with(|entries| {
+            entries
+                .iter()
+                .filter(|entry| entry.recording.metadata.patient == patient)
+                .map(|entry| {
+                    let metadata = &entry.recording.metadata;
+                    let modalities: Vec<&str> = entry
+                        .recording
+                        .segments
+                        .iter()
+                        .map(|s| s.modality.name())
+                        .collect();
+                    let mut modalities = modalities;
+                    modalities.dedup();
+                    format!(
+                        "{} ({}, {})",
+                        entry.name,
+                        metadata.date,
+                        modalities.join(" then ")
+                    )
+                })
+                .collect()
+        })
+    };
+    let start = move |_| {
+        if let Some(patient) = chosen() {
+            calibrate.start(app, &patient);
+        }
+    };
+
     view! {
         <section class="page">
             <h2>"Calibrate a patient's model"</h2>
             <p class="hint">
-                "Calibration trains a model from sessions recorded with a hand tracker."
+                "A model works for the patient it was trained on. Load the patient's calibration recordings \
+                 (3 sequences each of helping, passive and opposing, recorded with a hand tracker) on Review, \
+                 then train and validate here: the page stays usable, and the live estimates go on meanwhile."
             </p>
+            <Show when=move || !patients.with(Vec::is_empty) fallback=|| view! {
+                <p class="hint" id="calibrate-empty">"No recordings of a named patient are loaded yet."</p>
+            }>
+                <div class="calibrate-settings">
+                    <label>"patient "
+                        <select id="calibrate-patient" on:change=move |event| settings.patient.set(Some(event_target_value(&event)))>
+                            {move || patients.get().into_iter().map(|p| {
+                                let selected = chosen().as_deref() == Some(p.as_str());
+                                view! { <option value=p.clone() selected=selected>{p.clone()}</option> }
+                            }).collect_view()}
+                        </select>
+                    </label>
+                    " "
+                    <label>"model "
+                        <select id="calibrate-model" on:change=move |event| settings.model.set(event_target_value(&event))>
+                            {MODELS.into_iter().map(|(name, label)| view! {
+                                <option value=name selected=move || settings.model.with(|m| m == name)>{label}</option>
+                            }).collect_view()}
+                        </select>
+                    </label>
+                    " "
+                    <label>"features "
+                        <select id="calibrate-features" on:change=move |event| {
+                            if let Some(set) = FeatureSet::from_name(&event_target_value(&event)) {
+                                settings.features.set(set);
+                            }
+                        }>
+                            {FEATURE_SETS.into_iter().map(|(set, label)| view! {
+                                <option value=set.name() selected=move || settings.features.get() == set>{label}</option>
+                            }).collect_view()}
+                        </select>
+                    </label>
+                    " "
+                    <label>
+                        <input type="checkbox" id="calibrate-quick" prop:checked=settings.quick
+                            on:change=move |event| settings.quick.set(event_target_checked(&event)) />
+                        " quick (short fits, for a first look)"
+                    </label>
+                </div>
+                <ul class="calibrate-recordings" id="calibrate-recordings">
+                    {move || recordings().into_iter().map(|line| view! { <li>{line}</li> }).collect_view()}
+                </ul>
+                <button id="calibrate-start" on:click=start disabled=running>"train and validate"</button>
+                " "
+                <button id="calibrate-cancel" on:click=move |_| calibrate.cancel() disabled=move || !running()>"cancel"</button>
+            </Show>
+            <Status />
+            <LossChart />
+            {move || match calibrate.state.get() {
+                CalibrationState::Done(calibration) => view! { <Results calibration=calibration.as_ref().clone() /> }.into_any(),
+                _ => ().into_any(),
+            }}
         </section>
+    }
+}
+
+/// The calibration's state, progress bar and time left.
+#[component]
+fn Status() -> impl IntoView {
+    let calibrate = expect_context::<CalibrateState>();
+    let text = move || match calibrate.state.get() {
+        CalibrationState::Idle => String::new(),
+        CalibrationState::Running { fit, epochs } => {
+            let (fits, max_epochs) = calibrate
+                .plan
+                .with(|plan| (plan.fits.clone(), plan.max_epochs));
+            match fits.get(fit) {
+                Some(label) => format!(
+                    "training {label} of the patient's model: epoch {epochs} of at most {max_epochs}"
+                ),
+                None => "reading the recordings…".to_owned(),
+            }
+        }
+        CalibrationState::Done(_) => {
+            "done: check the validation below, then use the model or not".to_owned()
+        }
+        CalibrationState::Failed(message) => format!("the calibration did not run: {message}"),
+        CalibrationState::Cancelled => "cancelled: nothing was kept".to_owned(),
+    };
+    let left = move || {
+        let (_, left) = calibrate.progress();
+        left.map(|secs| format!(" · about {} s left", secs.ceil()))
+    };
+    view! {
+        <p class="calibrate-status" id="calibrate-status" data-state=move || calibrate.state.with(CalibrationState::word)>
+            {text}{left}
+        </p>
+        <progress id="calibrate-progress" max="1" prop:value=move || calibrate.progress().0></progress>
+        <ul class="calibrate-notes">
+            {move || calibrate.plan.with(|plan| plan.notes.clone()).into_iter().map(|note| view! { <li>{note}</li> }).collect_view()}
+        </ul>
+    }
+}
+
+/// Each fit's training and validation loss, redrawn as epochs end.
+#[component]
+fn LossChart() -> impl IntoView {
+    let calibrate = expect_context::<CalibrateState>();
+    let canvas = NodeRef::<Canvas>::new();
+    Effect::new(move |_| {
+        let max_epochs = calibrate.plan.with(|plan| plan.max_epochs);
+        calibrate.losses.with(|fits| {
+            let Some(element) = canvas.get() else { return };
+            let Some(backend) = CanvasBackend::with_canvas_object(element) else {
+                return;
+            };
+            let view = LossesView { fits, max_epochs };
+            if let Err(error) = chart::draw_losses(&backend.into_drawing_area(), &view) {
+                leptos::logging::error!("drawing the losses failed: {error:?}");
+            }
+        });
+    });
+    view! {
+        <canvas node_ref=canvas class="chart" id="calibrate-losses" width=960 height=280
+            aria-label="training and validation loss per epoch"
+            hidden=move || calibrate.losses.with(Vec::is_empty)></canvas>
+    }
+}
+
+/// The validation: scores by the paper's protocol, a held-out sequence against its ground
+/// truth, and the choice to use the model.
+#[component]
+fn Results(calibration: Calibration) -> impl IntoView {
+    let app = expect_context::<AppState>();
+    let calibrate = expect_context::<CalibrateState>();
+    let rows = calibration.rows.iter().map(score_row).collect_view();
+    let held_out = StoredValue::new(calibration.held_out.clone());
+    let names: Vec<String> = calibration
+        .held_out
+        .iter()
+        .map(|held| format!("{} ({})", held.recording, held.table))
+        .collect();
+    let (shown, set_shown) = signal(0usize);
+    let canvas = NodeRef::<Canvas>::new();
+    Effect::new(move |_| {
+        let idx = shown.get();
+        let Some(element) = canvas.get() else { return };
+        held_out.with_value(|all| {
+            let Some(held) = all.get(idx) else { return };
+            let Some(backend) = CanvasBackend::with_canvas_object(element) else {
+                return;
+            };
+            if let Err(error) =
+                chart::draw_hand_state(&backend.into_drawing_area(), &held_out_view(held))
+            {
+                leptos::logging::error!("drawing the held-out sequence failed: {error:?}");
+            }
+        });
+    });
+    view! {
+        <h3>"Validation on the patient's own data"</h3>
+        <p class="hint">
+            "Cross-validation: each fold's model estimates the sequences it was not trained on (one of each modality). "
+            "Later day: the fold models on a later session's sequences. R² is 1 for a perfect fit and 0 for no better than the mean."
+        </p>
+        <table class="scores" id="calibrate-scores">
+            <thead><tr><th>"validated on"</th><th>"opening R²"</th><th>"opening RMSE (rad)"</th><th>"compliance R²"</th><th>"compliance RMSE"</th></tr></thead>
+            <tbody>{rows}</tbody>
+        </table>
+        <p>{format!("The model to use: {}.", calibration.summary)}</p>
+        <label>"held-out sequence "
+            <select id="calibrate-held-out" on:change=move |event| {
+                if let Ok(idx) = event_target_value(&event).parse() {
+                    set_shown.set(idx);
+                }
+            }>
+                {names.into_iter().enumerate().map(|(idx, name)| view! { <option value=idx.to_string()>{name}</option> }).collect_view()}
+            </select>
+        </label>
+        <canvas node_ref=canvas class="chart" id="calibrate-held-out-chart" width=960 height=380
+            aria-label="a held-out sequence: ground truth and estimate"></canvas>
+        <p>
+            <button id="calibrate-accept" on:click=move |_| calibrate.accept(app) disabled=move || calibrate.accepted.with(Option::is_some)>
+                "use this model"
+            </button>
+            " "
+            <button id="calibrate-download" on:click=move |_| calibrate.download()>"download the model (.onnx)"</button>
+            " "
+            <span id="calibrate-accepted">{move || calibrate.accepted.get().map(|name| format!("in use on Live and Review as {name}"))}</span>
+        </p>
+    }
+}
+
+fn score_row(row: &ValidationRow) -> impl IntoView + use<> {
+    let [opening, compliance] = row.scores;
+    view! {
+        <tr data-table=row.table.clone()>
+            <td>{row.table.clone()}</td>
+            <td class="r2-opening">{format!("{:.3}", opening.r2)}</td>
+            <td>{format!("{:.3}", opening.rmse)}</td>
+            <td class="r2-compliance">{format!("{:.3}", compliance.r2)}</td>
+            <td>{format!("{:.3}", compliance.rmse)}</td>
+        </tr>
+    }
+}
+
+/// A held-out recording as the hand-state chart draws it: ground truth and estimate of both
+/// targets over the whole sequence.
+fn held_out_view(held: &HeldOut) -> HandStateView<'_> {
+    let end = held
+        .opening
+        .iter()
+        .chain(&held.compliance)
+        .filter_map(|points| points.last().map(|p| p.0))
+        .fold(1.0_f64, f64::max);
+    fn traces(pair: &[Vec<(f64, f64)>; 2]) -> Vec<Trace<'_>> {
+        vec![
+            Trace {
+                label: "ground truth",
+                role: TraceRole::Truth,
+                points: &pair[0],
+            },
+            Trace {
+                label: "estimate",
+                role: TraceRole::Estimate,
+                points: &pair[1],
+            },
+        ]
+    }
+    HandStateView {
+        opening: traces(&held.opening),
+        compliance: traces(&held.compliance),
+        window_secs: 0.0..end,
+        gaps: Vec::new(),
     }
 }

@@ -1,0 +1,195 @@
+//! The Calibrate page in a real browser (issue #15): a simulated patient's calibration and
+//! later-day recordings go in, a calibration missing a modality is refused saying so, a
+//! calibration with the paper's settings trains in its worker with its losses drawn, its scores are `handscope evaluate`'s
+//! within 0.02 R², and the accepted model, downloaded, gives in `handscope predict` the scores the
+//! Review page shows with it.
+#![expect(
+    clippy::unwrap_used,
+    reason = "the helpers fail the test by panicking, as the tests do"
+)]
+
+use std::path::{Path, PathBuf};
+
+use crate::util::{check_shown, cli_scores, drawn_fraction, handscope, open_app};
+
+/// One simulated patient: 3 calibration sequences of each modality and one of each on a later
+/// day, 20 s each.
+fn simulate_patient() -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("handscope-calibrate-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    handscope(&[
+        "simulate",
+        "--out",
+        dir.to_str().unwrap(),
+        "--users",
+        "1",
+        "--sequences",
+        "3",
+        "--secs",
+        "20",
+        "--second-day",
+        "1",
+        "--online-secs",
+        "0",
+    ]);
+    dir
+}
+
+/// `handscope evaluate` of the LSTM on f (the paper's settings): the patient's R² of `(table,
+/// target)`.
+fn cli_r2(dir: &Path) -> Vec<(String, String, f64)> {
+    let report = dir.join("report");
+    handscope(&[
+        "evaluate",
+        "--data",
+        dir.join("user1").to_str().unwrap(),
+        "--out",
+        report.to_str().unwrap(),
+        "--models",
+        "lstm",
+        "--features",
+        "f",
+    ]);
+    let csv = std::fs::read_to_string(report.join("per_patient.csv")).unwrap();
+    csv.lines()
+        .skip(1)
+        .map(|line| line.split(',').collect::<Vec<_>>())
+        .map(|cells| {
+            (
+                cells[0].to_owned(),
+                cells[4].to_owned(),
+                cells[5].parse().unwrap(),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn a_patients_model_is_calibrated_validated_like_the_cli_and_used() {
+    let dir = simulate_patient();
+    let expected = cli_r2(&dir);
+    let user = dir.join("user1");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&user)
+        .unwrap()
+        .map(|entry| entry.unwrap().path())
+        .filter(|path| path.extension().is_some_and(|ext| ext == "hsrec"))
+        .collect();
+    files.sort();
+    assert_eq!(files.len(), 12, "{files:?}");
+    let (without_opposing, opposing): (Vec<&PathBuf>, Vec<&PathBuf>) = files
+        .iter()
+        .partition(|path| !path.to_str().unwrap().contains("opposing"));
+
+    let (server, mut browser) = open_app("calibrate");
+    let downloads = dir.join("downloads");
+    std::fs::create_dir_all(&downloads).unwrap();
+    browser.save_downloads_to(&downloads).unwrap();
+    let load = |browser: &mut handscope_e2e::browser::Browser, paths: &[&PathBuf], total: usize| {
+        browser
+            .navigate(&format!("{}/#/review", server.origin))
+            .unwrap();
+        browser
+            .wait_for("document.querySelector('#file-input')")
+            .unwrap();
+        let paths: Vec<&Path> = paths.iter().map(|path| path.as_path()).collect();
+        browser.set_files("#file-input", &paths).unwrap();
+        browser
+            .wait_for(&format!(
+                "document.querySelectorAll('li.recording').length === {total}"
+            ))
+            .unwrap();
+        browser
+            .eval("document.querySelector('.app-nav a[data-page=calibrate]').click()")
+            .unwrap();
+        browser
+            .wait_for("document.querySelector('#calibrate-start')")
+            .unwrap();
+    };
+
+    // Without the opposing sequences: refused before any training, saying what is missing.
+    load(&mut browser, &without_opposing, 8);
+    browser
+        .eval("document.querySelector('#calibrate-start').click()")
+        .unwrap();
+    browser
+        .wait_for("document.querySelector('#calibrate-status').dataset.state === 'failed'")
+        .unwrap();
+    let message = browser
+        .eval("document.querySelector('#calibrate-status').textContent")
+        .unwrap();
+    assert!(
+        message.as_str().unwrap().contains("no opposing sequence"),
+        "{message}"
+    );
+
+    // With them: trained in the worker, each fit's losses drawn, then the validation.
+    load(&mut browser, &opposing, 12);
+    browser
+        .eval("document.querySelector('#calibrate-start').click()")
+        .unwrap();
+    browser
+        .wait_for("document.querySelector('#calibrate-status').dataset.state === 'done'")
+        .unwrap();
+    browser
+        .wait_for(&format!("{} > 0.02", drawn_fraction("#calibrate-losses")))
+        .unwrap();
+    browser
+        .wait_for(&format!(
+            "{} > 0.02",
+            drawn_fraction("#calibrate-held-out-chart")
+        ))
+        .unwrap();
+    let shown = browser
+        .eval(
+            "[...document.querySelectorAll('#calibrate-scores tbody tr')].map((tr) => \
+             [tr.dataset.table, Number(tr.querySelector('.r2-opening').textContent), \
+              Number(tr.querySelector('.r2-compliance').textContent)])",
+        )
+        .unwrap();
+    let shown = shown.as_array().unwrap();
+    assert_eq!(shown.len(), 2, "cross-validation and later day: {shown:?}");
+    for row in shown {
+        let table = row[0].as_str().unwrap();
+        for (target, page) in [
+            ("y_o", row[1].as_f64().unwrap()),
+            ("y_c", row[2].as_f64().unwrap()),
+        ] {
+            let cli = expected
+                .iter()
+                .find(|(t, y, _)| t == table && y == target)
+                .map(|(_, _, r2)| *r2)
+                .unwrap_or_else(|| panic!("the CLI has no {table} {target}: {expected:?}"));
+            println!("{table} {target}: R² on the page {page:.3}, in the CLI {cli:.3}");
+            assert!(
+                (page - cli).abs() <= 0.02,
+                "{table} {target}: the page's R² {page}, the CLI's {cli}"
+            );
+        }
+    }
+
+    // Accepted, the model is the one in use; downloaded, `handscope predict` with it gives the
+    // scores Review shows with it.
+    browser
+        .eval("document.querySelector('#calibrate-accept').click()")
+        .unwrap();
+    browser
+        .wait_for(
+            "document.querySelector('#calibrate-accepted').textContent.includes('calibrated')",
+        )
+        .unwrap();
+    browser
+        .eval("document.querySelector('#calibrate-download').click()")
+        .unwrap();
+    let model = browser.next_download().unwrap();
+    let later_day = user.join("day2-helping-1.hsrec");
+    let expected = cli_scores(&model, &later_day, &dir);
+    browser
+        .eval("document.querySelector('.app-nav a[data-page=review]').click()")
+        .unwrap();
+    browser
+        .wait_for("document.querySelectorAll('li.recording[data-status=done]').length === 12")
+        .unwrap();
+    check_shown(&mut browser, "day2-helping-1.hsrec", &expected);
+    let errors = browser.console_errors().unwrap();
+    assert!(errors.is_empty(), "console errors: {errors:?}");
+}

@@ -36,6 +36,6 @@ HANDSCOPE_WASM_TRAINER="$(realpath "$TARGET_DIR")/bench-node/handscope_wasm_benc
   cargo bench --locked -p handscope-trainer
 # The Review page's benchmark (tests/benches/review.rs) runs the built app in dist/.
 scripts/build-app.sh
-HANDSCOPE_BENCH_DIST="$(realpath "$page")" step "bench: in headless Chromium (inference, Review page, Live page)" cargo bench --locked -p handscope-e2e
+HANDSCOPE_BENCH_DIST="$(realpath "$page")" step "bench: in headless Chromium (inference, Review page, Live page, Calibrate page)" cargo bench --locked -p handscope-e2e
 # Last: the benchmarks ended everything they started (browsers, Node, Python).
 step "nothing left running: no process of this run, no browser profile" leftovers

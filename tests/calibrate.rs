@@ -190,6 +190,137 @@ fn a_patients_model_is_calibrated_validated_like_the_cli_and_used() {
         .wait_for("document.querySelectorAll('li.recording[data-status=done]').length === 12")
         .unwrap();
     check_shown(&mut browser, "day2-helping-1.hsrec", &expected);
+
+    // Kept among the patient's models with its validation, there after a reload and offered on
+    // Review; deleting the patient's data deletes it too.
+    let chosen = "document.querySelector('select.model-choice')?.selectedOptions[0]?.textContent.includes('calibrated')";
+    browser.wait_for(chosen).unwrap();
+    browser.reload().unwrap();
+    browser
+        .wait_for("document.querySelectorAll('li.recording').length === 12")
+        .unwrap();
+    browser
+        .eval("document.querySelector('.app-nav a[data-page=calibrate]').click()")
+        .unwrap();
+    browser
+        .wait_for(
+            "document.querySelectorAll('#calibrated-models li').length === 1 && \
+             document.querySelector('#calibrated-models li').textContent.includes('cross-validation R²')",
+        )
+        .unwrap();
+    browser
+        .eval("document.querySelector('.app-nav a[data-page=progress]').click()")
+        .unwrap();
+    // The patient is chosen once a session of theirs is estimated (after the reload, again).
+    browser
+        .wait_for("document.querySelectorAll('#progress-table tbody tr').length > 0")
+        .unwrap();
+    browser
+        .eval("document.querySelector('#delete-patient').click()")
+        .unwrap();
+    browser
+        .eval("document.querySelector('.app-nav a[data-page=calibrate]').click()")
+        .unwrap();
+    browser
+        .wait_for("document.querySelector('#calibrate-empty') && !document.querySelector('#calibrated-models')")
+        .unwrap();
+    browser.reload().unwrap();
+    browser
+        .wait_for("document.querySelector('#calibrate-empty')")
+        .unwrap();
+    browser
+        .eval("document.querySelector('.app-nav a[data-page=review]').click()")
+        .unwrap();
+    browser
+        .wait_for("document.querySelector('#file-input') && !document.querySelector('select.model-choice')")
+        .unwrap();
+    let errors = browser.console_errors().unwrap();
+    assert!(errors.is_empty(), "console errors: {errors:?}");
+}
+
+#[test]
+fn a_tracker_file_on_another_clock_is_aligned_to_within_a_frame_and_applied() {
+    use handscope_domain::format::native::{Limits, read_recording, write_recording};
+    use handscope_domain::stream::StreamKind;
+    use handscope_domain::tracker::{align, shifted};
+
+    let dir = crate::util::simulate_user("handscope-tracker", 20, 0);
+    let original = read_recording(
+        std::fs::File::open(dir.join("user1/day1-helping-1.hsrec")).unwrap(),
+        &Limits::default(),
+    )
+    .unwrap()
+    .recording;
+    let tracker = original.stream(StreamKind::Tracker).unwrap().clone();
+    // What the alignment finds on the recording's own clock (the hand's delay behind the motor),
+    // and so what it must find for the same tracker 1000.37 s ahead on another clock.
+    let own = align(&original, &tracker).unwrap().offset_secs;
+    let expected = own - 1000.37;
+    let mut csv = String::from("# a hand tracker's export\ntime_s,opening_rad\n");
+    let other_clock = shifted(&tracker, 1000.37);
+    for (time, value) in other_clock.times().iter().zip(other_clock.values()) {
+        csv.push_str(&format!("{time:.4},{value}\n"));
+    }
+    let tracker_csv = dir.join("quest.csv");
+    std::fs::write(&tracker_csv, csv).unwrap();
+    let bad_csv = dir.join("bad.csv");
+    std::fs::write(&bad_csv, "time_s,wrist_qw\n0,1\n").unwrap();
+    let mut stripped = original.clone();
+    stripped.streams.remove(&StreamKind::Tracker);
+    let recording = dir.join("no-tracker.hsrec");
+    std::fs::write(&recording, write_recording(&stripped, Vec::new()).unwrap()).unwrap();
+
+    let (server, mut browser) = open_app("tracker");
+    browser
+        .navigate(&format!("{}/#/review", server.origin))
+        .unwrap();
+    browser
+        .wait_for("document.querySelector('#file-input')")
+        .unwrap();
+    browser.set_files("#file-input", &[&recording]).unwrap();
+    browser
+        .wait_for("document.querySelectorAll('li.recording').length === 1")
+        .unwrap();
+    browser
+        .eval("document.querySelector('.app-nav a[data-page=calibrate]').click()")
+        .unwrap();
+    browser
+        .wait_for("document.querySelector('#calibrate-recordings')?.textContent.includes('no ground truth yet')")
+        .unwrap();
+    browser
+        .eval("document.querySelector('#tracker-import').open = true")
+        .unwrap();
+
+    // A file without the columns: said, nothing to apply.
+    browser.set_files("#tracker-file", &[&bad_csv]).unwrap();
+    browser
+        .wait_for("document.querySelector('#tracker-problem').textContent.includes('opening_rad')")
+        .unwrap();
+
+    browser.set_files("#tracker-file", &[&tracker_csv]).unwrap();
+    browser
+        .wait_for(
+            "document.querySelector('#tracker-alignment').textContent.includes('another clock')",
+        )
+        .unwrap();
+    let offset: f64 = browser
+        .eval("document.querySelector('#tracker-offset').value")
+        .unwrap()
+        .as_str()
+        .unwrap()
+        .parse()
+        .unwrap();
+    println!("tracker offset: found {offset:.3} s, expected {expected:.3} s");
+    assert!(
+        (offset - expected).abs() <= 0.02,
+        "found {offset} s, expected {expected} s (one frame: 0.02 s)"
+    );
+    browser
+        .eval("document.querySelector('#tracker-apply').click()")
+        .unwrap();
+    browser
+        .wait_for("!document.querySelector('#calibrate-recordings').textContent.includes('no ground truth yet')")
+        .unwrap();
     let errors = browser.console_errors().unwrap();
     assert!(errors.is_empty(), "console errors: {errors:?}");
 }

@@ -13,6 +13,7 @@ use leptos::prelude::*;
 
 use crate::adapters::calibration::CalibrationRun;
 use crate::adapters::files;
+use crate::library::CalibratedModel;
 use crate::state::{AppState, now_secs};
 
 /// Where a calibration stands.
@@ -62,6 +63,8 @@ pub struct Plan {
 /// A finished calibration's model: the patient's and its ONNX file.
 #[derive(Clone)]
 struct Calibrated {
+    /// The file name it goes by: the patient's, with the date and time.
+    name: String,
     patient: String,
     model: Rc<Vec<u8>>,
 }
@@ -208,7 +211,9 @@ impl CalibrateState {
                 self.run.set_value(None);
                 match model {
                     Some(model) => {
+                        let (date, time) = crate::adapters::clock::local_date_time();
                         self.result.set_value(Some(Calibrated {
+                            name: format!("{patient} calibrated {date} {time}.onnx"),
                             patient: patient.to_owned(),
                             model: Rc::new(model),
                         }));
@@ -243,26 +248,44 @@ impl CalibrateState {
         (done, left)
     }
 
-    /// The file name the accepted model goes by: the patient's, with the date.
-    fn model_name(patient: &str) -> String {
-        let (date, _) = crate::adapters::clock::local_date_time();
-        format!("{patient} calibrated {date}.onnx")
-    }
-
-    /// Uses the calibrated model: it becomes the model in use (Live and Review), stored.
+    /// Uses the calibrated model: it is kept among the patient's models and becomes the model
+    /// in use (Live and Review), both stored.
     pub fn accept(self, app: AppState) {
-        let Some(calibrated) = self.result.get_value() else {
+        let (Some(calibrated), CalibrationState::Done(calibration)) =
+            (self.result.get_value(), self.state.get_untracked())
+        else {
             return;
         };
-        let name = Self::model_name(&calibrated.patient);
-        app.use_model(name.clone(), calibrated.model.to_vec());
-        self.accepted.set(Some(name));
+        app.keep_calibrated(CalibratedModel {
+            name: calibrated.name.clone(),
+            patient: calibrated.patient.clone(),
+            note: validation_note(&calibration),
+            bytes: Rc::clone(&calibrated.model),
+        });
+        app.use_model(calibrated.name.clone(), calibrated.model.to_vec());
+        self.accepted.set(Some(calibrated.name));
     }
 
     /// Offers the calibrated model as an `.onnx` download.
     pub fn download(self) {
         if let Some(calibrated) = self.result.get_value() {
-            files::download_bytes(&Self::model_name(&calibrated.patient), &calibrated.model);
+            files::download_bytes(&calibrated.name, &calibrated.model);
         }
     }
+}
+
+/// A calibration's validation in one line, kept beside its model: R² of opening and compliance
+/// per way of validating.
+pub fn validation_note(calibration: &Calibration) -> String {
+    let rows: Vec<String> = calibration
+        .rows
+        .iter()
+        .map(|row| {
+            format!(
+                "{} R² {:.2} (opening) / {:.2} (compliance)",
+                row.table, row.scores[0].r2, row.scores[1].r2
+            )
+        })
+        .collect();
+    format!("{}; {} frames", rows.join(", "), calibration.n_frames)
 }

@@ -31,6 +31,19 @@ pub struct Entry {
     pub status: RwSignal<Status, LocalStorage>,
 }
 
+/// A patient's model calibrated in the tab and accepted.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CalibratedModel {
+    /// Its file name, e.g. `p-07 calibrated 2026-12-18 14-05.onnx`.
+    pub name: String,
+    /// The patient it was calibrated for.
+    pub patient: String,
+    /// Its validation in one line, as the Calibrate page showed it.
+    pub note: String,
+    /// The ONNX file.
+    pub bytes: Rc<Vec<u8>>,
+}
+
 /// A recording that was being made when the page closed: its stored parts, in order, which
 /// can be recovered into a finished recording.
 #[derive(Clone, Debug, PartialEq)]

@@ -12,12 +12,14 @@ use leptos::task::spawn_local;
 use handscope_domain::format::Imported;
 use handscope_domain::format::csv::{self, DirFile, Grouped};
 use handscope_domain::format::named::read_named;
+use handscope_domain::format::native::write_recording;
 use handscope_domain::live::{Part, recover};
+use handscope_domain::stream::Stream;
 
 use crate::adapters::files::{self, FileKind};
 use crate::adapters::storage::{self, Storage, StorageError, StoredFile};
 use crate::adapters::worker::{ModelWorker, Reply};
-use crate::library::{self, Entry, FileProblem, LoadedModel, Status, Unfinished};
+use crate::library::{self, CalibratedModel, Entry, FileProblem, LoadedModel, Status, Unfinished};
 
 /// The bundled demo model, trained by `scripts/make-demo.sh`.
 pub const DEMO_MODEL: &str = "assets/demo/model.onnx";
@@ -43,6 +45,8 @@ pub struct AppState {
     pub unfinished: RwSignal<Vec<Unfinished>, LocalStorage>,
     /// Whether what storage holds has been read back (or could not be).
     pub restored: RwSignal<bool>,
+    /// The patients' calibrated models, accepted on the Calibrate page, by name.
+    pub calibrated: RwSignal<Vec<CalibratedModel>, LocalStorage>,
     worker: StoredValue<Option<ModelWorker>, LocalStorage>,
     storage: StoredValue<Option<Storage>, LocalStorage>,
     /// The root's reactive owner, for what outlives the page that made it.
@@ -61,6 +65,7 @@ impl AppState {
             storage_note: RwSignal::new(None),
             unfinished: RwSignal::new_local(Vec::new()),
             restored: RwSignal::new(false),
+            calibrated: RwSignal::new_local(Vec::new()),
             worker: StoredValue::new_local(worker.as_ref().ok().cloned()),
             storage: StoredValue::new_local(None),
             root: StoredValue::new_local(Owner::current().unwrap_or_default()),
@@ -162,6 +167,61 @@ impl AppState {
         self.store_recording(&entry);
     }
 
+    /// The recording `name` with `tracker` as its ground truth, moved onto its clock by
+    /// `offset_secs`: loaded and stored in its place as `.hsrec` (under the same name when it
+    /// was one, else `<name>.hsrec`). Returns the name it goes by.
+    ///
+    /// Errors when there is no such recording or it cannot be written.
+    pub fn add_ground_truth(
+        self,
+        name: &str,
+        tracker: &Stream,
+        offset_secs: f64,
+    ) -> Result<String, String> {
+        let recording = self
+            .entries
+            .with_untracked(|entries| {
+                entries
+                    .iter()
+                    .find(|entry| entry.name == name)
+                    .map(|entry| Rc::clone(&entry.recording))
+            })
+            .ok_or_else(|| format!("{name} is no longer loaded"))?;
+        let aligned = handscope_domain::tracker::with_tracker(&recording, tracker, offset_secs);
+        let bytes = write_recording(&aligned, Vec::new()).map_err(|error| {
+            format!("{name} could not be written with its ground truth: {error}")
+        })?;
+        let new_name = if name.ends_with(".hsrec") {
+            name.to_owned()
+        } else {
+            format!("{name}.hsrec")
+        };
+        let entry = self
+            .add_recording(new_name.clone(), bytes)
+            .ok_or_else(|| format!("{new_name} could not be read back"))?;
+        self.store_recording(&entry);
+        Ok(new_name)
+    }
+
+    /// Keeps `model`, calibrated for its patient and accepted, among the patients' models
+    /// (replacing one of the same name) and stores it.
+    pub fn keep_calibrated(self, model: CalibratedModel) {
+        let file = StoredFile {
+            kind: "calibrated".to_owned(),
+            name: model.name.clone(),
+            patient: model.patient.clone(),
+            part: None,
+            note: model.note.clone(),
+            bytes: model.bytes.to_vec(),
+        };
+        self.calibrated.update(|models| {
+            models.retain(|kept| kept.name != model.name);
+            models.push(model);
+            models.sort_by(|a, b| a.name.cmp(&b.name));
+        });
+        self.persist(move |storage| async move { storage.put(&file).await });
+    }
+
     /// Loads `bytes` (a model file called `name`, e.g. one calibrated here) as the model in use,
     /// and stores it.
     pub fn use_model(self, name: String, bytes: Vec<u8>) {
@@ -203,6 +263,15 @@ impl AppState {
         {
             self.selected.set(None);
         }
+        self.calibrated.update(|models| {
+            models.retain(|model| {
+                let keep = model.patient != patient;
+                if !keep {
+                    keys.push(storage::key("calibrated", &model.name));
+                }
+                keep
+            });
+        });
         self.persist(move |storage| async move { storage.delete(&keys).await });
     }
 
@@ -236,6 +305,7 @@ impl AppState {
         };
         let file = StoredFile {
             kind: "part".to_owned(),
+            note: String::new(),
             name: name.to_owned(),
             patient: patient.to_owned(),
             part: Some(part.seq),
@@ -412,6 +482,7 @@ impl AppState {
     fn stored_recording(self, entry: &Entry) -> StoredFile {
         StoredFile {
             kind: "recording".to_owned(),
+            note: String::new(),
             name: entry.name.clone(),
             patient: entry.recording.metadata.patient.clone(),
             part: None,
@@ -422,6 +493,7 @@ impl AppState {
     fn store_model(self, name: &str, bytes: &[u8]) {
         let file = StoredFile {
             kind: "model".to_owned(),
+            note: String::new(),
             name: name.to_owned(),
             patient: String::new(),
             part: None,
@@ -527,6 +599,20 @@ impl AppState {
                 .into_iter()
                 .filter_map(|file| Some((file.name, file.part?, file.bytes))),
         ));
+        let (calibrated, stored): (Vec<_>, Vec<_>) = stored
+            .into_iter()
+            .partition(|file| file.kind == "calibrated");
+        self.calibrated.set(
+            calibrated
+                .into_iter()
+                .map(|file| CalibratedModel {
+                    name: file.name,
+                    patient: file.patient,
+                    note: file.note,
+                    bytes: Rc::new(file.bytes),
+                })
+                .collect(),
+        );
         // The model first, so the recordings run as soon as it is there.
         let (models, recordings): (Vec<_>, Vec<_>) =
             stored.into_iter().partition(|file| file.kind == "model");

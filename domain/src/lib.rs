@@ -43,4 +43,5 @@ pub mod recording;
 pub mod sim;
 pub mod stream;
 pub mod sync;
+pub mod tracker;
 pub mod worker_protocol;

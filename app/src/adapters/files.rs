@@ -81,6 +81,17 @@ pub fn files_of(list: Option<web_sys::FileList>) -> Vec<web_sys::File> {
         .collect()
 }
 
+/// The first file an `<input type=file>`'s change `event` picked, with its name and bytes.
+///
+/// Errors when it cannot be read; `None` when nothing was picked.
+pub async fn first_picked(event: web_sys::Event) -> Option<(String, Result<Vec<u8>, FileError>)> {
+    let input = event
+        .target()
+        .and_then(|target| target.dyn_into::<web_sys::HtmlInputElement>().ok())?;
+    let file = files_of(input.files()).into_iter().next()?;
+    Some((file.name(), bytes_of(&file).await))
+}
+
 /// The bytes of `file`.
 ///
 /// Errors with the browser's message when the file cannot be read (it went away, or access was

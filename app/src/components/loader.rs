@@ -4,6 +4,7 @@ use leptos::prelude::*;
 use wasm_bindgen::JsCast as _;
 
 use crate::adapters::files::files_of;
+use crate::components::calibrated_models::ModelChoice;
 use crate::state::AppState;
 
 /// The drop zone and picker for recordings and models; files stay in the browser.
@@ -60,6 +61,8 @@ pub fn FileLoader() -> impl IntoView {
                 <button id="demo-model" on:click=move |_| state.use_demo_model()>
                     "use the demo model"
                 </button>
+                " "
+                <ModelChoice />
             </p>
             <p class="hint">"Nothing is uploaded: the files stay in this browser."</p>
         </div>

@@ -1,6 +1,7 @@
 //! Components shared by several pages, and the Live page's device panels.
 
 pub mod armband;
+pub mod calibrated_models;
 pub mod exoskeleton;
 pub mod live_chart;
 pub mod loader;
@@ -9,3 +10,4 @@ pub mod recordings;
 pub mod review_chart;
 pub mod scores;
 mod stream_counts;
+pub mod tracker_import;

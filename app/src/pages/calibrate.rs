@@ -4,12 +4,15 @@
 use handscope_domain::calibration_protocol::{Calibration, HeldOut, ValidationRow};
 use handscope_domain::chart::{self, HandStateView, LossesView, Trace, TraceRole};
 use handscope_domain::features::FeatureSet;
+use handscope_domain::stream::StreamKind;
 use leptos::html::Canvas;
 use leptos::prelude::*;
 use plotters::prelude::IntoDrawingArea as _;
 use plotters_canvas::CanvasBackend;
 
 use crate::calibrate::{CalibrateState, CalibrationState};
+use crate::components::calibrated_models::PatientModels;
+use crate::components::tracker_import::TrackerImport;
 use crate::library;
 use crate::state::AppState;
 
@@ -68,12 +71,21 @@ pub fn CalibratePage() -> impl IntoView {
                         .collect();
                     let mut modalities = modalities;
                     modalities.dedup();
-                    format!(
-                        "{} ({}, {})",
-                        entry.name,
-                        metadata.date,
+                    let labels = if modalities.is_empty() {
+                        "no modality segments".to_owned()
+                    } else {
                         modalities.join(" then ")
-                    )
+                    };
+                    let has_truth = entry
+                        .recording
+                        .stream(StreamKind::Tracker)
+                        .is_some_and(|stream| !stream.is_empty());
+                    let truth = if has_truth {
+                        ""
+                    } else {
+                        "; no ground truth yet"
+                    };
+                    format!("{} ({}, {labels}{truth})", entry.name, metadata.date)
                 })
                 .collect()
         })
@@ -134,6 +146,8 @@ pub fn CalibratePage() -> impl IntoView {
                 <ul class="calibrate-recordings" id="calibrate-recordings">
                     {move || recordings().into_iter().map(|line| view! { <li>{line}</li> }).collect_view()}
                 </ul>
+                <TrackerImport patient=Signal::derive(chosen) />
+                <PatientModels patient=Signal::derive(chosen) />
                 <button id="calibrate-start" on:click=start disabled=running>"train and validate"</button>
                 " "
                 <button id="calibrate-cancel" on:click=move |_| calibrate.cancel() disabled=move || !running()>"cancel"</button>

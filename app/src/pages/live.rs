@@ -9,6 +9,7 @@ use handscope_domain::live::{LIVE_MEMORY_SECS, compliance_word};
 use leptos::prelude::*;
 
 use crate::components::armband::ArmbandPanel;
+use crate::components::calibrated_models::ModelChoice;
 use crate::components::exoskeleton::ExoPanel;
 use crate::components::live_chart::{LiveChart, WINDOWS};
 use crate::components::recorder::RecorderPanel;
@@ -54,6 +55,8 @@ pub fn LivePage() -> impl IntoView {
                         "play the demo: the demo model on a recorded session"
                     </button>
                 })}
+                " "
+                <ModelChoice />
             </p>
             <Readouts live=live />
             <label>

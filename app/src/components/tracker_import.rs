@@ -1,0 +1,160 @@
+//! Ground truth for a recording without it: a hand tracker's file (docs/tracker.md), read and
+//! aligned by `domain::tracker`, the offset shown for the therapist to accept or correct, then
+//! applied to the recording.
+
+use handscope_domain::stream::{Stream, StreamKind};
+use handscope_domain::tracker::{OpeningSource, align, read_tracker_csv};
+use leptos::prelude::*;
+use leptos::task::spawn_local;
+
+use crate::adapters::files;
+use crate::state::AppState;
+
+/// A tracker file read and aligned with one recording, waiting to be applied.
+#[derive(Clone)]
+struct Pending {
+    recording: String,
+    tracker: Stream,
+}
+
+/// Imports a tracker file for one of `patient`'s recordings.
+#[component]
+pub fn TrackerImport(#[prop(into)] patient: Signal<Option<String>>) -> impl IntoView {
+    let app = expect_context::<AppState>();
+    let recordings = move || {
+        let Some(patient) = patient.get() else {
+            return Vec::new();
+        };
+        app.entries.with(|entries| {
+            entries
+                .iter()
+                .filter(|entry| entry.recording.metadata.patient == patient)
+                .map(|entry| {
+                    let has_truth = entry
+                        .recording
+                        .stream(StreamKind::Tracker)
+                        .is_some_and(|stream| !stream.is_empty());
+                    (entry.name.clone(), has_truth)
+                })
+                .collect::<Vec<_>>()
+        })
+    };
+    let (target, set_target) = signal(None::<String>);
+    let chosen = move || {
+        let all = recordings();
+        target
+            .get()
+            .filter(|name| all.iter().any(|(n, _)| n == name))
+            .or_else(|| {
+                all.iter()
+                    .find(|(_, has_truth)| !has_truth)
+                    .or(all.first())
+                    .map(|(name, _)| name.clone())
+            })
+    };
+    let pending = StoredValue::new_local(None::<Pending>);
+    let (summary, set_summary) = signal(None::<String>);
+    let (offset, set_offset) = signal(String::new());
+    let (problem, set_problem) = signal(None::<String>);
+
+    let on_file =
+        move |event: leptos::ev::Event| {
+            let Some(recording) = chosen() else { return };
+            set_problem.set(None);
+            set_summary.set(None);
+            spawn_local(async move {
+                let Some((file, bytes)) = files::first_picked(event).await else {
+                    return;
+                };
+                let bytes = match bytes {
+                    Ok(bytes) => bytes,
+                    Err(error) => return set_problem.set(Some(format!("{file}: {error}"))),
+                };
+                let read = match read_tracker_csv(bytes.as_slice()) {
+                    Ok(read) => read,
+                    Err(error) => return set_problem.set(Some(format!("{file}: {error}"))),
+                };
+                let target = app.entries.with_untracked(|entries| {
+                    entries
+                        .iter()
+                        .find(|entry| entry.name == recording)
+                        .map(|entry| std::rc::Rc::clone(&entry.recording))
+                });
+                let Some(target) = target else { return };
+                match align(&target, &read.stream) {
+                    Ok(alignment) => {
+                        let source = match read.source {
+                            OpeningSource::Column => "its opening degree",
+                            OpeningSource::Joints => "the opening degree from its finger joints",
+                        };
+                        let clock = if alignment.same_clock {
+                            "on the recording's clock"
+                        } else {
+                            "on another clock, its start put at the recording's"
+                        };
+                        set_summary.set(Some(format!(
+                        "{file}: {} samples of {source}, {clock}; {} rows skipped. Offset {:+.3} s \
+                         from the cross-correlation with the motor position (correlation {:.2}{}).",
+                        read.stream.len(),
+                        read.skipped,
+                        alignment.offset_secs,
+                        alignment.correlation,
+                        if alignment.correlation < 0.5 { ": low, check the offset" } else { "" },
+                    )));
+                        set_offset.set(format!("{:.3}", alignment.offset_secs));
+                        pending.set_value(Some(Pending {
+                            recording,
+                            tracker: read.stream,
+                        }));
+                    }
+                    Err(error) => set_problem.set(Some(format!("{file}: {error}"))),
+                }
+            });
+        };
+    let apply = move |_| {
+        let Some(next) = pending.get_value() else {
+            return;
+        };
+        let Ok(offset_secs) = offset.get_untracked().trim().parse::<f64>() else {
+            return set_problem.set(Some("the offset must be a number of seconds".to_owned()));
+        };
+        match app.add_ground_truth(&next.recording, &next.tracker, offset_secs) {
+            Ok(name) => {
+                pending.set_value(None);
+                set_summary.set(Some(format!(
+                    "{name} has its ground truth, offset {offset_secs:+.3} s"
+                )));
+            }
+            Err(message) => set_problem.set(Some(message)),
+        }
+    };
+
+    view! {
+        <details class="tracker-import" id="tracker-import">
+            <summary>"Ground truth from a hand tracker's file"</summary>
+            <p class="hint">
+                "For a recording without a tracker stream: a CSV of time and opening degree, or of OpenXR's finger joint rotations (docs/tracker.md). "
+                "It is aligned with the recording by time and by its correlation with the motor position."
+            </p>
+            <label>"recording "
+                <select id="tracker-recording" on:change=move |event| set_target.set(Some(event_target_value(&event)))>
+                    {move || recordings().into_iter().map(|(name, has_truth)| {
+                        let selected = chosen().as_deref() == Some(name.as_str());
+                        let label = if has_truth { format!("{name} (has ground truth)") } else { name.clone() };
+                        view! { <option value=name.clone() selected=selected>{label}</option> }
+                    }).collect_view()}
+                </select>
+            </label>
+            " "
+            <input type="file" id="tracker-file" accept=".csv,text/csv" on:change=on_file />
+            <p id="tracker-alignment">{move || summary.get()}</p>
+            <label>"offset (s) "
+                <input type="number" step="0.001" id="tracker-offset" prop:value=offset
+                    on:input=move |event| set_offset.set(event_target_value(&event)) />
+            </label>
+            " "
+            <button id="tracker-apply" on:click=apply disabled=move || offset.with(String::is_empty)>"apply to the recording"</button>
+            <p class="problem" id="tracker-problem">{move || problem.get()}</p>
+        </details>
+    }
+}

@@ -324,3 +324,90 @@ fn a_tracker_file_on_another_clock_is_aligned_to_within_a_frame_and_applied() {
     let errors = browser.console_errors().unwrap();
     assert!(errors.is_empty(), "console errors: {errors:?}");
 }
+
+#[test]
+fn a_guided_calibration_of_simulated_devices_records_nine_sequences_that_calibrate() {
+    let (_server, mut browser) = open_app("guided");
+    browser
+        .wait_for("document.querySelector('#record-patient')")
+        .unwrap();
+    browser
+        .eval(
+            "(() => { const input = document.querySelector('#record-patient'); input.value = 'p-guided'; \
+             input.dispatchEvent(new Event('change', { bubbles: true })); \
+             document.querySelector('#simulate-armband').click(); \
+             document.querySelector('#simulate-exo').click(); \
+             document.querySelector('#protocol').open = true; \
+             const secs = document.querySelector('#protocol-secs'); secs.value = '4'; \
+             secs.dispatchEvent(new Event('input', { bubbles: true })); })()",
+        )
+        .unwrap();
+    browser
+        .eval("document.querySelector('#protocol-begin').click()")
+        .unwrap();
+    let mut asked = Vec::new();
+    for _ in 0..9 {
+        browser
+            .wait_for(
+                "document.querySelector('#protocol-status').dataset.step === 'ready' && \
+                 !document.querySelector('#protocol-start').disabled",
+            )
+            .unwrap();
+        let status = browser
+            .eval("document.querySelector('#protocol-status').textContent")
+            .unwrap();
+        asked.push(status.as_str().unwrap().to_owned());
+        browser
+            .eval("document.querySelector('#protocol-start').click()")
+            .unwrap();
+        browser
+            .wait_for("document.querySelector('#protocol-status').dataset.step !== 'ready'")
+            .unwrap();
+    }
+    browser
+        .wait_for("document.querySelector('#protocol-status').dataset.step === 'finished'")
+        .unwrap();
+    assert!(asked[0].contains("Sequence 1 of 9, helping"), "{asked:?}");
+    assert!(asked[2].contains("opposing") && asked[8].contains("Sequence 9 of 9, opposing"));
+
+    // On the Calibrate page: nine sequences of the patient, each with its modality and the
+    // simulated patient's tracker as ground truth; they calibrate.
+    browser
+        .eval("document.querySelector('.app-nav a[data-page=calibrate]').click()")
+        .unwrap();
+    browser
+        .wait_for("document.querySelectorAll('#calibrate-recordings li').length === 9")
+        .unwrap();
+    let listed = browser
+        .eval("document.querySelector('#calibrate-recordings').textContent")
+        .unwrap();
+    let listed = listed.as_str().unwrap();
+    assert!(
+        !listed.contains("no ground truth") && !listed.contains("no modality"),
+        "{listed}"
+    );
+    for modality in ["helping", "passive", "opposing"] {
+        assert_eq!(listed.matches(modality).count(), 3, "{listed}");
+    }
+    browser
+        .eval(
+            "document.querySelector('#calibrate-quick').click(), \
+             document.querySelector('#calibrate-start').click()",
+        )
+        .unwrap();
+    browser
+        .wait_for("['done', 'failed'].includes(document.querySelector('#calibrate-status').dataset.state)")
+        .unwrap();
+    let status = browser
+        .eval("document.querySelector('#calibrate-status').textContent")
+        .unwrap();
+    assert!(
+        browser
+            .eval("document.querySelector('#calibrate-scores tr[data-table=\"cross-validation\"]') !== null")
+            .unwrap()
+            == true,
+        "{status}"
+    );
+    let errors = browser.console_errors().unwrap();
+    assert!(errors.is_empty(), "console errors: {errors:?}");
+}

@@ -14,6 +14,7 @@
 use handscope_domain::calibration_protocol::{
     Calibration, CalibrationReply, CalibrationRequest, HeldOut, ValidationRow,
 };
+use handscope_domain::chart::decimate_min_max;
 use handscope_domain::features::targets;
 use handscope_domain::format::named::read_named;
 use handscope_domain::recording::Modality;
@@ -28,6 +29,8 @@ use wasm_bindgen::prelude::*;
 
 /// The least share of a calibration sequence's frames that must have ground truth.
 const MIN_TRUTH_SHARE: f64 = 0.5;
+/// Columns a held-out sequence's traces are reduced to for the page's chart.
+const HELD_OUT_COLUMNS: usize = 240;
 
 /// Answers one calibration request from the page: `names` and `files` are the patient's
 /// recordings, progress headers go out through `progress` as the work goes.
@@ -399,7 +402,9 @@ fn held_out(
     held
 }
 
-/// A held-out recording's points, the non-finite ones left out.
+/// A held-out recording's points for the chart, the non-finite ones left out, each trace
+/// reduced to its envelope in [`HELD_OUT_COLUMNS`] columns (at most four points each): the
+/// page's main thread reads a tenth of a megabyte, not a few, for the same drawn lines.
 fn traces(
     recording: &str,
     table: Table,
@@ -407,13 +412,14 @@ fn traces(
     truth: &[[f32; 2]],
     estimates: &[[f32; 2]],
 ) -> HeldOut {
+    let span = times.first().copied().unwrap_or(0.0)..times.last().copied().unwrap_or(0.0);
     let points = |values: &[[f32; 2]], target: usize| -> Vec<(f64, f64)> {
-        times
-            .iter()
-            .zip(values)
-            .filter(|(_, pair)| pair[target].is_finite())
-            .map(|(&time, pair)| (time, f64::from(pair[target])))
-            .collect()
+        decimate_min_max(
+            times,
+            values.iter().map(|pair| pair[target]),
+            &span,
+            HELD_OUT_COLUMNS,
+        )
     };
     HeldOut {
         recording: recording.to_owned(),

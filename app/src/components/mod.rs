@@ -5,6 +5,7 @@ pub mod calibrated_models;
 pub mod exoskeleton;
 pub mod live_chart;
 pub mod loader;
+pub mod protocol;
 pub mod recorder;
 pub mod recordings;
 pub mod review_chart;

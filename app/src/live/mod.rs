@@ -7,6 +7,7 @@
 mod armband;
 mod estimator;
 mod exoskeleton;
+mod protocol;
 mod reconnect;
 mod recorder;
 
@@ -29,6 +30,7 @@ use crate::state::{AppState, now_secs};
 pub use armband::ArmbandLive;
 pub use estimator::{Estimator, RunState};
 pub use exoskeleton::{BAUD_RATES, ExoLive};
+pub use protocol::ProtocolLive;
 pub use recorder::RecorderLive;
 
 /// How often the simulated devices deliver and due frames are built and sent to the model: a
@@ -184,6 +186,10 @@ pub struct LiveState {
     gaps: StoredValue<Rc<RefCell<GapLog>>, LocalStorage>,
     /// When the streams and estimates last forgot their old past, on the session clock.
     forgotten_at: StoredValue<f64>,
+    /// The simulated patient's hand tracker, while both devices are simulated.
+    truth: StoredValue<Rc<RefCell<Stream>>, LocalStorage>,
+    /// The guided calibration, when one is under way.
+    pub protocol: ProtocolLive,
 }
 
 impl LiveState {
@@ -201,6 +207,8 @@ impl LiveState {
             patient: StoredValue::new_local(None),
             gaps: StoredValue::new_local(gaps),
             forgotten_at: StoredValue::new(0.0),
+            truth: StoredValue::new_local(Rc::new(RefCell::new(Stream::new(StreamKind::Tracker)))),
+            protocol: ProtocolLive::new(),
         };
         Effect::new(move |_| {
             if app.model.with(Option::is_some)
@@ -319,15 +327,25 @@ impl LiveState {
             && self.exo.is_simulated()
             && let Some(patient) = self.patient.get_value()
         {
-            self.estimator
-                .push_truth(&patient.borrow_mut().truth_due(now));
+            let due = patient.borrow_mut().truth_due(now);
+            self.estimator.push_truth(&due);
+            // The simulated patient's hand tracker, recorded as a real one would be: a
+            // recording of simulated devices carries its ground truth (a calibration's).
+            let truth = self.truth.get_value();
+            let mut truth = truth.borrow_mut();
+            for (time, opening, _) in due {
+                truth.push(time, &[opening]).ok();
+            }
         }
+        self.protocol.tick(self, app, now);
         let (emg, exo) = (self.armband.ingest(), self.exo.ingest());
         let (emg, exo) = (emg.borrow(), exo.borrow());
+        let truth = self.truth.get_value();
+        let truth = truth.borrow();
         let gaps = self.gaps.get_value();
         self.recorder.tick(
             app,
-            &[emg.stream(), exo.stream()],
+            &[emg.stream(), exo.stream(), &truth],
             gaps.borrow().markers(),
             now,
         );
@@ -352,6 +370,7 @@ impl LiveState {
         let before = now - LIVE_MEMORY_SECS;
         self.armband.ingest().borrow_mut().forget_before(before);
         self.exo.ingest().borrow_mut().forget_before(before);
+        self.truth.get_value().borrow_mut().forget_before(before);
         self.estimator.forget_before(before);
     }
 
@@ -403,9 +422,21 @@ impl LiveState {
         self.recorder.mark(now_secs(), label);
     }
 
-    /// The modality the patient is asked for from now on (`None`: no label).
+    /// The modality the patient is asked for from now on (`None`: no label). A simulated
+    /// patient does as asked.
     pub fn set_modality(self, modality: Option<Modality>) {
-        self.recorder.set_modality(now_secs(), modality);
+        let now = now_secs();
+        self.recorder.set_modality(now, modality);
+        if (self.armband.is_simulated() || self.exo.is_simulated())
+            && let Some(patient) = self.patient.get_value()
+        {
+            patient.borrow_mut().follow(modality, now);
+        }
+    }
+
+    /// Whether a device is connected (or simulated) to record from.
+    pub fn any_connected(self) -> bool {
+        !self.devices().is_empty()
     }
 
     /// The devices connected, for a recording's metadata.

@@ -12,6 +12,7 @@ use crate::components::armband::ArmbandPanel;
 use crate::components::calibrated_models::ModelChoice;
 use crate::components::exoskeleton::ExoPanel;
 use crate::components::live_chart::{LiveChart, WINDOWS};
+use crate::components::protocol::ProtocolPanel;
 use crate::components::recorder::RecorderPanel;
 use crate::live::{LiveState, RunState};
 use crate::state::AppState;
@@ -40,6 +41,7 @@ pub fn LivePage() -> impl IntoView {
                 <ExoPanel />
             </div>
             <RecorderPanel />
+            <ProtocolPanel />
             <button id="export-live" on:click=move |_| live.export()>{format!("export the last {KEPT_MINUTES} minutes streamed (.hsrec)")}</button>
             " "
             <button id="export-estimates" on:click=move |_| live.export_estimates()>{format!("export the last {KEPT_MINUTES} minutes' estimates (.csv)")}</button>

@@ -2,7 +2,8 @@
 //! decoded into streams with everything that could not be stored counted ([`ingest`]), and the
 //! frames a model runs on, built as the samples arrive by the rule a replay uses ([`frames`]),
 //! the estimates that come back, for the live chart ([`estimates`]), and the recording being
-//! made, stored as it grows ([`recorder`]), with the gaps where a device was lost ([`gaps`]).
+//! made, stored as it grows ([`recorder`]), with the gaps where a device was lost ([`gaps`]), and
+//! the guided calibration protocol that times its sequences ([`protocol`]).
 //! The app's adapters hand over bytes and the arrival time; nothing here reads a clock.
 //!
 //! A live session runs for hours: the streams and estimates in memory keep only the last
@@ -17,6 +18,7 @@ pub mod estimates;
 pub mod frames;
 pub mod gaps;
 pub mod ingest;
+pub mod protocol;
 pub mod recorder;
 pub mod simulated;
 
@@ -24,5 +26,6 @@ pub use estimates::{LiveEstimates, compliance_word};
 pub use frames::{FrameBuilder, LIVE_INPUTS, LiveFrames};
 pub use gaps::GapLog;
 pub use ingest::{Counts, EmgIngest, ExoIngest};
+pub use protocol::{GuidedProtocol, ProtocolStep};
 pub use recorder::{LiveRecorder, Part, RecorderSummary, Recovered, recover};
 pub use simulated::SimulatedPatient;

@@ -2,8 +2,9 @@
 //! by the session simulator (`crate::sim`) or by replaying a recording, and the simulated armband
 //! and exoskeleton deliver its samples as the real devices' bytes (17-byte EMG packets, protocol
 //! lines), so they go through the same ingests as real ones. The simulated patient cycles
-//! helping, passive and opposing, 20 s each, one simulated minute after another; a replayed one
-//! plays its recording again and again.
+//! helping, passive and opposing, 20 s each, one simulated minute after another, or does the
+//! modality the therapist asks for ([`SimulatedPatient::follow`]); a replayed one plays its
+//! recording again and again.
 
 use crate::exo::sample_line;
 use crate::myo::encode_filtered_emg;
@@ -40,8 +41,13 @@ pub struct SimulatedPatient {
 /// Where the blocks come from.
 #[derive(Clone, Debug)]
 enum Source {
-    /// A freshly simulated minute each, with the next seed.
-    Simulator { config: Box<SimConfig>, seed: u64 },
+    /// A freshly simulated minute each, with the next seed: the modality asked for, or the
+    /// three in turn.
+    Simulator {
+        config: Box<SimConfig>,
+        seed: u64,
+        asked: Option<Modality>,
+    },
     /// The same recording each time.
     Replay,
 }
@@ -51,10 +57,11 @@ impl SimulatedPatient {
     /// reproducible.
     pub fn new(start: Timestamp, seed: u64) -> SimulatedPatient {
         let config = SimConfig::default();
-        let block = simulate_block(&config, seed);
+        let block = simulate_block(&config, seed, None);
         let source = Source::Simulator {
             config: Box::new(config),
             seed,
+            asked: None,
         };
         SimulatedPatient::playing(source, block, 0.0, BLOCK_SECS, start)
     }
@@ -168,6 +175,29 @@ impl SimulatedPatient {
         due
     }
 
+    /// From `now` on, the simulated patient does `modality` (helping, relaxing, resisting) as the
+    /// therapist asks, or with `None` the three in turn again: a fresh block starts at `now`. A
+    /// replayed recording plays on as recorded.
+    pub fn follow(&mut self, modality: Option<Modality>, now: Timestamp) {
+        let Source::Simulator {
+            config,
+            seed,
+            asked,
+        } = &mut self.source
+        else {
+            return;
+        };
+        *asked = modality;
+        *seed += 1;
+        self.block = simulate_block(config, *seed, modality);
+        // The new block's first samples come one sample period after `now`, after every one
+        // delivered so far.
+        self.offset = now + 1.0 / StreamKind::Emg.nominal_rate_hz();
+        self.emg_next = 0;
+        self.exo_next = 0;
+        self.tracker_next = 0;
+    }
+
     /// The modality the patient is playing at `time`.
     pub fn modality_at(&self, time: Timestamp) -> Option<Modality> {
         self.block.modality_at(time - self.offset)
@@ -187,9 +217,14 @@ impl SimulatedPatient {
         {
             return;
         }
-        if let Source::Simulator { config, seed } = &mut self.source {
+        if let Source::Simulator {
+            config,
+            seed,
+            asked,
+        } = &mut self.source
+        {
             *seed += 1;
-            self.block = simulate_block(config, *seed);
+            self.block = simulate_block(config, *seed, *asked);
         }
         self.offset += self.block_secs;
         self.emg_next = 0;
@@ -198,17 +233,24 @@ impl SimulatedPatient {
     }
 }
 
-/// One minute of the first simulated user: helping, passive, opposing.
-fn simulate_block(config: &SimConfig, seed: u64) -> Recording {
-    let plan = [Modality::Helping, Modality::Passive, Modality::Opposing]
-        .iter()
-        .enumerate()
-        .map(|(idx, &modality)| Segment {
-            start: idx as f64 * MODALITY_SECS,
-            end: (idx + 1) as f64 * MODALITY_SECS,
+/// One minute of the first simulated user: `asked` throughout, or helping, passive, opposing.
+fn simulate_block(config: &SimConfig, seed: u64, asked: Option<Modality>) -> Recording {
+    let plan = match asked {
+        Some(modality) => vec![Segment {
+            start: 0.0,
+            end: BLOCK_SECS,
             modality,
-        })
-        .collect::<Vec<_>>();
+        }],
+        None => [Modality::Helping, Modality::Passive, Modality::Opposing]
+            .iter()
+            .enumerate()
+            .map(|(idx, &modality)| Segment {
+                start: idx as f64 * MODALITY_SECS,
+                end: (idx + 1) as f64 * MODALITY_SECS,
+                modality,
+            })
+            .collect::<Vec<_>>(),
+    };
     simulate_sequence(
         &config.user(0),
         &config.session(0, 0),
@@ -224,6 +266,32 @@ mod tests {
     use crate::exo::LineFormat;
     use crate::live::{EmgIngest, ExoIngest};
     use crate::myo::EmgMode;
+
+    #[test]
+    fn the_simulated_patient_does_what_the_therapist_asks_and_its_streams_go_on() {
+        let mut patient = SimulatedPatient::new(0.0, 9);
+        let mut emg = EmgIngest::new(EmgMode::Filtered50Hz);
+        let mut truth = Vec::new();
+        for step in 1..=1_500 {
+            let now = f64::from(step) * 0.02;
+            if step == 500 {
+                patient.follow(Some(Modality::Opposing), now);
+            }
+            for (time, packet) in patient.emg_due(now) {
+                emg.push(time, &packet);
+            }
+            truth.extend(patient.truth_due(now));
+        }
+        // Asked at 10 s: opposing from then on (compliance −1), the three in turn before.
+        assert_eq!(patient.modality_at(25.0), Some(Modality::Opposing));
+        assert!(truth.iter().filter(|t| t.0 > 10.1).all(|t| t.2 == -1.0));
+        assert!(truth.iter().any(|t| t.0 < 10.0 && t.2 == 1.0));
+        // Nothing refused: the stream went on across the change.
+        assert_eq!((emg.counts().clock_back, emg.counts().malformed), (0, 0));
+        let times = emg.stream().times();
+        let longest = times.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
+        assert!(longest < 1.5, "a gap of {longest} s in the EMG");
+    }
 
     #[test]
     fn the_simulated_devices_deliver_bytes_the_ingests_read_at_the_devices_rates() {
@@ -276,7 +344,7 @@ mod tests {
 
     #[test]
     fn a_replayed_recording_is_played_again_and_again_sample_for_sample() {
-        let mut recording = simulate_block(&SimConfig::default(), 9);
+        let mut recording = simulate_block(&SimConfig::default(), 9, None);
         // Shift it to start at 5 s, as a recording on another clock does.
         for stream in recording.streams.values_mut() {
             let mut shifted = crate::stream::Stream::new(stream.kind());

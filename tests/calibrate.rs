@@ -311,6 +311,13 @@ fn a_tracker_file_on_another_clock_is_aligned_to_within_a_frame_and_applied() {
         .parse()
         .unwrap();
     println!("tracker offset: found {offset:.3} s, expected {expected:.3} s");
+    // The alignment drawn: motor and opening over the recording's first 30 s.
+    browser
+        .wait_for(&format!(
+            "{} > 0.02",
+            crate::util::drawn_fraction("#tracker-chart")
+        ))
+        .unwrap();
     assert!(
         (offset - expected).abs() <= 0.02,
         "found {offset} s, expected {expected} s (one frame: 0.02 s)"

@@ -8,14 +8,12 @@
     reason = "the helpers fail the test by panicking, as the tests do"
 )]
 
-use std::collections::BTreeMap;
 use std::path::Path;
 
 use handscope_e2e::browser::Browser;
 
 use crate::util::{
-    check_shown, cli_scores, demo_model, drawn_fraction, handscope, open_app, simulate_user,
-    workspace,
+    check_shown, cli_scores, demo_model, drawn_fraction, open_app, simulate_user, workspace,
 };
 
 #[test]

@@ -1,5 +1,8 @@
 //! The calibration the page runs, natively: its scores are `handscope evaluate`'s, its model
 //! `handscope train`'s, and bad calibration data is refused before training, saying why.
+// Native only: the wasm32 build of the browser crates compiles every target, and this one would
+// only link the trainer a second time there (the browser runs it in tests/calibrate.rs, e2e).
+#![cfg(not(target_arch = "wasm32"))]
 #![expect(clippy::unwrap_used, reason = "a test fails by panicking")]
 
 use handscope_calibrate_worker::calibrate;

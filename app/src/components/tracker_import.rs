@@ -2,19 +2,47 @@
 //! aligned by `domain::tracker`, the offset shown for the therapist to accept or correct, then
 //! applied to the recording.
 
+use handscope_domain::chart::{self, RecordingView};
+use handscope_domain::recording::Recording;
 use handscope_domain::stream::{Stream, StreamKind};
-use handscope_domain::tracker::{OpeningSource, align, read_tracker_csv};
+use handscope_domain::tracker::{OpeningSource, align, read_tracker_csv, shifted};
+use leptos::html::Canvas;
 use leptos::prelude::*;
 use leptos::task::spawn_local;
+use plotters::prelude::IntoDrawingArea as _;
+use plotters_canvas::CanvasBackend;
 
 use crate::adapters::files;
 use crate::state::AppState;
+
+/// Seconds of the alignment's preview: the motor and the opening, from the recording's start.
+const PREVIEW_SECS: f64 = 30.0;
 
 /// A tracker file read and aligned with one recording, waiting to be applied.
 #[derive(Clone)]
 struct Pending {
     recording: String,
+    /// The recording's exoskeleton stream, for the preview.
+    exo: Stream,
     tracker: Stream,
+}
+
+impl Pending {
+    /// The motor's position and current and the tracker's opening moved by `offset_secs`, over
+    /// the first [`PREVIEW_SECS`] of the exoskeleton stream: the alignment, to check by eye.
+    fn preview(&self, offset_secs: f64) -> Option<(Recording, std::ops::Range<f64>)> {
+        let (start, _) = self.exo.time_span()?;
+        let window = start..start + PREVIEW_SECS;
+        let mut recording = Recording::default();
+        recording
+            .streams
+            .insert(StreamKind::Exo, self.exo.window(&window));
+        recording.streams.insert(
+            StreamKind::Tracker,
+            shifted(&self.tracker, offset_secs).window(&window),
+        );
+        Some((recording, window))
+    }
 }
 
 /// Imports a tracker file for one of `patient`'s recordings.
@@ -56,6 +84,30 @@ pub fn TrackerImport(#[prop(into)] patient: Signal<Option<String>>) -> impl Into
     let (summary, set_summary) = signal(None::<String>);
     let (offset, set_offset) = signal(String::new());
     let (problem, set_problem) = signal(None::<String>);
+    // Bumped when a file is read, so the preview redraws for it.
+    let (previewed, set_previewed) = signal(0u32);
+    let canvas = NodeRef::<Canvas>::new();
+    Effect::new(move |_| {
+        previewed.track();
+        let Ok(offset_secs) = offset.get().trim().parse::<f64>() else {
+            return;
+        };
+        let Some(element) = canvas.get() else { return };
+        let Some((recording, window)) = pending.with_value(|p| p.as_ref()?.preview(offset_secs))
+        else {
+            return;
+        };
+        let Some(backend) = CanvasBackend::with_canvas_object(element) else {
+            return;
+        };
+        let view = RecordingView {
+            recording: &recording,
+            window_secs: window,
+        };
+        if let Err(error) = chart::draw_recording(&backend.into_drawing_area(), &view) {
+            leptos::logging::error!("drawing the alignment failed: {error:?}");
+        }
+    });
 
     let on_file =
         move |event: leptos::ev::Event| {
@@ -102,10 +154,16 @@ pub fn TrackerImport(#[prop(into)] patient: Signal<Option<String>>) -> impl Into
                         if alignment.correlation < 0.5 { ": low, check the offset" } else { "" },
                     )));
                         set_offset.set(format!("{:.3}", alignment.offset_secs));
+                        let exo = target
+                            .stream(StreamKind::Exo)
+                            .cloned()
+                            .unwrap_or_else(|| Stream::new(StreamKind::Exo));
                         pending.set_value(Some(Pending {
                             recording,
+                            exo,
                             tracker: read.stream,
                         }));
+                        set_previewed.update(|n| *n += 1);
                     }
                     Err(error) => set_problem.set(Some(format!("{file}: {error}"))),
                 }
@@ -148,6 +206,9 @@ pub fn TrackerImport(#[prop(into)] patient: Signal<Option<String>>) -> impl Into
             " "
             <input type="file" id="tracker-file" accept=".csv,text/csv" on:change=on_file />
             <p id="tracker-alignment">{move || summary.get()}</p>
+            <canvas node_ref=canvas class="chart" id="tracker-chart" width=960 height=300
+                aria-label="the motor and the tracker's opening, aligned"
+                hidden=move || previewed.get() == 0></canvas>
             <label>"offset (s) "
                 <input type="number" step="0.001" id="tracker-offset" prop:value=offset
                     on:input=move |event| set_offset.set(event_target_value(&event)) />

@@ -30,7 +30,7 @@ use wasm_bindgen::prelude::*;
 /// The least share of a calibration sequence's frames that must have ground truth.
 const MIN_TRUTH_SHARE: f64 = 0.5;
 /// Columns a held-out sequence's traces are reduced to for the page's chart.
-const HELD_OUT_COLUMNS: usize = 240;
+const HELD_OUT_COLUMNS: usize = 160;
 
 /// Answers one calibration request from the page: `names` and `files` are the patient's
 /// recordings, progress headers go out through `progress` as the work goes.

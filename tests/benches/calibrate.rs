@@ -107,7 +107,7 @@ fn main() -> Result<()> {
     browser.wait_for("document.querySelector('#calibrate-start')")?;
     browser.eval(
         "(() => { window.__tasks = []; \
-           new PerformanceObserver((list) => window.__tasks.push(...list.getEntries().map((e) => e.duration))) \
+           new PerformanceObserver((list) => window.__tasks.push(...list.getEntries().map((e) => [e.startTime - window.__started, e.duration]))) \
              .observe({ type: 'longtask' }); \
            const status = document.querySelector('#calibrate-status'); \
            new MutationObserver(() => { \
@@ -133,10 +133,13 @@ fn main() -> Result<()> {
         .as_f64()
         .context("no time")?;
     let longest = browser
-        .eval("Math.max(0, ...window.__tasks)")?
+        .eval("Math.max(0, ...window.__tasks.map((t) => t[1]))")?
         .as_f64()
         .unwrap_or(0.0);
     let n_tasks = browser.eval("window.__tasks.length")?;
+    let when = browser.eval(
+        "window.__tasks.map(([at, ms]) => `${(at / 1000).toFixed(1)} s: ${ms.toFixed(0)} ms`).join(', ')",
+    )?;
     let scores = browser.eval(
         "[...document.querySelectorAll('#calibrate-scores tbody tr')].map((tr) => tr.textContent).join('; ')",
     )?;
@@ -148,7 +151,7 @@ fn main() -> Result<()> {
         "  Calibrate page (headless Chromium, its worker)   {page_secs:6.1} s   (target ≤ 60 s)"
     );
     println!(
-        "  longest main-thread task meanwhile               {longest:6.0} ms  ({n_tasks} tasks over 50 ms; target ≤ 50 ms)"
+        "  longest main-thread task meanwhile               {longest:6.0} ms  ({n_tasks} tasks over 50 ms, at {when}; target ≤ 50 ms)"
     );
     println!(
         "  CLI, evaluate + train, 1 thread / every core     {:6.1} s / {:.1} s",

@@ -1,6 +1,8 @@
 //! The Calibrate page: a patient's model trained from their recordings with ground truth, in a
 //! worker of its own, validated by the paper's protocol, and used once the therapist accepts it.
 
+use std::sync::Arc;
+
 use handscope_domain::calibration_protocol::{Calibration, HeldOut, ValidationRow};
 use handscope_domain::chart::{self, HandStateView, LossesView, Trace, TraceRole};
 use handscope_domain::features::FeatureSet;
@@ -155,7 +157,7 @@ pub fn CalibratePage() -> impl IntoView {
             <Status />
             <LossChart />
             {move || match calibrate.state.get() {
-                CalibrationState::Done(calibration) => view! { <Results calibration=calibration.as_ref().clone() /> }.into_any(),
+                CalibrationState::Done(calibration) => view! { <Results calibration=calibration /> }.into_any(),
                 _ => ().into_any(),
             }}
         </section>
@@ -228,11 +230,11 @@ fn LossChart() -> impl IntoView {
 /// The validation: scores by the paper's protocol, a held-out sequence against its ground
 /// truth, and the choice to use the model.
 #[component]
-fn Results(calibration: Calibration) -> impl IntoView {
+fn Results(calibration: Arc<Calibration>) -> impl IntoView {
     let app = expect_context::<AppState>();
     let calibrate = expect_context::<CalibrateState>();
     let rows = calibration.rows.iter().map(score_row).collect_view();
-    let held_out = StoredValue::new(calibration.held_out.clone());
+    let held_out = StoredValue::new(Arc::clone(&calibration));
     let names: Vec<String> = calibration
         .held_out
         .iter()
@@ -240,20 +242,29 @@ fn Results(calibration: Calibration) -> impl IntoView {
         .collect();
     let (shown, set_shown) = signal(0usize);
     let canvas = NodeRef::<Canvas>::new();
+    // Drawn in a task of its own, after the table: the page's main thread never holds on to
+    // the validation's arrival and its drawing in one long task.
     Effect::new(move |_| {
         let idx = shown.get();
         let Some(element) = canvas.get() else { return };
-        held_out.with_value(|all| {
-            let Some(held) = all.get(idx) else { return };
-            let Some(backend) = CanvasBackend::with_canvas_object(element) else {
-                return;
-            };
-            if let Err(error) =
-                chart::draw_hand_state(&backend.into_drawing_area(), &held_out_view(held))
-            {
-                leptos::logging::error!("drawing the held-out sequence failed: {error:?}");
-            }
-        });
+        set_timeout(
+            move || {
+                held_out.with_value(|calibration| {
+                    let Some(held) = calibration.held_out.get(idx) else {
+                        return;
+                    };
+                    let Some(backend) = CanvasBackend::with_canvas_object(element) else {
+                        return;
+                    };
+                    if let Err(error) =
+                        chart::draw_hand_state(&backend.into_drawing_area(), &held_out_view(held))
+                    {
+                        leptos::logging::error!("drawing the held-out sequence failed: {error:?}");
+                    }
+                });
+            },
+            std::time::Duration::ZERO,
+        );
     });
     view! {
         <h3>"Validation on the patient's own data"</h3>

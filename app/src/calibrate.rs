@@ -275,7 +275,7 @@ impl CalibrateState {
 }
 
 /// A calibration's validation in one line, kept beside its model: R² of opening and compliance
-/// per way of validating.
+/// per way of validating, and what the model was trained on.
 pub fn validation_note(calibration: &Calibration) -> String {
     let rows: Vec<String> = calibration
         .rows
@@ -287,5 +287,5 @@ pub fn validation_note(calibration: &Calibration) -> String {
             )
         })
         .collect();
-    format!("{}; {} frames", rows.join(", "), calibration.n_frames)
+    format!("{}; {}", rows.join(", "), calibration.summary)
 }

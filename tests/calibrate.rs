@@ -10,29 +10,26 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::util::{check_shown, cli_scores, drawn_fraction, handscope, open_app};
+use handscope_e2e::browser::Browser;
+
+use crate::util::{check_shown, cli_scores, drawn_fraction, handscope, open_app, simulate};
 
 /// One simulated patient: 3 calibration sequences of each modality and one of each on a later
 /// day, 20 s each.
 fn simulate_patient() -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("handscope-calibrate-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    handscope(&[
-        "simulate",
-        "--out",
-        dir.to_str().unwrap(),
-        "--users",
-        "1",
-        "--sequences",
-        "3",
-        "--secs",
-        "20",
-        "--second-day",
-        "1",
-        "--online-secs",
-        "0",
-    ]);
-    dir
+    simulate(
+        "handscope-calibrate",
+        &[
+            "--sequences",
+            "3",
+            "--secs",
+            "20",
+            "--second-day",
+            "1",
+            "--online-secs",
+            "0",
+        ],
+    )
 }
 
 /// `handscope evaluate` of the LSTM on f (the paper's settings): the patient's R² of `(table,
@@ -84,7 +81,7 @@ fn a_patients_model_is_calibrated_validated_like_the_cli_and_used() {
     let downloads = dir.join("downloads");
     std::fs::create_dir_all(&downloads).unwrap();
     browser.save_downloads_to(&downloads).unwrap();
-    let load = |browser: &mut handscope_e2e::browser::Browser, paths: &[&PathBuf], total: usize| {
+    let load = |browser: &mut Browser, paths: &[&PathBuf], total: usize| {
         browser
             .navigate(&format!("{}/#/review", server.origin))
             .unwrap();
@@ -98,9 +95,7 @@ fn a_patients_model_is_calibrated_validated_like_the_cli_and_used() {
                 "document.querySelectorAll('li.recording').length === {total}"
             ))
             .unwrap();
-        browser
-            .eval("document.querySelector('.app-nav a[data-page=calibrate]').click()")
-            .unwrap();
+        open_page(browser, "calibrate");
         browser
             .wait_for("document.querySelector('#calibrate-start')")
             .unwrap();
@@ -183,9 +178,7 @@ fn a_patients_model_is_calibrated_validated_like_the_cli_and_used() {
     let model = browser.next_download().unwrap();
     let later_day = user.join("day2-helping-1.hsrec");
     let expected = cli_scores(&model, &later_day, &dir);
-    browser
-        .eval("document.querySelector('.app-nav a[data-page=review]').click()")
-        .unwrap();
+    open_page(&mut browser, "review");
     browser
         .wait_for("document.querySelectorAll('li.recording[data-status=done]').length === 12")
         .unwrap();
@@ -199,18 +192,14 @@ fn a_patients_model_is_calibrated_validated_like_the_cli_and_used() {
     browser
         .wait_for("document.querySelectorAll('li.recording').length === 12")
         .unwrap();
-    browser
-        .eval("document.querySelector('.app-nav a[data-page=calibrate]').click()")
-        .unwrap();
+    open_page(&mut browser, "calibrate");
     browser
         .wait_for(
             "document.querySelectorAll('#calibrated-models li').length === 1 && \
              document.querySelector('#calibrated-models li').textContent.includes('cross-validation R²')",
         )
         .unwrap();
-    browser
-        .eval("document.querySelector('.app-nav a[data-page=progress]').click()")
-        .unwrap();
+    open_page(&mut browser, "progress");
     // The patient is chosen once a session of theirs is estimated (after the reload, again).
     browser
         .wait_for("document.querySelectorAll('#progress-table tbody tr').length > 0")
@@ -218,9 +207,7 @@ fn a_patients_model_is_calibrated_validated_like_the_cli_and_used() {
     browser
         .eval("document.querySelector('#delete-patient').click()")
         .unwrap();
-    browser
-        .eval("document.querySelector('.app-nav a[data-page=calibrate]').click()")
-        .unwrap();
+    open_page(&mut browser, "calibrate");
     browser
         .wait_for("document.querySelector('#calibrate-empty') && !document.querySelector('#calibrated-models')")
         .unwrap();
@@ -228,9 +215,7 @@ fn a_patients_model_is_calibrated_validated_like_the_cli_and_used() {
     browser
         .wait_for("document.querySelector('#calibrate-empty')")
         .unwrap();
-    browser
-        .eval("document.querySelector('.app-nav a[data-page=review]').click()")
-        .unwrap();
+    open_page(&mut browser, "review");
     browser
         .wait_for("document.querySelector('#file-input') && !document.querySelector('select.model-choice')")
         .unwrap();
@@ -281,9 +266,7 @@ fn a_tracker_file_on_another_clock_is_aligned_to_within_a_frame_and_applied() {
     browser
         .wait_for("document.querySelectorAll('li.recording').length === 1")
         .unwrap();
-    browser
-        .eval("document.querySelector('.app-nav a[data-page=calibrate]').click()")
-        .unwrap();
+    open_page(&mut browser, "calibrate");
     browser
         .wait_for("document.querySelector('#calibrate-recordings')?.textContent.includes('no ground truth yet')")
         .unwrap();
@@ -379,9 +362,7 @@ fn a_guided_calibration_of_simulated_devices_records_nine_sequences_that_calibra
 
     // On the Calibrate page: nine sequences of the patient, each with its modality and the
     // simulated patient's tracker as ground truth; they calibrate.
-    browser
-        .eval("document.querySelector('.app-nav a[data-page=calibrate]').click()")
-        .unwrap();
+    open_page(&mut browser, "calibrate");
     browser
         .wait_for("document.querySelectorAll('#calibrate-recordings li').length === 9")
         .unwrap();
@@ -417,4 +398,13 @@ fn a_guided_calibration_of_simulated_devices_records_nine_sequences_that_calibra
     );
     let errors = browser.console_errors().unwrap();
     assert!(errors.is_empty(), "console errors: {errors:?}");
+}
+
+/// Opens the app's page `slug` through its navigation link, as a user would.
+fn open_page(browser: &mut Browser, slug: &str) {
+    browser
+        .eval(&format!(
+            "document.querySelector('.app-nav a[data-page={slug}]').click()"
+        ))
+        .unwrap();
 }

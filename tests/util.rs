@@ -78,24 +78,30 @@ pub fn handscope(args: &[&str]) -> String {
 /// Simulates one user (one sequence of each modality lasting `secs`, and an online run of
 /// `online_secs`, 0 for none) into a fresh temporary directory named after `name`.
 pub fn simulate_user(name: &str, secs: u32, online_secs: u32) -> PathBuf {
+    let (secs, online_secs) = (secs.to_string(), online_secs.to_string());
+    simulate(
+        name,
+        &[
+            "--sequences",
+            "1",
+            "--secs",
+            &secs,
+            "--second-day",
+            "0",
+            "--online-secs",
+            &online_secs,
+        ],
+    )
+}
+
+/// Runs `handscope simulate --users 1` with `args` into a fresh temporary directory named after
+/// `name`, and returns it.
+pub fn simulate(name: &str, args: &[&str]) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("{name}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let (secs, online_secs) = (secs.to_string(), online_secs.to_string());
-    handscope(&[
-        "simulate",
-        "--out",
-        dir.to_str().unwrap(),
-        "--users",
-        "1",
-        "--sequences",
-        "1",
-        "--secs",
-        &secs,
-        "--second-day",
-        "0",
-        "--online-secs",
-        &online_secs,
-    ]);
+    let mut all = vec!["simulate", "--out", dir.to_str().unwrap(), "--users", "1"];
+    all.extend_from_slice(args);
+    handscope(&all);
     dir
 }
 

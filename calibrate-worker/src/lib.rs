@@ -19,7 +19,8 @@ use handscope_domain::features::targets;
 use handscope_domain::format::named::read_named;
 use handscope_domain::recording::Modality;
 use handscope_trainer::evaluate::{
-    EvalConfig, EvalDataset, Evaluation, Patient, Plan, Protocol, Role, Table, assemble, plan,
+    EvalConfig, EvalDataset, Evaluation, JobOutput, Patient, Plan, Protocol, Role, Table, assemble,
+    plan,
 };
 use handscope_trainer::lstm::LstmReport;
 use handscope_trainer::{
@@ -162,7 +163,7 @@ pub fn calibrate(
         .map_err(|error| format!("the model could not be written as ONNX: {error}"))?;
     let calibration = Calibration {
         rows: validation_rows(&evaluation, kind, request)?,
-        held_out: held_out(&dataset, &plan, &outputs, &evaluation),
+        held_out: held_out(&dataset, &outputs, &evaluation),
         summary: training.summary(),
         n_frames: training.n_frames,
     };
@@ -358,14 +359,9 @@ fn validation_rows(
 
 /// Each held-out calibration sequence with its fold model's estimate, and each later-day
 /// sequence with the fold models' mean (what the later-day scores score).
-fn held_out(
-    dataset: &EvalDataset,
-    plan: &Plan,
-    outputs: &[handscope_trainer::evaluate::JobOutput],
-    evaluation: &Evaluation,
-) -> Vec<HeldOut> {
+fn held_out(dataset: &EvalDataset, outputs: &[JobOutput], evaluation: &Evaluation) -> Vec<HeldOut> {
     let mut held = Vec::new();
-    for output in &outputs[..plan.jobs.len().min(outputs.len())] {
+    for output in outputs {
         let Ok(estimates) = &output.result else {
             continue;
         };

@@ -151,6 +151,12 @@ impl Recording {
             .map(|segment| segment.modality)
     }
 
+    /// Whether it holds hand-tracker samples (the opening degree's ground truth).
+    pub fn has_tracker(&self) -> bool {
+        self.stream(StreamKind::Tracker)
+            .is_some_and(|stream| !stream.is_empty())
+    }
+
     /// The earliest and latest timestamp of any stream, segment or marker.
     pub fn time_span(&self) -> Option<(Timestamp, Timestamp)> {
         let spans = self.streams.values().filter_map(Stream::time_span);

@@ -58,10 +58,7 @@ pub fn TrackerImport(#[prop(into)] patient: Signal<Option<String>>) -> impl Into
                 .iter()
                 .filter(|entry| entry.recording.metadata.patient == patient)
                 .map(|entry| {
-                    let has_truth = entry
-                        .recording
-                        .stream(StreamKind::Tracker)
-                        .is_some_and(|stream| !stream.is_empty());
+                    let has_truth = entry.recording.has_tracker();
                     (entry.name.clone(), has_truth)
                 })
                 .collect::<Vec<_>>()

@@ -6,7 +6,6 @@ use std::sync::Arc;
 use handscope_domain::calibration_protocol::{Calibration, HeldOut, ValidationRow};
 use handscope_domain::chart::{self, HandStateView, LossesView, Trace, TraceRole};
 use handscope_domain::features::FeatureSet;
-use handscope_domain::stream::StreamKind;
 use leptos::html::Canvas;
 use leptos::prelude::*;
 use plotters::prelude::IntoDrawingArea as _;
@@ -78,10 +77,7 @@ pub fn CalibratePage() -> impl IntoView {
                     } else {
                         modalities.join(" then ")
                     };
-                    let has_truth = entry
-                        .recording
-                        .stream(StreamKind::Tracker)
-                        .is_some_and(|stream| !stream.is_empty());
+                    let has_truth = entry.recording.has_tracker();
                     let truth = if has_truth {
                         ""
                     } else {

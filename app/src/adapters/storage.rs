@@ -158,13 +158,25 @@ impl Storage {
     ///
     /// Errors when the read fails.
     pub async fn all(&self) -> Result<Vec<StoredFile>, StorageError> {
-        self.read(None).await
+        let fail = |error: idb::Error| StorageError::ReadFailed(error.to_string());
+        let transaction = self
+            .db
+            .transaction(&[STORE], TransactionMode::ReadOnly)
+            .map_err(fail)?;
+        let store = transaction.object_store(STORE).map_err(fail)?;
+        let values = store
+            .get_all(None, None)
+            .map_err(fail)?
+            .await
+            .map_err(fail)?;
+        Ok(values.iter().filter_map(stored_file).collect())
     }
 
     /// The stored parts of the recording being made called `name`, in order.
     ///
     /// Errors when the read fails.
     pub async fn parts(&self, name: &str) -> Result<Vec<StoredFile>, StorageError> {
+        let fail = |error: idb::Error| StorageError::ReadFailed(error.to_string());
         let prefix = format!("part/{name}/");
         let range = idb::KeyRange::bound(
             &JsValue::from_str(&prefix),
@@ -173,29 +185,23 @@ impl Storage {
             None,
             None,
         )
-        .map_err(read_failed)?;
-        let files = self.read(Some(idb::Query::KeyRange(range))).await?;
-        // A recording whose name continues this one's with a `/` shares the key prefix.
-        Ok(files
-            .into_iter()
-            .filter(|file| file.name == name && file.part.is_some())
-            .collect())
-    }
-
-    /// The stored files whose keys `query` matches (all of them for `None`), in key order, in
-    /// one read-only transaction.
-    async fn read(&self, query: Option<idb::Query>) -> Result<Vec<StoredFile>, StorageError> {
+        .map_err(fail)?;
         let transaction = self
             .db
             .transaction(&[STORE], TransactionMode::ReadOnly)
-            .map_err(read_failed)?;
-        let store = transaction.object_store(STORE).map_err(read_failed)?;
+            .map_err(fail)?;
+        let store = transaction.object_store(STORE).map_err(fail)?;
         let values = store
-            .get_all(query, None)
-            .map_err(read_failed)?
+            .get_all(Some(idb::Query::KeyRange(range)), None)
+            .map_err(fail)?
             .await
-            .map_err(read_failed)?;
-        Ok(values.iter().filter_map(stored_file).collect())
+            .map_err(fail)?;
+        // A recording whose name continues this one's with a `/` shares the key prefix.
+        Ok(values
+            .iter()
+            .filter_map(stored_file)
+            .filter(|file| file.name == name && file.part.is_some())
+            .collect())
     }
 
     /// Runs `ops` in one read-write transaction and waits until it is committed.
@@ -261,10 +267,6 @@ fn describe(name: &str, message: &str) -> StorageError {
     } else {
         StorageError::WriteFailed(format!("{name}: {message}"))
     }
-}
-
-fn read_failed(error: idb::Error) -> StorageError {
-    StorageError::ReadFailed(error.to_string())
 }
 
 fn stored_file(value: &JsValue) -> Option<StoredFile> {

@@ -1,10 +1,12 @@
 // The Web Worker that runs models for the app. The messages are defined in one place,
 // domain/src/worker_protocol.rs; app-worker/src/lib.rs answers them. This script only moves them:
-// in {id, request, bytes}, out {id, reply, times?, estimates?} (typed arrays transferred), and
-// {id, crashed} when the wasm instance trapped.
+// in {id, request, bytes}, out {id, reply, times?, estimates?} (typed arrays transferred),
+// {id, crashed} when the wasm instance trapped, and {started} once the module has loaded.
 import init, { handle } from "./handscope_worker.js";
 
 const ready = init();
+// The page holds its requests until this arrives, and replaces a worker that never says it.
+ready.then(() => self.postMessage({ started: true }));
 
 self.onmessage = async ({ data }) => {
   await ready;

@@ -44,8 +44,21 @@ for triple in handscope_app:handscope-app:-O3 handscope_worker:handscope_app_wor
   step "wasm-opt $level ($module)" optimise "$level" "dist/${module}_bg.wasm"
 done
 copy_static() {
+  rm -rf dist/assets
   cp -r index.html assets app-worker/worker.js dist/
+  cp app/static/main.js app/static/manifest.webmanifest app/static/_headers dist/
   cp calibrate-worker/worker.js dist/calibrate.js
+  write_service_worker
+}
+# The service worker (app/static/sw.js) with the list of every file it keeps for offline use and
+# a version that is the hash of their contents: any changed file is a new version.
+write_service_worker() {
+  local files version
+  mapfile -t files < <(cd dist && find . -type f ! -name sw.js ! -name _headers | sed 's|^\./||' | sort)
+  version=$(cd dist && sha256sum "${files[@]}" | sha256sum | cut -c1-16)
+  local list
+  list=$(printf '"%s", ' "${files[@]}")
+  sed -e "s|@VERSION@|$version|" -e "s|@FILES@|${list%, }|" app/static/sw.js >dist/sw.js
 }
 step "copy static files" copy_static
 for module in handscope_app handscope_worker handscope_calibrate; do

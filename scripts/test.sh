@@ -23,7 +23,8 @@ export RUSTC_WORKSPACE_WRAPPER CLIPPY_ARGS
 
 # Every native crate, target and benchmark. (`--test e2e` names the end-to-end tests, which are
 # `test = false`; in the cold run their binary was still compiled, and linted, in their own step.)
-native=(--locked --workspace --exclude handscope-app)
+# The workspace's default members (Cargo.toml): every crate but the three browser-only ones.
+native=(--locked)
 step "native build, linted by clippy" cargo test "${native[@]}" --all-targets --test e2e --no-run
 # The house rules (tests/tidy.rs) are among these; the end-to-end tests run last, on the built app.
 step "native tests" cargo test "${native[@]}"

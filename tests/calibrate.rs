@@ -207,6 +207,15 @@ fn a_patients_model_is_calibrated_validated_like_the_cli_and_used() {
     browser
         .eval("document.querySelector('#delete-patient').click()")
         .unwrap();
+    // Deleting asks first, counting the calibrated model among what goes.
+    browser
+        .wait_for(
+            "document.querySelector('#delete-question')?.textContent.includes('1 calibrated model')",
+        )
+        .unwrap();
+    browser
+        .eval("document.querySelector('#delete-confirm-button').click()")
+        .unwrap();
     open_page(&mut browser, "calibrate");
     browser
         .wait_for("document.querySelector('#calibrate-empty') && !document.querySelector('#calibrated-models')")

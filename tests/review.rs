@@ -213,8 +213,39 @@ fn review_loads_recordings_and_model_scores_like_the_cli_and_keeps_them_until_de
         + text.matches("/Type /Page ").count();
     assert_eq!(pages, 1, "the printed report has {pages} pages");
 
+    // Deleting asks first, naming what goes; cancelling keeps everything.
     browser
         .eval("document.querySelector('#delete-patient').click()")
+        .unwrap();
+    browser
+        .wait_for("document.querySelector('#delete-question')")
+        .unwrap();
+    let question = browser
+        .eval("document.querySelector('#delete-question').textContent")
+        .unwrap();
+    let question = question.as_str().unwrap();
+    assert!(
+        question.contains(" recordings, ")
+            && question.contains(&format!("{} to {}", dates[0], dates[1])),
+        "the confirmation does not name the sessions: {question}"
+    );
+    browser
+        .eval("document.querySelector('#delete-cancel').click()")
+        .unwrap();
+    assert_eq!(
+        browser
+            .eval("document.querySelectorAll('#progress-table tr.session').length")
+            .unwrap(),
+        2
+    );
+    browser
+        .eval("document.querySelector('#delete-patient').click()")
+        .unwrap();
+    browser
+        .wait_for("document.querySelector('#delete-confirm-button')")
+        .unwrap();
+    browser
+        .eval("document.querySelector('#delete-confirm-button').click()")
         .unwrap();
     browser
         .wait_for("document.querySelector('#no-sessions')")
@@ -407,18 +438,19 @@ fn a_folder_of_csv_files_loads_by_picker_and_by_drop_and_scores_like_the_cli() {
         .iter()
         .map(|(name, text)| format!("new File([{}], {name:?})", serde_json::json!(text)))
         .collect();
-    browser
-        .eval(&format!(
-            "(() => {{ const data = new DataTransfer(); \
-             for (const file of [{}]) data.items.add(file); \
-             document.querySelector('.drop-zone').dispatchEvent(new DragEvent('drop', \
-             {{ dataTransfer: data, bubbles: true, cancelable: true }})); }})()",
-            files.join(", ")
-        ))
-        .unwrap();
-    let done = "document.querySelectorAll('li.recording[data-status=done]').length === 2";
+    let drop = format!(
+        "(() => {{ const data = new DataTransfer(); \
+         for (const file of [{}]) data.items.add(file); \
+         document.querySelector('.drop-zone').dispatchEvent(new DragEvent('drop', \
+         {{ dataTransfer: data, bubbles: true, cancelable: true }})); }})()",
+        files.join(", ")
+    );
+    // Dropped twice: a second recording, not the first one replaced (issue #19).
+    browser.eval(&drop).unwrap();
+    browser.eval(&drop).unwrap();
+    let done = "document.querySelectorAll('li.recording[data-status=done]').length === 3";
     browser.wait_for(done).unwrap();
-    for name in ["csv/session-a/", "CSV files/"] {
+    for name in ["csv/session-a/", "CSV files/", "CSV files (2)/"] {
         check_shown(&mut browser, name, &expected);
     }
 
@@ -454,7 +486,7 @@ fn a_folder_of_csv_files_loads_by_picker_and_by_drop_and_scores_like_the_cli() {
         .navigate(&format!("{}/#/review", server.origin))
         .unwrap();
     browser.wait_for(done).unwrap();
-    for name in ["csv/session-a/", "CSV files/"] {
+    for name in ["csv/session-a/", "CSV files/", "CSV files (2)/"] {
         check_shown(&mut browser, name, &expected);
     }
     let errors = browser.console_errors().unwrap();

@@ -11,6 +11,7 @@ use crate::util::{dist_dir, drawn_fraction};
 fn shell_loads_plays_the_demo_navigates_and_draws_without_errors_or_foreign_requests() {
     let server = StaticServer::start(&dist_dir()).unwrap();
     let mut browser = Browser::launch("shell").unwrap();
+    browser.watch_requests().unwrap();
     browser.navigate(&format!("{}/", server.origin)).unwrap();
 
     // The landing page: the demo recording replayed through the devices' bytes into the demo

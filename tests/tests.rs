@@ -24,8 +24,11 @@ mod recording;
 /// The Calibrate page: a patient's model trained in its worker, validated like the CLI, used.
 mod calibrate;
 
+/// The app with no network, its Content-Security-Policy, updates and deleting everything.
+mod offline;
 /// The Review and Progress pages: loading, inference in the worker, scores, playback, the
 /// report, reloading and deletion.
 mod review;
+
 /// Storage that fails: no IndexedDB, a full one.
 mod storage;

@@ -28,6 +28,7 @@ pub fn dist_dir() -> PathBuf {
 pub fn open_app(name: &str) -> (StaticServer, Browser) {
     let server = StaticServer::start(&dist_dir()).expect("serving the app");
     let mut browser = Browser::launch(name).expect("launching Chromium");
+    browser.watch_requests().expect("watching the requests");
     browser
         .navigate(&format!("{}/#/live", server.origin))
         .expect("opening the app");

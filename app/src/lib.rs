@@ -6,6 +6,7 @@
 mod adapters;
 mod calibrate;
 mod components;
+mod computer;
 mod library;
 mod live;
 mod pages;
@@ -16,9 +17,30 @@ use leptos::prelude::*;
 
 pub use route::Page;
 
-/// The root component: header, navigation and the page the location's hash names.
+/// The root component: what this computer keeps (the offline copy, and deleting everything),
+/// above the session, which ends when everything is deleted.
 #[component]
 pub fn App() -> impl IntoView {
+    let computer = computer::ThisComputer::new();
+    provide_context(computer);
+    let kept = Memo::new(move |_| {
+        computer
+            .erasure
+            .with(|erasure| *erasure == computer::Erasure::Kept)
+    });
+    move || {
+        if kept.get() {
+            Session().into_any()
+        } else {
+            components::this_computer::Erased().into_any()
+        }
+    }
+}
+
+/// The session: header, navigation and the page the location's hash names, with the state
+/// they share.
+#[component]
+fn Session() -> impl IntoView {
     let app = state::AppState::new();
     provide_context(app);
     provide_context(live::LiveState::new(app));
@@ -48,7 +70,9 @@ pub fn App() -> impl IntoView {
                     })
                     .collect_view()}
             </nav>
+            <components::this_computer::ThisComputerPanel />
         </header>
+        <components::this_computer::UpdateNotice />
         <main class="app-main" data-page=move || page.get().slug()>
             {move || match page.get() {
                 Page::Live => pages::live::LivePage().into_any(),

@@ -183,6 +183,53 @@ pub fn patients(entries: &[Entry]) -> Vec<String> {
     patients
 }
 
+/// `folder` (a name ending in `/`) if no entry has it, else the first of `folder (2)/`,
+/// `folder (3)/`, … that none has: loose CSV files dropped twice make two recordings, never one
+/// that silently replaces the other.
+pub fn unused_folder_name(folder: &str, entries: &[Entry]) -> String {
+    let taken = |name: &str| entries.iter().any(|entry| entry.name == name);
+    if !taken(folder) {
+        return folder.to_owned();
+    }
+    let stem = folder.trim_end_matches('/');
+    (2..)
+        .map(|n| format!("{stem} ({n})/"))
+        .find(|name| !taken(name))
+        .unwrap_or_else(|| folder.to_owned())
+}
+
+/// What deleting `patient`'s data removes, for its confirmation: the recordings (with the dates
+/// they span) and calibrated models.
+pub fn patient_data(entries: &[Entry], calibrated: &[CalibratedModel], patient: &str) -> String {
+    let mut dates: Vec<&str> = entries
+        .iter()
+        .filter(|entry| entry.recording.metadata.patient == patient)
+        .map(|entry| entry.recording.metadata.date.as_str())
+        .collect();
+    let recordings = dates.len();
+    dates.retain(|date| !date.is_empty());
+    dates.sort_unstable();
+    let span = match (dates.first(), dates.last()) {
+        (Some(first), Some(last)) if first != last => format!(", {first} to {last}"),
+        (Some(date), _) => format!(", {date}"),
+        _ => String::new(),
+    };
+    let models = calibrated
+        .iter()
+        .filter(|model| model.patient == patient)
+        .count();
+    let plural =
+        |n: usize, one: &str, many: &str| format!("{n} {}", if n == 1 { one } else { many });
+    let mut text = format!("{}{span}", plural(recordings, "recording", "recordings"));
+    if models > 0 {
+        text.push_str(&format!(
+            " and {}",
+            plural(models, "calibrated model", "calibrated models")
+        ));
+    }
+    text
+}
+
 /// Stored parts `(recording name, part number, bytes)`, in any order, as the unfinished
 /// recordings they belong to, each with its parts in order.
 pub fn unfinished(parts: impl IntoIterator<Item = (String, u32, Vec<u8>)>) -> Vec<Unfinished> {

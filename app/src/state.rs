@@ -120,7 +120,7 @@ impl AppState {
     /// Reads one folder's per-stream CSV files as one recording called `<folder>/`. A file that
     /// cannot be read gets its own message, named `<folder>/<file>`, and the others still load.
     async fn add_folder(self, path: &str, members: Vec<(DirFile, web_sys::File)>) {
-        let folder = if path.is_empty() {
+        let label = if path.is_empty() {
             LOOSE_CSV_FILES.to_owned()
         } else {
             format!("{path}/")
@@ -130,9 +130,17 @@ impl AppState {
         for (role, file) in members {
             match files::bytes_of(&file).await {
                 Ok(bytes) => read.push((role, bytes)),
-                Err(error) => self.problem(&format!("{folder}{role}"), error.to_string()),
+                Err(error) => self.problem(&format!("{label}{role}"), error.to_string()),
             }
         }
+        // Loose files are named once read, with no await until their entry is added: two sets
+        // dropped one after the other make two recordings, the second never replacing the first.
+        let folder = if path.is_empty() {
+            self.entries
+                .with_untracked(|entries| library::unused_folder_name(LOOSE_CSV_FILES, entries))
+        } else {
+            label
+        };
         let (dir, bytes) = match files::read_folder(&read) {
             Ok(read) => read,
             Err(error) => return self.problem(&folder, error.to_string()),
@@ -273,6 +281,14 @@ impl AppState {
             });
         });
         self.persist(move |storage| async move { storage.delete(&keys).await });
+    }
+
+    /// Closes the database for good (before it is deleted): from then on nothing is stored.
+    pub fn close_storage(self) {
+        if let Some(storage) = self.storage.get_value() {
+            storage.close();
+        }
+        self.storage.set_value(None);
     }
 
     /// Whether storage can be written: `None` while it is being opened, then whether it was.

@@ -3,6 +3,9 @@
 //! and the delay from a frame's last sample to its estimate (20 ms at the median, 50 ms at the
 //! 99th percentile), beside the same browser's animation-frame rate on a page that draws nothing.
 //!
+//! And the first estimate after a reload, against the first load's (issue #18: 1 s or less
+//! from the cache).
+//!
 //! Needs the built app (`HANDSCOPE_DIST`, or `dist/`). The landing page plays the demo
 //! recording through the demo model; the window fills for 60 s before anything is measured.
 
@@ -30,6 +33,43 @@ fn frame_rate(secs: f64) -> String {
            requestAnimationFrame(tick); }})",
         ms = secs * 1000.0
     )
+}
+
+/// Keeps in `window.__firstEstimate` the page's clock (ms since navigation) when the Live page
+/// first shows an estimate (`#live-estimates`'s frame count above 0).
+const FIRST_ESTIMATE: &str = "() => { \
+  const seen = () => { const el = document.querySelector('#live-estimates'); \
+    if (window.__firstEstimate === undefined && el && Number(el.dataset.frames) > 0) \
+      window.__firstEstimate = performance.now(); }; \
+  new MutationObserver(seen).observe(document, { subtree: true, childList: true, attributes: true }); }";
+
+/// Milliseconds from navigation to the Live page's first estimate on the demo, at the first
+/// load in a fresh profile and at the next two reloads (the service worker's cache, and V8's
+/// code cache for the worker's module, in use).
+fn first_estimates(origin: &str) -> Result<Vec<f64>> {
+    let mut browser = Browser::launch("bench-live-reload")?;
+    browser.add_preload_script(FIRST_ESTIMATE)?;
+    browser.navigate(&format!("{origin}/"))?;
+    let mut times = Vec::new();
+    for load in 0..3 {
+        if load > 0 {
+            browser.reload()?;
+        }
+        browser.wait_for("window.__firstEstimate !== undefined")?;
+        times.push(
+            browser
+                .eval("window.__firstEstimate")?
+                .as_f64()
+                .context("no time")?,
+        );
+        if load == 0 {
+            browser.wait_for("navigator.serviceWorker.controller !== null")?;
+            // Time for V8 to optimise and cache the worker's module, as a therapist's first
+            // minutes would give it.
+            std::thread::sleep(Duration::from_secs(10));
+        }
+    }
+    Ok(times)
 }
 
 fn percentile(sorted: &[f64], p: f64) -> f64 {
@@ -96,5 +136,11 @@ fn main() -> Result<()> {
         "  sample to drawn estimate median {median:.1} ms, 99 % {p99:.1} ms   (target 20 / 50 ms; from a frame's newest input sample to the animation frame that draws its estimate)"
     );
     println!("  frames estimated       {frames}");
+    drop(browser);
+    let loads = first_estimates(&server.origin)?;
+    println!(
+        "  first estimate after navigation: first load {:.0} ms, reload {:.0} ms, again {:.0} ms   (target for a cached load ≤ 1,000 ms)",
+        loads[0], loads[1], loads[2]
+    );
     Ok(())
 }

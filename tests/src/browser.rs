@@ -74,16 +74,16 @@ impl Browser {
             .unwrap_or_default()
             .to_owned();
         let mut bidi = Bidi::connect(url)?;
-        bidi.command(
-            "session.subscribe",
-            json!({ "events": ["log.entryAdded", "network.beforeRequestSent"] }),
-            TIMEOUT,
-        )?;
         let tree = bidi.command("browsingContext.getTree", json!({}), TIMEOUT)?;
         let Some(context) = tree["contexts"][0]["context"].as_str() else {
             bail!("Chromium has no browsing context: {tree}");
         };
         let context = context.to_owned();
+        bidi.command(
+            "session.subscribe",
+            json!({ "events": ["log.entryAdded"] }),
+            TIMEOUT,
+        )?;
         Ok(Browser {
             driver,
             endpoint,
@@ -123,6 +123,51 @@ impl Browser {
             Some(text) => Ok(serde_json::from_str(text)?),
             None => Ok(Value::Null),
         }
+    }
+
+    /// Sends the Chrome DevTools Protocol command `method` to the page through chromedriver
+    /// (`POST /session/{id}/goog/cdp/execute`), for what WebDriver has no command for, such as
+    /// `Page.getInstallabilityErrors`.
+    pub fn cdp(&mut self, method: &str, params: Value) -> Result<Value> {
+        let url = format!(
+            "{}/session/{}/goog/cdp/execute",
+            self.endpoint, self.session_id
+        );
+        let body: Value = ureq::post(url)
+            .send_json(json!({ "cmd": method, "params": params }))
+            .with_context(|| format!("CDP {method}"))?
+            .body_mut()
+            .read_json()?;
+        Ok(body["value"].clone())
+    }
+
+    /// Lets run every service worker that the BiDi mapper holds at its start.
+    ///
+    /// ChromeDriver's BiDi mapper attaches to each new target paused (CDP's
+    /// `waitForDebuggerOnStart`) and resumes it once set up. For a service worker, started
+    /// again after idling or to activate a new version, that resume is now and then missing,
+    /// and the worker's fetch events stay open: the new version never activates (seen here in
+    /// about half of the runs of `tests/offline.rs`'s update). [`Browser::wait_for`] calls this
+    /// once a second. Resuming a worker that runs does nothing.
+    pub fn resume_service_workers(&mut self) -> Result<()> {
+        let targets = self.cdp("Target.getTargets", json!({}))?;
+        for target in targets["targetInfos"].as_array().into_iter().flatten() {
+            if target["type"] != "service_worker" {
+                continue;
+            }
+            let attached = self.cdp(
+                "Target.attachToTarget",
+                json!({ "targetId": target["targetId"], "flatten": false }),
+            )?;
+            let session = attached["sessionId"].clone();
+            let resume = json!({ "id": 1, "method": "Runtime.runIfWaitingForDebugger" });
+            self.cdp(
+                "Target.sendMessageToTarget",
+                json!({ "sessionId": session, "message": resume.to_string() }),
+            )?;
+            self.cdp("Target.detachFromTarget", json!({ "sessionId": session }))?;
+        }
+        Ok(())
     }
 
     /// Runs the JavaScript function `declaration` in every page this browser opens from now on,
@@ -197,12 +242,18 @@ impl Browser {
         bail!("no download ended within {TIMEOUT:?}")
     }
 
-    /// Polls `expression` until it is truthy, failing after [`TIMEOUT`].
+    /// Polls `expression` until it is truthy, failing after [`TIMEOUT`]; resumes held service
+    /// workers meanwhile ([`Browser::resume_service_workers`]).
     pub fn wait_for(&mut self, expression: &str) -> Result<()> {
         let deadline = Instant::now() + TIMEOUT;
+        let mut resumed = Instant::now();
         while Instant::now() < deadline {
             if truthy(&self.eval(expression)?) {
                 return Ok(());
+            }
+            if resumed.elapsed() > Duration::from_secs(1) {
+                self.resume_service_workers()?;
+                resumed = Instant::now();
             }
             std::thread::sleep(Duration::from_millis(50));
         }
@@ -231,7 +282,21 @@ impl Browser {
             .collect())
     }
 
-    /// Every URL the page has requested so far.
+    /// From now on, records every request the browser sends, for [`Browser::requested_urls`].
+    ///
+    /// Not on by default: while the BiDi mapper watches the network, a service worker's fetch
+    /// events stay open and a waiting new version of the app never activates (`tests/offline.rs`
+    /// tests updates without it).
+    pub fn watch_requests(&mut self) -> Result<()> {
+        self.bidi.command(
+            "session.subscribe",
+            json!({ "events": ["network.beforeRequestSent"] }),
+            TIMEOUT,
+        )?;
+        Ok(())
+    }
+
+    /// Every URL requested since [`Browser::watch_requests`].
     pub fn requested_urls(&mut self) -> Result<Vec<String>> {
         self.bidi
             .pump(Instant::now() + Duration::from_millis(100))?;

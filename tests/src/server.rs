@@ -1,16 +1,33 @@
-//! A static file server on loopback for the built app, one thread per test.
+//! A static file server on loopback for the built app: Python's `http.server`, the server the
+//! README gives clinics (`make serve`), one per test.
 
-use std::path::{Path, PathBuf};
-use std::sync::Arc;
-use std::thread::JoinHandle;
+use std::net::TcpListener;
+use std::path::Path;
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
 
-use anyhow::{Context as _, Result, anyhow};
-use tiny_http::{Header, Response, Server};
+use anyhow::{Context as _, Result, bail};
+
+/// Python's threading server with the headers the app may be served with; the isolated variant
+/// adds COOP and COEP.
+const SERVER: &str = r#"
+import functools, http.server, sys
+isolated = sys.argv[3] == "1"
+class Handler(http.server.SimpleHTTPRequestHandler):
+    def end_headers(self):
+        if isolated:
+            self.send_header("Cross-Origin-Opener-Policy", "same-origin")
+            self.send_header("Cross-Origin-Embedder-Policy", "require-corp")
+        super().end_headers()
+    def log_message(self, *args):
+        pass
+handler = functools.partial(Handler, directory=sys.argv[2])
+http.server.ThreadingHTTPServer(("127.0.0.1", int(sys.argv[1])), handler).serve_forever()
+"#;
 
 /// A running server; it stops when dropped.
 pub struct StaticServer {
-    server: Arc<Server>,
-    thread: Option<JoinHandle<()>>,
+    child: Child,
     /// The origin to open, such as `http://127.0.0.1:41234`.
     pub origin: String,
 }
@@ -28,88 +45,32 @@ impl StaticServer {
     }
 
     fn start_with(root: &Path, isolated: bool) -> Result<StaticServer> {
-        let server = Arc::new(
-            Server::http("127.0.0.1:0").map_err(|error| anyhow!("starting the server: {error}"))?,
-        );
-        let port = server
-            .server_addr()
-            .to_ip()
-            .context("server has no IP address")?
-            .port();
-        let root = root.to_path_buf();
-        let thread = {
-            let server = Arc::clone(&server);
-            std::thread::spawn(move || {
-                for request in server.incoming_requests() {
-                    let mut response = respond(&root, request.url());
-                    if isolated {
-                        for (name, value) in [
-                            ("Cross-Origin-Opener-Policy", "same-origin"),
-                            ("Cross-Origin-Embedder-Policy", "require-corp"),
-                        ] {
-                            response.add_header(
-                                Header::from_bytes(name, value).expect("static header is valid"),
-                            );
-                        }
-                    }
-                    request.respond(response).ok();
-                }
-            })
-        };
-        Ok(StaticServer {
-            server,
-            thread: Some(thread),
+        let port = TcpListener::bind("127.0.0.1:0")?.local_addr()?.port();
+        let child = Command::new("python3")
+            .args(["-c", SERVER, &port.to_string()])
+            .arg(root)
+            .arg(if isolated { "1" } else { "0" })
+            .stdout(Stdio::null())
+            .spawn()
+            .context("starting python3's http.server")?;
+        let server = StaticServer {
+            child,
             origin: format!("http://127.0.0.1:{port}"),
-        })
+        };
+        let deadline = Instant::now() + Duration::from_secs(10);
+        while std::net::TcpStream::connect(("127.0.0.1", port)).is_err() {
+            if Instant::now() > deadline {
+                bail!("python3's http.server did not listen on port {port}");
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        Ok(server)
     }
 }
 
 impl Drop for StaticServer {
     fn drop(&mut self) {
-        self.server.unblock();
-        if let Some(thread) = self.thread.take() {
-            thread.join().ok();
-        }
+        self.child.kill().ok();
+        self.child.wait().ok();
     }
-}
-
-fn respond(root: &Path, url: &str) -> Response<std::io::Cursor<Vec<u8>>> {
-    let path = url.split(['?', '#']).next().unwrap_or("/");
-    let relative = if path == "/" {
-        "index.html"
-    } else {
-        path.trim_start_matches('/')
-    };
-    let Some(file) = resolve(root, relative) else {
-        return Response::from_string("not found").with_status_code(404);
-    };
-    match std::fs::read(&file) {
-        Ok(bytes) => Response::from_data(bytes).with_header(content_type(&file)),
-        Err(_) => Response::from_string("not found").with_status_code(404),
-    }
-}
-
-/// The file `relative` names inside `root`, refusing any path that climbs out of it.
-fn resolve(root: &Path, relative: &str) -> Option<PathBuf> {
-    if relative
-        .split('/')
-        .any(|part| part == ".." || part.contains('\\'))
-    {
-        return None;
-    }
-    Some(root.join(relative))
-}
-
-fn content_type(file: &Path) -> Header {
-    let mime = match file.extension().and_then(|ext| ext.to_str()) {
-        Some("html") => "text/html; charset=utf-8",
-        Some("js" | "mjs") => "text/javascript",
-        Some("wasm") => "application/wasm",
-        Some("css") => "text/css",
-        Some("svg") => "image/svg+xml",
-        Some("json" | "webmanifest") => "application/json",
-        Some("png") => "image/png",
-        _ => "application/octet-stream",
-    };
-    Header::from_bytes("Content-Type", mime).expect("static header is valid")
 }

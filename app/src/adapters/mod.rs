@@ -10,6 +10,7 @@ pub mod calibration;
 pub mod clock;
 pub mod files;
 pub mod keys;
+pub mod offline;
 pub mod serial;
 pub mod settings;
 pub mod storage;

@@ -17,7 +17,8 @@ use idb::{Database, DatabaseEvent as _, Factory, ObjectStore, TransactionMode};
 use wasm_bindgen::{JsCast as _, JsValue};
 use wasm_bindgen_futures::JsFuture;
 
-const DB_NAME: &str = "handscope";
+/// The database's name in this origin.
+pub const DB_NAME: &str = "handscope";
 const STORE: &str = "files";
 
 /// A file as stored.
@@ -108,6 +109,12 @@ impl Storage {
         Ok(Storage {
             db: std::rc::Rc::new(db),
         })
+    }
+
+    /// Closes this connection (every clone's): writes fail from then on, and the database can
+    /// be deleted.
+    pub fn close(&self) {
+        self.db.close();
     }
 
     /// Stores `file`, replacing one under the same key.

@@ -48,6 +48,11 @@ pub enum Reply {
 
 type Handler = Box<dyn FnMut(Reply)>;
 
+/// How long a new worker may take to load its module before it is replaced by another.
+const START_TIMEOUT_MS: i32 = 5_000;
+/// Workers started in a row that never loaded, before the page says the worker cannot start.
+const START_ATTEMPTS: u32 = 6;
+
 /// The running worker and the handlers of requests still open.
 ///
 /// A Rust panic inside the worker ends as a WebAssembly trap (wasm32 does not unwind), after
@@ -62,6 +67,15 @@ pub struct ModelWorker {
 struct Inner {
     worker: RefCell<web_sys::Worker>,
     on_message: Closure<dyn FnMut(web_sys::MessageEvent)>,
+    /// Whether the current worker said it has loaded its module (`{started}` from worker.js).
+    started: Cell<bool>,
+    /// Workers started in a row that have not said so yet.
+    attempts: Cell<u32>,
+    /// Messages and their transferred buffers, held until the worker has started: a worker that
+    /// never starts is replaced, and they go to the next one.
+    held: RefCell<Vec<(js_sys::Object, js_sys::Array)>>,
+    /// This, for the start watch of each replacement worker.
+    this: std::rc::Weak<Inner>,
     next_id: Cell<u32>,
     handlers: RefCell<BTreeMap<u32, Handler>>,
     /// The bytes of the last model the worker loaded, given again to a restarted worker.
@@ -77,6 +91,7 @@ impl ModelWorker {
     pub fn start() -> Result<ModelWorker, WorkerError> {
         let worker = spawn()?;
         let inner = Rc::new_cyclic(|weak: &std::rc::Weak<Inner>| {
+            let this = weak.clone();
             let weak = weak.clone();
             let on_message = Closure::<dyn FnMut(web_sys::MessageEvent)>::new(
                 move |event: web_sys::MessageEvent| {
@@ -88,6 +103,10 @@ impl ModelWorker {
             Inner {
                 worker: RefCell::new(worker),
                 on_message,
+                started: Cell::new(false),
+                attempts: Cell::new(1),
+                held: RefCell::default(),
+                this,
                 next_id: Cell::new(0),
                 handlers: RefCell::default(),
                 last_model: RefCell::default(),
@@ -98,6 +117,7 @@ impl ModelWorker {
             .worker
             .borrow()
             .set_onmessage(Some(inner.on_message.as_ref().unchecked_ref()));
+        watch_start(&inner);
         Ok(ModelWorker { inner })
     }
 
@@ -159,8 +179,63 @@ fn spawn() -> Result<web_sys::Worker, WorkerError> {
         .map_err(|error| WorkerError(format!("{error:?}")))
 }
 
+/// The worker ends with the last handle to it (when the session ends, everything is deleted).
+impl Drop for Inner {
+    fn drop(&mut self) {
+        self.worker.borrow().terminate();
+    }
+}
+
+/// Replaces the current worker if it has not started within [`START_TIMEOUT_MS`], up to
+/// [`START_ATTEMPTS`] workers; then every request gets an error saying so. (A module worker can
+/// hang before its first line, with no error event: seen when one is created while the page
+/// is still settling after loading.)
+fn watch_start(inner: &Rc<Inner>) {
+    let weak = Rc::downgrade(inner);
+    let check = Closure::once_into_js(move || {
+        let Some(inner) = weak.upgrade() else { return };
+        if inner.started.get() {
+            return;
+        }
+        if inner.attempts.get() >= START_ATTEMPTS {
+            let message = format!(
+                "the model worker did not start: {START_ATTEMPTS} workers in a row never loaded \
+                 worker.js; reload the page"
+            );
+            *inner.dead.borrow_mut() = Some(message.clone());
+            let open = std::mem::take(&mut *inner.handlers.borrow_mut());
+            for mut handler in open.into_values() {
+                handler(Reply::Error(message.clone()));
+            }
+            inner.held.borrow_mut().clear();
+            return;
+        }
+        inner.attempts.set(inner.attempts.get() + 1);
+        inner.replace_worker().ok();
+    });
+    if let Some(window) = web_sys::window() {
+        window
+            .set_timeout_with_callback_and_timeout_and_arguments_0(
+                check.unchecked_ref(),
+                START_TIMEOUT_MS,
+            )
+            .ok();
+    }
+}
+
 impl Inner {
     fn receive(&self, data: &JsValue) {
+        if get(data, "started").is_truthy() {
+            self.started.set(true);
+            self.attempts.set(0);
+            for (message, transfer) in std::mem::take(&mut *self.held.borrow_mut()) {
+                self.worker
+                    .borrow()
+                    .post_message_with_transfer(&message, &transfer)
+                    .ok();
+            }
+            return;
+        }
         let Some(id) = get(data, "id").as_f64() else {
             return;
         };
@@ -196,19 +271,34 @@ impl Inner {
                 "the model worker stopped and was restarted: load the file again".to_owned(),
             ));
         }
-        let worker = match spawn() {
-            Ok(worker) => worker,
-            Err(error) => {
-                *self.dead.borrow_mut() = Some(error.to_string());
-                return;
-            }
-        };
-        worker.set_onmessage(Some(self.on_message.as_ref().unchecked_ref()));
-        self.worker.replace(worker).terminate();
+        if self.replace_worker().is_err() {
+            return;
+        }
         let last_model = self.last_model.borrow().clone();
         if let Some(bytes) = last_model {
             self.post(&Request::LoadModel, &bytes, Box::new(|_| {}));
         }
+    }
+
+    /// Starts a fresh worker in place of the current one, which ends; messages held for the old
+    /// one go to it once it has started.
+    ///
+    /// Errors when the browser refuses a worker: every request is then answered with why.
+    fn replace_worker(&self) -> Result<(), ()> {
+        let worker = match spawn() {
+            Ok(worker) => worker,
+            Err(error) => {
+                *self.dead.borrow_mut() = Some(error.to_string());
+                return Err(());
+            }
+        };
+        worker.set_onmessage(Some(self.on_message.as_ref().unchecked_ref()));
+        self.started.set(false);
+        self.worker.replace(worker).terminate();
+        if let Some(this) = self.this.upgrade() {
+            watch_start(&this);
+        }
+        Ok(())
     }
 
     fn post(&self, request: &Request, bytes: &[u8], mut handler: Handler) {
@@ -225,9 +315,14 @@ impl Inner {
             .and_then(|_| set("bytes", &buffer));
         let transfer = js_sys::Array::of1(&buffer);
         let posted = built.and_then(|_| {
-            self.worker
-                .borrow()
-                .post_message_with_transfer(&message, &transfer)
+            if self.started.get() {
+                self.worker
+                    .borrow()
+                    .post_message_with_transfer(&message, &transfer)
+            } else {
+                self.held.borrow_mut().push((message, transfer));
+                Ok(())
+            }
         });
         match posted {
             Ok(()) => {

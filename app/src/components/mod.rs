@@ -11,4 +11,5 @@ pub mod recordings;
 pub mod review_chart;
 pub mod scores;
 mod stream_counts;
+pub mod this_computer;
 pub mod tracker_import;

@@ -59,11 +59,36 @@ pub fn ProgressPage() -> impl IntoView {
         let name = format!("progress-{}.csv", chosen().unwrap_or_default());
         download_text(&name, &progress::progress_csv(&sessions.get_untracked()));
     };
+    // Deleting asks first, naming what goes; the date filter does not narrow it.
+    let (confirming, set_confirming) = signal(false);
     let delete = move |_| {
         if let Some(patient) = chosen() {
             state.delete_patient(&patient);
             set_patient.set(None);
         }
+        set_confirming.set(false);
+    };
+    let what_goes = move || {
+        let patient = chosen().unwrap_or_default();
+        let data = state.entries.with(|entries| {
+            state
+                .calibrated
+                .with(|calibrated| library::patient_data(entries, calibrated, &patient))
+        });
+        let filtered = !from.get().is_empty() || !to.get().is_empty();
+        format!(
+            "Delete all of {}'s data from this computer: {data}?{}",
+            if patient.is_empty() {
+                "the sessions without a pseudonym"
+            } else {
+                &patient
+            },
+            if filtered {
+                " The date filter does not limit this: every session goes."
+            } else {
+                ""
+            }
+        )
     };
     let rows = move || {
         sessions
@@ -118,8 +143,16 @@ pub fn ProgressPage() -> impl IntoView {
                 " · "
                 <button id="print" on:click=move |_| { web_sys::window().map(|w| w.print().ok()); }>"print report"</button>
                 " · "
-                <button id="delete-patient" on:click=delete>"delete this patient's data"</button>
+                <button id="delete-patient" on:click=move |_| set_confirming.set(true)>"delete this patient's data…"</button>
             </div>
+            <Show when=move || confirming.get()>
+                <div id="delete-confirm" class="erase-confirm no-print" role="alertdialog" aria-labelledby="delete-question">
+                    <p id="delete-question">{what_goes}</p>
+                    <button id="delete-confirm-button" class="danger" on:click=delete>"delete"</button>
+                    " "
+                    <button id="delete-cancel" on:click=move |_| set_confirming.set(false)>"cancel"</button>
+                </div>
+            </Show>
             <p class="print-only">
                 {move || format!("Patient {} · sessions {} to {}", chosen().unwrap_or_default(),
                     if from.get().is_empty() { "first".to_owned() } else { from.get() },

@@ -1,0 +1,126 @@
+//! What the app keeps on this computer: its offline copy (and updates of it), and the one
+//! control that deletes everything of it, for shared computers (docs/offline.md).
+//!
+//! Provided above the session (`App`), so that deleting everything can end the session (its
+//! devices, workers, recording and database connection) and still say what it did.
+
+use leptos::prelude::*;
+use leptos::task::spawn_local;
+
+use crate::adapters::offline::{self, OfflineStatus};
+use crate::adapters::storage;
+use crate::library::Entry;
+use crate::state::AppState;
+
+/// Where deleting everything is.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Erasure {
+    /// Nothing deleted: the session runs.
+    Kept,
+    /// The session has ended and its data is being deleted; `blocked` while another tab holds
+    /// the database open.
+    Erasing { blocked: bool },
+    /// Everything is gone.
+    Erased,
+    /// Something could not be removed; the message names it.
+    Failed(String),
+}
+
+/// Handles to what this computer keeps, provided once at the root.
+#[derive(Clone, Copy)]
+pub struct ThisComputer {
+    /// Whether the app works here without a network.
+    pub offline: RwSignal<OfflineStatus>,
+    /// Where deleting everything is.
+    pub erasure: RwSignal<Erasure>,
+}
+
+impl ThisComputer {
+    /// Registers the service worker, which keeps the app for offline use.
+    pub fn new() -> ThisComputer {
+        let computer = ThisComputer {
+            offline: RwSignal::new(OfflineStatus::Saving),
+            erasure: RwSignal::new(Erasure::Kept),
+        };
+        spawn_local(offline::register(move |status| {
+            computer.offline.try_set(status);
+        }));
+        computer
+    }
+
+    /// Ends the session and deletes everything the app keeps in this browser: the database of
+    /// recordings and models, the offline copy, the service worker and the settings.
+    pub fn erase_everything(self, app: AppState) {
+        // Closed first: the database cannot be deleted while this page holds it open, and
+        // nothing may be written to it again.
+        app.close_storage();
+        self.erasure.set(Erasure::Erasing { blocked: false });
+        spawn_local(async move {
+            let blocked = move || {
+                self.erasure.try_set(Erasure::Erasing { blocked: true });
+            };
+            let outcome = offline::erase_everything(storage::DB_NAME, blocked).await;
+            self.erasure.set(match outcome {
+                Ok(()) => Erasure::Erased,
+                Err(error) => Erasure::Failed(error.to_string()),
+            });
+        });
+    }
+}
+
+/// What deleting everything would remove, one line each, for its confirmation.
+pub fn what_goes(app: AppState, recording_now: Option<String>) -> Vec<String> {
+    let mut lines = Vec::new();
+    app.entries.with(|entries| {
+        if !entries.is_empty() {
+            lines.push(recordings_line(entries));
+        }
+    });
+    let calibrated = app.calibrated.with(Vec::len);
+    if calibrated > 0 {
+        lines.push(count(calibrated, "calibrated model", "calibrated models"));
+    }
+    if let Some(model) = app
+        .model
+        .with(|model| model.as_ref().map(|m| m.name.clone()))
+    {
+        lines.push(format!("the model in use ({model})"));
+    }
+    let unfinished = app.unfinished.with(Vec::len);
+    if unfinished > 0 {
+        lines.push(count(
+            unfinished,
+            "unfinished recording offered for recovery",
+            "unfinished recordings offered for recovery",
+        ));
+    }
+    if let Some(name) = recording_now {
+        lines.push(format!("the recording in progress ({name}), which stops"));
+    }
+    lines.push("the settings (patient pseudonym, exoskeleton columns and the like)".to_owned());
+    lines.push("the offline copy of the app".to_owned());
+    lines
+}
+
+fn recordings_line(entries: &[Entry]) -> String {
+    let mut patients: Vec<&str> = entries
+        .iter()
+        .map(|entry| entry.recording.metadata.patient.as_str())
+        .filter(|patient| !patient.is_empty())
+        .collect();
+    patients.sort_unstable();
+    patients.dedup();
+    let recordings = count(entries.len(), "recording", "recordings");
+    match patients.len() {
+        0 => recordings,
+        _ => format!(
+            "{recordings} of {} ({})",
+            count(patients.len(), "patient", "patients"),
+            patients.join(", ")
+        ),
+    }
+}
+
+fn count(n: usize, one: &str, many: &str) -> String {
+    format!("{n} {}", if n == 1 { one } else { many })
+}

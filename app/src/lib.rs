@@ -28,11 +28,13 @@ pub fn App() -> impl IntoView {
             .erasure
             .with(|erasure| *erasure == computer::Erasure::Kept)
     });
+    // Through `view!`, so that the session's own reads are not tracked here: only `kept`
+    // decides whether it exists.
     move || {
         if kept.get() {
-            Session().into_any()
+            view! { <Session /> }.into_any()
         } else {
-            components::this_computer::Erased().into_any()
+            view! { <components::this_computer::Erased /> }.into_any()
         }
     }
 }

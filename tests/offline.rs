@@ -8,7 +8,7 @@ use handscope_e2e::browser::{Browser, TIMEOUT};
 use handscope_e2e::server::StaticServer;
 use serde_json::json;
 
-use crate::util::{dist_dir, workspace};
+use crate::util::{LIVE_RUNNING, dist_dir, pick_demo_recording};
 
 /// The app keeps working after the server has gone: every page, a recording loaded and run
 /// through the demo model, the Live page's demo and simulated devices; it is installable; its
@@ -34,12 +34,7 @@ fn with_the_server_gone_every_page_works_and_the_policy_refuses_scripts_and_othe
     // No server from here on: the page comes from the service worker's cache.
     drop(server);
     browser.reload().unwrap();
-    browser
-        .wait_for(
-            "document.querySelector('#live-model')?.dataset.state === 'running' && \
-             Number(document.querySelector('#live-estimates').dataset.frames) > 100",
-        )
-        .unwrap();
+    browser.wait_for(LIVE_RUNNING).unwrap();
     // The simulator's patient on both devices, in place of the demo.
     for device in ["armband", "exo"] {
         browser
@@ -62,14 +57,7 @@ fn with_the_server_gone_every_page_works_and_the_policy_refuses_scripts_and_othe
     browser
         .eval("document.querySelector('.app-nav a[data-page=review]').click()")
         .unwrap();
-    browser
-        .wait_for("document.querySelector('#file-input')")
-        .unwrap();
-    let recording = workspace()
-        .join("assets/demo/online.hsrec")
-        .canonicalize()
-        .unwrap();
-    browser.set_files("#file-input", &[&recording]).unwrap();
+    pick_demo_recording(&mut browser);
     browser
         .wait_for("document.querySelector('li.recording[data-status=done]')")
         .unwrap();
@@ -142,14 +130,7 @@ fn an_update_is_announced_and_used_and_deleting_everything_leaves_nothing() {
         .navigate(&format!("{}/#/review", server.origin))
         .unwrap();
     wait_controlled(&mut browser);
-    browser
-        .wait_for("document.querySelector('#file-input')")
-        .unwrap();
-    let recording = workspace()
-        .join("assets/demo/online.hsrec")
-        .canonicalize()
-        .unwrap();
-    browser.set_files("#file-input", &[&recording]).unwrap();
+    pick_demo_recording(&mut browser);
     browser
         .eval("document.querySelector('#demo-model').click()")
         .unwrap();

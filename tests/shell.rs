@@ -5,7 +5,7 @@
 use handscope_e2e::browser::{Browser, processes_using};
 use handscope_e2e::server::StaticServer;
 
-use crate::util::{dist_dir, drawn_fraction};
+use crate::util::{LIVE_RUNNING, dist_dir, drawn_fraction};
 
 #[test]
 fn shell_loads_plays_the_demo_navigates_and_draws_without_errors_or_foreign_requests() {
@@ -16,12 +16,7 @@ fn shell_loads_plays_the_demo_navigates_and_draws_without_errors_or_foreign_requ
 
     // The landing page: the demo recording replayed through the devices' bytes into the demo
     // model, its estimates and the recording's ground truth drawn.
-    browser
-        .wait_for(
-            "document.querySelector('#live-model')?.dataset.state === 'running' && \
-             Number(document.querySelector('#live-estimates').dataset.frames) > 100",
-        )
-        .unwrap();
+    browser.wait_for(LIVE_RUNNING).unwrap();
     for device in ["armband", "exo"] {
         let state = browser
             .eval(&format!(

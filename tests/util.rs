@@ -35,6 +35,25 @@ pub fn open_app(name: &str) -> (StaticServer, Browser) {
     (server, browser)
 }
 
+/// JavaScript: the Live page's model running with more than 100 frames estimated (on the landing
+/// page, the demo playing through the demo model).
+pub const LIVE_RUNNING: &str = "document.querySelector('#live-model')?.dataset.state === 'running' \
+    && Number(document.querySelector('#live-estimates').dataset.frames) > 100";
+
+/// Picks the demo recording (`assets/demo/online.hsrec`) in the Review page's file input,
+/// once the page shows it.
+pub fn pick_demo_recording(browser: &mut Browser) {
+    browser
+        .wait_for("document.querySelector('#file-input')")
+        .unwrap();
+    // Chromium reads picked files by their plain path: no `..` in it.
+    let recording = workspace()
+        .join("assets/demo/online.hsrec")
+        .canonicalize()
+        .unwrap();
+    browser.set_files("#file-input", &[&recording]).unwrap();
+}
+
 /// JavaScript: the fraction of a canvas's pixels that differ from its white background.
 pub fn drawn_fraction(selector: &str) -> String {
     format!(

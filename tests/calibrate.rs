@@ -12,7 +12,9 @@ use std::path::{Path, PathBuf};
 
 use handscope_e2e::browser::Browser;
 
-use crate::util::{check_shown, cli_scores, drawn_fraction, handscope, open_app, simulate};
+use crate::util::{
+    check_shown, cli_scores, drawn_fraction, handscope, open_app, open_page, simulate,
+};
 
 /// One simulated patient: 3 calibration sequences of each modality and one of each on a later
 /// day, 20 s each.
@@ -407,13 +409,4 @@ fn a_guided_calibration_of_simulated_devices_records_nine_sequences_that_calibra
     );
     let errors = browser.console_errors().unwrap();
     assert!(errors.is_empty(), "console errors: {errors:?}");
-}
-
-/// Opens the app's page `slug` through its navigation link, as a user would.
-fn open_page(browser: &mut Browser, slug: &str) {
-    browser
-        .eval(&format!(
-            "document.querySelector('.app-nav a[data-page={slug}]').click()"
-        ))
-        .unwrap();
 }

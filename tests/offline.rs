@@ -8,7 +8,7 @@ use handscope_e2e::browser::{Browser, TIMEOUT};
 use handscope_e2e::server::StaticServer;
 use serde_json::json;
 
-use crate::util::{LIVE_RUNNING, dist_dir, pick_demo_recording};
+use crate::util::{LIVE_RUNNING, dist_dir, open_page, pick_demo_recording};
 
 /// The app keeps working after the server has gone: every page, a recording loaded and run
 /// through the demo model, the Live page's demo and simulated devices; it is installable; its
@@ -54,9 +54,7 @@ fn with_the_server_gone_every_page_works_and_the_policy_refuses_scripts_and_othe
         ))
         .unwrap();
 
-    browser
-        .eval("document.querySelector('.app-nav a[data-page=review]').click()")
-        .unwrap();
+    open_page(&mut browser, "review");
     pick_demo_recording(&mut browser);
     browser
         .wait_for("document.querySelector('li.recording[data-status=done]')")
@@ -65,11 +63,7 @@ fn with_the_server_gone_every_page_works_and_the_policy_refuses_scripts_and_othe
         ("calibrate", "Calibrate a patient's model"),
         ("progress", "Progress over sessions"),
     ] {
-        browser
-            .eval(&format!(
-                "document.querySelector('.app-nav a[data-page={slug}]').click()"
-            ))
-            .unwrap();
+        open_page(&mut browser, slug);
         browser
             .wait_for(&format!(
                 "document.querySelector('main h2')?.textContent === {heading:?}"

@@ -231,3 +231,12 @@ pub fn check_shown(
         );
     }
 }
+
+/// Opens the app's page `slug` through its navigation link, as a user would.
+pub fn open_page(browser: &mut Browser, slug: &str) {
+    browser
+        .eval(&format!(
+            "document.querySelector('.app-nav a[data-page={slug}]').click()"
+        ))
+        .unwrap();
+}

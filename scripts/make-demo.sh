@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Makes the app's bundled demo: a simulated patient's online run and an LSTM trained by our trainer
 # on the same patient's day-one calibration sequences (the paper's protocol, simulated).
+# Then refresh onnxruntime's reference for the new model: python3 scripts/fixtures/demo_model.py
+# (onnx, onnxruntime and numpy at the versions it names).
 . "$(dirname "$0")/lib.sh"
 work=$(mktemp -d)
 cargo build --locked --release -p handscope-cli

@@ -339,9 +339,7 @@ fn held_out(dataset: &EvalDataset, outputs: &[JobOutput], evaluation: &Evaluatio
                 continue;
             }
             let frames = &recording.framed.frames;
-            let times: Vec<f64> = (0..frames.n_frames)
-                .map(|frame| frame as f64 / frames.rate_hz)
-                .collect();
+            let times: Vec<f64> = frames.times.iter().map(|t| t - frames.start).collect();
             held.push(traces(
                 &recording.framed.name,
                 Table::CrossValidation,

@@ -239,6 +239,7 @@ mod tests {
             start: 0.0,
             rate_hz: 50.0,
             n_frames,
+            times: (0..n_frames).map(|idx| idx as f64 / 50.0).collect(),
             streams: BTreeMap::from([(StreamKind::Exo, exo)]),
             compliance: vec![1.0; n_frames],
             gaps: Vec::new(),

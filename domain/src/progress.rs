@@ -139,8 +139,9 @@ pub fn estimated_session(
         .stream(StreamKind::Tracker)
         .filter(|s| !s.is_empty())
         .map(|s| s.channel(0).collect());
+    // Paced frames are not evenly spaced: each frame stands for the mean spacing.
     let frame_secs = match times {
-        [first, second, ..] => second - first,
+        [first, .., last] => (last - first) / (times.len() - 1) as f64,
         _ => 0.0,
     };
     let session = if metadata.session.is_empty() {
@@ -389,7 +390,8 @@ mod tests {
     fn an_estimated_session_takes_its_name_and_frame_rate() {
         let mut recording = Recording::default();
         recording.metadata.date = "2026-03-01".to_owned();
-        let times = [0.0, 0.02, 0.04, 0.06];
+        // Paced frames: unevenly spaced, 20 ms apart on average.
+        let times = [0.0, 0.011, 0.04, 0.06];
         let values = [[0.0, 1.0], [1.0, 0.0], [1.4, 0.0], [0.0, -1.0]];
         let s = estimated_session(
             "a.hsrec",

@@ -140,7 +140,7 @@ pub fn estimate_with_progress(
     Ok(Estimates {
         features: metadata.features.clone(),
         targets: metadata.targets.clone(),
-        times: (0..frames.n_frames).map(|idx| frames.time(idx)).collect(),
+        times: frames.times.clone(),
         inputs,
         estimates,
         truth: has_any_truth(recording).then(|| targets(&frames)),

@@ -1,7 +1,9 @@
 //! The Live page on the demo, in headless Chromium (issue #14's targets): the redraw of every
 //! series in a 60 s window (at least 60 frames a second: a redraw within the 16.7 ms of a frame)
-//! and the delay from a frame's last sample to its estimate (20 ms at the median, 50 ms at the
-//! 99th percentile), beside the same browser's animation-frame rate on a page that draws nothing.
+//! and the delay from a sample's arrival to its estimate drawn (20 ms at the median, 50 ms at the
+//! 99th percentile), beside the same browser's animation-frame rate on a page that draws nothing,
+//! and the same figures in the 10 s window, which draws a sixth of the points; with each, how long
+//! the page's rendering keeps the main thread busy after the charts are drawn.
 //!
 //! And the first estimate after a reload, against the first load's (issue #18: 1 s or less
 //! from the cache).
@@ -16,13 +18,18 @@ use anyhow::{Context as _, Result};
 use handscope_e2e::browser::Browser;
 use handscope_e2e::server::StaticServer;
 
-/// Times every animation-frame callback the page runs (the live charts draw in theirs).
+/// Times every animation-frame callback the page runs (the live charts draw in theirs), and how
+/// long after each the page's main thread is still busy before a task can run: the rendering
+/// (style, layout, paint, the canvases' rasterisation) that follows the callbacks.
 const TIME_FRAMES: &str = "() => { \
   const request = window.requestAnimationFrame.bind(window); \
-  window.__frameMs = []; \
+  window.__frameMs = []; window.__renderMs = []; \
   window.requestAnimationFrame = (callback) => request((time) => { \
-    const start = performance.now(); callback(time); \
-    window.__frameMs.push(performance.now() - start); }); }";
+    const start = performance.now(); callback(time); const end = performance.now(); \
+    window.__frameMs.push(end - start); \
+    const channel = new MessageChannel(); \
+    channel.port1.onmessage = () => window.__renderMs.push(performance.now() - end); \
+    channel.port2.postMessage(0); }); }";
 
 /// JavaScript: animation frames per second over `secs`, counted by a loop of its own.
 fn frame_rate(secs: f64) -> String {
@@ -72,6 +79,61 @@ fn first_estimates(origin: &str) -> Result<Vec<f64>> {
     Ok(times)
 }
 
+/// Sets the Live page's window to `window` s, waits `fill` s for it (and the delays measured over
+/// it) to fill, then measures and prints the redraw and the delay.
+fn live_figures(browser: &mut Browser, window: u32, fill: u64, idle_fps: f64) -> Result<()> {
+    browser.eval(&format!(
+        "(select => (select.value = '{window}', select.dispatchEvent(new Event('change'))))\
+         (document.querySelector('#live-window'))"
+    ))?;
+    std::thread::sleep(Duration::from_secs(fill));
+    browser.eval("(window.__frameMs.length = 0, window.__renderMs.length = 0)")?;
+    let live_fps = browser
+        .eval(&frame_rate(10.0))?
+        .as_f64()
+        .context("live rate")?;
+    let sorted = |name: &str, browser: &mut Browser| -> Result<Vec<f64>> {
+        let mut ms: Vec<f64> = serde_json::from_value(browser.eval(name)?)?;
+        ms.sort_by(f64::total_cmp);
+        Ok(ms)
+    };
+    let draw_ms = sorted("window.__frameMs", browser)?;
+    let render_ms = sorted("window.__renderMs", browser)?;
+    let delay = |name: &str, browser: &mut Browser| -> Result<f64> {
+        Ok(browser
+            .eval(&format!(
+                "Number(document.querySelector('#live-estimates').dataset.{name})"
+            ))?
+            .as_f64()
+            .context("no delay yet")?
+            * 1e3)
+    };
+    let (median, p99) = (delay("delayMedian", browser)?, delay("delayP99", browser)?);
+    let frames =
+        browser.eval("Number(document.querySelector('#live-estimates').dataset.frames)")?;
+    println!("  {window} s window:");
+    println!(
+        "    frames per second      {live_fps:6.1}   (target ≥ 60; the same browser drawing nothing: {idle_fps:.1})"
+    );
+    println!(
+        "    animation-frame work   median {:.2} ms, 99 % {:.2} ms, max {:.2} ms over {} frames   (a 60 fps frame: 16.7 ms)",
+        percentile(&draw_ms, 0.5),
+        percentile(&draw_ms, 0.99),
+        draw_ms.last().copied().unwrap_or(f64::NAN),
+        draw_ms.len()
+    );
+    println!(
+        "    rendering after it     median {:.2} ms, 99 % {:.2} ms   (the main thread busy until a task can run)",
+        percentile(&render_ms, 0.5),
+        percentile(&render_ms, 0.99),
+    );
+    println!(
+        "    sample to drawn estimate median {median:.1} ms, 99 % {p99:.1} ms   (target 20 / 50 ms; from the arrival of each frame's new sample to the animation frame that draws its estimate)"
+    );
+    println!("    frames estimated       {frames}");
+    Ok(())
+}
+
 fn percentile(sorted: &[f64], p: f64) -> f64 {
     sorted[((sorted.len() - 1) as f64 * p).round() as usize]
 }
@@ -93,49 +155,11 @@ fn main() -> Result<()> {
     browser.add_preload_script(TIME_FRAMES)?;
     browser.navigate(&format!("{}/", server.origin))?;
     browser.wait_for("document.querySelector('#live-model')?.dataset.state === 'running'")?;
-    browser.eval(
-        "(select => (select.value = '60', select.dispatchEvent(new Event('change'))))\
-         (document.querySelector('#live-window'))",
-    )?;
-    std::thread::sleep(Duration::from_secs(62));
-    browser.eval("window.__frameMs.length = 0")?;
-    let live_fps = browser
-        .eval(&frame_rate(10.0))?
-        .as_f64()
-        .context("live rate")?;
-    let mut draw_ms: Vec<f64> = serde_json::from_value(browser.eval("window.__frameMs")?)?;
-    draw_ms.sort_by(f64::total_cmp);
-    let delay = |name: &str, browser: &mut Browser| -> Result<f64> {
-        Ok(browser
-            .eval(&format!(
-                "Number(document.querySelector('#live-estimates').dataset.{name})"
-            ))?
-            .as_f64()
-            .context("no delay yet")?
-            * 1e3)
-    };
-    let (median, p99) = (
-        delay("delayMedian", &mut browser)?,
-        delay("delayP99", &mut browser)?,
-    );
-    let frames =
-        browser.eval("Number(document.querySelector('#live-estimates').dataset.frames)")?;
-
-    println!("Live page, demo recording through the demo model, 60 s window (headless Chromium):");
-    println!(
-        "  frames per second      {live_fps:6.1}   (target ≥ 60; the same browser drawing nothing: {idle_fps:.1})"
-    );
-    println!(
-        "  animation-frame work   median {:.2} ms, 99 % {:.2} ms, max {:.2} ms over {} frames   (a 60 fps frame: 16.7 ms)",
-        percentile(&draw_ms, 0.5),
-        percentile(&draw_ms, 0.99),
-        draw_ms.last().copied().unwrap_or(f64::NAN),
-        draw_ms.len()
-    );
-    println!(
-        "  sample to drawn estimate median {median:.1} ms, 99 % {p99:.1} ms   (target 20 / 50 ms; from a frame's newest input sample to the animation frame that draws its estimate)"
-    );
-    println!("  frames estimated       {frames}");
+    println!("Live page, demo recording through the demo model (headless Chromium):");
+    // The 60 s window is the target's; the 10 s window draws a sixth of the points.
+    for (window, fill) in [(60, 62), (10, 12)] {
+        live_figures(&mut browser, window, fill, idle_fps)?;
+    }
     drop(browser);
     let loads = first_estimates(&server.origin)?;
     println!(

@@ -97,6 +97,16 @@ struct Inner {
     generation: u64,
 }
 
+impl Inner {
+    fn snapshot(&self) -> EstimateSnapshot {
+        EstimateSnapshot {
+            frames: self.estimates.estimated(),
+            latest: self.estimates.latest().map(|(_, values)| values),
+            delay: self.estimates.delay_percentiles(),
+        }
+    }
+}
+
 impl Estimator {
     /// No run yet.
     pub fn new() -> Estimator {
@@ -166,31 +176,36 @@ impl Estimator {
         {
             self.state.set(RunState::Running);
         }
-        let state = self.state;
+        let (state, snapshot) = (self.state, self.snapshot);
         let first_idx = frames.first_idx;
         let times = frames.times;
         let newest_inputs = frames.newest_inputs;
         worker.live_frames(first_idx, &frames.values, move |reply| {
-            let mut inner = inner.borrow_mut();
-            if inner.generation != generation {
+            let mut guard = inner.borrow_mut();
+            if guard.generation != generation {
                 return;
             }
-            inner.in_flight = false;
+            guard.in_flight = false;
             match reply {
                 Reply::LiveEstimates {
                     first_idx: answered,
                     values,
                 } if answered == first_idx && values.len() == times.len() => {
-                    inner.estimates.push(&times, &newest_inputs, &values);
+                    let first = guard.estimates.estimated() == 0;
+                    guard.estimates.push(&times, &newest_inputs, &values);
+                    // The readouts show a run's first estimate at once, not at the next refresh.
+                    if first {
+                        snapshot.try_set(guard.snapshot());
+                    }
                 }
                 Reply::LiveEstimates { .. } => {
-                    inner.builder = None;
+                    guard.builder = None;
                     state.set(RunState::Failed(
                         "the model worker answered other frames than were sent".to_owned(),
                     ));
                 }
                 Reply::Error(message) => {
-                    inner.builder = None;
+                    guard.builder = None;
                     state.set(RunState::Failed(message));
                 }
                 _ => {}
@@ -209,13 +224,8 @@ impl Estimator {
 
     /// Takes a fresh snapshot for the readouts.
     pub fn refresh(self) {
-        let inner = self.inner.get_value();
-        let inner = inner.borrow();
-        self.snapshot.set(EstimateSnapshot {
-            frames: inner.estimates.estimated(),
-            latest: inner.estimates.latest().map(|(_, values)| values),
-            delay: inner.estimates.delay_percentiles(),
-        });
+        let snapshot = self.inner.get_value().borrow().snapshot();
+        self.snapshot.set(snapshot);
     }
 
     /// The chart was drawn at `now` with every estimate so far (their delays are measured).

@@ -81,7 +81,7 @@ pub fn LivePage() -> impl IntoView {
 }
 
 /// The current opening and compliance, large enough to read from across the room, and the
-/// delay from a frame to its estimate.
+/// delay from a sample's arrival to its estimate drawn.
 #[component]
 fn Readouts(live: LiveState) -> impl IntoView {
     let snapshot = live.estimator.snapshot;
@@ -118,7 +118,7 @@ fn Readouts(live: LiveState) -> impl IntoView {
         >
             <div class="readout"><span class="label">"opening"</span><span class="value" id="readout-opening">{opening}</span></div>
             <div class="readout"><span class="label">"compliance"</span><span class="value" id="readout-compliance">{compliance}</span></div>
-            <div class="readout small"><span class="label">"delay, frame to estimate"</span><span class="value">{delay}</span></div>
+            <div class="readout small"><span class="label">"delay, sample to estimate"</span><span class="value">{delay}</span></div>
         </div>
     }
 }

@@ -56,6 +56,7 @@ mod tests {
             start: 1.0,
             rate_hz: 50.0,
             n_frames: 2,
+            times: vec![1.0, 1.02],
             streams: BTreeMap::from([
                 (StreamKind::Exo, vec![0.5, 0.25, f32::NAN, f32::NAN]),
                 (StreamKind::Tracker, vec![1.5, 1.25]),

@@ -1,7 +1,7 @@
 //! A live session's estimates as they come back from the model: kept for the last
 //! [`LIVE_MEMORY_SECS`](crate::live::LIVE_MEMORY_SECS) (for the chart and an export of the
 //! recent past; a recording run through the model gives the rest), and shown as a chart over a
-//! sliding window, with the delay from each frame's newest input sample to its drawn estimate.
+//! sliding window, with the delay from each frame's new input sample to its drawn estimate.
 
 use std::ops::Range;
 
@@ -24,19 +24,20 @@ pub struct LiveEstimates {
     truth_compliance: Vec<(f64, f64)>,
     /// Frames estimated in all, forgotten or not.
     estimated: usize,
-    /// The newest input's arrival of each estimate not yet drawn.
+    /// The new input's arrival of each estimate not yet drawn that has one.
     undrawn: Vec<Timestamp>,
     /// From a frame's newest input sample to its estimate on the chart, in seconds.
     delays: std::collections::VecDeque<f64>,
 }
 
 impl LiveEstimates {
-    /// Appends the estimates of frames at `times`, whose newest input samples arrived at
-    /// `newest_inputs` ([`LiveFrames`](crate::live::LiveFrames)). Returns how many were appended.
+    /// Appends the estimates of frames at `times`, whose new input samples arrived at
+    /// `newest_inputs` (`None` for a frame with none, whose delay is not measured;
+    /// [`LiveFrames`](crate::live::LiveFrames)). Returns how many were appended.
     pub fn push(
         &mut self,
         times: &[Timestamp],
-        newest_inputs: &[Timestamp],
+        newest_inputs: &[Option<Timestamp>],
         values: &[[f32; 2]],
     ) -> usize {
         for (&time, value) in times.iter().zip(values) {
@@ -47,7 +48,7 @@ impl LiveEstimates {
                 self.compliance.push((time, f64::from(value[1])));
             }
         }
-        self.undrawn.extend_from_slice(newest_inputs);
+        self.undrawn.extend(newest_inputs.iter().flatten());
         let added = times.len().min(values.len());
         self.estimated += added;
         added
@@ -109,7 +110,7 @@ impl LiveEstimates {
             .map(|(&(time, y_o), &(_, y_c))| (time, [y_o as f32, y_c as f32]))
     }
 
-    /// The median and 99th percentile of the recent delays from a frame's newest input sample
+    /// The median and 99th percentile of the recent delays from a frame's new input sample
     /// to its estimate drawn, in seconds.
     pub fn delay_percentiles(&self) -> Option<(f64, f64)> {
         let mut sorted: Vec<f64> = self.delays.iter().copied().collect();
@@ -209,7 +210,7 @@ mod tests {
             })
             .collect();
         // Each frame's newest input arrived 5 ms before the frame's time.
-        let inputs: Vec<f64> = times.iter().map(|t| t - 0.005).collect();
+        let inputs: Vec<Option<f64>> = times.iter().map(|t| Some(t - 0.005)).collect();
         assert_eq!(
             estimates.push(&times[..50], &inputs[..50], &values[..50]),
             50

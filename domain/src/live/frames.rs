@@ -1,17 +1,20 @@
 //! Frames built live, as samples arrive, by `sync`'s causal rule: the frame at time `t` is built
 //! once the session clock has passed `t`, from each input's latest sample at or before `t`
-//! ([`held_sample`]). Every sample is stamped with its arrival time on the same clock, so by `t`
-//! every sample a frame at `t` can hold has arrived. `synchronise` over the recorded streams
-//! builds the same frames, value for value: what was estimated live is what a replay estimates.
+//! ([`held_sample`]), at the times [`FrameClock`] settles (a paced frame at the arrival of the
+//! pacing stream's sample, so it is built at that arrival). Every sample is stamped with its
+//! arrival time on the same clock, so by `t` every sample a frame at `t` can hold has arrived.
+//! `synchronise` over the recorded streams builds the same frames, value for value: what was
+//! estimated live is what a replay estimates.
 //!
-//! The frame clock starts at the latest first sample of the streams the model needs, as
-//! `synchronise` starts at the latest first sample of the recording's inputs; the two agree
-//! when the recording holds the streams the model needs (docs/design.md, Streams).
+//! The frame clock starts at the latest first sample of the streams the model needs, and is
+//! paced by one of them, as `synchronise` starts at the latest first sample of the recording's
+//! inputs and is paced by one of those; the two agree when the recording holds the streams the
+//! model needs (docs/design.md, Streams).
 
 use std::collections::BTreeMap;
 
 use crate::stream::{Stream, StreamKind, Timestamp};
-use crate::sync::{SyncConfig, held_sample};
+use crate::sync::{FrameClock, SyncConfig, held_sample, pacing_stream};
 
 /// The input streams of a live frame, in the order their channels are laid out in a row: the
 /// EMG's 8 channels, then the exoskeleton's 2.
@@ -27,10 +30,11 @@ pub struct LiveFrames {
     /// [`FrameBuilder::WIDTH`] values per frame, the channels of [`LIVE_INPUTS`] in order; NaN
     /// for a stream with no sample to hold.
     pub values: Vec<f32>,
-    /// Each frame's newest input: the arrival time of the latest sample at or before the
-    /// frame's time over its streams (the frame's own time when it has none), from which the
-    /// page measures the delay to the drawn estimate.
-    pub newest_inputs: Vec<Timestamp>,
+    /// Each frame's newest input, when it is new: the arrival time of the latest sample at or
+    /// before the frame's time over its streams, if it arrived after the previous frame's time
+    /// (`None` for a frame that holds no sample the previous one did not: a device lost). From
+    /// it the page measures the delay from a sample's arrival to its estimate drawn.
+    pub newest_inputs: Vec<Option<Timestamp>>,
 }
 
 impl LiveFrames {
@@ -50,8 +54,10 @@ impl LiveFrames {
 pub struct FrameBuilder {
     config: SyncConfig,
     needed: Vec<StreamKind>,
-    start: Option<Timestamp>,
+    pacing: Option<StreamKind>,
+    clock: Option<FrameClock>,
     next_idx: usize,
+    previous: Option<Timestamp>,
 }
 
 impl FrameBuilder {
@@ -61,17 +67,23 @@ impl FrameBuilder {
     /// A builder at `config`'s rate (the model's) whose clock starts once every stream in
     /// `needed` has a sample.
     pub fn new(config: SyncConfig, needed: Vec<StreamKind>) -> FrameBuilder {
+        let inputs: Vec<StreamKind> = LIVE_INPUTS
+            .into_iter()
+            .filter(|kind| needed.contains(kind))
+            .collect();
         FrameBuilder {
+            pacing: pacing_stream(&inputs, config.rate_hz),
             config,
             needed,
-            start: None,
+            clock: None,
             next_idx: 0,
+            previous: None,
         }
     }
 
     /// The frame clock's start, once it has started.
     pub fn start(&self) -> Option<Timestamp> {
-        self.start
+        self.clock.as_ref().map(FrameClock::start)
     }
 
     /// Frames per second.
@@ -90,23 +102,30 @@ impl FrameBuilder {
             first_idx: self.next_idx,
             ..LiveFrames::default()
         };
-        let Some(start) = self.start.or_else(|| self.clock_start(streams)) else {
-            return frames;
+        let clock = match self.clock {
+            Some(ref mut clock) => clock,
+            None => {
+                let Some(start) = self.clock_start(streams) else {
+                    return frames;
+                };
+                let clock = FrameClock::new(start, self.config.rate_hz, self.pacing.is_some());
+                self.clock.insert(clock)
+            }
         };
-        self.start = Some(start);
+        let arrivals = self
+            .pacing
+            .and_then(|kind| streams.get(&kind))
+            .map_or(&[][..], |stream| stream.times());
         let max_gaps = LIVE_INPUTS.map(|kind| {
             let max_gap = self.config.max_gap_secs.get(&kind).copied();
             (kind, max_gap.unwrap_or(f64::INFINITY))
         });
-        loop {
-            let time = start + self.next_idx as f64 / self.config.rate_hz;
-            if time > now {
-                break;
-            }
+        while let Some(time) = clock.next(arrivals, now) {
             frames.times.push(time);
-            frames
-                .newest_inputs
-                .push(newest_input(streams, time).unwrap_or(time));
+            let newest = newest_input(streams, time)
+                .filter(|&arrival| self.previous.is_none_or(|previous| arrival > previous));
+            frames.newest_inputs.push(newest);
+            self.previous = Some(time);
             for (kind, max_gap) in max_gaps {
                 match streams
                     .get(&kind)
@@ -258,8 +277,9 @@ mod tests {
         let frames = builder.advance(1.55, &both);
         assert_eq!(frames.times, [1.5, 1.52, 1.54]);
         assert_eq!(
-            frames.newest_inputs, [1.5; 3],
-            "the exoskeleton's sample is the newest"
+            frames.newest_inputs,
+            [Some(1.5), None, None],
+            "the exoskeleton's sample is the newest, and new only to the first frame"
         );
         assert_eq!(
             frames.values[..10],
@@ -269,7 +289,9 @@ mod tests {
                 .copied()
                 .collect::<Vec<_>>()[..]
         );
-        let frames = builder.advance(1.6, &both);
+        // Paced by the EMG, which stopped: a frame is settled half a period after its time, the
+        // one at 1.6 s by 1.61 s.
+        let frames = builder.advance(1.62, &both);
         assert_eq!((frames.first_idx, frames.len()), (3, 3));
         assert_eq!(
             frames.values[0], 0.5,

@@ -477,9 +477,7 @@ fn trace(
         patient: patient.to_owned(),
         recording: recording.framed.name.clone(),
         modality: dataset.modality(recording_idx),
-        times: (0..frames.n_frames)
-            .map(|idx| frames.time(idx) - frames.start)
-            .collect(),
+        times: frames.times.iter().map(|t| t - frames.start).collect(),
         truth: truth.to_vec(),
         estimates,
     }

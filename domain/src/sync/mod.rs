@@ -2,13 +2,18 @@
 //!
 //! The rules (docs/design.md, Streams): frames are built causally, from what had arrived by the
 //! frame's time, so that a live session builds the very frames that a replay of its recording
-//! does. A frame takes each input stream's (EMG, exoskeleton) latest sample at or before its time
+//! does. When frames fall is [`clock`]'s: at the model's rate, each at the arrival of a sample of
+//! the stream that arrives at that rate (EMG for a 50 Hz model). A frame takes each input stream's (EMG, exoskeleton) latest sample at or before its time
 //! ([`held_sample`]); a sample older than the stream's limit in [`SyncConfig`] is not held, and
 //! the frame holds NaN for that stream. The tracker's ground truth, never a model input, is
 //! averaged over each frame; compliance is the label of the modality segment a frame falls in.
 //! Every stretch without samples longer than the limit is reported as a gap.
 
+mod clock;
+
 use std::collections::BTreeMap;
+
+pub use clock::{FrameClock, pacing_stream};
 
 use crate::recording::Recording;
 use crate::stream::{Stream, StreamKind, Timestamp};
@@ -50,7 +55,7 @@ pub struct Gap {
     pub end: Timestamp,
 }
 
-/// Frames on one clock: frame `i` is at `start + i / rate_hz`.
+/// Frames on one clock ([`FrameClock`]): `rate_hz` a second, each at its time in `times`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Frames {
     /// Time of the first frame.
@@ -59,6 +64,8 @@ pub struct Frames {
     pub rate_hz: f64,
     /// Number of frames.
     pub n_frames: usize,
+    /// Each frame's time, in order.
+    pub times: Vec<Timestamp>,
     /// Per stream the frame values, row-major (`n_frames × n_channels`), NaN inside gaps and
     /// outside the stream's span. The tracker's values are the ground truth opening y_o.
     pub streams: BTreeMap<StreamKind, Vec<f32>>,
@@ -71,7 +78,7 @@ pub struct Frames {
 impl Frames {
     /// Time of frame `frame_idx`.
     pub fn time(&self, frame_idx: usize) -> Timestamp {
-        self.start + frame_idx as f64 / self.rate_hz
+        self.times[frame_idx]
     }
 
     /// The frame values of `kind`, if the recording has that stream.
@@ -86,7 +93,8 @@ impl Frames {
 }
 
 /// Builds frames at `config.rate_hz` over the span that the model's inputs (EMG and exoskeleton,
-/// those present) share; a recording with neither uses the tracker's span.
+/// those present) share, paced by the input at that rate ([`pacing_stream`]); a recording with
+/// neither input uses the tracker's span and the plain clock.
 ///
 /// Returns `None` if the recording has no samples or its input streams do not overlap.
 pub fn synchronise(recording: &Recording, config: &SyncConfig) -> Option<Frames> {
@@ -95,6 +103,7 @@ pub fn synchronise(recording: &Recording, config: &SyncConfig) -> Option<Frames>
         .filter_map(|kind| recording.stream(kind))
         .filter(|stream| !stream.is_empty())
         .collect();
+    let kinds: Vec<StreamKind> = inputs.iter().map(|stream| stream.kind()).collect();
     let span_streams: Vec<&Stream> = if inputs.is_empty() {
         recording.stream(StreamKind::Tracker).into_iter().collect()
     } else {
@@ -107,11 +116,20 @@ pub fn synchronise(recording: &Recording, config: &SyncConfig) -> Option<Frames>
     if end < start || !config.rate_hz.is_finite() || config.rate_hz <= 0.0 {
         return None;
     }
-    let n_frames = ((end - start) * config.rate_hz).floor() as usize + 1;
+    let pacing = pacing_stream(&kinds, config.rate_hz);
+    let arrivals = pacing
+        .and_then(|kind| recording.stream(kind))
+        .map_or(&[][..], Stream::times);
+    let mut clock = FrameClock::new(start, config.rate_hz, pacing.is_some());
+    let times: Vec<Timestamp> = std::iter::from_fn(|| clock.next(arrivals, f64::INFINITY))
+        .take_while(|&time| time <= end)
+        .collect();
+    let n_frames = times.len();
     let mut frames = Frames {
         start,
         rate_hz: config.rate_hz,
         n_frames,
+        times,
         streams: BTreeMap::new(),
         compliance: Vec::with_capacity(n_frames),
         gaps: Vec::new(),
@@ -318,6 +336,43 @@ mod tests {
         assert_eq!(emg[8 * 5], 30.0, "0.07 s holds 0.06 s");
         assert_eq!(emg[8 * 13], 30.0, "0.15 s still holds 0.06 s, 0.09 s old");
         assert_eq!(frames.compliance[0], -1.0);
+    }
+
+    #[test]
+    fn a_50_hz_model_takes_a_frame_at_each_emg_sample() {
+        let exo = stream(StreamKind::Exo, &[(0.0, 0.0), (0.05, 1.0), (0.1, 2.0)]);
+        let emg = stream(
+            StreamKind::Emg,
+            &[
+                (0.013, 1.0),
+                (0.033, 2.0),
+                (0.054, 3.0),
+                (0.072, 4.0),
+                (0.093, 5.0),
+            ],
+        );
+        let frames = check(vec![exo, emg], 50.0);
+        assert_eq!(frames.times, [0.013, 0.033, 0.054, 0.072, 0.093]);
+        let emg: Vec<f32> = frames
+            .stream(StreamKind::Emg)
+            .unwrap()
+            .iter()
+            .step_by(8)
+            .copied()
+            .collect();
+        assert_eq!(
+            emg,
+            [1.0, 2.0, 3.0, 4.0, 5.0],
+            "each sample once, none waiting"
+        );
+        let position: Vec<f32> = frames
+            .stream(StreamKind::Exo)
+            .unwrap()
+            .iter()
+            .step_by(2)
+            .copied()
+            .collect();
+        assert_eq!(position, [0.0, 0.0, 1.0, 1.0, 1.0]);
     }
 
     #[test]

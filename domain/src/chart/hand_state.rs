@@ -6,6 +6,7 @@ use std::ops::Range;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use super::decimate::decimate_min_max;
 use super::legend::with_legend;
 use super::theme;
 use crate::features::FeatureSet;
@@ -119,6 +120,7 @@ fn draw_panel<DB: DrawingBackend>(
             )))?;
         }
     }
+    let n_columns = theme::line_columns(area);
     for trace in traces {
         let color = trace.role.color();
         let visible: Vec<(f64, f64)> = trace
@@ -131,8 +133,15 @@ fn draw_panel<DB: DrawingBackend>(
         // bridging it.
         let runs = visible.split(|(_, value)| !value.is_finite());
         for run in runs.filter(|run| !run.is_empty()) {
+            let times: Vec<f64> = run.iter().map(|&(t, _)| t).collect();
+            let points = if run.len() > 4 * n_columns {
+                let values = run.iter().map(|&(_, v)| v as f32);
+                decimate_min_max(&times, values, &view.window_secs, n_columns)
+            } else {
+                run.to_vec()
+            };
             chart.draw_series(LineSeries::new(
-                run.iter().copied(),
+                points,
                 color.stroke_width(theme::LINE_WIDTH),
             ))?;
         }

@@ -89,7 +89,7 @@ fn draw_panel<DB: DrawingBackend>(
     panel: &Panel,
     stream: &Stream,
 ) -> DrawResult<(), DB> {
-    let n_columns = area.dim_in_pixel().0 as usize;
+    let n_columns = theme::line_columns(area);
     let series: Vec<Vec<(f64, f64)>> = panel
         .channels
         .clone()

@@ -1,9 +1,10 @@
 //! Colours and strokes of every chart, in one place, so the app and the reports look the same.
 
 use plotters::chart::{ChartContext, MeshStyle};
+use plotters::coord::Shift;
 use plotters::coord::cartesian::Cartesian2d;
 use plotters::coord::ranged1d::{Ranged, ValueFormatter};
-use plotters::prelude::{DrawingBackend, IntoFont as _};
+use plotters::prelude::{DrawingArea, DrawingBackend, IntoFont as _};
 use plotters::style::{RGBAColor, RGBColor, TextStyle};
 
 use crate::features::FeatureSet;
@@ -77,8 +78,16 @@ pub fn text(size: u32) -> TextStyle<'static> {
     (FONT, size).into_font().color(&AXIS)
 }
 
-/// `chart`'s mesh in the house style (light grid lines, the axis colour, labels and axis captions
-/// in [`text`] of `font_size`), for the caller to add its labels to and draw.
+/// How many columns a time series over `area` is decimated to: one per [`LINE_WIDTH`] pixels,
+/// the width of a data line, so that the drawn line looks the same with far fewer vertices for
+/// the browser to rasterise (a live 60 s window holds 3,000 EMG samples a channel).
+pub fn line_columns<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>) -> usize {
+    (area.dim_in_pixel().0 / LINE_WIDTH).max(1) as usize
+}
+
+/// `chart`'s mesh in the house style (light grid lines at the labels only, the axis colour, labels
+/// and axis captions in [`text`] of `font_size`), for the caller to add its labels to and draw.
+/// No minor grid: it was dense to read and, a line per stroke, much of what a live frame drew.
 pub fn mesh<'a, 'b, DB, X, Y, XT, YT>(
     chart: &'b mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
     font_size: u32,
@@ -89,7 +98,7 @@ where
     Y: Ranged<ValueType = YT> + ValueFormatter<YT>,
 {
     let mut mesh = chart.configure_mesh();
-    mesh.light_line_style(GRID)
+    mesh.max_light_lines(0)
         .bold_line_style(GRID)
         .axis_style(AXIS)
         .label_style(text(font_size))

@@ -306,6 +306,12 @@ mod tests {
         .unwrap()
     }
 
+    /// The first channel of `kind`'s values in each frame.
+    fn first_channel(frames: &Frames, kind: StreamKind) -> Vec<f32> {
+        let values = frames.stream(kind).unwrap();
+        values.iter().step_by(kind.n_channels()).copied().collect()
+    }
+
     #[test]
     fn holds_each_inputs_latest_sample_and_spans_their_overlap() {
         let exo = stream(
@@ -318,13 +324,7 @@ mod tests {
         );
         let frames = check(vec![exo, emg], 100.0);
         assert_eq!((frames.start, frames.n_frames), (0.02, 14));
-        let position: Vec<f32> = frames
-            .stream(StreamKind::Exo)
-            .unwrap()
-            .iter()
-            .step_by(2)
-            .copied()
-            .collect();
+        let position = first_channel(&frames, StreamKind::Exo);
         // Frames at 0.02, 0.03, …: the exoskeleton's sample of 0.0 until 0.05, and so on; never
         // a value from a sample still to come.
         assert_eq!(position[0], 0.0);
@@ -353,25 +353,13 @@ mod tests {
         );
         let frames = check(vec![exo, emg], 50.0);
         assert_eq!(frames.times, [0.013, 0.033, 0.054, 0.072, 0.093]);
-        let emg: Vec<f32> = frames
-            .stream(StreamKind::Emg)
-            .unwrap()
-            .iter()
-            .step_by(8)
-            .copied()
-            .collect();
+        let emg = first_channel(&frames, StreamKind::Emg);
         assert_eq!(
             emg,
             [1.0, 2.0, 3.0, 4.0, 5.0],
             "each sample once, none waiting"
         );
-        let position: Vec<f32> = frames
-            .stream(StreamKind::Exo)
-            .unwrap()
-            .iter()
-            .step_by(2)
-            .copied()
-            .collect();
+        let position = first_channel(&frames, StreamKind::Exo);
         assert_eq!(position, [0.0, 0.0, 1.0, 1.0, 1.0]);
     }
 
@@ -397,13 +385,7 @@ mod tests {
             &[(0.0, 0.0), (0.05, 1.0), (0.5, 2.0), (0.55, 3.0)],
         );
         let frames = check(vec![exo], 20.0);
-        let position: Vec<f32> = frames
-            .stream(StreamKind::Exo)
-            .unwrap()
-            .iter()
-            .step_by(2)
-            .copied()
-            .collect();
+        let position = first_channel(&frames, StreamKind::Exo);
         // Live, the first 0.25 s of a gap cannot be told from a late sample: they hold the last.
         assert_eq!(position[..7], [0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]);
         assert!(

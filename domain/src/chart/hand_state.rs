@@ -133,8 +133,8 @@ fn draw_panel<DB: DrawingBackend>(
         // bridging it.
         let runs = visible.split(|(_, value)| !value.is_finite());
         for run in runs.filter(|run| !run.is_empty()) {
-            let times: Vec<f64> = run.iter().map(|&(t, _)| t).collect();
             let points = if run.len() > 4 * n_columns {
+                let times: Vec<f64> = run.iter().map(|&(t, _)| t).collect();
                 let values = run.iter().map(|&(_, v)| v as f32);
                 decimate_min_max(&times, values, &view.window_secs, n_columns)
             } else {

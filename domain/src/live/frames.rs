@@ -56,8 +56,6 @@ pub struct FrameBuilder {
     needed: Vec<StreamKind>,
     pacing: Option<StreamKind>,
     clock: Option<FrameClock>,
-    next_idx: usize,
-    previous: Option<Timestamp>,
 }
 
 impl FrameBuilder {
@@ -76,8 +74,6 @@ impl FrameBuilder {
             config,
             needed,
             clock: None,
-            next_idx: 0,
-            previous: None,
         }
     }
 
@@ -99,7 +95,7 @@ impl FrameBuilder {
         streams: &BTreeMap<StreamKind, &Stream>,
     ) -> LiveFrames {
         let mut frames = LiveFrames {
-            first_idx: self.next_idx,
+            first_idx: self.clock.as_ref().map_or(0, FrameClock::settled),
             ..LiveFrames::default()
         };
         let clock = match self.clock {
@@ -120,12 +116,15 @@ impl FrameBuilder {
             let max_gap = self.config.max_gap_secs.get(&kind).copied();
             (kind, max_gap.unwrap_or(f64::INFINITY))
         });
-        while let Some(time) = clock.next(arrivals, now) {
+        loop {
+            let previous = clock.previous();
+            let Some(time) = clock.next(arrivals, now) else {
+                break;
+            };
             frames.times.push(time);
             let newest = newest_input(streams, time)
-                .filter(|&arrival| self.previous.is_none_or(|previous| arrival > previous));
+                .filter(|&arrival| previous.is_none_or(|previous| arrival > previous));
             frames.newest_inputs.push(newest);
-            self.previous = Some(time);
             for (kind, max_gap) in max_gaps {
                 match streams
                     .get(&kind)
@@ -137,7 +136,6 @@ impl FrameBuilder {
                         .extend(std::iter::repeat_n(f32::NAN, kind.n_channels())),
                 }
             }
-            self.next_idx += 1;
         }
         frames
     }

@@ -58,6 +58,16 @@ impl FrameClock {
         self.start
     }
 
+    /// How many frame times have been settled so far.
+    pub fn settled(&self) -> usize {
+        self.next_idx
+    }
+
+    /// The last settled frame's time.
+    pub fn previous(&self) -> Option<Timestamp> {
+        self.previous
+    }
+
     /// The next frame's time, once what has arrived by `now` settles it; `arrivals` are the
     /// pacing stream's sample times so far, in order (unused by a plain clock). A settled time
     /// is handed out once.

@@ -19,12 +19,12 @@ ort_web() {
 }
 
 step "onnxruntime-web $ORT_WEB_VERSION from npm" ort_web
-step "cargo build wasm bench (release, wasm32)" \
-  cargo build --locked --release --target wasm32-unknown-unknown -p handscope-wasm-bench
+step "cargo build wasm bench (web profile, wasm32)" \
+  cargo build --locked --profile web --target wasm32-unknown-unknown -p handscope-wasm-bench
 step "wasm-bindgen (bench)" wasm-bindgen --target web --no-typescript --out-dir "$page" \
-  "$TARGET_DIR"/wasm32-unknown-unknown/release/handscope_wasm_bench.wasm
+  "$TARGET_DIR"/wasm32-unknown-unknown/web/handscope_wasm_bench.wasm
 step "wasm-bindgen (training bench, Node)" wasm-bindgen --target nodejs --no-typescript \
-  --out-dir "$TARGET_DIR"/bench-node "$TARGET_DIR"/wasm32-unknown-unknown/release/handscope_wasm_bench.wasm
+  --out-dir "$TARGET_DIR"/bench-node "$TARGET_DIR"/wasm32-unknown-unknown/web/handscope_wasm_bench.wasm
 step "copy the bench page" cp tests/bench/bench.html model-runtime/tests/data/lstm_states.onnx \
   "$ort_dir"/node_modules/onnxruntime-web/dist/ort.wasm.min.mjs \
   "$ort_dir"/node_modules/onnxruntime-web/dist/ort-wasm-simd-threaded.wasm \

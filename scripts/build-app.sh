@@ -7,7 +7,7 @@
 # page, and the calibration worker (calibrate-worker/), loaded only when a calibration starts.
 . "$(dirname "$0")/lib.sh"
 RETRY="make dist"
-release=${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/release
+web=${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/web
 # Outside the clone, beside the pinned tools: every clone on this machine reuses the results.
 opt_cache="$TOOLS_DIR/wasm-opt-cache"
 features=(--enable-simd --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext
@@ -30,8 +30,8 @@ optimise() {
   cp "$module" "$opt_cache/$key.wasm"
 }
 
-step "cargo build app and workers (release, wasm32)" \
-  cargo build --locked --release --target wasm32-unknown-unknown -p handscope-app -p handscope-app-worker \
+step "cargo build app and workers (web profile, wasm32)" \
+  cargo build --locked --profile web --target wasm32-unknown-unknown -p handscope-app -p handscope-app-worker \
   -p handscope-calibrate-worker
 # The worker at -O1: rustc has optimised it at opt-level 3 already, and on its 16 MB binaryen's
 # -O1 takes 86 s where -O3 took 446 s, for a module 2 % larger that gzips 2 % smaller (README,
@@ -40,7 +40,7 @@ for triple in handscope_app:handscope-app:-O3 handscope_worker:handscope_app_wor
   handscope_calibrate:handscope_calibrate_worker:-O1; do
   IFS=: read -r module crate level <<<"$triple"
   step "wasm-bindgen ($module)" wasm-bindgen --target web --no-typescript --out-dir dist \
-    --out-name "$module" "$release/$crate.wasm"
+    --out-name "$module" "$web/$crate.wasm"
   step "wasm-opt $level ($module)" optimise "$level" "dist/${module}_bg.wasm"
 done
 copy_static() {

@@ -30,11 +30,11 @@ step "native build, linted by clippy" cargo test "${native[@]}" --all-targets --
 step "native tests" cargo test "${native[@]}"
 
 # The browser crates, the wasm benchmark and model-runtime's browser tests, for wasm32, in the
-# release profile: the app's build below reuses every crate this step compiles (Cargo.toml,
-# profile.release), so tract is compiled once for wasm32.
-wasm=(--locked --release --target wasm32-unknown-unknown -p handscope-model-runtime
+# profile the app ships in: the app's build below reuses every crate this step compiles
+# (Cargo.toml, profile.web), so tract is compiled once for wasm32.
+wasm=(--locked --profile web --target wasm32-unknown-unknown -p handscope-model-runtime
   -p handscope-app -p handscope-app-worker -p handscope-calibrate-worker -p handscope-wasm-bench)
-step "wasm32 build (release, shared with the app), linted by clippy" \
+step "wasm32 build (web profile, shared with the app), linted by clippy" \
   cargo test "${wasm[@]}" --all-targets --no-run
 # What only wasm32 shows: tract's simd128 kernels against onnxruntime's numbers, the components in
 # a real DOM and canvas (wasm-bindgen-test-runner is the runner in .cargo/config.toml).

@@ -2,7 +2,7 @@
 """What a wasm module's code is made of: function body bytes summed by crate.
 
 Usage: scripts/wasm-sizes.py MODULE.wasm [N]   (a module with its name section, as cargo builds
-it before wasm-opt: target/wasm32-unknown-unknown/release/*.wasm). Prints the N largest crates.
+it before wasm-opt: target/wasm32-unknown-unknown/web/*.wasm). Prints the N largest crates.
 
 Written here rather than installing twiggy: that is one more crates.io build on 2 cores for a
 table this small script gives.

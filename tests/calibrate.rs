@@ -9,12 +9,17 @@
 )]
 
 use std::path::{Path, PathBuf};
+use std::time::Duration;
 
 use handscope_e2e::browser::Browser;
 
 use crate::util::{
     check_shown, cli_scores, drawn_fraction, handscope, open_app, open_page, simulate,
 };
+
+/// How long the calibration's fits may take. Alone they take about 20 s; beside the suite's
+/// other browsers on two cores one run took over 30 s, the limit of every other wait.
+const FITS: Duration = Duration::from_secs(120);
 
 /// One simulated patient: 3 calibration sequences of each modality and one of each on a later
 /// day, 20 s each.
@@ -125,7 +130,10 @@ fn a_patients_model_is_calibrated_validated_like_the_cli_and_used() {
         .eval("document.querySelector('#calibrate-start').click()")
         .unwrap();
     browser
-        .wait_for("document.querySelector('#calibrate-status').dataset.state === 'done'")
+        .wait_for_within(
+            "document.querySelector('#calibrate-status').dataset.state === 'done'",
+            FITS,
+        )
         .unwrap();
     browser
         .wait_for(&format!("{} > 0.02", drawn_fraction("#calibrate-losses")))

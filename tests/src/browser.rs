@@ -245,7 +245,13 @@ impl Browser {
     /// Polls `expression` until it is truthy, failing after [`TIMEOUT`]; resumes held service
     /// workers meanwhile ([`Browser::resume_service_workers`]).
     pub fn wait_for(&mut self, expression: &str) -> Result<()> {
-        let deadline = Instant::now() + TIMEOUT;
+        self.wait_for_within(expression, TIMEOUT)
+    }
+
+    /// [`Browser::wait_for`] with a limit of its own, for the few steps whose time is work the
+    /// page does (a calibration's fits) and grows with what else the machine runs.
+    pub fn wait_for_within(&mut self, expression: &str, limit: Duration) -> Result<()> {
+        let deadline = Instant::now() + limit;
         let mut resumed = Instant::now();
         while Instant::now() < deadline {
             if truthy(&self.eval(expression)?) {
@@ -258,7 +264,7 @@ impl Browser {
             std::thread::sleep(Duration::from_millis(50));
         }
         let errors = self.console_errors().unwrap_or_default();
-        bail!("waited {TIMEOUT:?} for {expression} (console errors: {errors:?})")
+        bail!("waited {limit:?} for {expression} (console errors: {errors:?})")
     }
 
     /// Reloads the page, as the browser's reload button does, and waits for the load event.

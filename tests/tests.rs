@@ -26,9 +26,13 @@ mod calibrate;
 
 /// The app with no network, its Content-Security-Policy, updates and deleting everything.
 mod offline;
-/// The Review and Progress pages: loading, inference in the worker, scores, playback, the
-/// report, reloading and deletion.
+/// The Review page: loading, inference in the worker, scores, playback, reloading, CSV
+/// folders, a model that crashes the runtime.
 mod review;
+
+/// The Progress page: a patient's sessions in order, the CSV export, the printed report,
+/// deletion after a confirmation.
+mod progress;
 
 /// Storage that fails: no IndexedDB, a full one.
 mod storage;

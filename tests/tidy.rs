@@ -191,18 +191,10 @@ fn the_rule_matcher_sees_prefixes_and_exact_names() {
     );
 }
 
-/// The app's files, other than its adapters, that still call web-sys, each for its own element or
-/// the window (app/src/adapters/mod.rs says what for). A new one belongs in `adapters/`.
-const WEB_SYS_OUTSIDE_ADAPTERS: &[&str] = &[
-    "components/loader.rs",
-    "components/review_chart/mod.rs",
-    "pages/progress.rs",
-    "route.rs",
-    "state.rs",
-];
-
+/// The browser's APIs are called from `app/src/adapters/` only (app/src/adapters/mod.rs): a
+/// component or the app's state that needs one gets a function there.
 #[test]
-fn only_the_adapters_and_the_listed_files_touch_web_sys() {
+fn only_the_adapters_touch_web_sys() {
     let src = workspace().join("app/src");
     let mut using = BTreeSet::new();
     for path in rust_files(&src) {
@@ -216,14 +208,9 @@ fn only_the_adapters_and_the_listed_files_touch_web_sys() {
             using.insert(relative);
         }
     }
-    let listed: BTreeSet<String> = WEB_SYS_OUTSIDE_ADAPTERS
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
-    assert_eq!(
-        using, listed,
-        "web-sys outside app/src/adapters/ changed: move the new use into an adapter, or drop the \
-         file from WEB_SYS_OUTSIDE_ADAPTERS when it no longer needs web-sys"
+    assert!(
+        using.is_empty(),
+        "web-sys outside app/src/adapters/, in {using:?}: move each use into an adapter"
     );
 }
 

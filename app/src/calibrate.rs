@@ -12,9 +12,10 @@ use handscope_domain::features::FeatureSet;
 use leptos::prelude::*;
 
 use crate::adapters::calibration::CalibrationRun;
+use crate::adapters::clock::now_secs;
 use crate::adapters::files;
 use crate::library::CalibratedModel;
-use crate::state::{AppState, now_secs};
+use crate::state::AppState;
 
 /// Where a calibration stands.
 #[derive(Clone, Debug, PartialEq)]

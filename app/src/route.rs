@@ -3,6 +3,8 @@
 //! Hash routes work from any static file server, with no rewrite rules, which is how the app is
 //! shipped; the mapping itself is a plain function so it needs no router crate.
 
+use crate::adapters::window;
+
 /// A page of the app, one per navigation entry.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Page {
@@ -57,19 +59,13 @@ impl Page {
 
 /// The page the window's current location names.
 pub fn current_page() -> Page {
-    let hash = web_sys::window()
-        .and_then(|window| window.location().hash().ok())
-        .unwrap_or_default();
-    Page::from_hash(&hash)
+    Page::from_hash(&window::location_hash())
 }
 
 /// Whether the window was opened at the app's bare address, with no page named: the landing.
 pub fn is_bare_address() -> bool {
-    web_sys::window()
-        .and_then(|window| window.location().hash().ok())
-        .is_none_or(|hash| {
-            hash.trim_start_matches('#')
-                .trim_start_matches('/')
-                .is_empty()
-        })
+    window::location_hash()
+        .trim_start_matches('#')
+        .trim_start_matches('/')
+        .is_empty()
 }

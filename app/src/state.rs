@@ -16,7 +16,8 @@ use handscope_domain::format::native::write_recording;
 use handscope_domain::live::{Part, recover};
 use handscope_domain::stream::Stream;
 
-use crate::adapters::files::{self, FileKind};
+use crate::adapters::clock;
+use crate::adapters::files::{self, FileKind, PickedFile};
 use crate::adapters::storage::{self, Storage, StorageError, StoredFile};
 use crate::adapters::worker::{ModelWorker, Reply};
 use crate::library::{self, CalibratedModel, Entry, FileProblem, LoadedModel, Status, Unfinished};
@@ -89,8 +90,8 @@ impl AppState {
     /// the current one, and each bad file gets its own message. The per-stream CSV files of one
     /// folder (`emg.csv`, `exo.csv`, …, grouped by their path under a picked folder) are one
     /// recording, named after the folder.
-    pub fn add_files(self, picked: Vec<web_sys::File>) {
-        let paths: Vec<String> = picked.iter().map(files::path_of).collect();
+    pub fn add_files(self, picked: Vec<PickedFile>) {
+        let paths: Vec<String> = picked.iter().map(PickedFile::path).collect();
         for group in csv::group_by_dir(paths.iter().map(String::as_str)) {
             match group {
                 Grouped::Single(idx) => {
@@ -108,10 +109,10 @@ impl AppState {
         }
     }
 
-    async fn add_file(self, file: web_sys::File) {
+    async fn add_file(self, file: PickedFile) {
         let name = file.name();
-        mark("handscope:load-start");
-        match files::bytes_of(&file).await {
+        clock::mark("handscope:load-start");
+        match file.bytes().await {
             Ok(bytes) => self.add_picked(name, bytes),
             Err(error) => self.problem(&name, error.to_string()),
         }
@@ -119,16 +120,16 @@ impl AppState {
 
     /// Reads one folder's per-stream CSV files as one recording called `<folder>/`. A file that
     /// cannot be read gets its own message, named `<folder>/<file>`, and the others still load.
-    async fn add_folder(self, path: &str, members: Vec<(DirFile, web_sys::File)>) {
+    async fn add_folder(self, path: &str, members: Vec<(DirFile, PickedFile)>) {
         let label = if path.is_empty() {
             LOOSE_CSV_FILES.to_owned()
         } else {
             format!("{path}/")
         };
-        mark("handscope:load-start");
+        clock::mark("handscope:load-start");
         let mut read = Vec::new();
         for (role, file) in members {
-            match files::bytes_of(&file).await {
+            match file.bytes().await {
                 Ok(bytes) => read.push((role, bytes)),
                 Err(error) => self.problem(&format!("{label}{role}"), error.to_string()),
             }
@@ -456,7 +457,7 @@ impl AppState {
     /// Adds a read recording (replacing one of the same name), selects it if nothing is, and
     /// runs the model over it when one is loaded.
     fn add_imported(self, name: String, bytes: Vec<u8>, imported: Imported) -> Entry {
-        mark("handscope:loaded");
+        clock::mark("handscope:loaded");
         if let Some(first) = imported.warnings.first() {
             // A torn or damaged file loads in part: say so next to the files that failed.
             self.problem(
@@ -559,7 +560,7 @@ impl AppState {
                 self.set_status(&key, Status::Running { done, total })
             }
             Reply::Estimates(estimated) => {
-                mark("handscope:estimated");
+                clock::mark("handscope:estimated");
                 self.set_status(&key, Status::Done(Rc::new(estimated)));
             }
             Reply::Error(message) => self.set_status(&key, Status::Failed(message)),
@@ -654,21 +655,7 @@ impl AppState {
     }
 }
 
-/// Seconds since the page loaded, on the browser's monotonic clock: the live session's clock.
-pub fn now_secs() -> f64 {
-    web_sys::window()
-        .and_then(|window| window.performance())
-        .map_or(0.0, |performance| performance.now() / 1000.0)
-}
-
-/// A named point on the page's performance timeline, read by the benchmark.
-fn mark(name: &str) {
-    if let Some(performance) = web_sys::window().and_then(|window| window.performance()) {
-        performance.mark(name).ok();
-    }
-}
-
 /// Marks that a recording with its estimates has been drawn for the first time.
 pub fn mark_first_draw() {
-    mark("handscope:first-draw");
+    clock::mark("handscope:first-draw");
 }

@@ -253,6 +253,15 @@ fn train_and_predict_a_held_out_recording() {
         let r2 = printed_r2(&printed, "y_o");
         println!("{arch}: {printed}");
         assert!(r2 > 0.5, "{arch}: {printed}");
+        // Each segment has one compliance label: its R² is said to be undefined, not 0 or 1.
+        let segment_lines: Vec<&str> = printed.lines().filter(|l| l.starts_with("  ")).collect();
+        assert!(!segment_lines.is_empty(), "{printed}");
+        for line in segment_lines {
+            assert!(
+                line.contains("y_c R² not defined (the truth does not vary), RMSE "),
+                "{line}"
+            );
+        }
 
         let metadata =
             handscope_model_runtime::HandStateModel::from_bytes(&std::fs::read(&model).unwrap())

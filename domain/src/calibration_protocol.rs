@@ -158,7 +158,11 @@ mod tests {
         let json = request.to_json();
         assert!(json.contains("\"features\":\"f\""), "{json}");
         assert_eq!(CalibrationRequest::from_json(&json).unwrap(), request);
-        let score = Scores { r2: 0.9, rmse: 0.1 };
+        let score = Scores {
+            r2: 0.9,
+            rmse: 0.1,
+            truth_varies: true,
+        };
         let replies = [
             CalibrationReply::Epoch {
                 fit: 1,

@@ -39,10 +39,34 @@ pub enum MetricError {
 /// R² and RMSE of one target.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Scores {
-    /// Coefficient of determination: 1 is perfect, 0 is the mean's score.
+    /// Coefficient of determination: 1 is perfect, 0 is the mean's score. For a constant truth,
+    /// scikit-learn's convention ([`scores`]), which averages but means nothing on its own.
     pub r2: f64,
     /// Root mean squared error, in the target's unit.
     pub rmse: f64,
+    /// Whether the true values vary. When they do not, R² is not defined (its denominator, the
+    /// truth's variance, is zero): a segment of one compliance label is one.
+    #[serde(default = "varies")]
+    pub truth_varies: bool,
+}
+
+/// Scores kept before `truth_varies` was recorded read as scores of a varying truth.
+fn varies() -> bool {
+    true
+}
+
+/// What a reader is shown for an R² that is not defined, in place of scikit-learn's 0 or 1.
+pub const R2_NOT_DEFINED: &str = "not defined (the truth does not vary)";
+
+impl Scores {
+    /// R² to three decimals, or [`R2_NOT_DEFINED`] for a truth that does not vary.
+    pub fn r2_text(&self) -> String {
+        if self.truth_varies {
+            format!("{:.3}", self.r2)
+        } else {
+            R2_NOT_DEFINED.to_owned()
+        }
+    }
 }
 
 /// R² and RMSE of `y_pred` against `y_true`.
@@ -67,6 +91,7 @@ pub fn scores(y_true: &[f64], y_pred: &[f64]) -> Result<Scores, MetricError> {
     Ok(Scores {
         r2,
         rmse: (ss_res / n).sqrt(),
+        truth_varies: ss_tot != 0.0,
     })
 }
 
@@ -132,6 +157,23 @@ fn check(y_true: &[f64], y_pred: &[f64]) -> Result<(), MetricError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_constant_truth_keeps_scikit_learns_r2_and_says_it_is_not_defined() {
+        let perfect = scores(&[1.0, 1.0, 1.0], &[1.0, 1.0, 1.0]).unwrap();
+        let off = scores(&[1.0, 1.0, 1.0], &[1.0, 0.5, 1.0]).unwrap();
+        assert_eq!((perfect.r2, perfect.truth_varies), (1.0, false));
+        assert_eq!((off.r2, off.truth_varies), (0.0, false));
+        assert_eq!(off.r2_text(), R2_NOT_DEFINED);
+        let varying = scores(&[0.0, 1.0, 2.0], &[0.0, 1.0, 1.0]).unwrap();
+        assert!(varying.truth_varies);
+        assert_eq!(varying.r2_text(), "0.500");
+        let old: Scores = serde_json::from_str(r#"{"r2":0.25,"rmse":0.1}"#).unwrap();
+        assert!(
+            old.truth_varies,
+            "scores stored before the field read as varying"
+        );
+    }
 
     #[test]
     fn refuses_what_it_cannot_score() {

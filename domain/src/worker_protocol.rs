@@ -183,6 +183,7 @@ mod tests {
                 Some(Scores {
                     r2: 0.953_123_456_789_012_3,
                     rmse: 0.1 + 0.2,
+                    truth_varies: true,
                 }),
                 None,
             ],
@@ -191,6 +192,7 @@ mod tests {
                 Some(Scores {
                     r2: -3.5e-7,
                     rmse: 1e300,
+                    truth_varies: false,
                 }),
             ]],
         };
@@ -203,6 +205,7 @@ mod tests {
         let inf = Some(Scores {
             r2: 0.5,
             rmse: f64::INFINITY,
+            truth_varies: true,
         });
         let table = ScoreTable::new([inf, None], vec![[None, inf]]);
         assert_eq!(table, ScoreTable::new([None, None], vec![[None, None]]));

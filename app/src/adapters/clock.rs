@@ -1,6 +1,21 @@
-//! The wall clock, for naming and dating a recording (the computer's local date and time), and
-//! waiting on the browser's timer.
-//! (Sample times are on the session's monotonic clock, `state::now_secs`.)
+//! The browser's clocks: the monotonic one that times a live session's samples, the wall clock
+//! for naming and dating a recording (the computer's local date and time), waiting on the
+//! browser's timer, and named points on the page's performance timeline.
+
+/// Seconds since the page loaded, on the browser's monotonic clock: the live session's clock.
+pub fn now_secs() -> f64 {
+    web_sys::window()
+        .and_then(|window| window.performance())
+        .map_or(0.0, |performance| performance.now() / 1000.0)
+}
+
+/// A named point on the page's performance timeline (`performance.mark`), read by the
+/// benchmarks.
+pub fn mark(name: &str) {
+    if let Some(performance) = web_sys::window().and_then(|window| window.performance()) {
+        performance.mark(name).ok();
+    }
+}
 
 /// The local date `YYYY-MM-DD` and time `HH-MM-SS` now (with dashes, to be part of a file name).
 pub fn local_date_time() -> (String, String) {

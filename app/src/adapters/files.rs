@@ -61,46 +61,80 @@ pub fn read_folder(files: &[(DirFile, Vec<u8>)]) -> Result<(CsvDir, Vec<u8>), Fi
     Ok((dir, bytes))
 }
 
-/// Where `file` is under the folder the user picked (`webkitRelativePath`, e.g.
-/// `session-b/exo.csv`), or its bare name for a file picked or dropped on its own.
-pub fn path_of(file: &web_sys::File) -> String {
-    js_sys::Reflect::get(file, &"webkitRelativePath".into())
-        .ok()
-        .and_then(|path| path.as_string())
-        .filter(|path| !path.is_empty())
-        .unwrap_or_else(|| file.name())
+/// A file the user picked or dropped, not read yet: the page passes it around and reads it with
+/// [`PickedFile::bytes`] (the browser's `File` stays in this adapter).
+#[derive(Clone, Debug)]
+pub struct PickedFile(web_sys::File);
+
+impl PickedFile {
+    /// The file's name, without its folder.
+    pub fn name(&self) -> String {
+        self.0.name()
+    }
+
+    /// Where the file is under the folder the user picked (`webkitRelativePath`, e.g.
+    /// `session-b/exo.csv`), or its bare name for a file picked or dropped on its own.
+    pub fn path(&self) -> String {
+        js_sys::Reflect::get(&self.0, &"webkitRelativePath".into())
+            .ok()
+            .and_then(|path| path.as_string())
+            .filter(|path| !path.is_empty())
+            .unwrap_or_else(|| self.0.name())
+    }
+
+    /// The file's bytes.
+    ///
+    /// Errors with the browser's message when the file cannot be read (it went away, or access
+    /// was denied).
+    pub async fn bytes(&self) -> Result<Vec<u8>, FileError> {
+        let buffer = JsFuture::from(self.0.array_buffer())
+            .await
+            .map_err(|error| FileError::Unreadable(format!("{error:?}")))?;
+        Ok(js_sys::Uint8Array::new(&buffer).to_vec())
+    }
 }
 
-/// The files of a `FileList` (from an `<input type=file>` or a drop), in order.
-pub fn files_of(list: Option<web_sys::FileList>) -> Vec<web_sys::File> {
+/// The files of a `FileList`, in order.
+fn files_of(list: Option<web_sys::FileList>) -> Vec<PickedFile> {
     let Some(list) = list else {
         return Vec::new();
     };
     (0..list.length())
         .filter_map(|idx| list.item(idx))
+        .map(PickedFile)
         .collect()
+}
+
+/// The files a drop `event` carries, in order.
+pub fn dropped(event: &leptos::ev::DragEvent) -> Vec<PickedFile> {
+    files_of(event.data_transfer().and_then(|data| data.files()))
+}
+
+/// The files an `<input type=file>`'s change `event` picked, in order. The input is emptied, so
+/// that picking the same file again is a change too.
+pub fn picked(event: &leptos::ev::Event) -> Vec<PickedFile> {
+    let Some(input) = event
+        .target()
+        .and_then(|target| target.dyn_into::<web_sys::HtmlInputElement>().ok())
+    else {
+        return Vec::new();
+    };
+    let files = files_of(input.files());
+    input.set_value("");
+    files
 }
 
 /// The first file an `<input type=file>`'s change `event` picked, with its name and bytes.
 ///
 /// Errors when it cannot be read; `None` when nothing was picked.
-pub async fn first_picked(event: web_sys::Event) -> Option<(String, Result<Vec<u8>, FileError>)> {
+pub async fn first_picked(
+    event: leptos::ev::Event,
+) -> Option<(String, Result<Vec<u8>, FileError>)> {
     let input = event
         .target()
         .and_then(|target| target.dyn_into::<web_sys::HtmlInputElement>().ok())?;
     let file = files_of(input.files()).into_iter().next()?;
-    Some((file.name(), bytes_of(&file).await))
-}
-
-/// The bytes of `file`.
-///
-/// Errors with the browser's message when the file cannot be read (it went away, or access was
-/// denied).
-pub async fn bytes_of(file: &web_sys::File) -> Result<Vec<u8>, FileError> {
-    let buffer = JsFuture::from(file.array_buffer())
-        .await
-        .map_err(|error| FileError::Unreadable(format!("{error:?}")))?;
-    Ok(js_sys::Uint8Array::new(&buffer).to_vec())
+    Some((file.name(), file.bytes().await))
 }
 
 /// Fetches a file bundled with the app, such as the demo model, from the app's own origin.

@@ -1,8 +1,6 @@
 //! The browser's APIs the pages use, one file each, converting JS values into domain inputs
-//! (docs/design.md, Inside the app). A few UI files still call web-sys for their own element or
-//! the window: `state.rs` (the picked `File`s and `performance.now`), `route.rs` (the hash),
-//! `pages/progress.rs` (printing), `components/loader.rs` (the file and folder inputs) and
-//! `components/review_chart/mod.rs` (its canvas, keys and animation frames).
+//! (docs/design.md, Inside the app). Nothing else in the app names web-sys (`tests/tidy.rs`):
+//! components take the elements and events Leptos hands them and pass them here.
 
 pub mod animation;
 pub mod bluetooth;
@@ -11,9 +9,11 @@ pub mod clock;
 pub mod files;
 pub mod keys;
 pub mod offline;
+pub mod pointer;
 pub mod serial;
 pub mod settings;
 pub mod storage;
+pub mod window;
 pub mod worker;
 
 use wasm_bindgen::{JsCast as _, JsValue};

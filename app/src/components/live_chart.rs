@@ -9,8 +9,8 @@ use plotters::prelude::IntoDrawingArea as _;
 use plotters_canvas::CanvasBackend;
 
 use crate::adapters::animation::use_animation_frame;
+use crate::adapters::clock::now_secs;
 use crate::live::LiveState;
-use crate::state::now_secs;
 
 /// Canvas sizes in CSS pixels.
 const WIDTH: u32 = 960;

@@ -1,9 +1,8 @@
 //! Where files come in: a drop zone with a file picker and a folder picker, several files at once.
 
 use leptos::prelude::*;
-use wasm_bindgen::JsCast as _;
 
-use crate::adapters::files::files_of;
+use crate::adapters::files;
 use crate::components::calibrated_models::ModelChoice;
 use crate::state::AppState;
 
@@ -15,19 +14,9 @@ pub fn FileLoader() -> impl IntoView {
     let on_drop = move |event: leptos::ev::DragEvent| {
         event.prevent_default();
         set_over.set(false);
-        let files = files_of(event.data_transfer().and_then(|data| data.files()));
-        state.add_files(files);
+        state.add_files(files::dropped(&event));
     };
-    let on_pick = move |event: leptos::ev::Event| {
-        let Some(input) = event
-            .target()
-            .and_then(|target| target.dyn_into::<web_sys::HtmlInputElement>().ok())
-        else {
-            return;
-        };
-        state.add_files(files_of(input.files()));
-        input.set_value("");
-    };
+    let on_pick = move |event: leptos::ev::Event| state.add_files(files::picked(&event));
     view! {
         <div
             class="drop-zone"

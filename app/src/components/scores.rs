@@ -35,9 +35,13 @@ pub fn ScoresTable(
                 )
             }),
     );
-    let cell = |scope: &str, target: &str, metric: &str, value: Option<f64>| {
-        let text = value.map_or("—".to_owned(), |v| format!("{v:.3}"));
-        let full = value.map_or(String::new(), |v| v.to_string());
+    // The shown text, and the full-precision value (scikit-learn's R² even where it is not
+    // defined, for comparison with `handscope predict --scores`).
+    let cell = |scope: &str, target: &str, metric: &str, value: Option<(String, f64)>| {
+        let text = value
+            .as_ref()
+            .map_or("—".to_owned(), |(text, _)| text.clone());
+        let full = value.map_or(String::new(), |(_, v)| v.to_string());
         view! {
             <td class="score" data-scope=scope.to_owned() data-target=target.to_owned() data-metric=metric.to_owned() data-value=full>
                 {text}
@@ -51,10 +55,10 @@ pub fn ScoresTable(
                 view! {
                     <tr>
                         <th scope="row">{label}</th>
-                        {cell(&scope, "y_o", "r2", opening.map(|s| s.r2))}
-                        {cell(&scope, "y_o", "rmse", opening.map(|s| s.rmse))}
-                        {cell(&scope, "y_c", "r2", compliance.map(|s| s.r2))}
-                        {cell(&scope, "y_c", "rmse", compliance.map(|s| s.rmse))}
+                        {cell(&scope, "y_o", "r2", opening.map(r2))}
+                        {cell(&scope, "y_o", "rmse", opening.map(rmse))}
+                        {cell(&scope, "y_c", "r2", compliance.map(r2))}
+                        {cell(&scope, "y_c", "rmse", compliance.map(rmse))}
                     </tr>
                 }
             },
@@ -74,4 +78,12 @@ pub fn ScoresTable(
             <tbody>{body}</tbody>
         </table>
     }
+}
+
+fn r2(scores: Scores) -> (String, f64) {
+    (scores.r2_text(), scores.r2)
+}
+
+fn rmse(scores: Scores) -> (String, f64) {
+    (format!("{:.3}", scores.rmse), scores.rmse)
 }

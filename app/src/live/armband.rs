@@ -16,7 +16,7 @@ use leptos::task::spawn_local;
 
 use super::{Connection, StreamSnapshot, reconnect};
 use crate::adapters::bluetooth::{self, Armband, ArmbandHandlers, ArmbandInfo};
-use crate::state::now_secs;
+use crate::adapters::clock::now_secs;
 
 /// Handles to the armband's state.
 #[derive(Clone, Copy)]

@@ -15,9 +15,9 @@ use leptos::prelude::*;
 use leptos::task::spawn_local;
 
 use super::{Connection, StreamSnapshot, reconnect};
+use crate::adapters::clock::now_secs;
 use crate::adapters::serial::{self, ChosenPort, ExoPort, PortHandlers};
 use crate::adapters::settings;
-use crate::state::now_secs;
 
 /// The baud rates offered; the exoskeleton's firmware runs at 115,200 (docs/exoskeleton.md).
 pub const BAUD_RATES: [u32; 6] = [9_600, 38_400, 57_600, 115_200, 230_400, 921_600];

@@ -23,9 +23,10 @@ use handscope_domain::stream::{Stream, StreamKind};
 use leptos::prelude::*;
 use leptos::task::spawn_local;
 
+use crate::adapters::clock::now_secs;
 use crate::adapters::files;
 use crate::route;
-use crate::state::{AppState, now_secs};
+use crate::state::AppState;
 
 pub use armband::ArmbandLive;
 pub use estimator::{Estimator, RunState};

@@ -6,7 +6,8 @@ use handscope_domain::live::{GuidedProtocol, ProtocolStep};
 use leptos::prelude::*;
 
 use super::LiveState;
-use crate::state::{AppState, now_secs};
+use crate::adapters::clock::now_secs;
+use crate::state::AppState;
 
 /// Handles to the guided calibration.
 #[derive(Clone, Copy)]

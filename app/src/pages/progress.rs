@@ -9,6 +9,7 @@ use plotters::prelude::IntoDrawingArea as _;
 use plotters_canvas::CanvasBackend;
 
 use crate::adapters::files::download_text;
+use crate::adapters::window;
 use crate::library::{self, Entry, Status};
 use crate::state::AppState;
 
@@ -141,7 +142,7 @@ pub fn ProgressPage() -> impl IntoView {
                 " "
                 <button id="export-csv" on:click=export>"export CSV"</button>
                 " · "
-                <button id="print" on:click=move |_| { web_sys::window().map(|w| w.print().ok()); }>"print report"</button>
+                <button id="print" on:click=move |_| window::print()>"print report"</button>
                 " · "
                 <button id="delete-patient" on:click=move |_| set_confirming.set(true)>"delete this patient's data…"</button>
             </div>

@@ -63,7 +63,7 @@ pub fn run(args: &Args) -> Result<()> {
     );
     for (target, scores) in estimates.targets.iter().zip(estimates.scores()) {
         match scores {
-            Some(scores) => println!("{target}: R² {:.3}, RMSE {:.3}", scores.r2, scores.rmse),
+            Some(scores) => println!("{target}: R² {}, RMSE {:.3}", scores.r2_text(), scores.rmse),
             None => println!("{target}: no ground truth to score against"),
         }
     }
@@ -74,7 +74,7 @@ pub fn run(args: &Args) -> Result<()> {
             .iter()
             .zip(segment.scores)
             .map(|(target, scores)| match scores {
-                Some(s) => format!("{target} R² {:.3}, RMSE {:.3}", s.r2, s.rmse),
+                Some(s) => format!("{target} R² {}, RMSE {:.3}", s.r2_text(), s.rmse),
                 None => format!("{target} unscored"),
             })
             .collect();

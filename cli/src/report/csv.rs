@@ -35,7 +35,7 @@ pub fn per_patient(evaluation: &Evaluation) -> String {
     let mut csv = String::from("table,model,features,patient,target,r2,rmse\n");
     for row in &evaluation.rows {
         for (patient, scores) in &row.per_patient {
-            for (target, Scores { r2, rmse }) in TARGETS.iter().zip(scores) {
+            for (target, Scores { r2, rmse, .. }) in TARGETS.iter().zip(scores) {
                 let _ = writeln!(
                     csv,
                     "{},{},{},{},{target},{r2},{rmse}",

@@ -17,10 +17,10 @@ use leptos::html::Canvas;
 use leptos::prelude::*;
 use plotters::prelude::IntoDrawingArea as _;
 use plotters_canvas::CanvasBackend;
-use wasm_bindgen::JsCast as _;
 
 use self::state::{ChartAction, ChartState, JUMP_SECS};
 use crate::adapters::animation::use_animation_frame;
+use crate::adapters::pointer;
 use crate::library::Estimated;
 use crate::state::mark_first_draw;
 
@@ -53,7 +53,7 @@ pub fn ReviewChart(
                 return;
             };
             let mut state = chart.borrow_mut();
-            draw(&element, &mut state);
+            draw(CanvasBackend::with_canvas_object(element), &mut state);
             readings.set(chart::read_out(&state.view(), state.cursor_secs()));
             clock.set(format_clock(state.playhead_secs()));
             playing.set(state.playing());
@@ -98,7 +98,7 @@ pub fn ReviewChart(
         let factor = (event.delta_y() * 0.002).exp();
         act(ChartAction::ZoomAt {
             factor,
-            x_px: canvas_x(&event),
+            x_px: pointer::x_in(&event, WIDTH),
         });
     };
     let on_speed = move |event: leptos::ev::Event| {
@@ -134,8 +134,8 @@ pub fn ReviewChart(
             aria-label="recording chart: arrows pan, + and − zoom, space plays"
             on:keydown=on_key
             on:wheel=on_wheel
-            on:mousedown=move |event| act(ChartAction::PointerDown(canvas_x(&event)))
-            on:mousemove=move |event| act(ChartAction::PointerMove(canvas_x(&event)))
+            on:mousedown=move |event| act(ChartAction::PointerDown(pointer::x_in(&event, WIDTH)))
+            on:mousemove=move |event| act(ChartAction::PointerMove(pointer::x_in(&event, WIDTH)))
             on:mouseup=move |_| act(ChartAction::PointerUp)
             on:mouseleave=move |_| act(ChartAction::PointerLeave)
         ></canvas>
@@ -159,8 +159,8 @@ pub fn ReviewChart(
     }
 }
 
-fn draw(element: &web_sys::HtmlCanvasElement, state: &mut ChartState) {
-    let Some(backend) = CanvasBackend::with_canvas_object(element.clone()) else {
+fn draw(backend: Option<CanvasBackend>, state: &mut ChartState) {
+    let Some(backend) = backend else {
         leptos::logging::error!("the chart's canvas has no 2D context");
         return;
     };
@@ -172,16 +172,4 @@ fn draw(element: &web_sys::HtmlCanvasElement, state: &mut ChartState) {
         state.drawn = true;
         mark_first_draw();
     }
-}
-
-/// The event's x position in canvas pixels (the canvas is scaled by CSS).
-fn canvas_x(event: &web_sys::MouseEvent) -> f64 {
-    let scale = event
-        .target()
-        .and_then(|target| target.dyn_into::<web_sys::HtmlElement>().ok())
-        .map_or(1.0, |element| {
-            f64::from(WIDTH) / f64::from(element.client_width().max(1))
-        });
-    // f64 under web_sys_unstable_apis, which .cargo/config.toml sets for wasm32.
-    event.offset_x() * scale
 }

@@ -14,7 +14,7 @@ use std::time::Duration;
 use handscope_e2e::browser::Browser;
 
 use crate::util::{
-    check_shown, cli_scores, drawn_fraction, handscope, open_app, open_page, simulate,
+    check_shown, cli_scores, drawn_fraction, handscope, open_app, open_page, open_review, simulate,
 };
 
 /// How long the calibration's fits may take. Alone they take about 20 s; beside the suite's
@@ -275,12 +275,7 @@ fn a_tracker_file_on_another_clock_is_aligned_to_within_a_frame_and_applied() {
     std::fs::write(&recording, write_recording(&stripped, Vec::new()).unwrap()).unwrap();
 
     let (server, mut browser) = open_app("tracker");
-    browser
-        .navigate(&format!("{}/#/review", server.origin))
-        .unwrap();
-    browser
-        .wait_for("document.querySelector('#file-input')")
-        .unwrap();
+    open_review(&mut browser, &server.origin);
     browser.set_files("#file-input", &[&recording]).unwrap();
     browser
         .wait_for("document.querySelectorAll('li.recording').length === 1")

@@ -13,7 +13,7 @@ use std::path::Path;
 
 use handscope_e2e::browser::Browser;
 
-use crate::util::{drawn_fraction, open_app, simulate_user};
+use crate::util::{drawn_fraction, open_app, open_review, simulate_user, write_exo_only_csv};
 
 #[test]
 fn progress_lists_the_sessions_in_order_exports_prints_and_deletes_only_after_asking() {
@@ -22,26 +22,13 @@ fn progress_lists_the_sessions_in_order_exports_prints_and_deletes_only_after_as
     let second = dir.join("user1/online.hsrec");
     // A recording of no patient (no pseudonym): deleting the patient leaves it.
     let no_patient = dir.join("no-patient.csv");
-    let mut csv = String::from("time_s,stream,channel,value\n");
-    for idx in 0..200 {
-        let t = f64::from(idx) * 0.05;
-        csv.push_str(&format!(
-            "{t},exo,motor_position_rad,{}\n{t},exo,motor_current_a,0.2\n",
-            t.sin()
-        ));
-    }
-    std::fs::write(&no_patient, csv).unwrap();
+    write_exo_only_csv(&no_patient);
 
     let (server, mut browser) = open_app("progress");
     let downloads = dir.join("downloads");
     std::fs::create_dir_all(&downloads).unwrap();
     browser.save_downloads_to(&downloads).unwrap();
-    browser
-        .navigate(&format!("{}/#/review", server.origin))
-        .unwrap();
-    browser
-        .wait_for("document.querySelector('#file-input')")
-        .unwrap();
+    open_review(&mut browser, &server.origin);
     browser
         .set_files("#file-input", &[&first, &second, &no_patient])
         .unwrap();

@@ -13,7 +13,10 @@ use std::path::Path;
 
 use handscope_e2e::browser::Browser;
 
-use crate::util::{check_shown, cli_scores, demo_model, open_app, simulate_user, workspace};
+use crate::util::{
+    check_shown, cli_scores, demo_model, open_app, open_review, simulate_user, workspace,
+    write_exo_only_csv,
+};
 
 #[test]
 fn review_loads_recordings_and_model_scores_like_the_cli_and_keeps_them_after_a_reload() {
@@ -32,23 +35,10 @@ fn review_loads_recordings_and_model_scores_like_the_cli_and_keeps_them_after_a_
     let truncated = dir.join("truncated.hsrec");
     std::fs::write(&truncated, &bytes[..bytes.len() / 2]).unwrap();
     let no_emg = dir.join("no-emg.csv");
-    let mut csv = String::from("time_s,stream,channel,value\n");
-    for idx in 0..200 {
-        let t = f64::from(idx) * 0.05;
-        csv.push_str(&format!(
-            "{t},exo,motor_position_rad,{}\n{t},exo,motor_current_a,0.2\n",
-            t.sin()
-        ));
-    }
-    std::fs::write(&no_emg, csv).unwrap();
+    write_exo_only_csv(&no_emg);
 
     let (server, mut browser) = open_app("review");
-    browser
-        .navigate(&format!("{}/#/review", server.origin))
-        .unwrap();
-    browser
-        .wait_for("document.querySelector('#file-input')")
-        .unwrap();
+    open_review(&mut browser, &server.origin);
     browser
         .set_files(
             "#file-input",
@@ -360,12 +350,7 @@ fn a_model_that_crashes_the_runtime_is_named_and_the_worker_restarts_with_the_pr
         .canonicalize()
         .unwrap();
     let (server, mut browser) = open_app("review-crash");
-    browser
-        .navigate(&format!("{}/#/review", server.origin))
-        .unwrap();
-    browser
-        .wait_for("document.querySelector('#file-input')")
-        .unwrap();
+    open_review(&mut browser, &server.origin);
     browser
         .set_files("#file-input", &[&dir.join("user1/day1-passive-1.hsrec")])
         .unwrap();

@@ -3,7 +3,7 @@
 use handscope_e2e::browser::Browser;
 use handscope_e2e::server::StaticServer;
 
-use crate::util::{dist_dir, drawn_fraction, simulate_user};
+use crate::util::{dist_dir, drawn_fraction, open_review, simulate_user};
 
 #[test]
 fn without_indexeddb_the_page_says_so_and_keeps_working_in_memory() {
@@ -53,12 +53,7 @@ fn when_indexeddb_is_full_the_page_says_so_and_keeps_working_in_memory() {
              } }",
         )
         .unwrap();
-    browser
-        .navigate(&format!("{}/#/review", server.origin))
-        .unwrap();
-    browser
-        .wait_for("document.querySelector('#file-input')")
-        .unwrap();
+    open_review(&mut browser, &server.origin);
     browser.set_files("#file-input", &[&recording]).unwrap();
     browser
         .eval("document.querySelector('#demo-model').click()")

@@ -240,3 +240,25 @@ pub fn open_page(browser: &mut Browser, slug: &str) {
         ))
         .unwrap();
 }
+
+/// Opens the Review page at `origin` and waits for its file input.
+pub fn open_review(browser: &mut Browser, origin: &str) {
+    browser.navigate(&format!("{origin}/#/review")).unwrap();
+    browser
+        .wait_for("document.querySelector('#file-input')")
+        .unwrap();
+}
+
+/// Writes ten seconds of the exoskeleton alone as a long CSV (docs/csv.md) to `path`: a
+/// recording with no EMG, no pseudonym and no date.
+pub fn write_exo_only_csv(path: &Path) {
+    let mut csv = String::from("time_s,stream,channel,value\n");
+    for idx in 0..200 {
+        let t = f64::from(idx) * 0.05;
+        csv.push_str(&format!(
+            "{t},exo,motor_position_rad,{}\n{t},exo,motor_current_a,0.2\n",
+            t.sin()
+        ));
+    }
+    std::fs::write(path, csv).unwrap();
+}

@@ -105,6 +105,13 @@ fn files_of(list: Option<web_sys::FileList>) -> Vec<PickedFile> {
         .collect()
 }
 
+/// The `<input type=file>` a change `event` happened on.
+fn input_of(event: &leptos::ev::Event) -> Option<web_sys::HtmlInputElement> {
+    event
+        .target()
+        .and_then(|target| target.dyn_into::<web_sys::HtmlInputElement>().ok())
+}
+
 /// The files a drop `event` carries, in order.
 pub fn dropped(event: &leptos::ev::DragEvent) -> Vec<PickedFile> {
     files_of(event.data_transfer().and_then(|data| data.files()))
@@ -113,10 +120,7 @@ pub fn dropped(event: &leptos::ev::DragEvent) -> Vec<PickedFile> {
 /// The files an `<input type=file>`'s change `event` picked, in order. The input is emptied, so
 /// that picking the same file again is a change too.
 pub fn picked(event: &leptos::ev::Event) -> Vec<PickedFile> {
-    let Some(input) = event
-        .target()
-        .and_then(|target| target.dyn_into::<web_sys::HtmlInputElement>().ok())
-    else {
+    let Some(input) = input_of(event) else {
         return Vec::new();
     };
     let files = files_of(input.files());
@@ -130,10 +134,7 @@ pub fn picked(event: &leptos::ev::Event) -> Vec<PickedFile> {
 pub async fn first_picked(
     event: leptos::ev::Event,
 ) -> Option<(String, Result<Vec<u8>, FileError>)> {
-    let input = event
-        .target()
-        .and_then(|target| target.dyn_into::<web_sys::HtmlInputElement>().ok())?;
-    let file = files_of(input.files()).into_iter().next()?;
+    let file = files_of(input_of(&event)?.files()).into_iter().next()?;
     Some((file.name(), file.bytes().await))
 }
 

@@ -7,7 +7,7 @@ use std::time::Instant;
 
 use anyhow::{Context as _, Result};
 use handscope_domain::format::native::write_recording;
-use handscope_domain::sim::{SimConfig, simulate_dataset};
+use handscope_domain::sim::{Effects, SimConfig, simulate_dataset};
 
 /// Arguments of `handscope simulate`; the defaults are the paper's dataset (docs/simulator.md).
 #[derive(Debug, clap::Args)]
@@ -33,10 +33,24 @@ pub struct Args {
     /// Length of the online run, in seconds (0 for none).
     #[arg(long, default_value_t = SimConfig::default().online_secs)]
     online_secs: f64,
+    /// Effects to switch off, comma-separated (docs/simulator.md, Effects): spasticity, tremor,
+    /// weakness, effort_habits, range_of_motion, inconsistency, fat_layer, fatigue, sweat,
+    /// band_sliding, motion_artefacts, contact_spikes, lift_off, mains_hum, backlash,
+    /// fitting_drift, occlusion, tracker_jitter, tracker_latency; `all` switches every one off.
+    #[arg(long, value_delimiter = ',')]
+    without: Vec<String>,
 }
 
 /// Simulates the dataset and writes one `.hsrec` file per sequence.
 pub fn run(args: &Args) -> Result<()> {
+    let mut effects = Effects::all();
+    for name in &args.without {
+        effects = if name == "all" {
+            Effects::none()
+        } else {
+            effects.without(name)?
+        };
+    }
     let config = SimConfig {
         n_users: args.users,
         n_sequences_per_modality: args.sequences,
@@ -44,6 +58,7 @@ pub fn run(args: &Args) -> Result<()> {
         second_day_sequences_per_modality: args.second_day,
         online_secs: args.online_secs,
         seed: args.seed,
+        effects,
         ..SimConfig::default()
     };
     let started = Instant::now();

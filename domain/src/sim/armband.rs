@@ -17,7 +17,10 @@ use std::f64::consts::{PI, TAU};
 
 use super::clock::{Clock, ClockParams};
 use super::muscles::N_SOURCES;
-use super::random::{SimRng, chance, lognormal, normal, uniform};
+use rand::{RngCore, SeedableRng};
+
+use super::effects::Effects;
+use super::random::{SimRng, chance, derive_seed, lognormal, normal, uniform};
 use crate::stream::N_EMG_CHANNELS;
 
 /// The armband as a device, the same for every user.
@@ -75,12 +78,14 @@ pub struct EmgAnatomy {
     /// Angular spread of each source's field (standard deviation of a Gaussian), rad.
     /// Ranges 0.5–0.7 for the superficial muscles, 0.7–0.9 for the deep flexor.
     pub source_width_rad: [f64; N_SOURCES],
-    /// Raw amplitude at the source's centre at full activation (standard deviation, counts).
-    /// Ranges 50–80, 30–55, 50–80, 25–45, each times the user's tissue factor 0.6–1.2 (thicker
-    /// subcutaneous fat, smaller amplitude).
+    /// Raw amplitude at the source's centre at full activation (standard deviation, counts),
+    /// under the reference fat layer. Ranges 50–80, 30–55, 50–80, 25–45.
     pub source_amplitude_counts: [f64; N_SOURCES],
     /// Fraction of each source's central amplitude that reaches every pad. Range 0.05–0.12.
     pub crosstalk: f64,
+    /// Thickness of the subcutaneous fat over the forearm muscles, mm. Range 2–10; the reference
+    /// the amplitudes, widths and crosstalk above are given for is 4 mm.
+    pub fat_mm: f64,
 }
 
 impl EmgAnatomy {
@@ -91,15 +96,35 @@ impl EmgAnatomy {
         const AMPLITUDE: [(f64, f64); N_SOURCES] =
             [(50.0, 80.0), (30.0, 55.0), (50.0, 80.0), (25.0, 45.0)];
         let shift = uniform(rng, (-0.5, 0.5));
-        let tissue = uniform(rng, (0.6, 1.2));
         EmgAnatomy {
             source_angle_rad: NOMINAL_ANGLE.map(|angle| angle + shift + uniform(rng, (-0.2, 0.2))),
             source_width_rad: WIDTH.map(|range| uniform(rng, range)),
-            source_amplitude_counts: AMPLITUDE.map(|range| tissue * uniform(rng, range)),
+            source_amplitude_counts: AMPLITUDE.map(|range| uniform(rng, range)),
             crosstalk: uniform(rng, (0.05, 0.12)),
+            fat_mm: uniform(rng, (2.0, 10.0)),
+        }
+    }
+
+    /// This anatomy under its own fat layer rather than the reference one: thicker fat lowers
+    /// every source's amplitude (e-fold per 5 mm), widens its field (5 % per mm) and adds
+    /// crosstalk (0.008 per mm), as volume conduction through a thicker layer does (Kuiken,
+    /// Lowery and Stoykov, 2003; Nordander et al., 2003).
+    pub(crate) fn under_fat(&self) -> EmgAnatomy {
+        let extra_mm = self.fat_mm - REFERENCE_FAT_MM;
+        let amplitude = (-extra_mm / 5.0).exp();
+        EmgAnatomy {
+            source_amplitude_counts: self.source_amplitude_counts.map(|a| a * amplitude),
+            source_width_rad: self
+                .source_width_rad
+                .map(|width| width * (1.0 + 0.05 * extra_mm).max(0.5)),
+            crosstalk: (self.crosstalk + 0.008 * extra_mm).max(0.01),
+            ..self.clone()
         }
     }
 }
+
+/// The fat thickness the anatomy's amplitudes are given for, mm.
+const REFERENCE_FAT_MM: f64 = 4.0;
 
 /// How the armband sits in one session.
 #[derive(Clone, Debug, PartialEq)]
@@ -116,28 +141,71 @@ pub struct ArmbandPlacement {
     pub global_gain: f64,
     /// Electrode and amplifier noise, raw counts (standard deviation). Range 1.5–3.0.
     pub noise_counts: f64,
+    /// How much each pad's gain rises as sweat builds up under the dry electrode, fraction.
+    /// Per session 0.1–0.5, each pad that times log-normal σ 0.3.
+    pub sweat_gain_rise: [f64; N_EMG_CHANNELS],
+    /// Time constant of the rise, s from putting the armband on. Range 300–1200.
+    pub sweat_secs: f64,
+    /// Artefact each pad picks up per rad/s of finger motion (the muscles and tendons sliding
+    /// under it), raw counts (standard deviation). Per session 1–4, each pad times log-normal σ 0.5.
+    pub motion_counts_s_per_rad: [f64; N_EMG_CHANNELS],
+    /// Cable and contact spikes, per minute over the whole armband. Range 0.5–4.
+    pub spike_rate_per_min: f64,
+    /// Times a pad loses skin contact, per minute over the whole armband. Range 0.05–0.5.
+    pub lift_off_rate_per_min: f64,
+    /// Mains interference at the skin, raw counts (amplitude), stronger on pads with poor
+    /// contact. Range 0–3.
+    pub hum_counts: f64,
 }
 
 impl ArmbandPlacement {
     /// The placement of a first session.
     pub(crate) fn draw_first(rng: &mut SimRng) -> ArmbandPlacement {
+        let rotation_rad = uniform(rng, (-0.1, 0.1));
+        let pad_gain = [(); N_EMG_CHANNELS].map(|()| lognormal(rng, 0.12));
+        ArmbandPlacement::with_contact(rotation_rad, pad_gain, rng)
+    }
+
+    /// A placement at `rotation_rad` with `pad_gain`, the rest of the contact drawn anew.
+    fn with_contact(
+        rotation_rad: f64,
+        pad_gain: [f64; N_EMG_CHANNELS],
+        rng: &mut SimRng,
+    ) -> ArmbandPlacement {
+        let global_gain = lognormal(rng, 0.15);
+        let noise_counts = uniform(rng, (1.5, 3.0));
+        let sweat = uniform(rng, (0.1, 0.5));
+        let motion = uniform(rng, (1.0, 4.0));
         ArmbandPlacement {
-            rotation_rad: uniform(rng, (-0.1, 0.1)),
-            pad_gain: [(); N_EMG_CHANNELS].map(|()| lognormal(rng, 0.12)),
-            global_gain: lognormal(rng, 0.15),
-            noise_counts: uniform(rng, (1.5, 3.0)),
+            rotation_rad,
+            pad_gain,
+            global_gain,
+            noise_counts,
+            sweat_gain_rise: [(); N_EMG_CHANNELS].map(|()| sweat * lognormal(rng, 0.3)),
+            sweat_secs: uniform(rng, (300.0, 1200.0)),
+            motion_counts_s_per_rad: [(); N_EMG_CHANNELS].map(|()| motion * lognormal(rng, 0.5)),
+            spike_rate_per_min: uniform(rng, (0.5, 4.0)),
+            lift_off_rate_per_min: uniform(rng, (0.05, 0.5)),
+            hum_counts: uniform(rng, (0.0, 3.0)),
+        }
+    }
+
+    /// The placement after the armband slid a little between two sequences: rotated by a normal
+    /// σ 0.04 rad (about 2°), each pad's contact gain times log-normal σ 0.05.
+    pub(crate) fn slid(&self, rng: &mut SimRng) -> ArmbandPlacement {
+        ArmbandPlacement {
+            rotation_rad: self.rotation_rad + 0.04 * normal(rng),
+            pad_gain: self.pad_gain.map(|gain| gain * lognormal(rng, 0.05)),
+            ..self.clone()
         }
     }
 
     /// The placement when the armband is put on again after `self`.
     pub(crate) fn draw_later(&self, rng: &mut SimRng) -> ArmbandPlacement {
         let sign = if chance(rng, 0.5) { 1.0 } else { -1.0 };
-        ArmbandPlacement {
-            rotation_rad: self.rotation_rad + sign * uniform(rng, (0.12, 0.40)),
-            pad_gain: self.pad_gain.map(|gain| gain * lognormal(rng, 0.15)),
-            global_gain: lognormal(rng, 0.15),
-            noise_counts: uniform(rng, (1.5, 3.0)),
-        }
+        let rotation_rad = self.rotation_rad + sign * uniform(rng, (0.12, 0.40));
+        let pad_gain = self.pad_gain.map(|gain| gain * lognormal(rng, 0.15));
+        ArmbandPlacement::with_contact(rotation_rad, pad_gain, rng)
     }
 }
 
@@ -161,37 +229,87 @@ pub(crate) fn mixing(
     matrix
 }
 
+/// What a pad sees at a sample besides the muscles' activation.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Surroundings {
+    /// Seconds since the armband was put on (sweat builds up).
+    pub(crate) worn_secs: f64,
+    /// Mean flexion speed of the fingers, rad/s (motion artefacts).
+    pub(crate) finger_speed_rad_s: f64,
+    /// How much fatigue has compressed the EMG's spectrum, 0 fresh (see `fatigue`).
+    pub(crate) spectral_compression: f64,
+}
+
+/// Noise of a pad that has lost skin contact (a floating input), raw counts (standard deviation).
+const LIFTED_NOISE_COUNTS: f64 = 40.0;
+/// Share of the muscles' signal a lifted pad still sees.
+const LIFTED_GAIN: f64 = 0.05;
+/// Mains frequency, Hz (Europe, where the paper's device comes from).
+const MAINS_HZ: f64 = 50.0;
+
+/// A pad that is, for a while, saturated by a spike or off the skin.
+#[derive(Clone, Copy, Debug)]
+struct Episode {
+    pad_idx: usize,
+    until_secs: f64,
+    sign: f64,
+}
+
 /// A running armband.
 #[derive(Clone, Debug)]
 pub(crate) struct Armband {
     mixing: [[f64; N_SOURCES]; N_EMG_CHANNELS],
+    placement: ArmbandPlacement,
+    effects: Effects,
     noise_variance: f64,
     smoothing: f64,
+    raw: [f64; N_EMG_CHANNELS],
     envelope: [f64; N_EMG_CHANNELS],
     samples_in_packet: u32,
     burst_left: u32,
+    hum_phase_rad: f64,
+    spike: Option<Episode>,
+    lift_off: Option<Episode>,
     clock: Clock,
     rng: SimRng,
+    spike_rng: SimRng,
+    lift_off_rng: SimRng,
 }
 
 impl Armband {
-    /// An armband on `anatomy` placed as `placement`, drawing its noise from `rng`.
+    /// An armband on `anatomy` placed as `placement`, drawing its noise from `rng`; `effects`
+    /// says which of sweat, motion artefacts, spikes, lift-off, mains hum and fatigue's slower
+    /// EMG it shows (the fat layer is in `anatomy` already).
     pub(crate) fn new(
         params: &ArmbandParams,
         anatomy: &EmgAnatomy,
         placement: &ArmbandPlacement,
+        effects: Effects,
         mut rng: SimRng,
     ) -> Armband {
         let dt = 1.0 / params.adc_rate_hz;
+        // Each effect draws from a stream of its own, so switching one off leaves the others'.
+        let mut effect_rng = |part| SimRng::seed_from_u64(derive_seed(rng.next_u64(), &[part]));
+        let spike_rng = effect_rng(1);
+        let lift_off_rng = effect_rng(2);
+        let hum_phase_rad = uniform(&mut effect_rng(3), (0.0, TAU));
         Armband {
             mixing: mixing(anatomy, placement),
+            placement: placement.clone(),
+            effects,
             noise_variance: placement.noise_counts * placement.noise_counts,
             smoothing: dt / (params.envelope_secs + dt),
+            raw: [0.0; N_EMG_CHANNELS],
             envelope: [0.8 * placement.noise_counts; N_EMG_CHANNELS],
             samples_in_packet: 0,
             burst_left: 0,
+            hum_phase_rad,
+            spike: None,
+            lift_off: None,
             clock: Clock::new(&params.clock, params.adc_rate_hz, &mut rng),
             rng,
+            spike_rng,
+            lift_off_rng,
         }
     }
 
@@ -206,20 +324,57 @@ impl Armband {
         &mut self,
         params: &ArmbandParams,
         activation: &[f64; N_SOURCES],
+        around: Surroundings,
     ) -> Option<(f64, [f32; N_EMG_CHANNELS])> {
         let instant = self.clock.next_instant();
         self.clock.advance();
         let limit = params.adc_limit_counts;
+        let sample_secs = 1.0 / params.adc_rate_hz;
+        self.update_episodes(instant, sample_secs);
+        let effects = self.effects;
+        let placement = &self.placement;
+        let correlation = if effects.fatigue {
+            around.spectral_compression
+        } else {
+            0.0
+        };
+        let innovation = (1.0 - correlation * correlation).sqrt();
+        self.hum_phase_rad = (self.hum_phase_rad + TAU * MAINS_HZ * sample_secs) % TAU;
         for pad_idx in 0..N_EMG_CHANNELS {
             let row = &self.mixing[pad_idx];
+            let lifted = self.lift_off.is_some_and(|lift| lift.pad_idx == pad_idx);
+            let mut gain = if lifted { LIFTED_GAIN } else { 1.0 };
+            if effects.sweat {
+                let soaked = 1.0 - (-around.worn_secs / placement.sweat_secs.max(1.0)).exp();
+                gain *= 1.0 + placement.sweat_gain_rise[pad_idx] * soaked;
+            }
             let mut variance = self.noise_variance;
+            if lifted {
+                variance += LIFTED_NOISE_COUNTS * LIFTED_NOISE_COUNTS;
+            }
             for source_idx in 0..N_SOURCES {
-                let amplitude = row[source_idx] * activation[source_idx];
+                let amplitude = gain * row[source_idx] * activation[source_idx];
                 variance += amplitude * amplitude;
             }
-            let raw = (variance.sqrt() * normal(&mut self.rng))
-                .round()
-                .clamp(-limit, limit);
+            if effects.motion_artefacts {
+                let artefact =
+                    placement.motion_counts_s_per_rad[pad_idx] * around.finger_speed_rad_s;
+                variance += artefact * artefact;
+            }
+            // Fatigue slows the signal: a first-order autoregression keeps its variance and moves
+            // its spectrum towards low frequencies.
+            self.raw[pad_idx] = correlation * self.raw[pad_idx]
+                + innovation * variance.sqrt() * normal(&mut self.rng);
+            let mut value = self.raw[pad_idx];
+            if effects.mains_hum {
+                let contact = placement.pad_gain[pad_idx] * placement.global_gain;
+                let phase = self.hum_phase_rad + pad_idx as f64 * 0.3;
+                value += placement.hum_counts / contact.max(0.2) * phase.sin();
+            }
+            if let Some(spike) = self.spike.filter(|spike| spike.pad_idx == pad_idx) {
+                value = spike.sign * limit;
+            }
+            let raw = value.round().clamp(-limit, limit);
             self.envelope[pad_idx] += (raw.abs() - self.envelope[pad_idx]) * self.smoothing;
         }
         self.samples_in_packet += 1;
@@ -238,6 +393,29 @@ impl Armband {
         Some((self.clock.stamp(instant, &mut self.rng), values))
     }
 
+    /// Ends the spike and the lift-off that are over at `now` and starts new ones, each a
+    /// Poisson process at its rate; the random streams advance whether the effect is on or not.
+    fn update_episodes(&mut self, now: f64, sample_secs: f64) {
+        let placement = &self.placement;
+        let spike = start_episode(
+            &mut self.spike_rng,
+            placement.spike_rate_per_min,
+            (0.01, 0.06),
+            now,
+            sample_secs,
+        );
+        let lift_off = start_episode(
+            &mut self.lift_off_rng,
+            placement.lift_off_rate_per_min,
+            (0.5, 3.0),
+            now,
+            sample_secs,
+        );
+        let ongoing = |episode: Option<Episode>| episode.filter(|e| now < e.until_secs);
+        self.spike = ongoing(self.spike).or(spike.filter(|_| self.effects.contact_spikes));
+        self.lift_off = ongoing(self.lift_off).or(lift_off.filter(|_| self.effects.lift_off));
+    }
+
     /// Whether the packet just completed is lost.
     fn packet_lost(&mut self, params: &ArmbandParams) -> bool {
         if self.burst_left > 0 {
@@ -254,6 +432,26 @@ impl Armband {
     }
 }
 
+/// An episode that starts at `now` with probability `rate_per_min` per minute over one sample,
+/// on a random pad, lasting a uniform time within `secs`, with a random sign.
+fn start_episode(
+    rng: &mut SimRng,
+    rate_per_min: f64,
+    secs: (f64, f64),
+    now: f64,
+    sample_secs: f64,
+) -> Option<Episode> {
+    if !chance(rng, rate_per_min / 60.0 * sample_secs) {
+        return None;
+    }
+    let pad_idx = (uniform(rng, (0.0, N_EMG_CHANNELS as f64)) as usize).min(N_EMG_CHANNELS - 1);
+    Some(Episode {
+        pad_idx,
+        until_secs: now + uniform(rng, secs),
+        sign: if chance(rng, 0.5) { 1.0 } else { -1.0 },
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -265,6 +463,12 @@ mod tests {
             pad_gain: [1.0; N_EMG_CHANNELS],
             global_gain: 1.0,
             noise_counts: 2.0,
+            sweat_gain_rise: [0.3; N_EMG_CHANNELS],
+            sweat_secs: 600.0,
+            motion_counts_s_per_rad: [2.0; N_EMG_CHANNELS],
+            spike_rate_per_min: 2.0,
+            lift_off_rate_per_min: 0.2,
+            hum_counts: 1.0,
         }
     }
 
@@ -274,17 +478,29 @@ mod tests {
             source_width_rad: [0.6; N_SOURCES],
             source_amplitude_counts: [60.0; N_SOURCES],
             crosstalk: 0.1,
+            fat_mm: 4.0,
         }
     }
 
     /// Mean envelope per pad and the fraction of packets received over `n_samples` ADC samples.
     fn run(activation: [f64; N_SOURCES], n_samples: usize) -> ([f64; N_EMG_CHANNELS], f64) {
         let params = ArmbandParams::default();
-        let mut armband = Armband::new(&params, &anatomy(), &placement(0.0), rng(11));
+        let mut armband = Armband::new(
+            &params,
+            &anatomy(),
+            &placement(0.0),
+            Effects::none(),
+            rng(11),
+        );
+        let still = Surroundings {
+            worn_secs: 0.0,
+            finger_speed_rad_s: 0.0,
+            spectral_compression: 0.0,
+        };
         let mut sums = [0.0; N_EMG_CHANNELS];
         let mut packets = 0;
         for _ in 0..n_samples {
-            if let Some((_, values)) = armband.sample(&params, &activation) {
+            if let Some((_, values)) = armband.sample(&params, &activation, still) {
                 packets += 1;
                 for (sum, value) in sums.iter_mut().zip(values) {
                     *sum += f64::from(value);

@@ -16,6 +16,7 @@
 //! balanced drive, `c` of the extensors' maximum and the same torque from the flexors.
 //! Each cycle the user's effort varies a little (see [`BehaviourParams::effort_variability`]).
 
+use super::fatigue::Fatigue;
 use super::hand::HandParams;
 use super::muscles::{Drive, MuscleParams};
 use super::random::{SimRng, normal, uniform};
@@ -50,6 +51,15 @@ pub struct BehaviourParams {
     /// Cycle-to-cycle variation of effort (co-contraction, overshoot) as a coefficient of
     /// variation; the held posture varies by this times 0.3 rad. Range 0.05–0.15.
     pub effort_variability: f64,
+    /// How strongly this user helps: scales the tracking gain, overshoot and co-contraction of
+    /// helping. Range 0.35–1.0.
+    pub helping_effort: f64,
+    /// How strongly this user opposes: scales the co-contraction of opposing. Range 0.45–1.0.
+    pub opposing_effort: f64,
+    /// Probability that in a cycle the user does not do what was asked: relaxes while asked to
+    /// help or oppose, or helps at a third of their effort while asked to stay passive.
+    /// Range 0.05–0.25.
+    pub astray_probability: f64,
 }
 
 impl BehaviourParams {
@@ -67,6 +77,31 @@ impl BehaviourParams {
             opposing_hold_rad: uniform(rng, (0.20, 0.45)),
             opposing_damping_nm_s_per_rad: uniform(rng, (0.02, 0.05)),
             effort_variability: uniform(rng, (0.05, 0.15)),
+            helping_effort: uniform(rng, (0.35, 1.0)),
+            opposing_effort: uniform(rng, (0.45, 1.0)),
+            astray_probability: uniform(rng, (0.05, 0.25)),
+        }
+    }
+
+    /// This behaviour as a user tired by `fatigue` performs it: the same co-contraction torque
+    /// from weaker extensors takes `1 / (1 − F)` of the drive.
+    pub(crate) fn compensating(&self, fatigue: Fatigue) -> BehaviourParams {
+        let boost = 1.0 / (1.0 - fatigue.extensor).max(0.05);
+        BehaviourParams {
+            helping_cocontraction: self.helping_cocontraction * boost,
+            opposing_cocontraction: self.opposing_cocontraction * boost,
+            ..self.clone()
+        }
+    }
+
+    /// This behaviour performed with the user's own effort habits.
+    pub(crate) fn with_effort_habits(&self) -> BehaviourParams {
+        BehaviourParams {
+            helping_gain_nm_per_rad: self.helping_gain_nm_per_rad * self.helping_effort,
+            helping_overshoot_rad: self.helping_overshoot_rad * self.helping_effort,
+            helping_cocontraction: self.helping_cocontraction * self.helping_effort,
+            opposing_cocontraction: self.opposing_cocontraction * self.opposing_effort,
+            ..self.clone()
         }
     }
 }
@@ -96,6 +131,33 @@ pub(crate) struct Command {
     pub(crate) torque_nm: f64,
     /// The neural drive behind it.
     pub(crate) drive: Drive,
+}
+
+impl Command {
+    /// This command done with `effort` of its torque and of its drive above `rest`.
+    pub(crate) fn scaled(self, effort: f64, rest: f64) -> Command {
+        let scale = |drive: f64| rest + (drive - rest) * effort;
+        Command {
+            torque_nm: self.torque_nm * effort,
+            drive: Drive {
+                flexor: scale(self.drive.flexor),
+                extensor: scale(self.drive.extensor),
+            },
+        }
+    }
+}
+
+/// Effort of a passive user who helps along despite themselves, relative to their helping.
+const ASTRAY_HELP: f64 = 0.33;
+
+/// What the user does in a cycle in which they stray from `asked`: relax, or, asked to stay
+/// passive, help a little; the command for the modality done is then scaled by the returned
+/// effort.
+pub(crate) fn astray(asked: Modality) -> (Modality, f64) {
+    match asked {
+        Modality::Passive => (Modality::Helping, ASTRAY_HELP),
+        Modality::Helping | Modality::Opposing => (Modality::Passive, 1.0),
+    }
 }
 
 /// Everything the user's control acts on at one instant.

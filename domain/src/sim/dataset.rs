@@ -4,10 +4,12 @@
 //! Users, sessions and sequences each get their own seed, derived from the configuration's seed, so
 //! user 3's recordings do not change when the number of users does.
 
+use super::effects::Effects;
+use super::fatigue::Fatigue;
 use super::params::{DeviceParams, SessionParams, UserParams};
 use super::protocol::Protocol;
 use super::random::{derive_seed, tag};
-use super::sequence::simulate_sequence;
+use super::sequence::run_sequence;
 use crate::recording::{Modality, Recording, Segment};
 
 /// What to simulate. The default is the paper's dataset.
@@ -32,8 +34,13 @@ pub struct SimConfig {
     pub days_between_sessions: u32,
     /// The seed every random draw derives from.
     pub seed: u64,
+    /// Rest between two sequences of a day, s: the muscles recover meanwhile while sweat goes on
+    /// building up. Default 60 (assumed).
+    pub rest_secs: f64,
     /// The devices.
     pub devices: DeviceParams,
+    /// Which realism effects are simulated (default all).
+    pub effects: Effects,
 }
 
 impl Default for SimConfig {
@@ -48,7 +55,9 @@ impl Default for SimConfig {
             online_switch_secs: 30.0,
             days_between_sessions: 7,
             seed: 0x4841_4e44_5343_4f50,
+            rest_secs: 60.0,
             devices: DeviceParams::default(),
+            effects: Effects::all(),
         }
     }
 }
@@ -69,6 +78,7 @@ impl SimConfig {
         let day_seed =
             |day_idx: usize| derive_seed(self.seed, &[tag::DAY, user_idx as u64, day_idx as u64]);
         let mut session = SessionParams::draw(protocol, self.devices.clone(), day_seed(0));
+        session.effects = self.effects;
         for later_idx in 1..=day_idx {
             session = session.draw_later(day_seed(later_idx));
         }
@@ -143,7 +153,9 @@ pub fn simulate_dataset(config: &SimConfig) -> Vec<SimulatedSession> {
             ),
         ];
         for (kind, per_modality, day_idx) in days {
-            let session = config.session(user_idx, day_idx);
+            // A day's sequences follow each other: the devices stay on (sweat builds up, the
+            // armband and the glove shift a little) and the user tires and rests in between.
+            let mut session = config.session(user_idx, day_idx);
             for sequence_idx in 0..per_modality * Modality::ALL.len() {
                 let modality = Modality::ALL[sequence_idx % Modality::ALL.len()];
                 let plan = [Segment {
@@ -158,20 +170,22 @@ pub fn simulate_dataset(config: &SimConfig) -> Vec<SimulatedSession> {
                     session: &session,
                     user: &user,
                 };
-                sessions.push(day.simulate(config, &plan, config.sequence_secs, Some(modality)));
+                let (simulated, fatigue) =
+                    day.simulate(config, &plan, config.sequence_secs, Some(modality));
+                sessions.push(simulated);
+                session = day.next(config, fatigue);
             }
-        }
-        if config.online_secs > 0.0 {
-            let session = config.session(user_idx, 1);
-            let plan = online_plan(config.online_secs, config.online_switch_secs);
-            let day = Day {
-                user_idx,
-                kind: SessionKind::Online,
-                sequence_idx: 0,
-                session: &session,
-                user: &user,
-            };
-            sessions.push(day.simulate(config, &plan, config.online_secs, None));
+            if kind == SessionKind::SecondDay && config.online_secs > 0.0 {
+                let plan = online_plan(config.online_secs, config.online_switch_secs);
+                let day = Day {
+                    user_idx,
+                    kind: SessionKind::Online,
+                    sequence_idx: 0,
+                    session: &session,
+                    user: &user,
+                };
+                sessions.push(day.simulate(config, &plan, config.online_secs, None).0);
+            }
         }
     }
     sessions
@@ -193,17 +207,9 @@ impl Day<'_> {
         plan: &[Segment],
         secs: f64,
         modality: Option<Modality>,
-    ) -> SimulatedSession {
-        let seed = derive_seed(
-            config.seed,
-            &[
-                tag::SEQUENCE,
-                self.user_idx as u64,
-                self.kind.seed_tag(),
-                self.sequence_idx as u64,
-            ],
-        );
-        let mut recording = simulate_sequence(self.user, self.session, plan, secs, seed);
+    ) -> (SimulatedSession, Fatigue) {
+        let seed = self.seed(config, tag::SEQUENCE);
+        let (mut recording, fatigue) = run_sequence(self.user, self.session, plan, secs, seed);
         let day_idx = if self.kind == SessionKind::Calibration {
             0
         } else {
@@ -228,13 +234,38 @@ impl Day<'_> {
                 |modality| modality.name().to_owned()
             ),
         );
-        SimulatedSession {
+        let simulated = SimulatedSession {
             user_idx: self.user_idx,
             kind: self.kind,
             sequence_idx: self.sequence_idx,
             modality,
             recording,
-        }
+        };
+        (simulated, fatigue)
+    }
+
+    /// The session of the day's next sequence, the user leaving this one with `fatigue`.
+    fn next(&self, config: &SimConfig, fatigue: Fatigue) -> SessionParams {
+        self.session.next_sequence(
+            config.sequence_secs + config.rest_secs,
+            config.rest_secs,
+            fatigue,
+            self.user,
+            self.seed(config, tag::BETWEEN_SEQUENCES),
+        )
+    }
+
+    /// This sequence's seed for the stream `stream_tag`.
+    fn seed(&self, config: &SimConfig, stream_tag: u64) -> u64 {
+        derive_seed(
+            config.seed,
+            &[
+                stream_tag,
+                self.user_idx as u64,
+                self.kind.seed_tag(),
+                self.sequence_idx as u64,
+            ],
+        )
     }
 }
 
@@ -278,7 +309,37 @@ fn date(days: i64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sim::{fingerprint, simulate_sequence};
     use crate::stream::StreamKind;
+
+    /// The fingerprint of the sequence below, which `app/tests/web.rs` asserts in wasm32 too: the
+    /// simulator makes the same bytes natively and in the browser. Any change to the simulator
+    /// changes it; the failure prints the new value.
+    const REFERENCE_FINGERPRINT: u64 = 0xf7b0_5603_0241_3f6e;
+
+    #[test]
+    fn the_reference_sequence_has_its_fingerprint() {
+        let config = SimConfig::default();
+        let plan = [
+            Segment {
+                start: 0.0,
+                end: 5.0,
+                modality: Modality::Helping,
+            },
+            Segment {
+                start: 5.0,
+                end: 10.0,
+                modality: Modality::Opposing,
+            },
+        ];
+        let recording = simulate_sequence(&config.user(0), &config.session(0, 0), &plan, 10.0, 7);
+        assert_eq!(
+            fingerprint(&recording),
+            REFERENCE_FINGERPRINT,
+            "{:#018x}",
+            fingerprint(&recording)
+        );
+    }
 
     #[test]
     #[expect(

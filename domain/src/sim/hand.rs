@@ -43,6 +43,11 @@ pub struct HandParams {
     pub joint_range_rad: [f64; 3],
     /// Each finger's flexion relative to its pair's (index, middle, ring, little). Range 0.92–1.08.
     pub finger_scale: [f64; 4],
+    /// Flexion the fingers cannot open beyond, added to the open limit (a flexion contracture),
+    /// rad. Range 0.0–0.30.
+    pub contracture_rad: f64,
+    /// How far short of the fist the user closes, rad. Range 0.0–0.35.
+    pub fist_deficit_rad: f64,
 }
 
 impl HandParams {
@@ -67,6 +72,23 @@ impl HandParams {
             index_middle_share: uniform(rng, (0.50, 0.60)),
             joint_range_rad,
             finger_scale: [(); 4].map(|()| uniform(rng, (0.92, 1.08))),
+            contracture_rad: uniform(rng, (0.0, 0.30)),
+            fist_deficit_rad: uniform(rng, (0.0, 0.35)),
+        }
+    }
+
+    /// This hand with its range of motion reduced by the contracture and the fist deficit; the
+    /// relaxed posture stays inside the range.
+    pub(crate) fn with_reduced_range(&self) -> HandParams {
+        let open_limit_rad = self.open_limit_rad + self.contracture_rad;
+        let closed_limit_rad = self.closed_limit_rad - self.fist_deficit_rad;
+        HandParams {
+            open_limit_rad,
+            closed_limit_rad,
+            rest_posture_rad: self
+                .rest_posture_rad
+                .clamp(open_limit_rad + 0.1, closed_limit_rad - 0.1),
+            ..self.clone()
         }
     }
 

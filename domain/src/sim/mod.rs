@@ -14,7 +14,9 @@
 //! - the muscles are EMG sources mixed into the armband's 8 pads by the user's anatomy and the
 //!   armband's placement, which changes between sessions (`armband`);
 //! - the tracker reports the opening degree with noise and short losses (`tracker`);
-//! - each device has its own clock (`clock`).
+//! - each device has its own clock (`clock`);
+//! - on top of that base model, the effects that make real patients hard (stroke, fatigue,
+//!   sweat, artefacts, the tracker's errors) can each be switched off ([`Effects`]).
 //!
 //! [`simulate_dataset`] makes the paper's dataset (5 users × 9 calibration sequences, a second
 //! day and an online run per user); [`simulate_sequence`] makes one sequence. Everything is
@@ -41,7 +43,11 @@ mod armband;
 mod behaviour;
 mod clock;
 mod dataset;
+mod effects;
+mod fatigue;
+mod fingerprint;
 mod hand;
+mod impairment;
 mod motor;
 mod muscles;
 mod params;
@@ -57,7 +63,11 @@ pub use armband::{ArmbandParams, ArmbandPlacement, EmgAnatomy};
 pub use behaviour::BehaviourParams;
 pub use clock::ClockParams;
 pub use dataset::{SessionKind, SimConfig, SimulatedSession, simulate_dataset};
+pub use effects::{Effects, UnknownEffect};
+pub use fatigue::{Fatigue, FatigueParams};
+pub use fingerprint::fingerprint;
 pub use hand::HandParams;
+pub use impairment::ImpairmentParams;
 pub use motor::MotorParams;
 pub use muscles::MuscleParams;
 pub use params::{DeviceParams, ExoFitting, ExoSampling, SessionParams, UserParams};

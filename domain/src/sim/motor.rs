@@ -47,6 +47,9 @@ pub struct MotorParams {
     pub current_noise_a: f64,
     /// Resolution of the current reading, A. Range 0.001–0.01.
     pub current_lsb_a: f64,
+    /// Play of the gearbox between the encoder (on the motor) and the tendon spool, at the output,
+    /// rad. Default 0.05 (about 3°, usual for a small spur or planetary gearbox). Range 0.02–0.10.
+    pub backlash_rad: f64,
 }
 
 impl Default for MotorParams {
@@ -66,6 +69,7 @@ impl Default for MotorParams {
             current_filter_secs: 0.005,
             current_noise_a: 0.012,
             current_lsb_a: 0.005,
+            backlash_rad: 0.05,
         }
     }
 }
@@ -178,6 +182,38 @@ fn limit_torque(params: &MotorParams, wanted: f64, speed_rad_s: f64) -> f64 {
     wanted.clamp(-available, available)
 }
 
+/// The spool behind the gearbox's play: it stays put inside the play and is dragged along at its
+/// edges; the tendons' load holds it against the edge it pulls towards.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Spool {
+    angle_rad: f64,
+}
+
+impl Spool {
+    /// A spool at `angle_rad`, in the middle of the play.
+    pub(crate) fn new(angle_rad: f64) -> Spool {
+        Spool { angle_rad }
+    }
+
+    /// The spool's angle, rad.
+    pub(crate) fn angle_rad(self) -> f64 {
+        self.angle_rad
+    }
+
+    /// Moves the spool for the motor at `motor_rad`, with `play_rad` of backlash and the tendons
+    /// pulling with `load_nm` (positive pulls towards opening, i.e. a lower angle).
+    pub(crate) fn follow(&mut self, motor_rad: f64, play_rad: f64, load_nm: f64) {
+        let half = play_rad / 2.0;
+        if load_nm > 0.0 {
+            self.angle_rad = motor_rad - half;
+        } else if load_nm < 0.0 {
+            self.angle_rad = motor_rad + half;
+        } else {
+            self.angle_rad = self.angle_rad.clamp(motor_rad - half, motor_rad + half);
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -223,6 +259,28 @@ mod tests {
         assert!(
             peak < params.no_load_speed_rad_s && peak > 0.9 * params.no_load_speed_rad_s,
             "peak {peak}"
+        );
+    }
+
+    #[test]
+    fn the_spool_lags_the_motor_by_half_the_play_against_the_load() {
+        let mut spool = Spool::new(1.0);
+        spool.follow(1.02, 0.05, 0.0);
+        assert_eq!(spool.angle_rad(), 1.0, "inside the play the spool stays");
+        spool.follow(1.1, 0.05, 0.0);
+        assert!(
+            (spool.angle_rad() - 1.075).abs() < 1e-12,
+            "dragged at the edge"
+        );
+        spool.follow(1.1, 0.05, 0.3);
+        assert!(
+            (spool.angle_rad() - 1.075).abs() < 1e-12,
+            "a closing tendon pulls it back"
+        );
+        spool.follow(1.1, 0.05, -0.3);
+        assert!(
+            (spool.angle_rad() - 1.125).abs() < 1e-12,
+            "an opening one pushes it ahead"
         );
     }
 

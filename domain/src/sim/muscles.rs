@@ -7,6 +7,7 @@
 //! than falling. The EMG amplitude of a source is proportional to its activation, a quasi-linear
 //! relation that holds for the forearm's finger muscles at moderate effort.
 
+use super::fatigue::{Fatigue, FatigueParams};
 use super::random::{SimRng, uniform};
 
 /// Number of EMG sources.
@@ -39,6 +40,8 @@ pub struct MuscleParams {
     pub wrist_coactivation: f64,
     /// Drive of the deep flexor relative to the superficial one. Range 0.7–1.1.
     pub deep_flexor_ratio: f64,
+    /// How fast the muscles tire and recover (see `fatigue`).
+    pub fatigue: FatigueParams,
 }
 
 impl MuscleParams {
@@ -52,6 +55,25 @@ impl MuscleParams {
             deactivation_secs: uniform(rng, (0.030, 0.060)),
             wrist_coactivation: uniform(rng, (0.2, 0.5)),
             deep_flexor_ratio: uniform(rng, (0.7, 1.1)),
+            fatigue: FatigueParams::draw(rng),
+        }
+    }
+
+    /// These muscles with both groups' strength scaled by `factor` (weakness).
+    pub(crate) fn weakened(&self, factor: f64) -> MuscleParams {
+        MuscleParams {
+            flexor_strength_nm: self.flexor_strength_nm * factor,
+            extensor_strength_nm: self.extensor_strength_nm * factor,
+            ..self.clone()
+        }
+    }
+
+    /// What these muscles can give when tired by `fatigue`: each group `1 − F` of its strength.
+    pub(crate) fn fatigued(&self, fatigue: Fatigue) -> MuscleParams {
+        MuscleParams {
+            flexor_strength_nm: self.flexor_strength_nm * (1.0 - fatigue.flexor),
+            extensor_strength_nm: self.extensor_strength_nm * (1.0 - fatigue.extensor),
+            ..self.clone()
         }
     }
 }

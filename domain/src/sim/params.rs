@@ -4,11 +4,14 @@
 use super::armband::{ArmbandParams, ArmbandPlacement, EmgAnatomy};
 use super::behaviour::BehaviourParams;
 use super::clock::ClockParams;
+use super::effects::Effects;
+use super::fatigue::Fatigue;
 use super::hand::HandParams;
+use super::impairment::ImpairmentParams;
 use super::motor::MotorParams;
 use super::muscles::MuscleParams;
 use super::protocol::Protocol;
-use super::random::{SimRng, sub_rng, tag, uniform};
+use super::random::{SimRng, normal, sub_rng, tag, uniform};
 use super::tendon::{Slack, TendonParams};
 use super::tracker::TrackerParams;
 use crate::recording::Hand;
@@ -26,6 +29,8 @@ pub struct UserParams {
     pub behaviour: BehaviourParams,
     /// Where the forearm muscles lie under the armband and how strongly each shows.
     pub emg: EmgAnatomy,
+    /// What a stroke did to the hand's motor control.
+    pub impairment: ImpairmentParams,
 }
 
 impl UserParams {
@@ -37,7 +42,28 @@ impl UserParams {
             muscles: MuscleParams::draw(&mut sub_rng(seed, &[2])),
             behaviour: BehaviourParams::draw(&mut sub_rng(seed, &[3])),
             emg: EmgAnatomy::draw(&mut sub_rng(seed, &[4])),
+            impairment: ImpairmentParams::draw(&mut sub_rng(seed, &[5])),
         }
+    }
+
+    /// This user as `effects` simulate them: the range of motion reduced, the muscles weakened,
+    /// the effort habits applied and the EMG seen through the user's fat layer, each if its effect
+    /// is on. (Spasticity, tremor and co-activation act during the simulation.)
+    pub(crate) fn as_simulated(&self, effects: &Effects) -> UserParams {
+        let mut user = self.clone();
+        if effects.range_of_motion {
+            user.anatomy = user.anatomy.with_reduced_range();
+        }
+        if effects.weakness {
+            user.muscles = user.muscles.weakened(user.impairment.strength_factor);
+        }
+        if effects.effort_habits {
+            user.behaviour = user.behaviour.with_effort_habits();
+        }
+        if effects.fat_layer {
+            user.emg = user.emg.under_fat();
+        }
+        user
     }
 }
 
@@ -105,6 +131,19 @@ impl ExoFitting {
         }
     }
 
+    /// The fitting after the glove has shifted a little on the fingers between two sequences:
+    /// each slack changes by a normal σ 0.3 mm (kept within 0.5–5 mm), the neutral angle by σ
+    /// 0.03 rad.
+    fn drifted(&self, rng: &mut SimRng) -> ExoFitting {
+        let mut drift_slack = |slack: f64| (slack + 0.0003 * normal(rng)).clamp(0.0005, 0.005);
+        ExoFitting {
+            slack_close_m: self.slack_close_m.map(&mut drift_slack),
+            slack_open_m: self.slack_open_m.map(&mut drift_slack),
+            neutral_offset_rad: self.neutral_offset_rad + 0.03 * normal(rng),
+            current_offset_a: self.current_offset_a,
+        }
+    }
+
     /// The play of tendon `pair_idx`.
     pub(crate) fn slack(&self, pair_idx: usize) -> Slack {
         Slack {
@@ -126,17 +165,50 @@ pub struct SessionParams {
     pub exo: ExoFitting,
     /// How the armband sits on the forearm.
     pub armband: ArmbandPlacement,
+    /// Which realism effects are simulated.
+    pub effects: Effects,
+    /// How long the devices have been worn when the sequence starts, s (sweat builds up).
+    pub worn_secs: f64,
+    /// The muscles' fatigue when the sequence starts.
+    pub fatigue: Fatigue,
 }
 
 impl SessionParams {
-    /// A first session with `protocol` and `devices`, the fittings drawn from `seed`.
+    /// A first session with `protocol` and `devices`, the fittings drawn from `seed`, every
+    /// effect on, the devices just put on and the user rested.
     pub fn draw(protocol: Protocol, devices: DeviceParams, seed: u64) -> SessionParams {
         SessionParams {
             protocol,
             devices,
             exo: ExoFitting::draw(&mut sub_rng(seed, &[tag::EXO])),
             armband: ArmbandPlacement::draw_first(&mut sub_rng(seed, &[tag::ARMBAND])),
+            effects: Effects::all(),
+            worn_secs: 0.0,
+            fatigue: Fatigue::default(),
         }
+    }
+
+    /// The session's next sequence, `since_secs` after this one started, the user leaving this
+    /// one with `fatigue` and resting `rest_secs` in between: the armband slid and the fitting
+    /// drifted a little (if those effects are on), drawn from `seed`.
+    pub fn next_sequence(
+        &self,
+        since_secs: f64,
+        rest_secs: f64,
+        fatigue: Fatigue,
+        user: &UserParams,
+        seed: u64,
+    ) -> SessionParams {
+        let mut next = self.clone();
+        next.worn_secs += since_secs;
+        next.fatigue = fatigue.rested(&user.muscles.fatigue, rest_secs);
+        if self.effects.fitting_drift {
+            next.exo = self.exo.drifted(&mut sub_rng(seed, &[tag::EXO]));
+        }
+        if self.effects.band_sliding {
+            next.armband = self.armband.slid(&mut sub_rng(seed, &[tag::ARMBAND]));
+        }
+        next
     }
 
     /// A later session of the same user: the same protocol and devices, the exoskeleton fitted
@@ -148,6 +220,9 @@ impl SessionParams {
             devices: self.devices.clone(),
             exo: ExoFitting::draw(&mut sub_rng(seed, &[tag::EXO])),
             armband: self.armband.draw_later(&mut sub_rng(seed, &[tag::ARMBAND])),
+            effects: self.effects,
+            worn_secs: 0.0,
+            fatigue: Fatigue::default(),
         }
     }
 }

@@ -16,6 +16,8 @@ pub(crate) mod tag {
     pub(crate) const USER: u64 = 1;
     pub(crate) const DAY: u64 = 2;
     pub(crate) const SEQUENCE: u64 = 3;
+    /// What changes between two sequences of a day.
+    pub(crate) const BETWEEN_SEQUENCES: u64 = 4;
     pub(crate) const BEHAVIOUR: u64 = 10;
     pub(crate) const EXO: u64 = 11;
     pub(crate) const ARMBAND: u64 = 12;

@@ -6,16 +6,18 @@
 //! takes it: the exoskeleton its encoder angle and current, the armband an ADC sample (and every
 //! fourth one a 50 Hz envelope packet), the tracker a frame of the opening.
 
-use super::armband::Armband;
+use super::armband::{Armband, Surroundings};
 use super::behaviour::{self, Effort, Situation};
 use super::clock::Clock;
+use super::fatigue::Fatigue;
 use super::hand::{self, FingerPair};
-use super::motor::{self, Motor};
-use super::muscles::Muscles;
+use super::impairment;
+use super::motor::{self, Motor, Spool};
+use super::muscles::{self as muscle, Muscles};
 use super::params::{SessionParams, UserParams};
-use super::random::{SimRng, normal, sub_rng, tag};
+use super::random::{SimRng, chance, normal, sub_rng, tag};
 use super::tendon::tension_n;
-use super::tracker::Tracker;
+use super::tracker::{PoseHistory, Tracker};
 use crate::recording::{Device, Marker, Metadata, Modality, Recording, Segment};
 use crate::stream::{Stream, StreamKind};
 
@@ -37,7 +39,19 @@ pub fn simulate_sequence(
     secs: f64,
     seed: u64,
 ) -> Recording {
-    let mut world = World::new(user, session, seed, secs);
+    run_sequence(user, session, plan, secs, seed).0
+}
+
+/// [`simulate_sequence`], also returning the muscles' fatigue at the end.
+pub(crate) fn run_sequence(
+    user: &UserParams,
+    session: &SessionParams,
+    plan: &[Segment],
+    secs: f64,
+    seed: u64,
+) -> (Recording, Fatigue) {
+    let user = user.as_simulated(&session.effects);
+    let mut world = World::new(&user, session, seed, secs);
     let n_steps = (secs.max(0.0) * PHYSICS_RATE_HZ).ceil() as u64;
     let dt = 1.0 / PHYSICS_RATE_HZ;
     let mut cursor = PlanCursor::default();
@@ -47,7 +61,8 @@ pub fn simulate_sequence(
         world.step(time, dt, modality);
         world.sample_devices(((step_idx + 1) as f64 * dt).min(secs), secs);
     }
-    world.into_recording(plan)
+    let fatigue = world.fatigue;
+    (world.into_recording(plan), fatigue)
 }
 
 /// Samples the streams will hold, plus a margin for clock drift.
@@ -60,15 +75,21 @@ struct World<'a> {
     user: &'a UserParams,
     session: &'a SessionParams,
     motor: Motor,
+    spool: Spool,
+    load_nm: f64,
     pairs: [FingerPair; 2],
     muscles: Muscles,
+    fatigue: Fatigue,
     cycle_idx: i64,
     effort: Effort,
+    astray: bool,
+    astray_rng: SimRng,
     behaviour_rng: SimRng,
     exo_clock: Clock,
     exo_rng: SimRng,
     armband: Armband,
     tracker: Tracker,
+    poses: PoseHistory,
     emg: Stream,
     exo: Stream,
     opening: Stream,
@@ -99,10 +120,15 @@ impl<'a> World<'a> {
             user,
             session,
             motor: Motor::new(&devices.motor, start_angle),
+            spool: Spool::new(start_angle),
+            load_nm: 0.0,
             pairs: [pair; 2],
             muscles: Muscles::at_rest(&user.muscles),
+            fatigue: session.fatigue,
             cycle_idx: 0,
             effort: Effort::draw(&user.behaviour, &mut behaviour_rng),
+            astray: false,
+            astray_rng: sub_rng(seed, &[tag::BEHAVIOUR, 1]),
             behaviour_rng,
             exo_clock,
             exo_rng,
@@ -110,9 +136,15 @@ impl<'a> World<'a> {
                 &devices.armband,
                 &user.emg,
                 &session.armband,
+                session.effects,
                 sub_rng(seed, &[tag::ARMBAND]),
             ),
-            tracker: Tracker::new(&devices.tracker, sub_rng(seed, &[tag::TRACKER])),
+            poses: PoseHistory::default(),
+            tracker: Tracker::new(
+                &devices.tracker,
+                session.effects,
+                sub_rng(seed, &[tag::TRACKER]),
+            ),
             emg: Stream::with_capacity(StreamKind::Emg, capacity(packet_rate_hz, secs)),
             exo: Stream::with_capacity(
                 StreamKind::Exo,
@@ -134,7 +166,14 @@ impl<'a> World<'a> {
         if cycle_idx != self.cycle_idx {
             self.cycle_idx = cycle_idx;
             self.effort = Effort::draw(&user.behaviour, &mut self.behaviour_rng);
+            self.astray = chance(&mut self.astray_rng, user.behaviour.astray_probability);
         }
+        let effects = &session.effects;
+        let (modality, effort) = if effects.inconsistency && self.astray {
+            behaviour::astray(modality)
+        } else {
+            (modality, 1.0)
+        };
         let [first, second] = &self.pairs;
         let situation = Situation {
             modality,
@@ -145,13 +184,48 @@ impl<'a> World<'a> {
             ),
             effort: self.effort,
         };
-        let command = behaviour::command(&user.behaviour, &user.muscles, &user.anatomy, &situation);
+        // A tired user keeps the torque they mean (more drive from weaker muscles), the
+        // co-contraction included.
+        let (muscles, behaviour) = if effects.fatigue {
+            (
+                user.muscles.fatigued(self.fatigue),
+                user.behaviour.compensating(self.fatigue),
+            )
+        } else {
+            (user.muscles.clone(), user.behaviour.clone())
+        };
+        let command = behaviour::command(&behaviour, &muscles, &user.anatomy, &situation)
+            .scaled(effort, muscles.rest_activation);
+        let command = impairment::add_involuntary(
+            command,
+            &user.impairment,
+            effects,
+            &muscles,
+            situation.flexion.1,
+            time,
+        );
         self.muscles.step(&user.muscles, command.drive, dt);
+        if effects.fatigue {
+            let activation = &self.muscles.activation;
+            self.fatigue.step(
+                &user.muscles.fatigue,
+                activation[muscle::SUPERFICIAL_FLEXOR],
+                activation[muscle::FINGER_EXTENSOR],
+                dt,
+            );
+        }
 
         let tendon = &session.devices.tendon;
         let spool = tendon.spool_radius_m;
         let arm = user.anatomy.moment_arm_m;
-        let spool_travel = spool * (self.motor.angle_rad() - session.exo.neutral_offset_rad);
+        let play = if effects.backlash {
+            session.devices.motor.backlash_rad
+        } else {
+            0.0
+        };
+        self.spool
+            .follow(self.motor.angle_rad(), play, self.load_nm);
+        let spool_travel = spool * (self.spool.angle_rad() - session.exo.neutral_offset_rad);
         let spool_speed = spool * self.motor.speed_rad_s();
         let mut load_nm = 0.0;
         for pair_idx in 0..self.pairs.len() {
@@ -163,6 +237,7 @@ impl<'a> World<'a> {
             let torque = user.anatomy.share(pair_idx) * command.torque_nm + arm * tension;
             pair.step(&user.anatomy, torque, dt);
         }
+        self.load_nm = load_nm;
         let target = protocol.motor_target(time);
         self.motor.step(&session.devices.motor, target, load_nm, dt);
     }
@@ -184,16 +259,31 @@ impl<'a> World<'a> {
             let time = self.exo_clock.stamp(instant, &mut self.exo_rng);
             push(&mut self.exo, time, end, &[position as f32, current as f32]);
         }
+        let [first, second] = &self.pairs;
+        let around = Surroundings {
+            worn_secs: self.session.worn_secs + now,
+            finger_speed_rad_s: (first.speed_rad_s + second.speed_rad_s) / 2.0,
+            spectral_compression: self
+                .fatigue
+                .spectral_compression(&self.user.muscles.fatigue),
+        };
         while self.armband.next_instant() <= now && self.armband.next_instant() < end {
-            if let Some((time, values)) = self
-                .armband
-                .sample(&devices.armband, &self.muscles.activation)
+            if let Some((time, values)) =
+                self.armband
+                    .sample(&devices.armband, &self.muscles.activation, around)
             {
                 push(&mut self.emg, time, end, &values);
             }
         }
+        let opening_now = hand::opening_rad(&self.user.anatomy, &self.pairs);
+        self.poses.push(now, opening_now);
         while self.tracker.next_instant() <= now && self.tracker.next_instant() < end {
-            let opening = hand::opening_rad(&self.user.anatomy, &self.pairs);
+            let opening = if self.session.effects.tracker_latency {
+                self.poses
+                    .at(self.tracker.next_pose_instant(&devices.tracker))
+            } else {
+                opening_now
+            };
             if let Some((time, value)) = self.tracker.sample(&devices.tracker, opening) {
                 push(&mut self.opening, time, end, &[value]);
             }

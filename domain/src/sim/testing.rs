@@ -4,6 +4,7 @@
 use std::sync::OnceLock;
 
 use super::dataset::{SimConfig, SimulatedSession, simulate_dataset};
+use super::effects::Effects;
 
 /// The `fraction` quantile of `values` (nearest rank).
 pub(crate) fn quantile(values: &[f64], fraction: f64) -> f64 {
@@ -26,12 +27,14 @@ pub(crate) fn mean(values: &[f64]) -> f64 {
 }
 
 /// The configuration of [`small_dataset`]: 3 users, 2 calibration sequences per modality, the
-/// second day, and a 90 s online run.
+/// second day, and a 90 s online run, with the base physics only (each realism effect has tests
+/// of its own).
 pub(crate) fn small_config() -> SimConfig {
     SimConfig {
         n_users: 3,
         n_sequences_per_modality: 2,
         online_secs: 90.0,
+        effects: Effects::none(),
         ..SimConfig::default()
     }
 }

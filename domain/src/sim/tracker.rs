@@ -6,11 +6,22 @@
 //! process), as a camera-based pose fit makes. Now and then it loses the hand for a fraction of a
 //! second and reports nothing; a closed hand hides its fingers, so losses start more often the more
 //! closed the hand is. Reported values are clipped to [0, π/2].
+//!
+//! With the occlusion effect on, the fit also underestimates the flexion of a closing hand, whose
+//! fingers hide each other and are partly covered by the exoskeleton, and grows noisier there;
+//! how much depends on the head's view of the hand, which wanders as the user moves their head.
+//! Camera-based hand tracking is least accurate under such self-occlusion (Abdlkarim et al.,
+//! 2024, measured the Quest 2's); the sizes here are assumed. With the jitter effect on, the fit
+//! wanders about the true pose by as much as such a tracker's: Abdlkarim et al. found fingertip
+//! errors of about a centimetre, a tenth of a radian over a finger's length, part of it steady.
 
 use std::f64::consts::FRAC_PI_2;
 
 use super::clock::{Clock, ClockParams};
-use super::random::{SimRng, chance, normal, uniform};
+use super::effects::Effects;
+use rand::{RngCore, SeedableRng};
+
+use super::random::{SimRng, chance, derive_seed, normal, uniform};
 
 /// The tracker as a device.
 #[derive(Clone, Debug, PartialEq)]
@@ -32,6 +43,29 @@ pub struct TrackerParams {
     pub loss_min_secs: f64,
     /// Longest tracking loss, s (durations are uniform in between). Range 0.2–1.
     pub loss_max_secs: f64,
+    /// How much the tracker underestimates the flexion of a fist the fingers and the
+    /// exoskeleton hide, rad; it grows with the square of the closure and with the view (below).
+    /// Default 0.15. Range 0–0.3.
+    pub occlusion_bias_rad: f64,
+    /// Extra per-frame error at the fist, rad (standard deviation, in proportion to the
+    /// closure). Default 0.04. Range 0–0.08.
+    pub occlusion_noise_rad: f64,
+    /// Relative variation of the occlusion with the head's view of the hand (standard deviation
+    /// of a first-order autoregressive factor). Default 0.5. Range 0–1.
+    pub view_variation: f64,
+    /// Correlation time of the view (the head moves), s. Default 3. Range 1–10.
+    pub view_secs: f64,
+    /// The hand model's fit error about the true pose at the Quest's accuracy, rad (standard
+    /// deviation of a first-order autoregressive error, on top of `drift_noise_rad`).
+    /// Default 0.07. Range 0–0.12.
+    pub fit_error_rad: f64,
+    /// Its correlation time, s. Default 0.8. Range 0.2–2.
+    pub fit_error_secs: f64,
+    /// Rate of the camera frames the poses come from, Hz; the 90 Hz stream repeats the latest.
+    /// Default 30 (the Quest's default hand-tracking mode).
+    pub camera_hz: f64,
+    /// Delay from the hand's movement to the reported pose, s. Default 0.045.
+    pub latency_secs: f64,
     /// The headset's clock and link.
     pub clock: ClockParams,
 }
@@ -47,6 +81,14 @@ impl Default for TrackerParams {
             closed_loss_factor: 4.0,
             loss_min_secs: 0.1,
             loss_max_secs: 0.6,
+            occlusion_bias_rad: 0.15,
+            occlusion_noise_rad: 0.04,
+            view_variation: 0.5,
+            view_secs: 3.0,
+            fit_error_rad: 0.07,
+            fit_error_secs: 0.8,
+            camera_hz: 30.0,
+            latency_secs: 0.045,
             clock: ClockParams {
                 drift_ppm: 50.0,
                 jitter_secs: 0.0005,
@@ -62,27 +104,55 @@ pub(crate) struct Tracker {
     drift_keep: f64,
     lost_until_secs: f64,
     frame_secs: f64,
+    effects: Effects,
+    view: f64,
+    view_keep: f64,
+    fit_error_rad: f64,
+    fit_error_keep: f64,
     clock: Clock,
     rng: SimRng,
+    view_rng: SimRng,
+    fit_rng: SimRng,
 }
 
 impl Tracker {
-    /// A tracker drawing its errors from `rng`.
-    pub(crate) fn new(params: &TrackerParams, mut rng: SimRng) -> Tracker {
+    /// A tracker drawing its errors from `rng`, with the occlusion and fit errors `effects`
+    /// switch on.
+    pub(crate) fn new(params: &TrackerParams, effects: Effects, mut rng: SimRng) -> Tracker {
         let frame_secs = 1.0 / params.rate_hz;
+        let mut view_rng = SimRng::seed_from_u64(derive_seed(rng.next_u64(), &[1]));
+        let mut fit_rng = SimRng::seed_from_u64(derive_seed(rng.next_u64(), &[2]));
         Tracker {
             drift_rad: params.drift_noise_rad * normal(&mut rng),
             drift_keep: (-frame_secs / params.drift_secs.max(1e-6)).exp(),
             lost_until_secs: f64::NEG_INFINITY,
             frame_secs,
+            effects,
+            view: params.view_variation * normal(&mut view_rng),
+            view_keep: (-frame_secs / params.view_secs.max(1e-6)).exp(),
+            fit_error_rad: params.fit_error_rad * normal(&mut fit_rng),
+            fit_error_keep: (-frame_secs / params.fit_error_secs.max(1e-6)).exp(),
             clock: Clock::new(&params.clock, params.rate_hz, &mut rng),
             rng,
+            view_rng,
+            fit_rng,
         }
     }
 
     /// When the next frame is taken, s.
     pub(crate) fn next_instant(&self) -> f64 {
         self.clock.next_instant()
+    }
+
+    /// The instant whose pose the next frame reports: with the latency effect, that of the
+    /// latest camera frame processed by then; otherwise the frame's own.
+    pub(crate) fn next_pose_instant(&self, params: &TrackerParams) -> f64 {
+        let instant = self.next_instant();
+        if !self.effects.tracker_latency {
+            return instant;
+        }
+        let seen = instant - params.latency_secs;
+        (seen * params.camera_hz).floor() / params.camera_hz.max(1e-3)
     }
 
     /// Takes the frame that is due with the hand's true opening `opening_rad`; returns its
@@ -97,6 +167,14 @@ impl Tracker {
         let keep = self.drift_keep;
         self.drift_rad = keep * self.drift_rad
             + (1.0 - keep * keep).sqrt() * params.drift_noise_rad * normal(&mut self.rng);
+        let view_keep = self.view_keep;
+        self.view = view_keep * self.view
+            + (1.0 - view_keep * view_keep).sqrt()
+                * params.view_variation
+                * normal(&mut self.view_rng);
+        let fit_keep = self.fit_error_keep;
+        self.fit_error_rad = fit_keep * self.fit_error_rad
+            + (1.0 - fit_keep * fit_keep).sqrt() * params.fit_error_rad * normal(&mut self.fit_rng);
         if instant < self.lost_until_secs {
             return None;
         }
@@ -113,12 +191,53 @@ impl Tracker {
             self.lost_until_secs = instant + secs;
             return None;
         }
-        let reported =
+        let mut reported =
             opening_rad + self.drift_rad + params.white_noise_rad * normal(&mut self.rng);
+        let hidden_noise = params.occlusion_noise_rad * closed * normal(&mut self.view_rng);
+        if self.effects.tracker_jitter {
+            reported += self.fit_error_rad;
+        }
+        if self.effects.occlusion {
+            let hidden = params.occlusion_bias_rad * closed * closed * (1.0 + self.view).max(0.0);
+            reported += hidden_noise - hidden;
+        }
         Some((
             self.clock.stamp(instant, &mut self.rng),
             reported.clamp(0.0, FRAC_PI_2) as f32,
         ))
+    }
+}
+
+/// The hand's recent openings, one per physics step, for a tracker that reports them late.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct PoseHistory {
+    poses: std::collections::VecDeque<(f64, f64)>,
+}
+
+impl PoseHistory {
+    /// How far back the history reaches, s: the latency and a camera frame, with margin.
+    const SPAN_SECS: f64 = 0.2;
+
+    /// Records the opening at `time_secs`, forgetting what is older than the span.
+    pub(crate) fn push(&mut self, time_secs: f64, opening_rad: f64) {
+        self.poses.push_back((time_secs, opening_rad));
+        while self
+            .poses
+            .front()
+            .is_some_and(|&(time, _)| time < time_secs - Self::SPAN_SECS)
+        {
+            self.poses.pop_front();
+        }
+    }
+
+    /// The latest opening recorded at or before `time_secs` (the oldest one if none is).
+    pub(crate) fn at(&self, time_secs: f64) -> f64 {
+        self.poses
+            .iter()
+            .rev()
+            .find(|&&(time, _)| time <= time_secs)
+            .or(self.poses.front())
+            .map_or(0.0, |&(_, opening)| opening)
     }
 }
 
@@ -130,7 +249,7 @@ mod tests {
     #[test]
     fn frames_at_90_hz_with_noise_and_short_losses() {
         let params = TrackerParams::default();
-        let mut tracker = Tracker::new(&params, rng(8));
+        let mut tracker = Tracker::new(&params, Effects::none(), rng(8));
         let secs = 600.0;
         let mut frames = Vec::new();
         while tracker.next_instant() < secs {

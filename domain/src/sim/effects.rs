@@ -1,0 +1,172 @@
+//! The effects that make simulated patients as hard to read as real ones, each of which can be
+//! switched off on its own (for an ablation, or to test the physics underneath).
+//!
+//! Every effect's parameters are drawn whether it is on or not, from random streams of their
+//! own, so switching one off changes nothing else: the same user, the same armband placement,
+//! the same noise, only without that effect. `docs/simulator.md` (Effects) gives each one's
+//! parameters, ranges and sources, and which evaluation figure it moves.
+
+use std::fmt;
+
+/// Which of the realism effects are on. [`Effects::default`] has them all on; [`Effects::none`]
+/// leaves the base physics (motor, tendons, hand, muscles, armband, tracker with white noise and
+/// losses).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Effects {
+    /// Between users: velocity-dependent stretch reflex of the finger flexors (stroke).
+    pub spasticity: bool,
+    /// Between users: an involuntary 4–8 Hz oscillation of the finger muscles' drive.
+    pub tremor: bool,
+    /// Between users: weakness and flexor co-activation when extending (stroke).
+    pub weakness: bool,
+    /// Between users: how strongly each person helps and opposes.
+    pub effort_habits: bool,
+    /// Between users: a flexion contracture and an incomplete fist (reduced range of motion).
+    pub range_of_motion: bool,
+    /// Within a session: cycles in which the user does not do what was asked (relaxes while
+    /// asked to help or oppose, helps a little while asked to stay passive).
+    pub inconsistency: bool,
+    /// Between users: subcutaneous fat, which attenuates and spreads each muscle's field.
+    pub fat_layer: bool,
+    /// Within a session: muscle fatigue (more drive for the same torque, a slower EMG).
+    pub fatigue: bool,
+    /// Within a session: sweat under the dry electrodes, whose contact gain rises.
+    pub sweat: bool,
+    /// Within a session: the armband sliding a little between sequences.
+    pub band_sliding: bool,
+    /// Within a session: artefacts from the muscles and skin moving under the pads.
+    pub motion_artefacts: bool,
+    /// Within a session: cable and contact spikes that saturate a pad for tens of milliseconds.
+    pub contact_spikes: bool,
+    /// Within a session: a pad losing skin contact for a second or two.
+    pub lift_off: bool,
+    /// Within a session: mains interference picked up by the electrodes.
+    pub mains_hum: bool,
+    /// The exoskeleton: backlash in the gearbox between encoder and spool.
+    pub backlash: bool,
+    /// The exoskeleton: the fitting (tendon slack, the glove's position) drifting between sequences.
+    pub fitting_drift: bool,
+    /// The tracker: flexion underestimated and noisier as the fingers hide each other.
+    pub occlusion: bool,
+    /// The tracker: the hand model's fit wandering about the true pose by a Quest-like amount.
+    pub tracker_jitter: bool,
+    /// The tracker: poses from 30 Hz camera frames, reported 45 ms late.
+    pub tracker_latency: bool,
+}
+
+impl Effects {
+    /// Every effect's name, as the CLI's `--without` takes it, in the order of the fields.
+    pub const NAMES: [&'static str; 19] = [
+        "spasticity",
+        "tremor",
+        "weakness",
+        "effort_habits",
+        "range_of_motion",
+        "inconsistency",
+        "fat_layer",
+        "fatigue",
+        "sweat",
+        "band_sliding",
+        "motion_artefacts",
+        "contact_spikes",
+        "lift_off",
+        "mains_hum",
+        "backlash",
+        "fitting_drift",
+        "occlusion",
+        "tracker_jitter",
+        "tracker_latency",
+    ];
+
+    /// Every effect on (the default).
+    pub const fn all() -> Effects {
+        Effects::every(true)
+    }
+
+    /// Every effect off: the base physics only.
+    pub const fn none() -> Effects {
+        Effects::every(false)
+    }
+
+    const fn every(on: bool) -> Effects {
+        Effects {
+            spasticity: on,
+            tremor: on,
+            weakness: on,
+            effort_habits: on,
+            range_of_motion: on,
+            inconsistency: on,
+            fat_layer: on,
+            fatigue: on,
+            sweat: on,
+            band_sliding: on,
+            motion_artefacts: on,
+            contact_spikes: on,
+            lift_off: on,
+            mains_hum: on,
+            backlash: on,
+            fitting_drift: on,
+            occlusion: on,
+            tracker_jitter: on,
+            tracker_latency: on,
+        }
+    }
+
+    /// The switch called `name` (one of [`Effects::NAMES`]).
+    pub fn switch_mut(&mut self, name: &str) -> Result<&mut bool, UnknownEffect> {
+        Ok(match name {
+            "spasticity" => &mut self.spasticity,
+            "tremor" => &mut self.tremor,
+            "weakness" => &mut self.weakness,
+            "effort_habits" => &mut self.effort_habits,
+            "range_of_motion" => &mut self.range_of_motion,
+            "inconsistency" => &mut self.inconsistency,
+            "fat_layer" => &mut self.fat_layer,
+            "fatigue" => &mut self.fatigue,
+            "sweat" => &mut self.sweat,
+            "band_sliding" => &mut self.band_sliding,
+            "motion_artefacts" => &mut self.motion_artefacts,
+            "contact_spikes" => &mut self.contact_spikes,
+            "lift_off" => &mut self.lift_off,
+            "mains_hum" => &mut self.mains_hum,
+            "backlash" => &mut self.backlash,
+            "fitting_drift" => &mut self.fitting_drift,
+            "occlusion" => &mut self.occlusion,
+            "tracker_jitter" => &mut self.tracker_jitter,
+            "tracker_latency" => &mut self.tracker_latency,
+            _ => return Err(UnknownEffect(name.to_owned())),
+        })
+    }
+
+    /// These effects with the one called `name` switched off.
+    pub fn without(mut self, name: &str) -> Result<Effects, UnknownEffect> {
+        *self.switch_mut(name)? = false;
+        Ok(self)
+    }
+}
+
+impl Default for Effects {
+    fn default() -> Effects {
+        Effects::all()
+    }
+}
+
+/// A name that is not one of [`Effects::NAMES`].
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct UnknownEffect(pub String);
+
+impl fmt::Display for UnknownEffect {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{:?} is not a simulator effect; the effects are {}",
+            self.0,
+            Effects::NAMES.join(", ")
+        )
+    }
+}
+
+impl std::error::Error for UnknownEffect {}
+
+#[cfg(test)]
+mod tests;

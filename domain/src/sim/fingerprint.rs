@@ -1,0 +1,30 @@
+//! A fingerprint of a recording's streams, to check that two builds simulate the same bytes.
+//!
+//! FNV-1a over every timestamp's and value's bits, written here (a few lines) rather than taken
+//! from a hashing crate because the value must never change between releases or platforms, which
+//! `std`'s hashers do not promise.
+
+use crate::recording::Recording;
+
+/// A 64-bit FNV-1a fingerprint of `recording`'s streams: their kinds, timestamps and values, bit
+/// for bit, in stream order. Equal recordings give equal fingerprints on every platform.
+pub fn fingerprint(recording: &Recording) -> u64 {
+    const OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
+    const PRIME: u64 = 0x0100_0000_01b3;
+    let mut hash = OFFSET;
+    let mut feed = |bytes: &[u8]| {
+        for &byte in bytes {
+            hash = (hash ^ u64::from(byte)).wrapping_mul(PRIME);
+        }
+    };
+    for (kind, stream) in &recording.streams {
+        feed(kind.name().as_bytes());
+        for time in stream.times() {
+            feed(&time.to_bits().to_le_bytes());
+        }
+        for value in stream.values() {
+            feed(&value.to_bits().to_le_bytes());
+        }
+    }
+    hash
+}

@@ -58,25 +58,10 @@ async fn mounted_app_shows_navigation_and_draws_the_landing_chart() {
     );
 }
 
-/// The session simulator makes in the browser the bytes it makes natively: the fingerprint of
-/// the reference sequence of `domain/src/sim/dataset.rs` (`the_reference_sequence_has_its_fingerprint`).
+/// The session simulator makes in the browser the bytes it makes natively (where
+/// `domain/src/sim/dataset.rs` checks the same fingerprint).
 #[wasm_bindgen_test]
 fn the_simulator_makes_the_native_bytes_in_wasm32() {
-    use handscope_domain::recording::{Modality, Segment};
-    use handscope_domain::sim::{SimConfig, fingerprint, simulate_sequence};
-    let config = SimConfig::default();
-    let plan = [
-        Segment {
-            start: 0.0,
-            end: 5.0,
-            modality: Modality::Helping,
-        },
-        Segment {
-            start: 5.0,
-            end: 10.0,
-            modality: Modality::Opposing,
-        },
-    ];
-    let recording = simulate_sequence(&config.user(0), &config.session(0, 0), &plan, 10.0, 7);
-    assert_eq!(fingerprint(&recording), 0xf7b0_5603_0241_3f6e);
+    use handscope_domain::sim::{REFERENCE_FINGERPRINT, fingerprint, reference_sequence};
+    assert_eq!(fingerprint(&reference_sequence()), REFERENCE_FINGERPRINT);
 }

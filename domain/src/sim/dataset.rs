@@ -309,36 +309,14 @@ fn date(days: i64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::{fingerprint, simulate_sequence};
+    use crate::sim::{REFERENCE_FINGERPRINT, fingerprint, reference_sequence};
     use crate::stream::StreamKind;
 
-    /// The fingerprint of the sequence below, which `app/tests/web.rs` asserts in wasm32 too: the
-    /// simulator makes the same bytes natively and in the browser. Any change to the simulator
-    /// changes it; the failure prints the new value.
-    const REFERENCE_FINGERPRINT: u64 = 0xf7b0_5603_0241_3f6e;
-
+    /// Natively; `app/tests/web.rs` checks the same in wasm32.
     #[test]
     fn the_reference_sequence_has_its_fingerprint() {
-        let config = SimConfig::default();
-        let plan = [
-            Segment {
-                start: 0.0,
-                end: 5.0,
-                modality: Modality::Helping,
-            },
-            Segment {
-                start: 5.0,
-                end: 10.0,
-                modality: Modality::Opposing,
-            },
-        ];
-        let recording = simulate_sequence(&config.user(0), &config.session(0, 0), &plan, 10.0, 7);
-        assert_eq!(
-            fingerprint(&recording),
-            REFERENCE_FINGERPRINT,
-            "{:#018x}",
-            fingerprint(&recording)
-        );
+        let found = fingerprint(&reference_sequence());
+        assert_eq!(found, REFERENCE_FINGERPRINT, "now {found:#018x}");
     }
 
     #[test]

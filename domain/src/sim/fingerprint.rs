@@ -4,7 +4,33 @@
 //! from a hashing crate because the value must never change between releases or platforms, which
 //! `std`'s hashers do not promise.
 
-use crate::recording::Recording;
+use super::dataset::SimConfig;
+use super::sequence::simulate_sequence;
+use crate::recording::{Modality, Recording, Segment};
+
+/// The fingerprint of [`reference_sequence`]: what every build, native or wasm32, must
+/// simulate. Any change to the simulator changes it (the tests that assert it print the new one).
+pub const REFERENCE_FINGERPRINT: u64 = 0xf7b0_5603_0241_3f6e;
+
+/// A short reference sequence (the default dataset's first user, 5 s helping then 5 s opposing,
+/// seed 7) for checking that a build simulates the same bytes as another: compare its
+/// [`fingerprint`] with [`REFERENCE_FINGERPRINT`].
+pub fn reference_sequence() -> Recording {
+    let config = SimConfig::default();
+    let plan = [
+        Segment {
+            start: 0.0,
+            end: 5.0,
+            modality: Modality::Helping,
+        },
+        Segment {
+            start: 5.0,
+            end: 10.0,
+            modality: Modality::Opposing,
+        },
+    ];
+    simulate_sequence(&config.user(0), &config.session(0, 0), &plan, 10.0, 7)
+}
 
 /// A 64-bit FNV-1a fingerprint of `recording`'s streams: their kinds, timestamps and values, bit
 /// for bit, in stream order. Equal recordings give equal fingerprints on every platform.

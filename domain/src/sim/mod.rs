@@ -65,7 +65,7 @@ pub use clock::ClockParams;
 pub use dataset::{SessionKind, SimConfig, SimulatedSession, simulate_dataset};
 pub use effects::{Effects, UnknownEffect};
 pub use fatigue::{Fatigue, FatigueParams};
-pub use fingerprint::fingerprint;
+pub use fingerprint::{REFERENCE_FINGERPRINT, fingerprint, reference_sequence};
 pub use hand::HandParams;
 pub use impairment::ImpairmentParams;
 pub use motor::MotorParams;

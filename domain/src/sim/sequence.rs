@@ -5,6 +5,11 @@
 //! the spool; then hand and motor move. After each step every device whose next sample is due
 //! takes it: the exoskeleton its encoder angle and current, the armband an ADC sample (and every
 //! fourth one a 50 Hz envelope packet), the tracker a frame of the opening.
+//!
+//! The session's [`Effects`](super::Effects) decide what is simulated on top of that: the user's
+//! parameters as their impairments and habits change them (`UserParams::as_simulated`), cycles
+//! not done as asked, fatigue, the involuntary drive of spasticity, tremor and co-activation, the
+//! gearbox's backlash, and in the armband and the tracker their own effects.
 
 use super::armband::{Armband, Surroundings};
 use super::behaviour::{self, Effort, Situation};

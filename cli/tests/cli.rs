@@ -32,8 +32,13 @@ fn scratch(name: &str) -> PathBuf {
 }
 
 fn simulate(dir: &Path, seed: &str) {
+    simulate_with(dir, seed, &[]);
+}
+
+/// `handscope simulate` of a small dataset (2 users, 12 s sequences) with `extra` arguments.
+fn simulate_with(dir: &Path, seed: &str, extra: &[&str]) {
     let out = dir.to_str().unwrap();
-    let args = [
+    let mut args = vec![
         "simulate",
         "--out",
         out,
@@ -48,6 +53,7 @@ fn simulate(dir: &Path, seed: &str) {
         "--online-secs",
         "30",
     ];
+    args.extend(extra);
     let printed = stdout(&handscope(&args));
     assert!(
         printed.starts_with("simulated 14 recordings of 2 users"),
@@ -66,6 +72,42 @@ fn simulate_is_deterministic_for_a_seed() {
     assert_eq!(read(&a), read(&b));
     assert_ne!(read(&a), read(&c));
     assert!(a.join("user1/online.hsrec").exists() && a.join("user1/day2-passive-1.hsrec").exists());
+}
+
+#[test]
+fn simulate_switches_effects_off_by_name() {
+    let dirs = ["every", "base", "dry", "dry-again"].map(|name| scratch(&format!("sim-{name}")));
+    simulate(&dirs[0], "7");
+    simulate_with(&dirs[1], "7", &["--without", "all"]);
+    simulate_with(&dirs[2], "7", &["--without", "sweat,contact_spikes"]);
+    simulate_with(
+        &dirs[3],
+        "7",
+        &["--without", "sweat", "--without", "contact_spikes"],
+    );
+    let read = |dir: &PathBuf| std::fs::read(dir.join("user1/day1-helping-1.hsrec")).unwrap();
+    let [every, base, dry, dry_again] = dirs.each_ref().map(read);
+    assert_ne!(every, base);
+    assert_ne!(every, dry);
+    assert_ne!(base, dry);
+    assert_eq!(dry, dry_again);
+
+    let wrong = scratch("sim-wrong");
+    let output = handscope(&[
+        "simulate",
+        "--out",
+        wrong.to_str().unwrap(),
+        "--without",
+        "sweating",
+    ]);
+    assert!(!output.status.success());
+    let message = stderr(&output);
+    assert!(
+        message.contains("\"sweating\" is not a simulator effect")
+            && message.contains("spasticity")
+            && message.contains("tracker_latency"),
+        "{message}"
+    );
 }
 
 #[test]

@@ -268,6 +268,7 @@ pub(crate) struct Armband {
     samples_in_packet: u32,
     burst_left: u32,
     hum_phase_rad: f64,
+    hum_counts: [f64; N_EMG_CHANNELS],
     spike: Option<Episode>,
     lift_off: Option<Episode>,
     clock: Clock,
@@ -304,6 +305,10 @@ impl Armband {
             samples_in_packet: 0,
             burst_left: 0,
             hum_phase_rad,
+            // Poor contact picks up more: the hum's amplitude over each pad's contact gain.
+            hum_counts: placement
+                .pad_gain
+                .map(|gain| placement.hum_counts / (gain * placement.global_gain).max(0.2)),
             spike: None,
             lift_off: None,
             clock: Clock::new(&params.clock, params.adc_rate_hz, &mut rng),
@@ -340,12 +345,13 @@ impl Armband {
         };
         let innovation = (1.0 - correlation * correlation).sqrt();
         self.hum_phase_rad = (self.hum_phase_rad + TAU * MAINS_HZ * sample_secs) % TAU;
+        // How far sweat has built up, the same for every pad.
+        let soaked = 1.0 - (-around.worn_secs / placement.sweat_secs.max(1.0)).exp();
         for pad_idx in 0..N_EMG_CHANNELS {
             let row = &self.mixing[pad_idx];
             let lifted = self.lift_off.is_some_and(|lift| lift.pad_idx == pad_idx);
             let mut gain = if lifted { LIFTED_GAIN } else { 1.0 };
             if effects.sweat {
-                let soaked = 1.0 - (-around.worn_secs / placement.sweat_secs.max(1.0)).exp();
                 gain *= 1.0 + placement.sweat_gain_rise[pad_idx] * soaked;
             }
             let mut variance = self.noise_variance;
@@ -367,9 +373,8 @@ impl Armband {
                 + innovation * variance.sqrt() * normal(&mut self.rng);
             let mut value = self.raw[pad_idx];
             if effects.mains_hum {
-                let contact = placement.pad_gain[pad_idx] * placement.global_gain;
                 let phase = self.hum_phase_rad + pad_idx as f64 * 0.3;
-                value += placement.hum_counts / contact.max(0.2) * phase.sin();
+                value += self.hum_counts[pad_idx] * phase.sin();
             }
             if let Some(spike) = self.spike.filter(|spike| spike.pad_idx == pad_idx) {
                 value = spike.sign * limit;
@@ -394,26 +399,20 @@ impl Armband {
     }
 
     /// Ends the spike and the lift-off that are over at `now` and starts new ones, each a
-    /// Poisson process at its rate; the random streams advance whether the effect is on or not.
+    /// Poisson process at its rate, for the effects that are on (each has its own random stream).
     fn update_episodes(&mut self, now: f64, sample_secs: f64) {
         let placement = &self.placement;
-        let spike = start_episode(
-            &mut self.spike_rng,
-            placement.spike_rate_per_min,
-            (0.01, 0.06),
-            now,
-            sample_secs,
-        );
-        let lift_off = start_episode(
-            &mut self.lift_off_rng,
-            placement.lift_off_rate_per_min,
-            (0.5, 3.0),
-            now,
-            sample_secs,
-        );
         let ongoing = |episode: Option<Episode>| episode.filter(|e| now < e.until_secs);
-        self.spike = ongoing(self.spike).or(spike.filter(|_| self.effects.contact_spikes));
-        self.lift_off = ongoing(self.lift_off).or(lift_off.filter(|_| self.effects.lift_off));
+        if self.effects.contact_spikes {
+            let rate = placement.spike_rate_per_min;
+            let started = start_episode(&mut self.spike_rng, rate, (0.01, 0.06), now, sample_secs);
+            self.spike = ongoing(self.spike).or(started);
+        }
+        if self.effects.lift_off {
+            let rate = placement.lift_off_rate_per_min;
+            let started = start_episode(&mut self.lift_off_rng, rate, (0.5, 3.0), now, sample_secs);
+            self.lift_off = ongoing(self.lift_off).or(started);
+        }
     }
 
     /// Whether the packet just completed is lost.

@@ -55,87 +55,76 @@ pub struct Effects {
 }
 
 impl Effects {
-    /// Every effect's name, as the CLI's `--without` takes it, in the order of the fields.
-    pub const NAMES: [&'static str; 19] = [
-        "spasticity",
-        "tremor",
-        "weakness",
-        "effort_habits",
-        "range_of_motion",
-        "inconsistency",
-        "fat_layer",
-        "fatigue",
-        "sweat",
-        "band_sliding",
-        "motion_artefacts",
-        "contact_spikes",
-        "lift_off",
-        "mains_hum",
-        "backlash",
-        "fitting_drift",
-        "occlusion",
-        "tracker_jitter",
-        "tracker_latency",
-    ];
-
     /// Every effect on (the default).
-    pub const fn all() -> Effects {
-        Effects::every(true)
+    pub fn all() -> Effects {
+        let mut effects = Effects::none();
+        for (_, on) in effects.switches_mut() {
+            *on = true;
+        }
+        effects
     }
 
     /// Every effect off: the base physics only.
-    pub const fn none() -> Effects {
-        Effects::every(false)
-    }
-
-    const fn every(on: bool) -> Effects {
+    pub fn none() -> Effects {
         Effects {
-            spasticity: on,
-            tremor: on,
-            weakness: on,
-            effort_habits: on,
-            range_of_motion: on,
-            inconsistency: on,
-            fat_layer: on,
-            fatigue: on,
-            sweat: on,
-            band_sliding: on,
-            motion_artefacts: on,
-            contact_spikes: on,
-            lift_off: on,
-            mains_hum: on,
-            backlash: on,
-            fitting_drift: on,
-            occlusion: on,
-            tracker_jitter: on,
-            tracker_latency: on,
+            spasticity: false,
+            tremor: false,
+            weakness: false,
+            effort_habits: false,
+            range_of_motion: false,
+            inconsistency: false,
+            fat_layer: false,
+            fatigue: false,
+            sweat: false,
+            band_sliding: false,
+            motion_artefacts: false,
+            contact_spikes: false,
+            lift_off: false,
+            mains_hum: false,
+            backlash: false,
+            fitting_drift: false,
+            occlusion: false,
+            tracker_jitter: false,
+            tracker_latency: false,
         }
     }
 
-    /// The switch called `name` (one of [`Effects::NAMES`]).
+    /// Every effect's name, as the CLI's `--without` takes it, in the order of the fields.
+    pub fn names() -> [&'static str; 19] {
+        Effects::none().switches_mut().map(|(name, _)| name)
+    }
+
+    /// Each effect's name with its switch, in the order of the fields: the one list of them.
+    fn switches_mut(&mut self) -> [(&'static str, &mut bool); 19] {
+        [
+            ("spasticity", &mut self.spasticity),
+            ("tremor", &mut self.tremor),
+            ("weakness", &mut self.weakness),
+            ("effort_habits", &mut self.effort_habits),
+            ("range_of_motion", &mut self.range_of_motion),
+            ("inconsistency", &mut self.inconsistency),
+            ("fat_layer", &mut self.fat_layer),
+            ("fatigue", &mut self.fatigue),
+            ("sweat", &mut self.sweat),
+            ("band_sliding", &mut self.band_sliding),
+            ("motion_artefacts", &mut self.motion_artefacts),
+            ("contact_spikes", &mut self.contact_spikes),
+            ("lift_off", &mut self.lift_off),
+            ("mains_hum", &mut self.mains_hum),
+            ("backlash", &mut self.backlash),
+            ("fitting_drift", &mut self.fitting_drift),
+            ("occlusion", &mut self.occlusion),
+            ("tracker_jitter", &mut self.tracker_jitter),
+            ("tracker_latency", &mut self.tracker_latency),
+        ]
+    }
+
+    /// The switch called `name` (one of [`Effects::names`]).
     pub fn switch_mut(&mut self, name: &str) -> Result<&mut bool, UnknownEffect> {
-        Ok(match name {
-            "spasticity" => &mut self.spasticity,
-            "tremor" => &mut self.tremor,
-            "weakness" => &mut self.weakness,
-            "effort_habits" => &mut self.effort_habits,
-            "range_of_motion" => &mut self.range_of_motion,
-            "inconsistency" => &mut self.inconsistency,
-            "fat_layer" => &mut self.fat_layer,
-            "fatigue" => &mut self.fatigue,
-            "sweat" => &mut self.sweat,
-            "band_sliding" => &mut self.band_sliding,
-            "motion_artefacts" => &mut self.motion_artefacts,
-            "contact_spikes" => &mut self.contact_spikes,
-            "lift_off" => &mut self.lift_off,
-            "mains_hum" => &mut self.mains_hum,
-            "backlash" => &mut self.backlash,
-            "fitting_drift" => &mut self.fitting_drift,
-            "occlusion" => &mut self.occlusion,
-            "tracker_jitter" => &mut self.tracker_jitter,
-            "tracker_latency" => &mut self.tracker_latency,
-            _ => return Err(UnknownEffect(name.to_owned())),
-        })
+        self.switches_mut()
+            .into_iter()
+            .find_map(|(known, on)| (known == name).then_some(on))
+            .ok_or_else(|| UnknownEffect(name.to_owned()))
     }
 
     /// These effects with the one called `name` switched off.
@@ -151,7 +140,7 @@ impl Default for Effects {
     }
 }
 
-/// A name that is not one of [`Effects::NAMES`].
+/// A name that is not one of [`Effects::names`].
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct UnknownEffect(pub String);
 
@@ -161,7 +150,7 @@ impl fmt::Display for UnknownEffect {
             f,
             "{:?} is not a simulator effect; the effects are {}",
             self.0,
-            Effects::NAMES.join(", ")
+            Effects::names().join(", ")
         )
     }
 }

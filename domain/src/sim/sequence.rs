@@ -191,21 +191,22 @@ impl<'a> World<'a> {
         };
         // A tired user keeps the torque they mean (more drive from weaker muscles), the
         // co-contraction included.
-        let (muscles, behaviour) = if effects.fatigue {
+        let tired = effects.fatigue.then(|| {
             (
                 user.muscles.fatigued(self.fatigue),
                 user.behaviour.compensating(self.fatigue),
             )
-        } else {
-            (user.muscles.clone(), user.behaviour.clone())
-        };
-        let command = behaviour::command(&behaviour, &muscles, &user.anatomy, &situation)
+        });
+        let (muscles, behaviour) = tired
+            .as_ref()
+            .map_or((&user.muscles, &user.behaviour), |(m, b)| (m, b));
+        let command = behaviour::command(behaviour, muscles, &user.anatomy, &situation)
             .scaled(effort, muscles.rest_activation);
         let command = impairment::add_involuntary(
             command,
             &user.impairment,
             effects,
-            &muscles,
+            muscles,
             situation.flexion.1,
             time,
         );
@@ -280,14 +281,18 @@ impl<'a> World<'a> {
                 push(&mut self.emg, time, end, &values);
             }
         }
-        let opening_now = hand::opening_rad(&self.user.anatomy, &self.pairs);
-        self.poses.push(now, opening_now);
+        // Only a late tracker needs the poses of every step; a prompt one reads the hand when due.
+        let late = self.session.effects.tracker_latency;
+        if late {
+            let opening = hand::opening_rad(&self.user.anatomy, &self.pairs);
+            self.poses.push(now, opening);
+        }
         while self.tracker.next_instant() <= now && self.tracker.next_instant() < end {
-            let opening = if self.session.effects.tracker_latency {
+            let opening = if late {
                 self.poses
                     .at(self.tracker.next_pose_instant(&devices.tracker))
             } else {
-                opening_now
+                hand::opening_rad(&self.user.anatomy, &self.pairs)
             };
             if let Some((time, value)) = self.tracker.sample(&devices.tracker, opening) {
                 push(&mut self.opening, time, end, &[value]);

@@ -26,6 +26,18 @@ pub(crate) fn mean(values: &[f64]) -> f64 {
     values.iter().sum::<f64>() / values.len() as f64
 }
 
+/// The (population) standard deviation.
+pub(crate) fn standard_deviation(values: &[f64]) -> f64 {
+    let centre = mean(values);
+    mean(
+        &values
+            .iter()
+            .map(|v| (v - centre).powi(2))
+            .collect::<Vec<_>>(),
+    )
+    .sqrt()
+}
+
 /// The configuration of [`small_dataset`]: 3 users, 2 calibration sequences per modality, the
 /// second day, and a 90 s online run, with the base physics only (each realism effect has tests
 /// of its own).

@@ -167,14 +167,21 @@ impl Tracker {
         let keep = self.drift_keep;
         self.drift_rad = keep * self.drift_rad
             + (1.0 - keep * keep).sqrt() * params.drift_noise_rad * normal(&mut self.rng);
-        let view_keep = self.view_keep;
-        self.view = view_keep * self.view
-            + (1.0 - view_keep * view_keep).sqrt()
-                * params.view_variation
-                * normal(&mut self.view_rng);
-        let fit_keep = self.fit_error_keep;
-        self.fit_error_rad = fit_keep * self.fit_error_rad
-            + (1.0 - fit_keep * fit_keep).sqrt() * params.fit_error_rad * normal(&mut self.fit_rng);
+        // Each error wanders on its own random stream, only while its effect is on.
+        if self.effects.occlusion {
+            let view_keep = self.view_keep;
+            self.view = view_keep * self.view
+                + (1.0 - view_keep * view_keep).sqrt()
+                    * params.view_variation
+                    * normal(&mut self.view_rng);
+        }
+        if self.effects.tracker_jitter {
+            let fit_keep = self.fit_error_keep;
+            self.fit_error_rad = fit_keep * self.fit_error_rad
+                + (1.0 - fit_keep * fit_keep).sqrt()
+                    * params.fit_error_rad
+                    * normal(&mut self.fit_rng);
+        }
         if instant < self.lost_until_secs {
             return None;
         }
@@ -193,11 +200,11 @@ impl Tracker {
         }
         let mut reported =
             opening_rad + self.drift_rad + params.white_noise_rad * normal(&mut self.rng);
-        let hidden_noise = params.occlusion_noise_rad * closed * normal(&mut self.view_rng);
         if self.effects.tracker_jitter {
             reported += self.fit_error_rad;
         }
         if self.effects.occlusion {
+            let hidden_noise = params.occlusion_noise_rad * closed * normal(&mut self.view_rng);
             let hidden = params.occlusion_bias_rad * closed * closed * (1.0 + self.view).max(0.0);
             reported += hidden_noise - hidden;
         }

@@ -7,14 +7,14 @@ use crate::sim::dataset::SimConfig;
 use crate::sim::fatigue::Fatigue;
 use crate::sim::params::{SessionParams, UserParams};
 use crate::sim::sequence::run_sequence;
-use crate::sim::testing::{mean, quantile};
+use crate::sim::testing::{mean, quantile, spread, standard_deviation};
 use crate::stream::{N_EMG_CHANNELS, StreamKind};
 
 const SECS: f64 = 60.0;
 
 #[test]
 fn every_name_switches_its_own_field() {
-    for name in Effects::NAMES {
+    for name in Effects::names() {
         let off = Effects::all().without(name).unwrap();
         assert_ne!(off, Effects::all(), "{name}");
         let mut back = off;
@@ -22,7 +22,7 @@ fn every_name_switches_its_own_field() {
         assert_eq!(back, Effects::all(), "{name}");
     }
     let mut none = Effects::all();
-    for name in Effects::NAMES {
+    for name in Effects::names() {
         none = none.without(name).unwrap();
     }
     assert_eq!(none, Effects::none());
@@ -113,17 +113,27 @@ fn emg_mean(recording: &Recording, keep: impl Fn(f64) -> bool) -> f64 {
     mean(&pad_means(recording, keep))
 }
 
-/// The largest ratio between two recordings' per-pad means.
-fn largest_pad_ratio(a: [f64; N_EMG_CHANNELS], b: [f64; N_EMG_CHANNELS]) -> f64 {
-    a.iter().zip(b).map(|(a, b)| a / b).fold(0.0, f64::max)
+/// The largest ratio of `on`'s to `off`'s mean envelope on a pad, over the cycle's `wanted`
+/// phase.
+fn largest_pad_ratio_in(on: &Recording, off: &Recording, wanted: &str) -> f64 {
+    let (on, off) = (
+        pad_means(on, |t| phase(t) == wanted),
+        pad_means(off, |t| phase(t) == wanted),
+    );
+    on.iter().zip(off).map(|(a, b)| a / b).fold(0.0, f64::max)
 }
 
-/// The tracker's openings.
+/// The tracker's openings with their times.
 fn openings(recording: &Recording) -> Vec<(f64, f64)> {
     samples(recording, StreamKind::Tracker)
         .into_iter()
         .map(|(time, values)| (time, values[0]))
         .collect()
+}
+
+/// The tracker's openings alone.
+fn opening_values(recording: &Recording) -> Vec<f64> {
+    openings(recording).into_iter().map(|(_, v)| v).collect()
 }
 
 #[test]
@@ -132,13 +142,10 @@ fn spasticity_fires_the_flexors_and_holds_the_hand_while_the_fingers_are_opened(
     case.user.impairment.spasticity_drive_s_per_rad = 0.4;
     case.user.impairment.spasticity_threshold_rad_s = 0.2;
     let (on, off) = case.on_and_off("spasticity");
-    let emg_ratio = |wanted: &str| {
-        largest_pad_ratio(
-            pad_means(&on, |t| phase(t) == wanted),
-            pad_means(&off, |t| phase(t) == wanted),
-        )
-    };
-    let (opening, closing) = (emg_ratio("opening"), emg_ratio("closing"));
+    let (opening, closing) = (
+        largest_pad_ratio_in(&on, &off, "opening"),
+        largest_pad_ratio_in(&on, &off, "closing"),
+    );
     let held = mean_difference(&openings(&on), &openings(&off), |t, _| {
         phase(t) == "opening"
     });
@@ -198,23 +205,17 @@ fn weakness_lets_an_opposing_hand_be_moved_and_co_activates_the_flexors_when_ope
     let mut case = Case::new(Modality::Opposing);
     case.user.impairment.strength_factor = 0.5;
     case.user.impairment.extension_coactivation = 0.3;
-    let spread = |r: &Recording| {
-        let values: Vec<f64> = openings(r).iter().map(|&(_, v)| v).collect();
-        quantile(&values, 0.98) - quantile(&values, 0.02)
-    };
+    let range = |r: &Recording| spread(&opening_values(r));
     let (on, off) = case.on_and_off("weakness");
     eprintln!(
         "weakness: opposing range {:.2} on, {:.2} off",
-        spread(&on),
-        spread(&off)
+        range(&on),
+        range(&off)
     );
-    assert!(spread(&on) > 1.2 * spread(&off));
+    assert!(range(&on) > 1.2 * range(&off));
     case.modality = Modality::Helping;
     let (on, off) = case.on_and_off("weakness");
-    let coactivation = largest_pad_ratio(
-        pad_means(&on, |t| phase(t) == "opening"),
-        pad_means(&off, |t| phase(t) == "opening"),
-    );
+    let coactivation = largest_pad_ratio_in(&on, &off, "opening");
     eprintln!(
         "weakness: helping EMG on/off while opening (flexor co-activation) {coactivation:.2}"
     );
@@ -245,7 +246,7 @@ fn a_reduced_range_of_motion_narrows_what_a_helping_hand_covers() {
     case.user.anatomy.fist_deficit_rad = 0.3;
     let (on, off) = case.on_and_off("range_of_motion");
     let ends = |r: &Recording| {
-        let values: Vec<f64> = openings(r).iter().map(|&(_, v)| v).collect();
+        let values = opening_values(r);
         (quantile(&values, 0.02), quantile(&values, 0.98))
     };
     let ((open_on, closed_on), (open_off, closed_off)) = (ends(&on), ends(&off));
@@ -300,9 +301,7 @@ fn fatigue_builds_up_takes_more_drive_and_slows_the_emg() {
         let ripples: Vec<f64> = (0..N_EMG_CHANNELS)
             .map(|pad| {
                 let values: Vec<f64> = emg.iter().map(|(_, v)| v[pad]).collect();
-                let centre = mean(&values);
-                let var = values.iter().map(|v| (v - centre).powi(2)).sum::<f64>();
-                (var / values.len() as f64).sqrt() / centre
+                standard_deviation(&values) / mean(&values)
             })
             .collect();
         mean(&ripples)
@@ -488,8 +487,7 @@ fn tracker_jitter_wanders_by_its_size_and_time() {
         .filter(|(_, (_, truth))| (0.2..1.3).contains(truth))
         .map(|((_, a), (_, b))| a - b)
         .collect();
-    let centre = mean(&error);
-    let sd = (error.iter().map(|e| (e - centre).powi(2)).sum::<f64>() / error.len() as f64).sqrt();
+    let (centre, sd) = (mean(&error), standard_deviation(&error));
     // About the 0.07 rad of its parameter; frames 0.5 s apart (45 at 90 Hz) are still
     // correlated, e^(−0.5/0.8) ≈ 0.5.
     let lag = 45;

@@ -1,8 +1,10 @@
 //! Opening recordings by their format, with the file named in every message.
 //!
 //! `.hsrec` is the project's format, `.xdf` LabRecorder's, `.csv` one long table, and a directory
-//! holds one CSV file per stream (`emg.csv`, `exo.csv`, `tracker.csv`, optionally `segments.csv`
-//! and `markers.csv`; docs/csv.md).
+//! holds one CSV file per stream (`emg.csv`, `exo.csv`, `tracker.csv`, optionally `segments.csv`,
+//! `markers.csv` and `session.csv`; docs/csv.md). What a directory's `session.csv` leaves out of
+//! its patient, date and session is read from its path where that is
+//! `<patient>/<date or day>/<sequence>/` ([`PathFacts`]).
 
 use std::fs::File;
 use std::io::BufReader;
@@ -10,9 +12,10 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context as _, Result, bail};
 use handscope_domain::format::Imported;
-use handscope_domain::format::csv::{self, DirFile};
+use handscope_domain::format::csv::{self, DirFile, PathFacts};
 use handscope_domain::format::named::{self, RecordingFormat};
 use handscope_domain::stream::StreamKind;
+use handscope_model_runtime::HandStateModel;
 use handscope_trainer::NamedRecording;
 
 /// The largest file the tool reads: far above a day of sessions, far below this machine's memory.
@@ -50,6 +53,31 @@ pub fn recordings_under(dir: &Path) -> Result<Vec<NamedRecording>> {
             })
         })
         .collect()
+}
+
+/// Loads the model file at `path`, with the files beside it that hold its weights when it keeps
+/// them outside (`model.onnx.data`, as PyTorch's dynamo exporter writes them). A weights file
+/// that is not there is named in the error.
+pub fn model(path: &Path) -> Result<HandStateModel> {
+    let bytes = std::fs::read(path).with_context(|| format!("reading {}", path.display()))?;
+    let loading = || format!("loading the model {}", path.display());
+    let folder = path.parent().unwrap_or(Path::new(""));
+    let mut weights = Vec::new();
+    for name in HandStateModel::weights_files(&bytes).with_context(loading)? {
+        let weights_path = folder.join(&name);
+        // A name the model gives that is not a plain file name beside it is never opened.
+        let beside = Path::new(&name).file_name() == Some(Path::new(&name).as_os_str());
+        if beside && weights_path.is_file() {
+            let data = std::fs::read(&weights_path)
+                .with_context(|| format!("reading {}", weights_path.display()))?;
+            weights.push((name, data));
+        }
+    }
+    let weights: Vec<(&str, &[u8])> = weights
+        .iter()
+        .map(|(name, data)| (name.as_str(), data.as_slice()))
+        .collect();
+    HandStateModel::from_files(&bytes, &weights).with_context(loading)
 }
 
 fn recording_paths(dir: &Path) -> Result<Vec<PathBuf>> {
@@ -106,5 +134,11 @@ fn read_csv_dir(dir: &Path) -> Result<Imported> {
         }
     }
     // The file's name is in each warning and error; `recording` adds the directory.
-    Ok(csv::read_csv_dir(files).strict()?)
+    let mut imported = csv::read_csv_dir(files).strict()?;
+    // The whole path, so that `--data P03` still sees `P03/day1/seq1`.
+    let path = std::path::absolute(dir).unwrap_or_else(|_| dir.to_path_buf());
+    if let Some(facts) = PathFacts::of(&path.to_string_lossy()) {
+        facts.fill(&mut imported.recording.metadata);
+    }
+    Ok(imported)
 }

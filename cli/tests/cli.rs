@@ -389,7 +389,8 @@ fn train_and_predict_name_what_is_wrong() {
     let message = stderr(&predict(&model, &no_emg));
     assert!(
         message.contains(
-            "the model's feature \"emg_1\" comes from the emg stream, which the recording lacks"
+            "the model's feature \"emg_1\" comes from the emg stream, which the recording lacks \
+             (it has the exo and tracker streams)"
         ),
         "{message}"
     );
@@ -587,5 +588,175 @@ fn evaluate_says_what_is_missing() {
             "cross-validation: sim-user-1 left out: sim-user-1 has 1 helping calibration sequence"
         ),
         "{markdown}"
+    );
+}
+
+/// The paper's network as PyTorch 2.9 exports it by default (dynamo, weights in
+/// `<file>.onnx.data`), with Handscope's metadata added (`scripts/fixtures/pytorch_exporters.py`).
+const EXPORTERS: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../model-runtime/tests/data/exporters"
+);
+
+/// `handscope predict` with a model file and its weights file beside it gives the estimates of
+/// the same network exported by the TorchScript exporter, weights inside; without the weights
+/// file the message names it and the export option that avoids it.
+#[test]
+fn predict_reads_a_dynamo_exports_weights_from_beside_it() {
+    let dir = scratch("dynamo");
+    simulate(&dir, "5");
+    let recording = dir.join("user1/day1-helping-1.hsrec");
+    let predict = |model: &Path, out: &Path| {
+        handscope(&[
+            "predict",
+            recording.to_str().unwrap(),
+            "--model",
+            model.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ])
+    };
+    let exporters = Path::new(EXPORTERS);
+    let dynamo = exporters.join("handscope_dynamo_l2_h32_bf_states.onnx");
+    let torchscript = exporters.join("handscope_torchscript_l2_h32_bf_states.onnx");
+    stdout(&predict(&dynamo, &dir.join("dynamo.csv")));
+    stdout(&predict(&torchscript, &dir.join("torchscript.csv")));
+    let table = |file: &str| -> Vec<Vec<f64>> {
+        let text = std::fs::read_to_string(dir.join(file)).unwrap();
+        text.lines()
+            .skip(1)
+            .map(|line| {
+                line.split(',')
+                    .filter_map(|field| field.parse().ok())
+                    .collect()
+            })
+            .collect()
+    };
+    let (dynamo_rows, torchscript_rows) = (table("dynamo.csv"), table("torchscript.csv"));
+    assert!(dynamo_rows.len() > 500, "{} rows", dynamo_rows.len());
+    assert_eq!(dynamo_rows.len(), torchscript_rows.len());
+    for (a, b) in dynamo_rows.iter().zip(&torchscript_rows) {
+        assert_eq!(a.len(), b.len());
+        assert!(
+            a.iter().zip(b).all(|(a, b)| (a - b).abs() < 1e-5),
+            "{a:?} against {b:?}"
+        );
+    }
+
+    let alone = dir.join("alone");
+    std::fs::create_dir_all(&alone).unwrap();
+    std::fs::copy(&dynamo, alone.join("model.onnx")).unwrap();
+    let output = predict(&alone.join("model.onnx"), &dir.join("alone.csv"));
+    assert!(!output.status.success());
+    let message = stderr(&output);
+    assert!(
+        message.contains("model.onnx")
+            && message.contains(
+                "\"dynamo_l2_h32_bf_states.onnx.data\" (holding 7 of its tensors) was not given"
+            )
+            && message.contains("external_data=False"),
+        "{message}"
+    );
+}
+
+/// Writes `recording` as a folder of per-stream CSV files (and its segments), as another rig
+/// would, with `session` as its `session.csv` when given.
+fn write_csv_folder(recording: &Path, folder: &Path, session: Option<&str>) {
+    use handscope_domain::format::native::{Limits, read_recording};
+    use std::fmt::Write as _;
+
+    let file = std::fs::File::open(recording).unwrap();
+    let recording = read_recording(file, &Limits::default()).unwrap().recording;
+    std::fs::create_dir_all(folder).unwrap();
+    for (kind, stream) in &recording.streams {
+        let mut text = format!("time_s,{}\n", kind.channels().join(","));
+        for (idx, time) in stream.times().iter().enumerate() {
+            let values: Vec<String> = stream
+                .sample(idx)
+                .unwrap()
+                .iter()
+                .map(f32::to_string)
+                .collect();
+            writeln!(text, "{time},{}", values.join(",")).unwrap();
+        }
+        std::fs::write(folder.join(format!("{}.csv", kind.name())), text).unwrap();
+    }
+    let mut segments = "start_s,end_s,modality\n".to_owned();
+    for segment in &recording.segments {
+        writeln!(
+            segments,
+            "{},{},{}",
+            segment.start,
+            segment.end,
+            segment.modality.name()
+        )
+        .unwrap();
+    }
+    std::fs::write(folder.join("segments.csv"), segments).unwrap();
+    if let Some(session) = session {
+        std::fs::write(folder.join("session.csv"), session).unwrap();
+    }
+}
+
+/// Folders of per-stream CSV files are sorted into patients and days by their `session.csv`, or
+/// by their path `<patient>/<day>/<sequence>/`, and `evaluate` says how before it fits.
+#[test]
+fn evaluate_sorts_csv_folders_by_session_file_and_layout() {
+    let dir = scratch("evaluate-csv");
+    let data = dir.join("data");
+    simulate_for_evaluation(&data, 2);
+    let study = dir.join("study");
+    // User 1 by folder layout, with numbered days; user 2 by session.csv in flat folders.
+    for (user, patient) in [("user1", "P01"), ("user2", "P02")] {
+        let mut files: Vec<PathBuf> = std::fs::read_dir(data.join(user))
+            .unwrap()
+            .map(|entry| entry.unwrap().path())
+            .filter(|path| path.extension().is_some_and(|ext| ext == "hsrec"))
+            .collect();
+        files.sort();
+        for file in files {
+            let stem = file.file_stem().unwrap().to_str().unwrap().to_owned();
+            let day = if stem.starts_with("day1") {
+                "day1"
+            } else {
+                "day2"
+            };
+            if patient == "P01" {
+                write_csv_folder(&file, &study.join(patient).join(day).join(&stem), None);
+            } else {
+                let date = if day == "day1" {
+                    "2026-03-02"
+                } else {
+                    "2026-03-09"
+                };
+                let session = format!("key,value\npatient,{patient}\ndate,{date}\nhand,left\n");
+                write_csv_folder(
+                    &file,
+                    &study.join(format!("{patient}-{stem}")),
+                    Some(&session),
+                );
+            }
+        }
+    }
+    let printed = stdout(&evaluate(&study, &dir.join("report"), &["--seed", "3"]));
+    let sorting: Vec<&str> = printed
+        .lines()
+        .skip_while(|line| !line.contains("sorted by patient, day and role:"))
+        .skip(1)
+        .take(2)
+        .collect();
+    assert_eq!(
+        sorting,
+        [
+            "  P01: day 1 calibration 2 helping, 2 passive, 2 opposing; day 2 later day 1 helping, \
+             1 passive, 1 opposing, 1 online run",
+            "  P02: 2026-03-02 calibration 2 helping, 2 passive, 2 opposing; 2026-03-09 later day \
+             1 helping, 1 passive, 1 opposing, 1 online run",
+        ],
+        "{printed}"
+    );
+    assert!(
+        printed.contains("cross-validation: 60 fits in"),
+        "{printed}"
     );
 }

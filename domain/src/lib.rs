@@ -40,6 +40,7 @@ pub mod metrics;
 pub mod myo;
 pub mod progress;
 pub mod recording;
+pub mod session_date;
 pub mod sim;
 pub mod stream;
 pub mod sync;

@@ -117,9 +117,12 @@ pub fn session_progress(frames: &SessionFrames<'_>, config: &ProgressConfig) -> 
     }
 }
 
-/// Sorts sessions by date, then by session identifier.
+/// Sorts sessions by date (numbered days by their number, `crate::session_date`), then by
+/// session identifier.
 pub fn in_date_order(sessions: &mut [SessionProgress]) {
-    sessions.sort_by(|a, b| (&a.date, &a.session).cmp(&(&b.date, &b.session)));
+    sessions.sort_by(|a, b| {
+        crate::session_date::compare(&a.date, &b.date).then_with(|| a.session.cmp(&b.session))
+    });
 }
 
 /// The figures of `recording` (from the file `name`) given a model's estimates over it: frame

@@ -32,20 +32,31 @@ use handscope_model_runtime::{HandStateModel, ModelError, State};
 #[derive(Debug, thiserror::Error)]
 pub enum EstimateError {
     /// The model's metadata names a feature that is no stream's channel.
-    #[error("the model's feature {feature:?} is not a channel of any stream")]
+    #[error(
+        "the model's feature {feature:?} is not a channel of any stream: the model expects {}, \
+         and recordings have {}",
+        expected.join(", "),
+        every_channel()
+    )]
     UnknownFeature {
         /// The feature's name.
         feature: String,
+        /// Every feature the model expects, in input order.
+        expected: Vec<String>,
     },
     /// The recording lacks the stream a feature comes from.
     #[error(
-        "the model's feature {feature:?} comes from the {kind} stream, which the recording lacks"
+        "the model's feature {feature:?} comes from the {kind} stream, which the recording lacks \
+         (it has {})",
+        names_of(has)
     )]
     MissingStream {
         /// The feature's name.
         feature: String,
         /// The absent stream.
         kind: StreamKind,
+        /// The streams the recording has.
+        has: Vec<StreamKind>,
     },
     /// A feature comes from a stream a live session does not have.
     #[error("the model's feature {feature:?} comes from the {kind} stream, which is not live")]
@@ -114,7 +125,7 @@ pub fn estimate_with_progress(
     let columns = metadata
         .features
         .iter()
-        .map(|feature| column(feature, recording))
+        .map(|feature| column(model, feature, recording))
         .collect::<Result<Vec<_>, _>>()?;
     let config = SyncConfig {
         rate_hz: metadata.frame_rate_hz,
@@ -287,29 +298,57 @@ fn segment_rows(scores: &[SegmentScores]) -> impl Iterator<Item = ScoreRow> + '_
     })
 }
 
-/// The stream and channel index a feature comes from.
-fn column(feature: &str, recording: &Recording) -> Result<(StreamKind, usize), EstimateError> {
-    let (kind, channel) = feature_channel(feature)?;
+/// The stream and channel index a feature of `model` comes from.
+fn column(
+    model: &HandStateModel,
+    feature: &str,
+    recording: &Recording,
+) -> Result<(StreamKind, usize), EstimateError> {
+    let (kind, channel) = feature_channel(feature).ok_or_else(|| unknown(model, feature))?;
     if recording.stream(kind).is_none() {
         return Err(EstimateError::MissingStream {
             feature: feature.to_owned(),
             kind,
+            has: recording.streams.keys().copied().collect(),
         });
     }
     Ok((kind, channel))
 }
 
+fn unknown(model: &HandStateModel, feature: &str) -> EstimateError {
+    EstimateError::UnknownFeature {
+        feature: feature.to_owned(),
+        expected: model.metadata().features.clone(),
+    }
+}
+
+/// `emg_1 … emg_8 (emg), motor_position_rad, motor_current_a (exo), opening_rad (tracker)`.
+fn every_channel() -> String {
+    let streams: Vec<String> = StreamKind::ALL
+        .iter()
+        .map(|kind| format!("{} ({})", kind.channels().join(", "), kind.name()))
+        .collect();
+    streams.join("; ")
+}
+
+/// `exo and tracker`, or `no stream`.
+fn names_of(kinds: &[StreamKind]) -> String {
+    match kinds {
+        [] => "no stream".to_owned(),
+        [one] => format!("only the {} stream", one.name()),
+        many => {
+            let names: Vec<&str> = many.iter().map(|kind| kind.name()).collect();
+            format!("the {} streams", names.join(" and "))
+        }
+    }
+}
+
 /// The stream and channel a feature's name denotes.
-fn feature_channel(feature: &str) -> Result<(StreamKind, usize), EstimateError> {
-    StreamKind::ALL
-        .into_iter()
-        .find_map(|kind| {
-            let channel = kind.channels().iter().position(|name| *name == feature)?;
-            Some((kind, channel))
-        })
-        .ok_or_else(|| EstimateError::UnknownFeature {
-            feature: feature.to_owned(),
-        })
+fn feature_channel(feature: &str) -> Option<(StreamKind, usize)> {
+    StreamKind::ALL.into_iter().find_map(|kind| {
+        let channel = kind.channels().iter().position(|name| *name == feature)?;
+        Some((kind, channel))
+    })
 }
 
 /// What a live session needs to feed `model`: the streams its features come from, and where
@@ -322,7 +361,7 @@ pub fn live_columns(
     let mut needed = Vec::new();
     let mut columns = Vec::new();
     for feature in &model.metadata().features {
-        let (kind, channel) = feature_channel(feature)?;
+        let (kind, channel) = feature_channel(feature).ok_or_else(|| unknown(model, feature))?;
         let Some(position) = LIVE_INPUTS.iter().position(|&input| input == kind) else {
             return Err(EstimateError::NotLive {
                 feature: feature.clone(),
@@ -655,5 +694,22 @@ mod tests {
         let expected = ((0.3f32 - 0.2f32) as f64).abs() / 2f64.sqrt();
         assert!((rmse - expected).abs() < 1e-12, "{rmse} vs {expected}");
         assert_eq!(lines.len(), 5);
+    }
+
+    /// A PyTorch export loaded with its own names for the features says what it expects and what
+    /// recordings have.
+    #[test]
+    fn a_feature_no_stream_has_is_named_with_what_the_model_expects_and_recordings_have() {
+        let bytes = include_bytes!("../../model-runtime/tests/data/lstm_states.onnx");
+        let model =
+            HandStateModel::from_bytes_with(bytes, ModelMetadata::identity(10, 50.0)).unwrap();
+        let error = estimate(&model, &recording(2.0, 0.0..0.0)).unwrap_err();
+        assert_eq!(
+            error.to_string(),
+            "the model's feature \"x0\" is not a channel of any stream: the model expects x0, x1, \
+             x2, x3, x4, x5, x6, x7, x8, x9, and recordings have emg_1, emg_2, emg_3, emg_4, emg_5, \
+             emg_6, emg_7, emg_8 (emg); motor_position_rad, motor_current_a (exo); opening_rad \
+             (tracker)"
+        );
     }
 }

@@ -71,6 +71,31 @@ pub enum ModelError {
         "the model has no state inputs, so it cannot stream one frame at a time: run it in batch"
     )]
     Stateless,
+    /// The model keeps its weights in separate files, and not all of them were given.
+    #[error(
+        "the model keeps its weights in a separate file: {} was not given. Put it beside the \
+         model (the command line reads it from the model's folder; on the page, pick or drop both \
+         files together), or export with torch.onnx.export(..., external_data=False) to keep the \
+         weights inside the .onnx file",
+        missing_files(.files)
+    )]
+    MissingWeights {
+        /// Each missing file as the model names it, with how many tensors it holds.
+        files: Vec<(String, usize)>,
+    },
+    /// The graph was traced at a fixed number of frames and fixes it where it cannot be lifted.
+    #[error(
+        "the model was exported for exactly {frames} frame(s) (PyTorch's dynamo exporter traces \
+         nn.LSTM at the example input's length) and its graph fixes that length where it cannot \
+         run any other ({reason}). {}",
+        traced_advice(*.frames)
+    )]
+    TracedLength {
+        /// The frame count the graph was traced with.
+        frames: usize,
+        /// What failed when planning another length.
+        reason: String,
+    },
     /// tract failed.
     #[error(transparent)]
     Tract(#[from] tract_onnx::prelude::TractError),
@@ -81,4 +106,22 @@ pub enum ModelError {
         /// tract's panic message.
         reason: String,
     },
+}
+
+fn missing_files(files: &[(String, usize)]) -> String {
+    let named: Vec<String> = files
+        .iter()
+        .map(|(name, n_tensors)| format!("{name:?} (holding {n_tensors} of its tensors)"))
+        .collect();
+    named.join(" and ")
+}
+
+fn traced_advice(frames: usize) -> &'static str {
+    if frames == 1 {
+        "Export it again with an example input of several frames (60, say), or with \
+         torch.onnx.export(..., dynamo=False, dynamic_axes={\"x\": {1: \"frames\"}})"
+    } else {
+        "Export it with torch.onnx.export(..., dynamo=False, dynamic_axes={\"x\": {1: \
+         \"frames\"}})"
+    }
 }

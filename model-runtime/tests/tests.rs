@@ -13,6 +13,9 @@ mod demo_model;
 /// Every architecture the trainer exports, loaded back and run against a plain forward pass.
 #[cfg(not(target_arch = "wasm32"))]
 mod export;
+/// LSTMs from both of PyTorch's exporters (TorchScript and dynamo) against onnxruntime, natively
+/// and in the browser.
+mod exporters;
 /// The fused LSTM operator against tract's own lowering.
 mod lstm_kernel;
 /// Models exported by `torch.onnx.export` against onnxruntime (natively).

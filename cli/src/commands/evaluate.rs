@@ -83,11 +83,14 @@ pub fn run(args: &Args) -> Result<()> {
         time: started.elapsed(),
     }];
     println!(
-        "{} recordings of {} patients in {:.1} s",
+        "{} recordings of {} patients in {:.1} s, sorted by patient, day and role:",
         dataset.recordings.len(),
         dataset.patients.len(),
         started.elapsed().as_secs_f64()
     );
+    for line in dataset.sorting() {
+        println!("  {line}");
+    }
     let plan = plan(&dataset, &config);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.jobs.unwrap_or(0))

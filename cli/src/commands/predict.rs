@@ -9,7 +9,6 @@ use std::path::PathBuf;
 use anyhow::{Context as _, Result, anyhow};
 use handscope_domain::chart::{EstimateSeries, ReviewView, draw_review};
 use handscope_estimate::estimate;
-use handscope_model_runtime::HandStateModel;
 use plotters::prelude::IntoDrawingArea as _;
 use plotters_svg::SVGBackend;
 
@@ -20,7 +19,8 @@ use crate::load;
 pub struct Args {
     /// The recording.
     recording: PathBuf,
-    /// The ONNX model file; its metadata gives the frame rate, features and normalisation.
+    /// The ONNX model file; its metadata gives the frame rate, features and normalisation. Weights
+    /// the file keeps in another (PyTorch's `model.onnx.data`) are read from beside it.
     #[arg(long)]
     model: PathBuf,
     /// Where to write the CSV table of inputs and estimates.
@@ -37,10 +37,7 @@ pub struct Args {
 
 /// Runs the model over the recording and writes one row per frame.
 pub fn run(args: &Args) -> Result<()> {
-    let bytes =
-        std::fs::read(&args.model).with_context(|| format!("reading {}", args.model.display()))?;
-    let model = HandStateModel::from_bytes(&bytes)
-        .with_context(|| format!("loading the model {}", args.model.display()))?;
+    let model = load::model(&args.model)?;
     let imported = load::recording(&args.recording)?;
     let estimates = estimate(&model, &imported.recording)
         .with_context(|| format!("running the model on {}", args.recording.display()))?;

@@ -6,8 +6,11 @@ use crate::error::ModelError;
 use crate::metadata::ModelMetadata;
 
 mod check;
+mod external;
+mod traced;
 
 use check::{Signature, dangling_output, oversized, unsupported_ops};
+use external::ExternalFiles;
 
 /// The largest model file accepted: the paper's LSTM is 60 kB, so 16 MiB leaves room for far
 /// larger models while refusing files that are not hand-state models at all.
@@ -73,9 +76,32 @@ impl HandStateModel {
         given: Option<ModelMetadata>,
         kernel: LstmKernel,
     ) -> Result<HandStateModel, ModelError> {
-        if bytes.len() > MAX_MODEL_BYTES {
+        HandStateModel::from_files_using(bytes, &[], given, kernel)
+    }
+
+    /// Loads a model whose weights are (or may be) in separate files, given by name with their
+    /// bytes: PyTorch's dynamo exporter writes `model.onnx` and `model.onnx.data` by default.
+    /// A file the model needs and `weights` lacks is named in the error.
+    pub fn from_files(
+        bytes: &[u8],
+        weights: &[(&str, &[u8])],
+    ) -> Result<HandStateModel, ModelError> {
+        HandStateModel::from_files_using(bytes, weights, None, LstmKernel::Fused)
+    }
+
+    /// [`from_files`](Self::from_files) with `metadata` in place of the file's when given, and
+    /// the LSTM nodes run by `kernel`.
+    pub fn from_files_using(
+        bytes: &[u8],
+        weights: &[(&str, &[u8])],
+        given: Option<ModelMetadata>,
+        kernel: LstmKernel,
+    ) -> Result<HandStateModel, ModelError> {
+        let external = ExternalFiles::new(weights.iter().copied());
+        let n_bytes = bytes.len() + external.n_bytes();
+        if n_bytes > MAX_MODEL_BYTES {
             return Err(ModelError::TooLarge {
-                n_bytes: bytes.len(),
+                n_bytes,
                 max_bytes: MAX_MODEL_BYTES,
             });
         }
@@ -83,12 +109,12 @@ impl HandStateModel {
             LstmKernel::Fused => crate::lstm::onnx(),
             LstmKernel::Tract => tract_onnx::onnx(),
         };
-        let proto = onnx
+        let mut proto = onnx
             .proto_model_for_read(&mut &bytes[..])
             .map_err(|error| ModelError::NotOnnx {
                 reason: format!("{error:#}"),
             })?;
-        let Some(graph) = &proto.graph else {
+        let Some(graph) = &mut proto.graph else {
             return Err(ModelError::NotOnnx {
                 reason: "the file has no graph".to_owned(),
             });
@@ -102,6 +128,10 @@ impl HandStateModel {
                 op_types: unsupported,
             });
         }
+        let missing = external.missing(graph);
+        if !missing.is_empty() {
+            return Err(ModelError::MissingWeights { files: missing });
+        }
         let metadata = match given {
             Some(metadata) => metadata,
             None => ModelMetadata::from_props(
@@ -111,6 +141,9 @@ impl HandStateModel {
                     .map(|p| (p.key.as_str(), p.value.as_str())),
             )?,
         };
+        let Some(graph) = &mut proto.graph else {
+            unreachable!("checked above");
+        };
         let signature = Signature::of(graph)?;
         if signature.width != metadata.features.len() {
             return Err(ModelError::WidthMismatch {
@@ -118,11 +151,34 @@ impl HandStateModel {
                 n_features: metadata.features.len(),
             });
         }
+        let traced = traced::lift(graph);
+        // The declared shapes of a traced graph contradict every other frame count (`traced`).
+        let mut onnx = onnx.with_ignore_value_info(true);
+        onnx.provider = Arc::new(external);
         // tract indexes some of a file's fields without checking them; a damaged file can make it
         // panic, which must not take the caller down with it.
         let build = std::panic::AssertUnwindSafe(|| -> Result<_, ModelError> {
-            let model = onnx.model_for_proto_model(&proto)?;
-            let batch = plan(model.clone(), &signature, None)?;
+            let parsed = onnx.parse(&proto, Some("."))?;
+            if !parsed.unresolved_inputs.is_empty() {
+                return Err(ModelError::Layout {
+                    problem: format!(
+                        "the graph uses values nothing defines: {:?}",
+                        parsed.unresolved_inputs
+                    ),
+                });
+            }
+            let model = parsed.model;
+            let batch = plan(model.clone(), &signature, None);
+            let batch = match (batch, &traced) {
+                (Ok(batch), _) => batch,
+                (Err(error), Some(traced)) => {
+                    return Err(ModelError::TracedLength {
+                        frames: traced.frames,
+                        reason: error.to_string(),
+                    });
+                }
+                (Err(error), None) => return Err(error),
+            };
             let step = if signature.state_shapes.is_empty() {
                 None
             } else {
@@ -144,6 +200,51 @@ impl HandStateModel {
             step,
             state_shapes: signature.state_shapes,
         })
+    }
+
+    /// The names of the files that hold the weights the model file in `bytes` keeps outside
+    /// itself (none for a self-contained file), as its tensors name them: what
+    /// [`from_files`](Self::from_files) needs beside it.
+    ///
+    /// Errors when the bytes are not an ONNX model.
+    pub fn weights_files(bytes: &[u8]) -> Result<Vec<String>, ModelError> {
+        let proto = tract_onnx::onnx()
+            .proto_model_for_read(&mut &bytes[..])
+            .map_err(|error| ModelError::NotOnnx {
+                reason: format!("{error:#}"),
+            })?;
+        let mut names: Vec<String> = proto
+            .graph
+            .iter()
+            .flat_map(external::external_locations)
+            .map(str::to_owned)
+            .collect();
+        names.sort();
+        names.dedup();
+        Ok(names)
+    }
+
+    /// The model file in `bytes` with the weights it keeps in `weights` moved inside it: one
+    /// self-contained file, to store or send where the weights files cannot follow.
+    ///
+    /// Errors when the bytes are not an ONNX model, or a weights file it needs is missing or too
+    /// short.
+    pub fn self_contained(bytes: &[u8], weights: &[(&str, &[u8])]) -> Result<Vec<u8>, ModelError> {
+        use prost::Message as _;
+        let mut proto = tract_onnx::onnx()
+            .proto_model_for_read(&mut &bytes[..])
+            .map_err(|error| ModelError::NotOnnx {
+                reason: format!("{error:#}"),
+            })?;
+        let files = ExternalFiles::new(weights.iter().copied());
+        if let Some(graph) = &mut proto.graph {
+            let missing = files.missing(graph);
+            if !missing.is_empty() {
+                return Err(ModelError::MissingWeights { files: missing });
+            }
+            external::inline(graph, &files)?;
+        }
+        Ok(proto.encode_to_vec())
     }
 
     /// What the model says about its inputs and outputs.

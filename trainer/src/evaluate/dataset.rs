@@ -3,8 +3,9 @@
 //! - **Patient:** the recording's pseudonym (`metadata.patient`).
 //! - **Sequence or online run:** a recording whose modality segments all have one modality is a
 //!   sequence of that modality; one that switches modality is an online run.
-//! - **Calibration day:** the earliest date among a patient's sequences. Sequences of later dates
-//!   are the later-day test set ("another day" in the paper).
+//! - **Calibration day:** the earliest date among a patient's sequences (`YYYY-MM-DD`, or `day N`
+//!   by its number: `handscope_domain::session_date`). Sequences of later dates are the later-day
+//!   test set ("another day" in the paper).
 //! - **Order:** within a patient, recordings sort by date, then name, which is the recording order
 //!   of the simulator's files and of any naming that numbers sessions.
 //!
@@ -14,6 +15,7 @@
 use std::collections::BTreeMap;
 
 use handscope_domain::recording::Modality;
+use handscope_domain::session_date;
 use handscope_domain::sync::SyncConfig;
 
 use crate::pipeline::{Framed, NamedRecording, has_ground_truth};
@@ -95,15 +97,12 @@ impl EvalDataset {
             }
         }
         candidates.sort_by(|(a, _), (b, _)| {
-            let key = |named: &NamedRecording| {
-                let metadata = &named.recording.metadata;
-                (
-                    metadata.patient.clone(),
-                    metadata.date.clone(),
-                    named.name.clone(),
-                )
-            };
-            key(a).cmp(&key(b))
+            let (a_meta, b_meta) = (&a.recording.metadata, &b.recording.metadata);
+            a_meta
+                .patient
+                .cmp(&b_meta.patient)
+                .then_with(|| session_date::compare(&a_meta.date, &b_meta.date))
+                .then_with(|| a.name.cmp(&b.name))
         });
         let first_days = first_days(&candidates);
         let mut patients: BTreeMap<String, Patient> = BTreeMap::new();
@@ -151,6 +150,45 @@ impl EvalDataset {
             patients: patients.into_values().collect(),
             left_out,
         }
+    }
+
+    /// How the recordings were sorted, one line per patient: each day with its sequences by
+    /// role and modality, and its online runs, e.g. `P01: 2025-03-03 calibration 4 helping,
+    /// 4 passive, 4 opposing; 2025-03-12 later day 2 helping, 2 passive, 2 opposing, 1 online
+    /// run`. Printed before the first fit, so that a misread layout shows at once.
+    pub fn sorting(&self) -> Vec<String> {
+        self.patients
+            .iter()
+            .map(|patient| {
+                let mut days: Vec<(&str, BTreeMap<Role, usize>)> = Vec::new();
+                let indices = patient
+                    .calibration
+                    .iter()
+                    .chain(&patient.later_day)
+                    .chain(&patient.online);
+                for &idx in indices {
+                    let recording = &self.recordings[idx];
+                    let date = recording.date.as_str();
+                    let day = match days.iter_mut().find(|(d, _)| *d == date) {
+                        Some((_, roles)) => roles,
+                        None => {
+                            days.push((date, BTreeMap::new()));
+                            &mut days.last_mut().expect("just pushed").1
+                        }
+                    };
+                    *day.entry(recording.role).or_default() += 1;
+                }
+                days.sort_by(|a, b| session_date::compare(a.0, b.0));
+                let days: Vec<String> = days
+                    .iter()
+                    .map(|(date, roles)| {
+                        let date = if date.is_empty() { "(no date)" } else { date };
+                        format!("{date} {}", describe_roles(roles))
+                    })
+                    .collect();
+                format!("{}: {}", patient_label(&patient.id), days.join("; "))
+            })
+            .collect()
     }
 
     /// The modality of a sequence, `None` for an online run.
@@ -204,6 +242,31 @@ impl EvalDataset {
     }
 }
 
+fn patient_label(id: &str) -> &str {
+    if id.is_empty() { "(no pseudonym)" } else { id }
+}
+
+/// `calibration 4 helping, 4 passive, later day 2 opposing, 1 online run`: the roles of one day.
+fn describe_roles(roles: &BTreeMap<Role, usize>) -> String {
+    let mut parts = Vec::new();
+    let mut previous_group = None;
+    for (&role, &n) in roles {
+        let (group, what) = match role {
+            Role::Calibration(modality) => (Some("calibration"), modality.name()),
+            Role::LaterDay(modality) => (Some("later day"), modality.name()),
+            Role::Online if n == 1 => (None, "online run"),
+            Role::Online => (None, "online runs"),
+        };
+        let prefix = match group {
+            Some(name) if previous_group != group => format!("{name} "),
+            _ => String::new(),
+        };
+        parts.push(format!("{prefix}{n} {what}"));
+        previous_group = group;
+    }
+    parts.join(", ")
+}
+
 /// The earliest date among each patient's single-modality recordings.
 fn first_days(candidates: &[(&NamedRecording, Framed)]) -> BTreeMap<String, String> {
     let mut first: BTreeMap<String, String> = BTreeMap::new();
@@ -220,7 +283,7 @@ fn first_days(candidates: &[(&NamedRecording, Framed)]) -> BTreeMap<String, Stri
         first
             .entry(recording.metadata.patient.clone())
             .and_modify(|earliest| {
-                if date < earliest {
+                if session_date::compare(date, earliest).is_lt() {
                     earliest.clone_from(date);
                 }
             })

@@ -1,5 +1,5 @@
 //! A directory of per-stream files read as one recording: `emg.csv`, `exo.csv`, `tracker.csv`,
-//! and optionally `segments.csv` and `markers.csv`.
+//! and optionally `segments.csv`, `markers.csv` and `session.csv` (who and when).
 //!
 //! The files come in as readers named by their role, not as paths, so the CLI (files on disk) and
 //! the page (files picked or dropped in a browser) read a directory with the same code. A file that
@@ -9,7 +9,7 @@
 use std::fmt;
 use std::io::Read;
 
-use super::{CsvError, read_markers_csv, read_segments_csv, read_stream_csv};
+use super::{CsvError, read_markers_csv, read_segments_csv, read_session_csv, read_stream_csv};
 use crate::format::{ImportWarning, Imported};
 use crate::stream::StreamKind;
 
@@ -22,16 +22,19 @@ pub enum DirFile {
     Segments,
     /// `markers.csv`: the markers.
     Markers,
+    /// `session.csv`: the patient, date, hand and devices.
+    Session,
 }
 
 impl DirFile {
     /// Every role, in the order a directory is read.
-    pub const ALL: [DirFile; 5] = [
+    pub const ALL: [DirFile; 6] = [
         DirFile::Stream(StreamKind::Emg),
         DirFile::Stream(StreamKind::Exo),
         DirFile::Stream(StreamKind::Tracker),
         DirFile::Segments,
         DirFile::Markers,
+        DirFile::Session,
     ];
 
     /// The file's name in the directory, e.g. `exo.csv`.
@@ -42,6 +45,7 @@ impl DirFile {
             DirFile::Stream(StreamKind::Tracker) => "tracker.csv",
             DirFile::Segments => "segments.csv",
             DirFile::Markers => "markers.csv",
+            DirFile::Session => "session.csv",
         }
     }
 
@@ -165,6 +169,11 @@ fn read_one(
             recording.markers = markers;
             warnings
         }
+        DirFile::Session => {
+            let (metadata, warnings) = read_session_csv(reader)?;
+            recording.metadata = metadata;
+            warnings
+        }
     })
 }
 
@@ -237,7 +246,8 @@ mod tests {
             assert_eq!(DirFile::from_name(file.name()), Some(file));
         }
         assert_eq!(DirFile::from_name("EMG.csv"), None);
-        assert_eq!(DirFile::from_name("session.csv"), None);
+        assert_eq!(DirFile::from_name("session.csv"), Some(DirFile::Session));
+        assert_eq!(DirFile::from_name("Session.csv"), None);
     }
 
     #[test]

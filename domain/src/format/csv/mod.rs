@@ -16,14 +16,18 @@
 //! browser tab.
 
 mod dir;
+mod layout;
 mod long;
 mod rows;
+mod session;
 mod stream;
 #[cfg(test)]
 mod tests;
 
 pub use dir::{CsvDir, CsvDirError, DirFile, DirFileError, Grouped, group_by_dir, read_csv_dir};
+pub use layout::PathFacts;
 pub use long::read_long_csv;
+pub use session::{SESSION_HEADER, SESSION_KEYS, read_session_csv};
 pub use stream::{read_markers_csv, read_segments_csv, read_stream_csv, stream_header};
 
 use crate::format::ImportWarning;

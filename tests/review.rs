@@ -262,6 +262,10 @@ fn a_folder_of_csv_files_loads_by_picker_and_by_drop_and_scores_like_the_cli() {
     write_files(&picked.join("session-b"), &broken);
     // session-c: segments but no stream file at all.
     write_files(&picked.join("session-c"), &session[3..]);
+    // Who and when (issue #17): session-a says it in a session.csv, another folder by its path.
+    let facts = "key,value\npatient,P03\ndate,Day_2\n".to_owned();
+    write_files(&picked.join("session-a"), &[("session.csv", facts)]);
+    write_files(&picked.join("P07/2026-03-02/seq1"), &session);
     let expected = cli_scores(&demo_model(), &picked.join("session-a"), &dir);
 
     let (server, mut browser) = open_app("review-folders");
@@ -291,10 +295,26 @@ fn a_folder_of_csv_files_loads_by_picker_and_by_drop_and_scores_like_the_cli() {
     // Dropped twice: a second recording, not the first one replaced (issue #19).
     browser.eval(&drop).unwrap();
     browser.eval(&drop).unwrap();
-    let done = "document.querySelectorAll('li.recording[data-status=done]').length === 3";
+    let done = "document.querySelectorAll('li.recording[data-status=done]').length === 4";
     browser.wait_for(done).unwrap();
-    for name in ["csv/session-a/", "CSV files/", "CSV files (2)/"] {
+    for name in [
+        "csv/session-a/",
+        "CSV files/",
+        "CSV files (2)/",
+        "csv/P07/2026-03-02/seq1/",
+    ] {
         check_shown(&mut browser, name, &expected);
+    }
+    for (name, meta) in [
+        ("csv/session-a/", "P03 · day 2 · "),
+        ("csv/P07/2026-03-02/seq1/", "P07 · 2026-03-02 · seq1"),
+    ] {
+        let shown = browser
+            .eval(&format!(
+                "document.querySelector('li.recording[data-file=\"{name}\"] .meta')?.textContent ?? ''"
+            ))
+            .unwrap();
+        assert_eq!(shown.as_str().unwrap_or_default(), meta, "{name}");
     }
 
     let exo = problem_text(&mut browser, "csv/session-b/exo.csv");
@@ -311,10 +331,10 @@ fn a_folder_of_csv_files_loads_by_picker_and_by_drop_and_scores_like_the_cli() {
         .eval("document.querySelector('li.recording[data-file=\"csv/session-b/\"] .status').textContent")
         .unwrap();
     assert!(
-        failed
-            .as_str()
-            .unwrap_or_default()
-            .ends_with("exo stream, which the recording lacks: csv/session-b/ has no exo.csv"),
+        failed.as_str().unwrap_or_default().ends_with(
+            "exo stream, which the recording lacks (it has the emg and tracker streams): \
+                 csv/session-b/ has no exo.csv"
+        ),
         "{failed}"
     );
     let empty = problem_text(&mut browser, "csv/session-c/");
@@ -329,7 +349,12 @@ fn a_folder_of_csv_files_loads_by_picker_and_by_drop_and_scores_like_the_cli() {
         .navigate(&format!("{}/#/review", server.origin))
         .unwrap();
     browser.wait_for(done).unwrap();
-    for name in ["csv/session-a/", "CSV files/", "CSV files (2)/"] {
+    for name in [
+        "csv/session-a/",
+        "CSV files/",
+        "CSV files (2)/",
+        "csv/P07/2026-03-02/seq1/",
+    ] {
         check_shown(&mut browser, name, &expected);
     }
     let errors = browser.console_errors().unwrap();
@@ -391,6 +416,68 @@ fn a_model_that_crashes_the_runtime_is_named_and_the_worker_restarts_with_the_pr
             .unwrap_or_default()
             .starts_with("Model: model.onnx"),
         "the page should still show the demo model, shows {model:?}"
+    );
+    let errors = browser.console_errors().unwrap();
+    assert!(errors.is_empty(), "console errors: {errors:?}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// A model as PyTorch 2.9 exports it by default (dynamo, the weights in `<file>.onnx.data`; made
+/// by `scripts/fixtures/pytorch_exporters.py` with Handscope's metadata added), picked together
+/// with its weights file: it loads, scores like `handscope predict` on the same two files, and is
+/// there after a reload (stored as one self-contained file). Picked alone, the page names the
+/// weights file it needs; a weights file alone is named too.
+#[test]
+fn a_dynamo_export_picked_with_its_weights_file_scores_like_the_cli() {
+    let dir = simulate_user("handscope-dynamo", 12, 20);
+    let recording = dir.join("user1/day1-opposing-1.hsrec");
+    let exporters = workspace()
+        .join("model-runtime/tests/data/exporters")
+        .canonicalize()
+        .unwrap();
+    let model = exporters.join("handscope_dynamo_l2_h32_bf_states.onnx");
+    let weights = exporters.join("dynamo_l2_h32_bf_states.onnx.data");
+    let expected = cli_scores(&model, &recording, &dir);
+
+    let (server, mut browser) = open_app("review-dynamo");
+    open_review(&mut browser, &server.origin);
+    browser
+        .set_files("#file-input", &[&recording, &model, &weights])
+        .unwrap();
+    let done = "document.querySelector('li.recording[data-status=done]') \
+                && (document.querySelector('#model-status')?.textContent ?? '')\
+                   .startsWith('Model: handscope_dynamo_l2_h32_bf_states.onnx')";
+    browser.wait_for(done).unwrap();
+    check_shown(&mut browser, "day1-opposing-1.hsrec", &expected);
+
+    browser.reload().unwrap();
+    browser.wait_for(done).unwrap();
+    check_shown(&mut browser, "day1-opposing-1.hsrec", &expected);
+
+    // Alone, from a folder without its weights file; then the weights file alone.
+    let alone = dir.join("alone.onnx");
+    std::fs::copy(&model, &alone).unwrap();
+    browser.set_files("#file-input", &[&alone]).unwrap();
+    browser
+        .wait_for("document.querySelector('li.problem[data-file=\"alone.onnx\"]')")
+        .unwrap();
+    let message = problem_text(&mut browser, "alone.onnx");
+    assert!(
+        message.contains(
+            "\"dynamo_l2_h32_bf_states.onnx.data\" (holding 7 of its tensors) was not given"
+        ) && message.contains("pick or drop both files together"),
+        "{message}"
+    );
+    browser.set_files("#file-input", &[&weights]).unwrap();
+    browser
+        .wait_for(
+            "document.querySelector('li.problem[data-file=\"dynamo_l2_h32_bf_states.onnx.data\"]')",
+        )
+        .unwrap();
+    let message = problem_text(&mut browser, "dynamo_l2_h32_bf_states.onnx.data");
+    assert!(
+        message.contains("holds a model's weights: pick or drop it together with its .onnx file"),
+        "{message}"
     );
     let errors = browser.console_errors().unwrap();
     assert!(errors.is_empty(), "console errors: {errors:?}");

@@ -16,7 +16,9 @@ use std::cell::RefCell;
 use handscope_domain::format::csv::DirFile;
 use handscope_domain::format::named::read_named;
 use handscope_domain::live::FrameBuilder;
-use handscope_domain::worker_protocol::{Reply, Request, ScoreTable, frames_from_bytes};
+use handscope_domain::worker_protocol::{
+    Reply, Request, ScoreTable, WeightsFile, frames_from_bytes, split_weights,
+};
 use handscope_estimate::{EstimateError, StreamingRun, estimate_with_progress, live_columns};
 use handscope_model_runtime::HandStateModel;
 use wasm_bindgen::prelude::*;
@@ -43,9 +45,7 @@ struct LiveRun {
 #[wasm_bindgen]
 pub fn handle(request: &str, bytes: &[u8], progress: &js_sys::Function) -> js_sys::Object {
     let answer = match Request::from_json(request) {
-        Ok(Request::LoadModel) => {
-            load_model(bytes).map(|summary| Answer::of(Reply::ModelLoaded { summary }))
-        }
+        Ok(Request::LoadModel { weights }) => load_model(bytes, &weights),
         Ok(Request::Estimate { name }) => estimate(&name, bytes, progress),
         Ok(Request::LiveStart) => live_start().map(Answer::of),
         Ok(Request::LiveFrames { first_idx }) => live_frames(first_idx, bytes),
@@ -60,14 +60,19 @@ pub fn handle(request: &str, bytes: &[u8], progress: &js_sys::Function) -> js_sy
     if let Some(estimates) = answer.estimates {
         set(&message, "estimates", &estimates);
     }
+    if let Some(model) = answer.model {
+        set(&message, "model", &model);
+    }
     message
 }
 
-/// A reply and, for estimates, its typed arrays.
+/// A reply and, for estimates, its typed arrays; for a model loaded with its weights files, the
+/// self-contained model file (`Uint8Array`) for the page to keep.
 struct Answer {
     reply: Reply,
     times: Option<JsValue>,
     estimates: Option<JsValue>,
+    model: Option<JsValue>,
 }
 
 impl Answer {
@@ -77,14 +82,26 @@ impl Answer {
             reply,
             times: None,
             estimates: None,
+            model: None,
         }
     }
 }
 
-/// Loads the ONNX model in `bytes` for the next estimates and describes it in one line.
+/// Loads the ONNX model in `bytes` (followed by its `weights` files, if any) for the next
+/// estimates and describes it in one line; a model given with weights files comes back as one
+/// self-contained file beside the reply.
 ///
-/// Errors with the model runtime's message when the file is not a usable hand-state model.
-fn load_model(bytes: &[u8]) -> Result<String, String> {
+/// Errors with the model runtime's message when the file is not a usable hand-state model, or a
+/// weights file it needs was not given (named).
+fn load_model(bytes: &[u8], weights: &[WeightsFile]) -> Result<Answer, String> {
+    let (model_bytes, files) = split_weights(bytes, weights)
+        .ok_or("the model's files did not arrive whole; load them again")?;
+    let self_contained = if files.is_empty() {
+        None
+    } else {
+        Some(HandStateModel::self_contained(model_bytes, &files).map_err(|e| format!("{e:#}"))?)
+    };
+    let bytes = self_contained.as_deref().unwrap_or(model_bytes);
     let model = HandStateModel::from_bytes(bytes).map_err(|error| format!("{error:#}"))?;
     let metadata = model.metadata();
     let summary = format!(
@@ -100,7 +117,9 @@ fn load_model(bytes: &[u8]) -> Result<String, String> {
     );
     MODEL.with_borrow_mut(|slot| *slot = Some(model));
     LIVE.with_borrow_mut(|live| *live = None);
-    Ok(summary)
+    let mut answer = Answer::of(Reply::ModelLoaded { summary });
+    answer.model = self_contained.map(|bytes| js_sys::Uint8Array::from(bytes.as_slice()).into());
+    Ok(answer)
 }
 
 /// Starts a live run of the loaded model, and says at which rate and from which streams the
@@ -147,6 +166,7 @@ fn live_frames(first_idx: usize, bytes: &[u8]) -> Result<Answer, String> {
                 reply: Reply::LiveEstimated { first_idx },
                 times: None,
                 estimates: Some(js_sys::Float32Array::from(estimates.as_flattened()).into()),
+                model: None,
             })
         })
     })
@@ -180,6 +200,7 @@ fn estimate(name: &str, bytes: &[u8], progress: &js_sys::Function) -> Result<Ans
             reply: Reply::Estimated { scores },
             times: Some(times.into()),
             estimates: Some(values.into()),
+            model: None,
         })
     })
 }

@@ -89,24 +89,64 @@ impl AppState {
     /// Reads every file: recordings are added (and run when a model is there), a model replaces
     /// the current one, and each bad file gets its own message. The per-stream CSV files of one
     /// folder (`emg.csv`, `exo.csv`, …, grouped by their path under a picked folder) are one
-    /// recording, named after the folder.
+    /// recording, named after the folder. Weights files (`model.onnx.data`) go with the model
+    /// picked or dropped with them, which takes those it names.
     pub fn add_files(self, picked: Vec<PickedFile>) {
         let paths: Vec<String> = picked.iter().map(PickedFile::path).collect();
-        for group in csv::group_by_dir(paths.iter().map(String::as_str)) {
+        let kind = |idx: usize| files::kind_of(&picked[idx].name());
+        let groups = csv::group_by_dir(paths.iter().map(String::as_str));
+        let singles = || {
+            groups.iter().filter_map(|group| match group {
+                Grouped::Single(idx) => Some(*idx),
+                Grouped::Dir { .. } => None,
+            })
+        };
+        let weights: Vec<PickedFile> = singles()
+            .filter(|&idx| kind(idx) == Some(FileKind::Weights))
+            .map(|idx| picked[idx].clone())
+            .collect();
+        let has_model = singles().any(|idx| kind(idx) == Some(FileKind::Model));
+        for group in &groups {
             match group {
-                Grouped::Single(idx) => {
-                    let file = picked[idx].clone();
-                    spawn_local(async move { self.add_file(file).await });
-                }
+                Grouped::Single(idx) => match kind(*idx) {
+                    Some(FileKind::Weights) if has_model => {}
+                    Some(FileKind::Model) if !weights.is_empty() => {
+                        let (file, weights) = (picked[*idx].clone(), weights.clone());
+                        spawn_local(async move { self.add_model_with(file, weights).await });
+                    }
+                    _ => {
+                        let file = picked[*idx].clone();
+                        spawn_local(async move { self.add_file(file).await });
+                    }
+                },
                 Grouped::Dir { path, files } => {
                     let members = files
-                        .into_iter()
-                        .map(|(role, idx)| (role, picked[idx].clone()))
+                        .iter()
+                        .map(|&(role, idx)| (role, picked[idx].clone()))
                         .collect();
+                    let path = path.clone();
                     spawn_local(async move { self.add_folder(&path, members).await });
                 }
             }
         }
+    }
+
+    /// Reads a model and the weights files picked with it, loads them as one model and stores
+    /// the self-contained file the worker makes of them.
+    async fn add_model_with(self, file: PickedFile, weights: Vec<PickedFile>) {
+        let name = file.name();
+        let bytes = match file.bytes().await {
+            Ok(bytes) => bytes,
+            Err(error) => return self.problem(&name, error.to_string()),
+        };
+        let mut read = Vec::with_capacity(weights.len());
+        for weights_file in weights {
+            match weights_file.bytes().await {
+                Ok(data) => read.push((weights_file.name(), data)),
+                Err(error) => return self.problem(&weights_file.name(), error.to_string()),
+            }
+        }
+        self.load_model_with(name, bytes, &read, Self::store_model);
     }
 
     async fn add_file(self, file: PickedFile) {
@@ -142,7 +182,7 @@ impl AppState {
         } else {
             label
         };
-        let (dir, bytes) = match files::read_folder(&read) {
+        let (dir, bytes) = match files::read_folder(path, &read) {
             Ok(read) => read,
             Err(error) => return self.problem(&folder, error.to_string()),
         };
@@ -420,6 +460,10 @@ impl AppState {
                 "not a recording or model: expected .hsrec, .xdf, .csv or .onnx".to_owned(),
             ),
             Some(FileKind::Model) => self.load_model(name, bytes, Self::store_model),
+            Some(FileKind::Weights) => self.problem(
+                &name,
+                "holds a model's weights: pick or drop it together with its .onnx file".to_owned(),
+            ),
             Some(FileKind::Recording) => {
                 if let Some(entry) = self.add_recording(name, bytes) {
                     self.store_recording(&entry);
@@ -435,7 +479,9 @@ impl AppState {
             Some(FileKind::Recording) => {
                 self.add_recording(name, bytes);
             }
-            None => self.problem(&name, "a stored file of an unknown kind".to_owned()),
+            Some(FileKind::Weights) | None => {
+                self.problem(&name, "a stored file of an unknown kind".to_owned());
+            }
         }
     }
 
@@ -522,14 +568,29 @@ impl AppState {
     /// Loads a model in the worker; once it has loaded, `loaded` gets its name and bytes (to keep
     /// it) and every recording is run through it.
     fn load_model(self, name: String, bytes: Vec<u8>, loaded: fn(AppState, &str, &[u8])) {
+        self.load_model_with(name, bytes, &[], loaded);
+    }
+
+    /// [`load_model`](Self::load_model) for a model with the files that hold its weights; what
+    /// `loaded` gets (and storage keeps) is then the one self-contained file the worker made.
+    fn load_model_with(
+        self,
+        name: String,
+        bytes: Vec<u8>,
+        weights: &[(String, Vec<u8>)],
+        loaded: fn(AppState, &str, &[u8]),
+    ) {
         let Some(worker) = self.worker.get_value() else {
             return;
         };
         let bytes = Rc::new(bytes);
         let kept = Rc::clone(&bytes);
-        worker.load_model(&bytes, move |reply| match reply {
-            Reply::Model(summary) => {
-                loaded(self, &name, &kept);
+        worker.load_model(&bytes, weights, move |reply| match reply {
+            Reply::Model {
+                summary,
+                self_contained,
+            } => {
+                loaded(self, &name, self_contained.as_deref().unwrap_or(&kept));
                 self.model.set(Some(LoadedModel {
                     name: name.clone(),
                     summary,

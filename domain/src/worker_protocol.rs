@@ -22,8 +22,14 @@ use crate::stream::StreamKind;
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Request {
-    /// Load the ONNX model in the bytes for the estimates that follow.
-    LoadModel,
+    /// Load the ONNX model in the bytes for the estimates that follow. The model file's bytes
+    /// come first, then each of `weights` in order ([`split_weights`]).
+    LoadModel {
+        /// The files beside the model that hold weights it keeps outside itself (PyTorch's
+        /// `model.onnx.data`); none for a self-contained file.
+        #[serde(default, skip_serializing_if = "Vec::is_empty")]
+        weights: Vec<WeightsFile>,
+    },
     /// Run the loaded model over the recording in the bytes; `name` says its format
     /// ([`crate::format::named::RecordingFormat::of_name`]).
     Estimate {
@@ -38,6 +44,54 @@ pub enum Request {
         /// The first frame's index on the live frame clock, echoed in the reply.
         first_idx: usize,
     },
+}
+
+/// A file of model weights sent with its model: its name, which the model's tensors give, and its
+/// size in the request's bytes.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct WeightsFile {
+    /// The file's name, e.g. `model.onnx.data`.
+    pub name: String,
+    /// Its bytes' count.
+    pub n_bytes: usize,
+}
+
+/// The bytes of a [`Request::LoadModel`]: `model` followed by each weights file's bytes.
+pub fn weights_to_bytes(
+    model: &[u8],
+    weights: &[(String, Vec<u8>)],
+) -> (Vec<u8>, Vec<WeightsFile>) {
+    let mut bytes = model.to_vec();
+    let mut files = Vec::with_capacity(weights.len());
+    for (name, data) in weights {
+        bytes.extend_from_slice(data);
+        files.push(WeightsFile {
+            name: name.clone(),
+            n_bytes: data.len(),
+        });
+    }
+    (bytes, files)
+}
+
+/// A weights file's name and bytes.
+pub type NamedBytes<'a> = (&'a str, &'a [u8]);
+
+/// The model file's bytes and each weights file's, by name, from a [`Request::LoadModel`]'s
+/// bytes; `None` when the sizes do not add up (a bug on one side).
+pub fn split_weights<'a>(
+    bytes: &'a [u8],
+    weights: &'a [WeightsFile],
+) -> Option<(&'a [u8], Vec<NamedBytes<'a>>)> {
+    let n_weights: usize = weights.iter().map(|file| file.n_bytes).sum();
+    let model_len = bytes.len().checked_sub(n_weights)?;
+    let (model, mut rest) = bytes.split_at(model_len);
+    let mut files = Vec::with_capacity(weights.len());
+    for file in weights {
+        let (data, after) = rest.split_at(file.n_bytes);
+        files.push((file.name.as_str(), data));
+        rest = after;
+    }
+    Some((model, files))
 }
 
 /// What the worker answers.
@@ -156,9 +210,35 @@ mod tests {
     use super::*;
 
     #[test]
+    fn a_model_and_its_weights_files_travel_as_one_buffer() {
+        let weights = vec![
+            ("a.data".to_owned(), vec![1, 2]),
+            ("b.data".to_owned(), vec![3]),
+        ];
+        let (bytes, files) = weights_to_bytes(&[9, 9, 9], &weights);
+        assert_eq!(bytes, [9, 9, 9, 1, 2, 3]);
+        let (model, split) = split_weights(&bytes, &files).unwrap();
+        assert_eq!(model, [9, 9, 9]);
+        assert_eq!(split, [("a.data", &[1u8, 2][..]), ("b.data", &[3u8][..])]);
+        assert_eq!(split_weights(&bytes[..2], &files), None);
+    }
+
+    #[test]
     fn requests_round_trip_with_their_kind_named() {
         for (request, json) in [
-            (Request::LoadModel, r#"{"kind":"load_model"}"#),
+            (
+                Request::LoadModel { weights: vec![] },
+                r#"{"kind":"load_model"}"#,
+            ),
+            (
+                Request::LoadModel {
+                    weights: vec![WeightsFile {
+                        name: "model.onnx.data".into(),
+                        n_bytes: 3,
+                    }],
+                },
+                r#"{"kind":"load_model","weights":[{"name":"model.onnx.data","n_bytes":3}]}"#,
+            ),
             (
                 Request::Estimate {
                     name: "session-b/".into(),

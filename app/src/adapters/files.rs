@@ -1,7 +1,7 @@
 //! Files the user picks or drops: their bytes, their paths under a picked folder, and recordings
 //! read from them by extension or, for a folder of per-stream CSV files, by the files' names.
 
-use handscope_domain::format::csv::{CsvDir, DirFile, read_csv_dir};
+use handscope_domain::format::csv::{CsvDir, DirFile, PathFacts, read_csv_dir};
 use handscope_domain::format::named::RecordingFormat;
 use handscope_domain::format::native::write_recording;
 use wasm_bindgen::JsCast as _;
@@ -36,6 +36,8 @@ pub enum FileKind {
     Recording,
     /// An ONNX model.
     Model,
+    /// Weights an ONNX model keeps in a file of their own (`model.onnx.data`).
+    Weights,
 }
 
 /// The kind of file `name` names; `None` for an extension the page does not read. A name ending
@@ -45,17 +47,27 @@ pub fn kind_of(name: &str) -> Option<FileKind> {
         Some(FileKind::Recording)
     } else if name.to_ascii_lowercase().ends_with(".onnx") {
         Some(FileKind::Model)
+    } else if name.to_ascii_lowercase().ends_with(".data") {
+        Some(FileKind::Weights)
     } else {
         None
     }
 }
 
-/// Reads a folder's per-stream CSV files with the domain's directory reader, and encodes what
-/// was read in the project's format: the bytes the worker runs the model over and storage keeps.
+/// Reads a folder's per-stream CSV files with the domain's directory reader, takes the patient,
+/// date and session its `session.csv` leaves out from the folder's `path` where that has the
+/// shape `<patient>/<date or day>/<sequence>` (as the CLI does), and encodes what was read in the
+/// project's format: the bytes the worker runs the model over and storage keeps.
 ///
 /// Errors when the recording cannot be encoded (it holds more than the format allows).
-pub fn read_folder(files: &[(DirFile, Vec<u8>)]) -> Result<(CsvDir, Vec<u8>), FileError> {
-    let dir = read_csv_dir(files.iter().map(|(file, bytes)| (*file, bytes.as_slice())));
+pub fn read_folder(
+    path: &str,
+    files: &[(DirFile, Vec<u8>)],
+) -> Result<(CsvDir, Vec<u8>), FileError> {
+    let mut dir = read_csv_dir(files.iter().map(|(file, bytes)| (*file, bytes.as_slice())));
+    if let Some(facts) = PathFacts::of(path) {
+        facts.fill(&mut dir.imported.recording.metadata);
+    }
     let bytes = write_recording(&dir.imported.recording, Vec::new())
         .map_err(|error| FileError::NotKept(error.to_string()))?;
     Ok((dir, bytes))

@@ -24,8 +24,13 @@ pub enum Reply {
         /// Frames in the recording.
         total: usize,
     },
-    /// The model loaded; the worker's one-line description.
-    Model(String),
+    /// The model loaded.
+    Model {
+        /// The worker's one-line description.
+        summary: String,
+        /// For a model sent with its weights files, the one self-contained file to keep instead.
+        self_contained: Option<Vec<u8>>,
+    },
     /// The estimates over the recording and their scores.
     Estimates(Estimated),
     /// A live run started: build frames at `rate_hz` once the `needed` streams have samples.
@@ -121,18 +126,29 @@ impl ModelWorker {
         Ok(ModelWorker { inner })
     }
 
-    /// Loads a model in the worker; `on_reply` gets `Model` or `Error`.
-    pub fn load_model(&self, bytes: &[u8], mut on_reply: impl FnMut(Reply) + 'static) {
+    /// Loads a model in the worker, with the files that hold weights it keeps outside itself
+    /// (none for a self-contained file); `on_reply` gets `Model` or `Error`.
+    pub fn load_model(
+        &self,
+        bytes: &[u8],
+        weights: &[(String, Vec<u8>)],
+        mut on_reply: impl FnMut(Reply) + 'static,
+    ) {
+        let (sent, files) = protocol::weights_to_bytes(bytes, weights);
         let kept = Rc::new(bytes.to_vec());
         let inner = Rc::downgrade(&self.inner);
         let remember = move |reply: Reply| {
-            if let (Reply::Model(_), Some(inner)) = (&reply, inner.upgrade()) {
-                *inner.last_model.borrow_mut() = Some(Rc::clone(&kept));
+            if let (Reply::Model { self_contained, .. }, Some(inner)) = (&reply, inner.upgrade()) {
+                // What a restarted worker gets again: one file, whatever came with it.
+                let model = self_contained
+                    .as_ref()
+                    .map_or_else(|| Rc::clone(&kept), |bytes| Rc::new(bytes.clone()));
+                *inner.last_model.borrow_mut() = Some(model);
             }
             on_reply(reply);
         };
-        self.inner
-            .post(&Request::LoadModel, bytes, Box::new(remember));
+        let request = Request::LoadModel { weights: files };
+        self.inner.post(&request, &sent, Box::new(remember));
     }
 
     /// Runs the loaded model over the recording file `name`; `on_reply` gets any number of
@@ -276,7 +292,8 @@ impl Inner {
         }
         let last_model = self.last_model.borrow().clone();
         if let Some(bytes) = last_model {
-            self.post(&Request::LoadModel, &bytes, Box::new(|_| {}));
+            let request = Request::LoadModel { weights: vec![] };
+            self.post(&request, &bytes, Box::new(|_| {}));
         }
     }
 
@@ -339,13 +356,20 @@ fn get(object: &JsValue, key: &str) -> JsValue {
     js_sys::Reflect::get(object, &key.into()).unwrap_or(JsValue::UNDEFINED)
 }
 
-/// The reply in a message from the worker (`{reply, times?, estimates?}`, see
+/// The reply in a message from the worker (`{reply, times?, estimates?, model?}`, see
 /// [`handscope_domain::worker_protocol`]).
 fn reply_of(data: &JsValue) -> Reply {
     let header = get(data, "reply").as_string().unwrap_or_default();
     match protocol::Reply::from_json(&header) {
         Ok(protocol::Reply::Progress { done, total }) => Reply::Progress { done, total },
-        Ok(protocol::Reply::ModelLoaded { summary }) => Reply::Model(summary),
+        Ok(protocol::Reply::ModelLoaded { summary }) => {
+            let model = get(data, "model");
+            Reply::Model {
+                summary,
+                self_contained: (!model.is_undefined())
+                    .then(|| js_sys::Uint8Array::new(&model).to_vec()),
+            }
+        }
         Ok(protocol::Reply::Estimated { scores }) => Reply::Estimates(Estimated {
             times: js_sys::Float64Array::new(&get(data, "times")).to_vec(),
             values: protocol::estimate_pairs(

@@ -30,14 +30,14 @@ pub fn FileLoader() -> impl IntoView {
         >
             <p>
                 "Drop session logs (.hsrec, .xdf, .csv, or a folder's per-stream CSV files) and a \
-                 model (.onnx) here, or "
+                 model (.onnx, with its .onnx.data file if it has one) here, or "
                 <label class="button">
                     "choose files"
                     <input
                         type="file"
                         id="file-input"
                         multiple
-                        accept=".hsrec,.xdf,.csv,.onnx"
+                        accept=".hsrec,.xdf,.csv,.onnx,.data"
                         on:change=on_pick
                     />
                 </label>

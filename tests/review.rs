@@ -122,7 +122,22 @@ fn review_loads_recordings_and_model_scores_like_the_cli_and_keeps_them_after_a_
         )
         .unwrap();
     browser
-        .wait_for("[...document.querySelectorAll('#readout dd')].filter((d) => d.textContent !== '—').length >= 12")
+        .wait_for("[...document.querySelectorAll('#readout dd')].filter((d) => d.textContent !== 'no value here').length >= 12")
+        .unwrap();
+    // Angles read in degrees, or in radians once chosen (issue #19), remembered after a reload.
+    let opening = "[...document.querySelectorAll('#readout div')]\
+        .find((d) => d.querySelector('dt').textContent === 'hand opening, estimate')\
+        ?.querySelector('dd').textContent ?? ''";
+    let shown = browser.eval(opening).unwrap();
+    assert!(shown.as_str().unwrap_or_default().ends_with('°'), "{shown}");
+    browser
+        .eval(
+            "(() => { const s = document.querySelector('#angle-unit'); s.value = 'radians'; \
+             s.dispatchEvent(new Event('change', { bubbles: true })); })()",
+        )
+        .unwrap();
+    browser
+        .wait_for(&format!("({opening}).endsWith(' rad')"))
         .unwrap();
     browser
         .eval("document.querySelector('#play').click()")
@@ -182,6 +197,14 @@ fn review_loads_recordings_and_model_scores_like_the_cli_and_keeps_them_after_a_
     browser.wait_for(done).unwrap();
     let name = second.file_name().unwrap().to_str().unwrap();
     check_shown(&mut browser, name, &expected[1]);
+    let unit = browser
+        .eval("document.querySelector('#angle-unit').value")
+        .unwrap();
+    assert_eq!(
+        unit.as_str(),
+        Some("radians"),
+        "the angle unit is remembered"
+    );
 
     let errors = browser.console_errors().unwrap();
     assert!(errors.is_empty(), "console errors: {errors:?}");

@@ -15,9 +15,11 @@ use handscope_domain::format::named::read_named;
 use handscope_domain::format::native::write_recording;
 use handscope_domain::live::{Part, recover};
 use handscope_domain::stream::Stream;
+use handscope_domain::units::AngleUnit;
 
 use crate::adapters::clock;
 use crate::adapters::files::{self, FileKind, PickedFile};
+use crate::adapters::settings;
 use crate::adapters::storage::{self, Storage, StorageError, StoredFile};
 use crate::adapters::worker::{ModelWorker, Reply};
 use crate::library::{self, CalibratedModel, Entry, FileProblem, LoadedModel, Status, Unfinished};
@@ -28,6 +30,9 @@ pub const DEMO_MODEL: &str = "assets/demo/model.onnx";
 /// The name of a recording made of per-stream CSV files given without a folder (dropped or
 /// picked one by one): it ends in `/` as every folder's does.
 pub const LOOSE_CSV_FILES: &str = "CSV files/";
+
+/// Where the unit angles are shown in is remembered.
+const ANGLES_KEY: &str = "handscope.angles";
 
 /// Handles to the page's state, provided once at the root (docs/design.md, Inside the app: one small `Copy` struct).
 #[derive(Clone, Copy)]
@@ -48,6 +53,9 @@ pub struct AppState {
     pub restored: RwSignal<bool>,
     /// The patients' calibrated models, accepted on the Calibrate page, by name.
     pub calibrated: RwSignal<Vec<CalibratedModel>, LocalStorage>,
+    /// The unit angles are shown in (degrees unless the user chose radians), remembered on this
+    /// machine ([`AppState::set_angles`]).
+    pub angles: RwSignal<AngleUnit>,
     worker: StoredValue<Option<ModelWorker>, LocalStorage>,
     storage: StoredValue<Option<Storage>, LocalStorage>,
     /// The root's reactive owner, for what outlives the page that made it.
@@ -67,6 +75,11 @@ impl AppState {
             unfinished: RwSignal::new_local(Vec::new()),
             restored: RwSignal::new(false),
             calibrated: RwSignal::new_local(Vec::new()),
+            angles: RwSignal::new(
+                settings::load(ANGLES_KEY)
+                    .and_then(|name| AngleUnit::from_name(&name))
+                    .unwrap_or_default(),
+            ),
             worker: StoredValue::new_local(worker.as_ref().ok().cloned()),
             storage: StoredValue::new_local(None),
             root: StoredValue::new_local(Owner::current().unwrap_or_default()),
@@ -79,6 +92,12 @@ impl AppState {
             state.restored.set(true);
         });
         state
+    }
+
+    /// Shows angles in `unit` from now on, and remembers it.
+    pub fn set_angles(self, unit: AngleUnit) {
+        settings::save(ANGLES_KEY, unit.name());
+        self.angles.set(unit);
     }
 
     /// The model worker, unless it could not start (a problem says why).

@@ -45,4 +45,5 @@ pub mod sim;
 pub mod stream;
 pub mod sync;
 pub mod tracker;
+pub mod units;
 pub mod worker_protocol;

@@ -8,6 +8,7 @@ use std::path::PathBuf;
 
 use anyhow::{Context as _, Result, anyhow};
 use handscope_domain::chart::{EstimateSeries, ReviewView, draw_review};
+use handscope_domain::units::AngleUnit;
 use handscope_estimate::estimate;
 use plotters::prelude::IntoDrawingArea as _;
 use plotters_svg::SVGBackend;
@@ -100,6 +101,7 @@ pub fn run(args: &Args) -> Result<()> {
             }),
             window_secs: start..end.max(start + 1e-3),
             cursor_secs: None,
+            angles: AngleUnit::default(),
         };
         let area = SVGBackend::new(path, (1400, 1000)).into_drawing_area();
         draw_review(&area, &view)

@@ -1,6 +1,8 @@
 //! The review chart: a model's estimates against the recorded ground truth, above the inputs it
 //! saw (EMG envelopes, motor position and current), on one shared time axis, with modality
-//! segments shaded, markers drawn and an optional cursor line.
+//! segments shaded, markers drawn and an optional cursor line. Each panel has a legend beside it
+//! naming its series (and the segments' bands); ground truth is dashed, so that it tells from the
+//! estimate without colour; angles are in the view's unit (degrees unless chosen otherwise).
 //!
 //! Every series is decimated to at most four points per pixel column ([`decimate_min_max`]), so a
 //! one-hour recording draws as fast as a minute. [`draw_review`] returns the layout that maps a
@@ -14,9 +16,11 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::decimate::decimate_min_max;
+use super::legend::{LegendEntry, Swatch, with_entries};
 use super::theme;
-use crate::recording::Recording;
+use crate::recording::{Modality, Recording};
 use crate::stream::{StreamKind, Timestamp};
+use crate::units::AngleUnit;
 
 /// A model's estimates: `(y_o, y_c)` per frame, NaN where a frame had no estimate.
 #[derive(Clone, Copy, Debug)]
@@ -38,6 +42,8 @@ pub struct ReviewView<'a> {
     pub window_secs: Range<f64>,
     /// A vertical line at this time (the playhead or the mouse cursor).
     pub cursor_secs: Option<f64>,
+    /// The unit of the opening and the motor position.
+    pub angles: AngleUnit,
 }
 
 /// Where the chart put its time axis: pixel columns to times and back.
@@ -61,11 +67,32 @@ impl ReviewLayout {
 /// One series' value at a time, for the cursor read-out.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Reading {
-    /// The series, as its legend names it.
+    /// The series, as its panel and legend name it, e.g. `hand opening, estimate`.
     pub label: String,
-    /// The value of the last sample at or before the time; `None` before the first sample, in a
-    /// gap, or where the series has no value.
+    /// The value of the last sample at or before the time, in the unit the chart shows; `None`
+    /// before the first sample, in a gap, or where the series has no value.
     pub value: Option<f64>,
+    /// The value's unit as the chart shows it (`°`, `A`, or empty).
+    pub unit: &'static str,
+    /// Decimals worth showing.
+    pub decimals: usize,
+}
+
+impl Reading {
+    /// The value with its unit, e.g. `14.3°`, or `no value here` where there is none.
+    pub fn text(&self) -> String {
+        match self.value {
+            None => "no value here".to_owned(),
+            Some(value) => {
+                let number = format!("{value:.*}", self.decimals);
+                match self.unit {
+                    "" => number,
+                    "°" => format!("{number}°"),
+                    unit => format!("{number} {unit}"),
+                }
+            }
+        }
+    }
 }
 
 /// Draws the panels the view has data for: opening, compliance, EMG, motor position and current.
@@ -101,8 +128,10 @@ pub fn read_out(view: &ReviewView<'_>, time: f64) -> Vec<Reading> {
     for panel in panels(view) {
         for series in &panel.series {
             readings.push(Reading {
-                label: series.label.clone(),
+                label: format!("{}, {}", panel.name, series.label),
                 value: series.value_at(view, time),
+                unit: panel.unit,
+                decimals: series.decimals,
             });
         }
     }
@@ -126,10 +155,25 @@ struct Series {
     source: Source,
     color: RGBColor,
     width: u32,
+    /// Drawn dashed: recorded ground truth.
+    dashed: bool,
+    /// What the stored value is multiplied by to be shown (radians to the view's unit).
+    scale: f64,
+    decimals: usize,
 }
 
 impl Series {
     fn points(&self, view: &ReviewView<'_>, n_columns: usize) -> Lines {
+        let mut lines = self.stored_points(view, n_columns);
+        if self.scale != 1.0 {
+            for point in lines.iter_mut().flatten() {
+                point.1 *= self.scale;
+            }
+        }
+        lines
+    }
+
+    fn stored_points(&self, view: &ReviewView<'_>, n_columns: usize) -> Lines {
         let window = &view.window_secs;
         match self.source {
             Source::Stream(kind, channel) => view
@@ -178,7 +222,9 @@ impl Series {
             }
             Source::Label => view.recording.modality_at(time)?.compliance(),
         };
-        value.is_finite().then_some(value)
+        (value * self.scale)
+            .is_finite()
+            .then_some(value * self.scale)
     }
 }
 
@@ -206,84 +252,173 @@ fn split_at_gaps(points: Vec<(f64, f64)>) -> Lines {
 const GAP_SECS: f64 = 0.5;
 
 struct Panel {
-    label: &'static str,
+    /// What the panel shows, in plain words (the read-out's prefix).
+    name: &'static str,
+    /// The y axis title, with the unit.
+    y_title: String,
+    /// The unit of its values as the read-out writes it.
+    unit: &'static str,
     y_range: Option<Range<f64>>,
     series: Vec<Series>,
+    /// Whether its legend lists the modality segments' bands.
+    bands: bool,
+}
+
+impl Panel {
+    fn legend(&self, view: &ReviewView<'_>) -> Vec<LegendEntry> {
+        let mut entries: Vec<LegendEntry> = self
+            .series
+            .iter()
+            .map(|series| {
+                let swatch = if series.dashed {
+                    Swatch::Dashed
+                } else {
+                    Swatch::Line
+                };
+                LegendEntry::new(series.label.clone(), series.color, swatch)
+            })
+            .collect();
+        if self.bands {
+            for modality in Modality::ALL {
+                if view
+                    .recording
+                    .segments
+                    .iter()
+                    .any(|s| s.modality == modality)
+                {
+                    let band = theme::modality_fill(modality);
+                    // The band's colour, opaque enough to read beside its label.
+                    let color = RGBAColor(band.0, band.1, band.2, (band.3 * 3.0).min(1.0));
+                    let label = format!("asked: {}", modality.name());
+                    entries.push(LegendEntry::new(label, color, Swatch::Band));
+                }
+            }
+        }
+        entries
+    }
 }
 
 fn panels(view: &ReviewView<'_>) -> Vec<Panel> {
     let has = |kind| view.recording.stream(kind).is_some_and(|s| !s.is_empty());
     let estimated = view.estimates.is_some();
-    let estimate = |target, label: &str| Series {
-        label: label.to_owned(),
+    let angles = view.angles;
+    let angle_scale = angles.of_radians(1.0);
+    let estimate = |target, scale, decimals| Series {
+        label: "estimate".to_owned(),
         source: Source::Estimate(target),
         color: theme::ESTIMATE,
         width: theme::LINE_WIDTH,
+        dashed: false,
+        scale,
+        decimals,
     };
-    let truth = |source, label: &str| Series {
+    let truth = |source, label: &str, scale, decimals| Series {
         label: label.to_owned(),
         source,
         color: theme::TRUTH,
         width: theme::LINE_WIDTH,
+        dashed: true,
+        scale,
+        decimals,
     };
-    let channel = |kind, channel, label: &str, color_idx| Series {
-        label: label.to_owned(),
+    let channel = |kind, channel, label: String, color_idx, scale, decimals| Series {
+        label,
         source: Source::Stream(kind, channel),
         color: theme::channel_color(color_idx),
         width: 1,
+        dashed: false,
+        scale,
+        decimals,
     };
     let mut panels = Vec::new();
     let mut opening = Vec::new();
     if has(StreamKind::Tracker) {
-        opening.push(truth(Source::Stream(StreamKind::Tracker, 0), "y_o tracker"));
+        let source = Source::Stream(StreamKind::Tracker, 0);
+        opening.push(truth(
+            source,
+            "tracker (truth)",
+            angle_scale,
+            angles.decimals(),
+        ));
     }
     if estimated {
-        opening.push(estimate(0, "y_o estimate"));
+        opening.push(estimate(0, angle_scale, angles.decimals()));
     }
     if !opening.is_empty() {
+        let closed = angles.of_radians(FRAC_PI_2);
+        let pad = angles.of_radians(0.1);
         panels.push(Panel {
-            label: "opening y_o (rad)",
-            y_range: Some(-0.1..FRAC_PI_2 + 0.1),
+            name: "hand opening",
+            y_title: format!("hand opening ({}), 0 = open", angles.symbol()),
+            unit: angles.symbol(),
+            y_range: Some(-pad..closed + pad),
             series: opening,
+            bands: false,
         });
     }
     let mut compliance = Vec::new();
     if !view.recording.segments.is_empty() {
-        compliance.push(truth(Source::Label, "y_c label"));
+        compliance.push(truth(Source::Label, "label (truth)", 1.0, 2));
     }
     if estimated {
-        compliance.push(estimate(1, "y_c estimate"));
+        compliance.push(estimate(1, 1.0, 2));
     }
     if !compliance.is_empty() {
         panels.push(Panel {
-            label: "compliance y_c",
+            name: "compliance",
+            y_title: "compliance, −1 opposing … 1 helping".to_owned(),
+            unit: "",
             y_range: Some(-1.4..1.4),
             series: compliance,
+            bands: true,
         });
     }
     if has(StreamKind::Emg) {
-        let series = StreamKind::Emg
-            .channels()
-            .iter()
-            .enumerate()
-            .map(|(idx, name)| channel(StreamKind::Emg, idx, name, idx))
+        let series = (0..StreamKind::Emg.n_channels())
+            .map(|idx| {
+                channel(
+                    StreamKind::Emg,
+                    idx,
+                    format!("EMG {}", idx + 1),
+                    idx,
+                    1.0,
+                    0,
+                )
+            })
             .collect();
         panels.push(Panel {
-            label: "EMG envelope",
+            name: "EMG envelope",
+            y_title: "EMG envelope (armband units)".to_owned(),
+            unit: "",
             y_range: None,
             series,
+            bands: false,
         });
     }
     if has(StreamKind::Exo) {
+        let position = channel(
+            StreamKind::Exo,
+            0,
+            "motor".to_owned(),
+            0,
+            angle_scale,
+            angles.decimals(),
+        );
         panels.push(Panel {
-            label: "motor position (rad)",
+            name: "motor position",
+            y_title: format!("motor position ({})", angles.symbol()),
+            unit: angles.symbol(),
             y_range: None,
-            series: vec![channel(StreamKind::Exo, 0, "motor position", 0)],
+            series: vec![position],
+            bands: false,
         });
         panels.push(Panel {
-            label: "motor current (A)",
+            name: "motor current",
+            y_title: "motor current (A)".to_owned(),
+            unit: "A",
             y_range: None,
-            series: vec![channel(StreamKind::Exo, 1, "motor current", 1)],
+            series: vec![channel(StreamKind::Exo, 1, "motor".to_owned(), 1, 1.0, 3)],
+            bands: false,
         });
     }
     panels
@@ -296,6 +431,7 @@ fn draw_panel<DB: DrawingBackend>(
     panel: &Panel,
     with_time_axis: bool,
 ) -> Result<Range<i32>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let area = with_entries(area, &panel.legend(view))?;
     let n_columns = area.dim_in_pixel().0 as usize;
     let lines: Vec<(&Series, Lines)> = panel
         .series
@@ -306,7 +442,7 @@ fn draw_panel<DB: DrawingBackend>(
         .y_range
         .clone()
         .unwrap_or_else(|| fit_range(lines.iter().flat_map(|(_, l)| l.iter().flatten())));
-    let mut chart = ChartBuilder::on(area)
+    let mut chart = ChartBuilder::on(&area)
         .margin_left(6)
         .margin_right(12)
         .margin_top(4)
@@ -314,7 +450,7 @@ fn draw_panel<DB: DrawingBackend>(
         .y_label_area_size(64)
         .build_cartesian_2d(view.window_secs.clone(), y_range.clone())?;
     let mut mesh = theme::mesh(&mut chart, 12);
-    mesh.y_desc(panel.label).x_labels(10).y_labels(4);
+    mesh.y_desc(panel.y_title.as_str()).x_labels(10).y_labels(4);
     if with_time_axis {
         mesh.x_desc("time (s)");
     } else {
@@ -343,11 +479,13 @@ fn draw_panel<DB: DrawingBackend>(
         chart.draw_series([PathElement::new(line, theme::MARKER.stroke_width(1))])?;
     }
     for (series, lines) in lines {
+        let style = series.color.stroke_width(series.width);
         for line in lines {
-            chart.draw_series(LineSeries::new(
-                line,
-                series.color.stroke_width(series.width),
-            ))?;
+            if series.dashed {
+                chart.draw_series(DashedLineSeries::new(line, 6, 4, style))?;
+            } else {
+                chart.draw_series(LineSeries::new(line, style))?;
+            }
         }
     }
     if let Some(cursor) = view.cursor_secs.filter(|t| window.contains(t)) {
@@ -416,6 +554,7 @@ mod tests {
             }),
             window_secs: 0.0..10.0,
             cursor_secs: Some(2.5),
+            angles: AngleUnit::Degrees,
         };
         let mut svg = String::new();
         let layout = {
@@ -423,13 +562,34 @@ mod tests {
             draw_review(&area, &view).unwrap()
         };
         for label in [
-            "opening y_o (rad)",
-            "compliance y_c",
-            "motor position (rad)",
+            "hand opening (°), 0 = open",
+            "compliance, −1 opposing … 1 helping",
+            "motor position (°)",
             "motor current (A)",
+            // The legends: each series and the one band the recording has.
+            "tracker (truth)",
+            "estimate",
+            "label (truth)",
+            "asked: opposing",
         ] {
-            assert!(svg.contains(label), "{label} panel missing");
+            assert!(svg.contains(label), "{label} missing");
         }
+        assert!(
+            !svg.contains("asked: helping"),
+            "no helping segment to name"
+        );
+        // Ground truth is dashed: its line is drawn in many short pieces, the estimate in one.
+        let grey = format!(
+            "stroke=\"#{:02X}{:02X}{:02X}\"",
+            theme::TRUTH.0,
+            theme::TRUTH.1,
+            theme::TRUTH.2
+        );
+        assert!(
+            svg.matches(&grey).count() > 20,
+            "{} grey strokes",
+            svg.matches(&grey).count()
+        );
         assert!(!svg.contains("EMG envelope"));
         assert!(layout.plot_x_px.start > 0 && layout.plot_x_px.end <= 800);
         let middle = f64::from(layout.plot_x_px.start + layout.plot_x_px.end) / 2.0;
@@ -444,15 +604,39 @@ mod tests {
                 .unwrap()
                 .value
         };
-        assert_eq!(value("y_o tracker"), Some(0.25));
-        assert_eq!(value("y_o estimate"), Some(f64::from(0.3f32)));
-        assert_eq!(value("y_c label"), Some(-1.0));
-        assert_eq!(value("motor position"), Some(f64::from(1.0f32)));
+        assert_eq!(
+            value("hand opening, tracker (truth)"),
+            Some(0.25f64.to_degrees())
+        );
+        let estimate = readings
+            .iter()
+            .find(|r| r.label == "hand opening, estimate")
+            .unwrap();
+        assert_eq!(estimate.value, Some(f64::from(0.3f32).to_degrees()));
+        assert_eq!(estimate.text(), "17.2°");
+        assert_eq!(value("compliance, label (truth)"), Some(-1.0));
+        assert_eq!(
+            value("motor position, motor"),
+            Some(f64::from(1.0f32).to_degrees())
+        );
+        let current = readings
+            .iter()
+            .find(|r| r.label == "motor current, motor")
+            .unwrap();
+        assert_eq!(current.text(), "0.500 A");
         assert_eq!(
             read_out(&view, 2.5)[1].value,
             None,
             "a frame without estimate"
         );
         assert_eq!(read_out(&view, 7.0)[2].value, None, "no segment at 7 s");
+        assert_eq!(read_out(&view, 7.0)[2].text(), "no value here");
+
+        let radians = ReviewView {
+            angles: AngleUnit::Radians,
+            ..view
+        };
+        assert_eq!(read_out(&radians, 1.05)[0].value, Some(0.25));
+        assert_eq!(read_out(&radians, 1.05)[0].text(), "0.250 rad");
     }
 }

@@ -13,6 +13,7 @@ use std::rc::Rc;
 
 use handscope_domain::chart::{self, Reading, format_clock};
 use handscope_domain::recording::Recording;
+use handscope_domain::units::AngleUnit;
 use leptos::html::Canvas;
 use leptos::prelude::*;
 use plotters::prelude::IntoDrawingArea as _;
@@ -22,7 +23,7 @@ use self::state::{ChartAction, ChartState, JUMP_SECS};
 use crate::adapters::animation::use_animation_frame;
 use crate::adapters::pointer;
 use crate::library::Estimated;
-use crate::state::mark_first_draw;
+use crate::state::{AppState, mark_first_draw};
 
 /// Canvas size in device pixels.
 const WIDTH: u32 = 1100;
@@ -38,6 +39,7 @@ pub fn ReviewChart(
     /// The model's estimates over it, if they are there.
     estimated: Option<Rc<Estimated>>,
 ) -> impl IntoView {
+    let app = expect_context::<AppState>();
     let chart = Rc::new(RefCell::new(ChartState::new(recording, estimated)));
     let canvas = NodeRef::<Canvas>::new();
     let readings = RwSignal::new(Vec::<Reading>::new());
@@ -53,6 +55,7 @@ pub fn ReviewChart(
                 return;
             };
             let mut state = chart.borrow_mut();
+            state.angles = app.angles.get_untracked();
             draw(CanvasBackend::with_canvas_object(element), &mut state);
             readings.set(chart::read_out(&state.view(), state.cursor_secs()));
             clock.set(format_clock(state.playhead_secs()));
@@ -82,6 +85,7 @@ pub fn ReviewChart(
     // Handlers run only while the chart is on the page, so the stored handle is alive for them.
     let act = move |action: ChartAction| act.with_value(|act| act(action));
     Effect::new(move |_| {
+        app.angles.track();
         if canvas.get().is_some() {
             redraw();
         }
@@ -123,6 +127,24 @@ pub fn ReviewChart(
             <button on:click=move |_| act(ChartAction::Zoom(0.5))>"zoom in"</button>
             <button on:click=move |_| act(ChartAction::Zoom(2.0))>"zoom out"</button>
             <button on:click=move |_| act(ChartAction::ShowWhole)>"whole recording"</button>
+            <label>
+                "angles in "
+                <select
+                    id="angle-unit"
+                    on:change=move |event| {
+                        if let Some(unit) = AngleUnit::from_name(&event_target_value(&event)) {
+                            app.set_angles(unit);
+                        }
+                    }
+                    prop:value=move || app.angles.get().name()
+                >
+                    {AngleUnit::ALL
+                        .map(|unit| {
+                            let text = format!("{} ({})", unit.name(), unit.symbol());
+                            view! { <option value=unit.name()>{text}</option> }
+                        })}
+                </select>
+            </label>
             <span class="clock" id="clock" title="the playhead on the recording's clock">{clock}</span>
         </div>
         <canvas
@@ -145,7 +167,7 @@ pub fn ReviewChart(
                     .get()
                     .into_iter()
                     .map(|reading| {
-                        let value = reading.value.map_or("—".to_owned(), |v| format!("{v:.3}"));
+                        let value = reading.text();
                         view! {
                             <div>
                                 <dt>{reading.label}</dt>

@@ -6,6 +6,7 @@ use std::rc::Rc;
 
 use handscope_domain::chart::{Drag, EstimateSeries, Playback, ReviewLayout, ReviewView, Viewport};
 use handscope_domain::recording::Recording;
+use handscope_domain::units::AngleUnit;
 
 use crate::library::Estimated;
 
@@ -77,6 +78,8 @@ pub struct ChartState {
     last_frame_ms: Option<f64>,
     /// Whether the estimates have been drawn once (for the first-draw mark).
     pub drawn: bool,
+    /// The unit of the angles drawn and read out.
+    pub angles: AngleUnit,
 }
 
 impl ChartState {
@@ -93,6 +96,7 @@ impl ChartState {
             drag: None,
             last_frame_ms: None,
             drawn: false,
+            angles: AngleUnit::default(),
         }
     }
 
@@ -177,6 +181,7 @@ impl ChartState {
             }),
             window_secs: self.viewport.window_secs.clone(),
             cursor_secs: self.hover_secs.or(Some(self.playback.time_secs)),
+            angles: self.angles,
         }
     }
 }

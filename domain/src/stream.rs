@@ -220,6 +220,27 @@ impl Stream {
         Some((*self.times.first()?, *self.times.last()?))
     }
 
+    /// Samples per second while the stream flows: intervals longer than half a second (a device
+    /// lost, a pause) are left out, and samples stamped with one time (a packet of two) count
+    /// each. `None` with fewer than two samples or no time between them.
+    pub fn rate_hz(&self) -> Option<f64> {
+        const GAP_SECS: f64 = 0.5;
+        // Arrivals (distinct times) per second while flowing, times samples per arrival.
+        let (mut n_steps, mut secs, mut n_arrivals) = (0_usize, 0.0, 1_usize);
+        for pair in self.times.windows(2) {
+            let interval = pair[1] - pair[0];
+            if interval > 0.0 {
+                n_arrivals += 1;
+                if interval <= GAP_SECS {
+                    n_steps += 1;
+                    secs += interval;
+                }
+            }
+        }
+        let per_arrival = self.times.len() as f64 / n_arrivals as f64;
+        (secs > 0.0).then(|| n_steps as f64 / secs * per_arrival)
+    }
+
     /// Bytes the samples occupy in memory (timestamps and values).
     pub fn sample_bytes(&self) -> usize {
         self.times.len() * size_of::<Timestamp>() + self.values.len() * size_of::<f32>()
@@ -270,6 +291,20 @@ pub fn check_sample(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_rate_leaves_out_gaps_and_counts_packets_of_two() {
+        let mut emg = Stream::new(StreamKind::Emg);
+        // Packets of two samples every 40 ms for 2 s, a 3 s gap, then 1 s more.
+        for packet in (0..50).chain(125..150) {
+            let t = f64::from(packet) * 0.04;
+            emg.push(t, &[1.0; 8]).unwrap();
+            emg.push(t, &[1.0; 8]).unwrap();
+        }
+        let rate = emg.rate_hz().unwrap();
+        assert!((rate - 50.0).abs() < 0.5, "{rate}");
+        assert_eq!(Stream::new(StreamKind::Exo).rate_hz(), None);
+    }
 
     #[test]
     fn push_refuses_bad_samples_and_keeps_the_good_ones() {

@@ -24,7 +24,7 @@ use handscope_domain::features::targets;
 use handscope_domain::live::LIVE_INPUTS;
 use handscope_domain::metrics::{Scores, scores};
 use handscope_domain::recording::{Recording, Segment};
-use handscope_domain::stream::StreamKind;
+use handscope_domain::stream::{Stream, StreamKind};
 use handscope_domain::sync::{SyncConfig, synchronise};
 use handscope_model_runtime::{HandStateModel, ModelError, State};
 
@@ -57,6 +57,20 @@ pub enum EstimateError {
         kind: StreamKind,
         /// The streams the recording has.
         has: Vec<StreamKind>,
+    },
+    /// A stream comes at another rate than the one the model was trained on.
+    #[error(
+        "the model was trained on the {kind} stream at {model_hz:.1} Hz, but this recording's \
+         comes at {recording_hz:.1} Hz, so its samples would not mean what the model learned: \
+         resample the stream to {model_hz:.1} Hz, or calibrate a model on such recordings"
+    )]
+    StreamRate {
+        /// The stream.
+        kind: StreamKind,
+        /// Its rate in the model's training recordings.
+        model_hz: f64,
+        /// Its rate in this recording.
+        recording_hz: f64,
     },
     /// A feature comes from a stream a live session does not have.
     #[error("the model's feature {feature:?} comes from the {kind} stream, which is not live")]
@@ -127,6 +141,7 @@ pub fn estimate_with_progress(
         .iter()
         .map(|feature| column(model, feature, recording))
         .collect::<Result<Vec<_>, _>>()?;
+    check_stream_rates(model, recording, &columns)?;
     let config = SyncConfig {
         rate_hz: metadata.frame_rate_hz,
         ..SyncConfig::default()
@@ -313,6 +328,40 @@ fn column(
         });
     }
     Ok((kind, channel))
+}
+
+/// How far a stream's rate may be from the one the model was trained on: a factor of 2 either
+/// way, beyond a device's drift and a recording's gaps, short of another device or a resampling.
+const MAX_RATE_RATIO: f64 = 2.0;
+
+/// Errs when a stream the model's `columns` come from flows at another rate than the model file
+/// says its training recordings' did (files that do not say are not checked).
+fn check_stream_rates(
+    model: &HandStateModel,
+    recording: &Recording,
+    columns: &[(StreamKind, usize)],
+) -> Result<(), EstimateError> {
+    for (name, model_hz) in &model.metadata().stream_rates_hz {
+        let model_hz = *model_hz;
+        let Some(kind) = StreamKind::from_name(name) else {
+            continue;
+        };
+        if !columns.iter().any(|&(used, _)| used == kind) {
+            continue;
+        }
+        let Some(recording_hz) = recording.stream(kind).and_then(Stream::rate_hz) else {
+            continue;
+        };
+        let ratio = recording_hz / model_hz;
+        if !(1.0 / MAX_RATE_RATIO..=MAX_RATE_RATIO).contains(&ratio) {
+            return Err(EstimateError::StreamRate {
+                kind,
+                model_hz,
+                recording_hz,
+            });
+        }
+    }
+    Ok(())
 }
 
 fn unknown(model: &HandStateModel, feature: &str) -> EstimateError {
@@ -710,6 +759,34 @@ mod tests {
              x2, x3, x4, x5, x6, x7, x8, x9, and recordings have emg_1, emg_2, emg_3, emg_4, emg_5, \
              emg_6, emg_7, emg_8 (emg); motor_position_rad, motor_current_a (exo); opening_rad \
              (tracker)"
+        );
+    }
+
+    /// A model whose file says it was trained on 50 Hz EMG refuses EMG at 200 Hz (raw EMG, or
+    /// another armband) with both rates, and runs on EMG at 50 Hz.
+    #[test]
+    fn a_stream_at_another_rate_than_the_training_recordings_is_refused_with_both_rates() {
+        let trained = lstm();
+        let metadata = ModelMetadata {
+            stream_rates_hz: vec![("emg".to_owned(), 50.0), ("exo".to_owned(), 50.0)],
+            ..trained.metadata().clone()
+        };
+        let bytes = include_bytes!("../../model-runtime/tests/data/lstm_states.onnx");
+        let model = HandStateModel::from_bytes_with(bytes, metadata).unwrap();
+        estimate(&model, &recording(4.0, 0.0..0.0)).unwrap();
+
+        let mut fast = recording(4.0, 0.0..0.0);
+        let mut emg = Stream::new(StreamKind::Emg);
+        for idx in 0..800 {
+            emg.push(f64::from(idx) / 200.0, &[300.0; 8]).unwrap();
+        }
+        fast.streams.insert(StreamKind::Emg, emg);
+        let error = estimate(&model, &fast).unwrap_err().to_string();
+        assert_eq!(
+            error,
+            "the model was trained on the emg stream at 50.0 Hz, but this recording's comes at \
+             200.0 Hz, so its samples would not mean what the model learned: resample the stream \
+             to 50.0 Hz, or calibrate a model on such recordings"
         );
     }
 }

@@ -144,6 +144,12 @@ fn metadata_props(metadata: &ModelMetadata, info: &ExportInfo) -> Vec<pb::String
         let items: Vec<String> = values.iter().map(f64::to_string).collect();
         items.join(",")
     };
+    let rates: Vec<String> = metadata
+        .stream_rates_hz
+        .iter()
+        .map(|(stream, hz)| format!("{stream}={hz}"))
+        .collect();
+    let stream_rates = (!rates.is_empty()).then(|| (keys::STREAM_RATES_HZ, rates.join(",")));
     [
         (keys::FEATURES, metadata.features.join(",")),
         (keys::FEATURE_MEAN, numbers(&metadata.feature_mean)),
@@ -157,6 +163,7 @@ fn metadata_props(metadata: &ModelMetadata, info: &ExportInfo) -> Vec<pb::String
         ),
     ]
     .into_iter()
+    .chain(stream_rates)
     .map(|(key, value)| pb::StringStringEntryProto {
         key: key.to_owned(),
         value,

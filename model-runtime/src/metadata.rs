@@ -14,6 +14,10 @@ pub mod keys {
     pub const FRAME_RATE_HZ: &str = "handscope.frame_rate_hz";
     /// Comma-separated target names, in the order of the model's output vector.
     pub const TARGETS: &str = "handscope.targets";
+    /// Optional: the rate of each input stream in the training recordings, comma-separated
+    /// `stream=hertz` pairs (`emg=50,exo=20`), so that a recording whose streams come at other
+    /// rates is refused rather than misread.
+    pub const STREAM_RATES_HZ: &str = "handscope.stream_rates_hz";
 }
 
 /// What a model file says about its inputs and outputs.
@@ -29,6 +33,9 @@ pub struct ModelMetadata {
     pub frame_rate_hz: f64,
     /// Target names in output order.
     pub targets: Vec<String>,
+    /// The rate of each input stream the model was trained on, by stream name (`emg`, `exo`);
+    /// empty when the file does not say.
+    pub stream_rates_hz: Vec<(String, f64)>,
 }
 
 /// Why a model file's metadata cannot be used.
@@ -102,12 +109,23 @@ impl ModelMetadata {
             _ => return Err(bad(keys::FRAME_RATE_HZ, "a positive number of hertz", rate)),
         };
         let targets = names(get(keys::TARGETS)?);
+        let stream_rates_hz = match props.get(keys::STREAM_RATES_HZ) {
+            None => Vec::new(),
+            Some(text) => stream_rates(text).ok_or_else(|| {
+                bad(
+                    keys::STREAM_RATES_HZ,
+                    "stream=hertz pairs such as emg=50,exo=20",
+                    text,
+                )
+            })?,
+        };
         Ok(ModelMetadata {
             features,
             feature_mean,
             feature_std,
             frame_rate_hz,
             targets,
+            stream_rates_hz,
         })
     }
 }
@@ -122,8 +140,21 @@ impl ModelMetadata {
             feature_std: vec![1.0; n_features],
             frame_rate_hz,
             targets: vec!["y_o".to_owned(), "y_c".to_owned()],
+            stream_rates_hz: Vec::new(),
         }
     }
+}
+
+/// `emg=50,exo=20` as pairs; `None` when a pair lacks its `=`, a name or a positive rate.
+fn stream_rates(text: &str) -> Option<Vec<(String, f64)>> {
+    text.split(',')
+        .map(|pair| {
+            let (name, hz) = pair.split_once('=')?;
+            let hz: f64 = hz.trim().parse().ok()?;
+            let name = name.trim();
+            (!name.is_empty() && hz.is_finite() && hz > 0.0).then(|| (name.to_owned(), hz))
+        })
+        .collect()
 }
 
 fn names(list: &str) -> Vec<String> {

@@ -30,6 +30,11 @@ fn metadata(rng: &mut Lcg, n_features: usize) -> ModelMetadata {
             .collect(),
         frame_rate_hz: 50.0,
         targets: vec!["y_o".to_owned(), "y_c".to_owned()],
+        // Rates as measured: more digits than the file could keep if written carelessly.
+        stream_rates_hz: vec![
+            ("emg".to_owned(), 49.987_654_321),
+            ("exo".to_owned(), 20.000_001),
+        ],
     }
 }
 

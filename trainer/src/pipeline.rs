@@ -5,7 +5,7 @@
 //! the feature names and the frame rate, so that whoever runs the model feeds it what it learnt
 //! from (ARCHITECTURE.md: rate, feature order and normalisation come from the model file).
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 
 use handscope_domain::features::{FeatureError, FeatureMatrix, FeatureSet, Normaliser, targets};
 use handscope_domain::recording::Recording;
@@ -108,6 +108,9 @@ pub struct Training {
     pub n_without_ground_truth: usize,
     /// Frames of the recordings trained on.
     pub n_frames: usize,
+    /// The median over the training recordings of the rate of each stream the features come
+    /// from.
+    pub stream_rates_hz: BTreeMap<StreamKind, f64>,
 }
 
 /// Whether a recording has ground truth: a tracker stream with samples and modality segments.
@@ -127,6 +130,8 @@ pub struct Framed {
     pub patient: String,
     /// The frames.
     pub frames: Frames,
+    /// Each input stream's rate in the recording (`Stream::rate_hz`), for the model file.
+    pub stream_rates_hz: BTreeMap<StreamKind, f64>,
 }
 
 impl Framed {
@@ -138,10 +143,17 @@ impl Framed {
             synchronise(&named.recording, sync).ok_or_else(|| PipelineError::NoFrames {
                 name: named.name.clone(),
             })?;
+        let stream_rates_hz = named
+            .recording
+            .streams
+            .iter()
+            .filter_map(|(&kind, stream)| Some((kind, stream.rate_hz()?)))
+            .collect();
         Ok(Framed {
             name: named.name.clone(),
             patient: named.recording.metadata.patient.clone(),
             frames,
+            stream_rates_hz,
         })
     }
 
@@ -221,8 +233,22 @@ pub fn train_framed_observed(
         .iter()
         .map(|recording| recording.patient.as_str())
         .collect();
+    let stream_rates_hz = config
+        .features
+        .streams()
+        .iter()
+        .filter_map(|&kind| {
+            let mut rates: Vec<f64> = framed
+                .iter()
+                .filter_map(|recording| recording.stream_rates_hz.get(&kind).copied())
+                .collect();
+            rates.sort_by(f64::total_cmp);
+            Some((kind, *rates.get(rates.len() / 2)?))
+        })
+        .collect();
     Ok(Training {
         model,
+        stream_rates_hz,
         n_frames: report.n_frames_total,
         report,
         normaliser,
@@ -261,6 +287,11 @@ impl Training {
             feature_std: self.normaliser.std.clone(),
             frame_rate_hz: self.rate_hz,
             targets: vec!["y_o".to_owned(), "y_c".to_owned()],
+            stream_rates_hz: self
+                .stream_rates_hz
+                .iter()
+                .map(|(kind, &hz)| (kind.name().to_owned(), hz))
+                .collect(),
         }
     }
 

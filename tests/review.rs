@@ -130,6 +130,14 @@ fn review_loads_recordings_and_model_scores_like_the_cli_and_keeps_them_after_a_
         ?.querySelector('dd').textContent ?? ''";
     let shown = browser.eval(opening).unwrap();
     assert!(shown.as_str().unwrap_or_default().ends_with('°'), "{shown}");
+    let guide = "document.querySelector('#score-guide')?.textContent ?? ''";
+    let text = browser.eval(guide).unwrap();
+    assert!(
+        text.as_str().unwrap_or_default().contains(
+            "the paper's model on its five users: hand opening R² 0.74, typical error 6.9°"
+        ),
+        "{text}"
+    );
     browser
         .eval(
             "(() => { const s = document.querySelector('#angle-unit'); s.value = 'radians'; \
@@ -139,6 +147,17 @@ fn review_loads_recordings_and_model_scores_like_the_cli_and_keeps_them_after_a_
     browser
         .wait_for(&format!("({opening}).endsWith(' rad')"))
         .unwrap();
+    let text = browser.eval(guide).unwrap();
+    assert!(
+        text.as_str()
+            .unwrap_or_default()
+            .contains("hand opening R² 0.74, typical error 0.120 rad"),
+        "{text}"
+    );
+    let header = browser
+        .eval("document.querySelectorAll('#scores thead th')[2].textContent")
+        .unwrap();
+    assert_eq!(header.as_str(), Some("hand opening: typical error (rad)"));
     browser
         .eval("document.querySelector('#play').click()")
         .unwrap();

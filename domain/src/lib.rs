@@ -38,6 +38,7 @@ pub mod format;
 pub mod live;
 pub mod metrics;
 pub mod myo;
+pub mod paper;
 pub mod progress;
 pub mod recording;
 pub mod session_date;

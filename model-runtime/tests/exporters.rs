@@ -9,6 +9,7 @@ use serde_json::Value;
 
 use crate::support::difference::worst_difference;
 use crate::support::json::floats;
+use crate::support::streaming::streamed;
 
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
@@ -175,14 +176,9 @@ fn exports_with_states_stream_as_they_run_in_batch() {
         let state = model
             .state_from(&[floats(&network["h0"]), floats(&network["c0"])])
             .unwrap();
-        let mut streamer = model.streamer_from(state).unwrap();
-        let streamed: Vec<[f32; 2]> = x
-            .chunks(10)
-            .map(|frame| streamer.step(frame).unwrap())
-            .collect();
         let expected = floats(&network["files"][fixture.file]["full"]["y"]);
         assert_close(
-            streamed.as_flattened(),
+            &streamed(&model, state, &x),
             &expected,
             &format!("{} streamed", fixture.file),
         );

@@ -7,6 +7,7 @@ use wasm_bindgen_test::*;
 
 use crate::support::difference::worst_difference;
 use crate::support::json::floats;
+use crate::support::streaming::streamed;
 
 fn reference() -> Value {
     serde_json::from_str(include_str!("data/pytorch_reference.json")).unwrap()
@@ -27,12 +28,7 @@ fn pytorch_lstm_with_states_matches_onnxruntime_in_batch_and_streaming() {
     assert!(worst_difference(batch.as_flattened(), &expected) < 1e-5);
     assert!(worst_difference(&after.values()[1], &floats(&reference["states"]["cn"])) < 1e-5);
 
-    let mut streamer = model.streamer_from(state).unwrap();
-    let streamed: Vec<[f32; 2]> = x
-        .chunks(10)
-        .map(|frame| streamer.step(frame).unwrap())
-        .collect();
-    assert!(worst_difference(streamed.as_flattened(), &expected) < 1e-5);
+    assert!(worst_difference(&streamed(&model, state, &x), &expected) < 1e-5);
 }
 
 #[wasm_bindgen_test]

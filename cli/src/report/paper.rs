@@ -1,6 +1,7 @@
 //! The paper's headline numbers (docs/design.md, The paper's evaluation), shown beside ours.
 
 use handscope_domain::features::FeatureSet;
+use handscope_domain::paper;
 use handscope_trainer::ModelKind;
 use handscope_trainer::evaluate::{Evaluation, Table};
 
@@ -12,15 +13,18 @@ pub struct Reported {
     pub scores: [(f64, f64); 2],
 }
 
-/// The paper's headline numbers, all of the LSTM on f.
+/// The paper's headline numbers, all of the LSTM on f (`handscope_domain::paper`).
 pub const REPORTED: [Reported; 2] = [
     Reported {
         table: Table::CrossValidation,
-        scores: [(0.74, 0.12), (0.72, 0.40)],
+        scores: [
+            paper::CROSS_VALIDATION.opening,
+            paper::CROSS_VALIDATION.compliance,
+        ],
     },
     Reported {
         table: Table::Online,
-        scores: [(0.81, 0.12), (0.55, 0.45)],
+        scores: [paper::ONLINE.opening, paper::ONLINE.compliance],
     },
 ];
 

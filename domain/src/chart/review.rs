@@ -450,9 +450,13 @@ fn draw_panel<DB: DrawingBackend>(
         .y_label_area_size(64)
         .build_cartesian_2d(view.window_secs.clone(), y_range.clone())?;
     let mut mesh = theme::mesh(&mut chart, 12);
-    mesh.y_desc(panel.y_title.as_str()).x_labels(10).y_labels(4);
+    mesh.y_desc(panel.y_title.as_str())
+        .x_labels(10)
+        .y_labels(4)
+        .y_label_formatter(&theme::tick_label);
     if with_time_axis {
-        mesh.x_desc("time (s)");
+        mesh.x_desc("time (s)")
+            .x_label_formatter(&theme::tick_label);
     } else {
         mesh.x_label_formatter(&|_| String::new());
     }

@@ -105,3 +105,28 @@ where
         .axis_desc_style(text(font_size));
     mesh
 }
+
+/// A tick label without a decimal point where the tick is a whole number (`20`, not `20.0`), and
+/// with the fewest decimals that show it otherwise (`0.5`, `0.25`).
+pub fn tick_label(value: &f64) -> String {
+    let value = if value.abs() < 1e-9 { 0.0 } else { *value };
+    (0..=3)
+        .map(|decimals| format!("{value:.decimals$}"))
+        .find(|text| {
+            text.parse::<f64>()
+                .is_ok_and(|back| (back - value).abs() < 1e-9)
+        })
+        .unwrap_or_else(|| format!("{value}"))
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn whole_ticks_read_as_whole_numbers() {
+        let labels: Vec<String> = [20.0, 0.5, -1.0, 0.25, 1e-12, 2.5e-4]
+            .iter()
+            .map(super::tick_label)
+            .collect();
+        assert_eq!(labels, ["20", "0.5", "-1", "0.25", "0", "0.00025"]);
+    }
+}

@@ -7,3 +7,5 @@ pub mod json;
 /// Reproducible weights and frames without a new dependency (for the native-only modules).
 #[cfg(not(target_arch = "wasm32"))]
 pub mod lcg;
+/// Running a model one frame at a time.
+pub mod streaming;

@@ -179,15 +179,25 @@ fn check_progress_csv(browser: &mut Browser, downloads: &Path, secs: &[f64]) {
     let number = |cell: &str| cell.parse::<f64>().unwrap();
     for ((row, shown), secs) in rows.iter().zip(&table).zip(secs) {
         assert_eq!(row.len(), 8, "{row:?}");
-        // date, session, cycles | ROM (rad), per cycle, true ROM | stiff, neutral, compliant
+        // date, session, cycles | ROM, per cycle, true ROM, agreement | stiff, neutral, compliant;
+        // the page in degrees (rounded to 0.1°), the CSV in radians.
         assert_eq!(row[..3], shown[..3], "CSV {row:?}, page {shown:?}");
-        for (cell, shown) in [(row[3], shown[3]), (row[4], shown[5])] {
+        let degrees = |cell: &str| number(cell.trim_end_matches('°'));
+        for (cell, shown, none) in [(row[3], shown[3], "—"), (row[4], shown[5], "no tracker")] {
             if cell.is_empty() {
-                assert_eq!(shown, "—", "CSV {row:?}, page {shown:?}");
+                assert_eq!(shown, none, "CSV {row:?}, page {shown:?}");
             } else {
-                let gap = (number(cell) - number(shown)).abs();
-                assert!(gap <= 0.0051, "CSV {row:?}, page {shown:?}");
+                let gap = (number(cell).to_degrees() - degrees(shown)).abs();
+                assert!(gap <= 0.051, "CSV {row:?}, page {shown:?}");
             }
+        }
+        if !row[3].is_empty() && !row[4].is_empty() {
+            let far = (number(row[3]) - number(row[4])).abs() > 15f64.to_radians();
+            assert_eq!(
+                shown[6].starts_with('⚠'),
+                far,
+                "CSV {row:?}, page {shown:?}"
+            );
         }
         let times: Vec<f64> = row[5..].iter().map(|cell| number(cell)).collect();
         let total: f64 = times.iter().sum();
@@ -195,7 +205,7 @@ fn check_progress_csv(browser: &mut Browser, downloads: &Path, secs: &[f64]) {
             (total - secs).abs() < 0.1 * secs,
             "{total} s estimated of a {secs} s session: {row:?}"
         );
-        for (time, shown) in times.iter().zip(&shown[6..]) {
+        for (time, shown) in times.iter().zip(&shown[7..]) {
             let percent = number(shown.trim_end_matches(" %"));
             assert!(
                 (100.0 * time / total - percent).abs() <= 0.51,

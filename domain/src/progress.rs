@@ -11,6 +11,7 @@ use std::fmt::Write as _;
 
 use crate::recording::Recording;
 use crate::stream::StreamKind;
+use crate::units::AngleUnit;
 
 /// How figures are taken from frames.
 #[derive(Clone, Debug, PartialEq)]
@@ -179,43 +180,70 @@ pub fn between_dates(
     sessions
 }
 
+/// How far the estimated mean range of motion may be from the tracker's before the report flags
+/// it: 15°. Assumed: wider than the 5–10° by which goniometer readings of finger joints differ
+/// between testers, so that a flag means the model, not the measurement, is off.
+pub const ROM_DISAGREEMENT_RAD: f64 = 15.0 * std::f64::consts::PI / 180.0;
+
 /// A session's figures as the report's table shows them, every number formatted.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SessionRow {
     /// Cycles counted.
     pub cycles: usize,
-    /// Mean range of motion per cycle (rad, two decimals), or "—".
+    /// Estimated mean range of motion per cycle, in the unit asked for, or "—".
     pub mean_rom: String,
     /// Narrowest to widest cycle, `low–high`, or "—".
     pub rom_spread: String,
     /// Every cycle's range, space-separated (the cell's hover text).
     pub rom_per_cycle: String,
-    /// Mean true range of motion, or "—".
+    /// The tracker's mean range of motion (the truth), or "no tracker".
     pub mean_true_rom: String,
+    /// Whether the estimate agrees with the tracker's: `None` without a tracker, else the words,
+    /// with `true` where they differ by more than [`ROM_DISAGREEMENT_RAD`].
+    pub agreement: Option<(String, bool)>,
     /// Shares of time stiff, neutral and compliant, as whole percentages.
     pub shares: [String; 3],
 }
 
 impl SessionProgress {
-    /// The session as a row of the report's table.
-    pub fn row(&self) -> SessionRow {
-        let mean = |v: Option<f64>| v.map_or("—".to_owned(), |v| format!("{v:.2}"));
+    /// The session as a row of the report's table, angles in `angles`.
+    pub fn row(&self, angles: AngleUnit) -> SessionRow {
+        let mean = |v: Option<f64>| v.map_or("—".to_owned(), |v| angles.format(v));
         let low = self.rom_rad.iter().copied().reduce(f64::min);
         let high = self.rom_rad.iter().copied().reduce(f64::max);
+        let agreement =
+            self.mean_rom_rad()
+                .zip(self.mean_true_rom_rad())
+                .map(|(estimate, truth)| {
+                    let gap = estimate - truth;
+                    let far = gap.abs() > ROM_DISAGREEMENT_RAD;
+                    let side = if gap > 0.0 { "above" } else { "below" };
+                    let words = if far {
+                        format!("estimate {} {side} the tracker's", angles.format(gap.abs()))
+                    } else {
+                        format!("within {}", angles.format(ROM_DISAGREEMENT_RAD))
+                    };
+                    (words, far)
+                });
         SessionRow {
             cycles: self.rom_rad.len(),
             mean_rom: mean(self.mean_rom_rad()),
             rom_spread: match (low, high) {
-                (Some(low), Some(high)) => format!("{low:.2}–{high:.2}"),
+                (Some(low), Some(high)) => {
+                    format!("{}–{}", angles.format(low), angles.format(high))
+                }
                 _ => "—".to_owned(),
             },
             rom_per_cycle: self
                 .rom_rad
                 .iter()
-                .map(|r| format!("{r:.2}"))
+                .map(|&r| angles.format(r))
                 .collect::<Vec<_>>()
                 .join(" "),
-            mean_true_rom: mean(self.mean_true_rom_rad()),
+            mean_true_rom: self
+                .mean_true_rom_rad()
+                .map_or("no tracker".to_owned(), |v| angles.format(v)),
+            agreement,
             shares: self.shares().map(|x| format!("{:.0} %", 100.0 * x)),
         }
     }
@@ -375,17 +403,34 @@ mod tests {
 
     #[test]
     fn a_row_formats_every_figure() {
-        let row = session("2026-03-01", "a", vec![1.2, 0.8, 1.0]).row();
+        let row = session("2026-03-01", "a", vec![1.2, 0.8, 1.0]).row(AngleUnit::Radians);
         assert_eq!(row.cycles, 3);
-        assert_eq!(row.mean_rom, "1.00");
-        assert_eq!(row.rom_spread, "0.80–1.20");
-        assert_eq!(row.rom_per_cycle, "1.20 0.80 1.00");
-        assert_eq!(row.mean_true_rom, "—");
+        assert_eq!(row.mean_rom, "1.000 rad");
+        assert_eq!(row.rom_spread, "0.800 rad–1.200 rad");
+        assert_eq!(row.rom_per_cycle, "1.200 rad 0.800 rad 1.000 rad");
+        assert_eq!(row.mean_true_rom, "no tracker");
+        assert_eq!(row.agreement, None);
         assert_eq!(row.shares, ["25 %", "50 %", "25 %"].map(String::from));
-        let empty = session("2026-03-01", "a", vec![]).row();
+        let empty = session("2026-03-01", "a", vec![]).row(AngleUnit::Degrees);
         assert_eq!(
             (empty.mean_rom.as_str(), empty.rom_spread.as_str()),
             ("—", "—")
+        );
+    }
+
+    #[test]
+    fn an_estimate_far_from_the_trackers_range_is_flagged() {
+        let mut close = session("2026-03-01", "a", vec![1.0]);
+        close.true_rom_rad = Some(vec![1.0 + 0.2]);
+        let row = close.row(AngleUnit::Degrees);
+        assert_eq!(row.mean_rom, "57.3°");
+        assert_eq!(row.mean_true_rom, "68.8°");
+        assert_eq!(row.agreement, Some(("within 15.0°".to_owned(), false)));
+        let mut far = close.clone();
+        far.true_rom_rad = Some(vec![0.5]);
+        assert_eq!(
+            far.row(AngleUnit::Degrees).agreement,
+            Some(("estimate 28.6° above the tracker's".to_owned(), true))
         );
     }
 

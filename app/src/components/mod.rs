@@ -1,5 +1,6 @@
 //! Components shared by several pages, and the Live page's device panels.
 
+pub mod angle_unit;
 pub mod armband;
 pub mod calibrated_models;
 pub mod exoskeleton;

@@ -10,6 +10,7 @@ use plotters_canvas::CanvasBackend;
 
 use crate::adapters::files::download_text;
 use crate::adapters::window;
+use crate::components::angle_unit::AngleUnitChoice;
 use crate::library::{self, Entry, Status};
 use crate::state::AppState;
 
@@ -48,11 +49,12 @@ pub fn ProgressPage() -> impl IntoView {
     let canvas = NodeRef::<Canvas>::new();
     Effect::new(move |_| {
         let sessions = sessions.get();
+        let angles = state.angles.get();
         let Some(element) = canvas.get() else { return };
         let Some(backend) = CanvasBackend::with_canvas_object(element) else {
             return;
         };
-        if let Err(error) = chart::draw_progress(&backend.into_drawing_area(), &sessions) {
+        if let Err(error) = chart::draw_progress(&backend.into_drawing_area(), &sessions, angles) {
             leptos::logging::error!("drawing the progress chart failed: {error:?}");
         }
     });
@@ -97,16 +99,20 @@ pub fn ProgressPage() -> impl IntoView {
             .into_iter()
             .map(|s| {
                 // Every cycle's range on hover, the narrowest and widest in the table.
-                let row = s.row();
+                let row = s.row(state.angles.get());
                 let [stiff, neutral, compliant] = row.shares;
+                let (agreement, far) = row.agreement.unwrap_or_default();
                 view! {
                     <tr class="session" data-session=s.session.clone()>
                         <td>{s.date.clone()}</td>
                         <td>{s.session.clone()}</td>
                         <td>{row.cycles}</td>
-                        <td title=row.rom_per_cycle>{row.mean_rom}</td>
-                        <td>{row.rom_spread}</td>
+                        <td class="estimate" title=row.rom_per_cycle>{row.mean_rom}</td>
+                        <td class="estimate">{row.rom_spread}</td>
                         <td>{row.mean_true_rom}</td>
+                        <td class="agreement" class:far=far>
+                            {far.then_some("⚠ ")}{agreement}
+                        </td>
                         <td>{stiff}</td>
                         <td>{neutral}</td>
                         <td>{compliant}</td>
@@ -140,6 +146,8 @@ pub fn ProgressPage() -> impl IntoView {
                 <label>" from " <input type="date" on:change=move |ev| set_from.set(event_target_value(&ev)) /></label>
                 <label>" to " <input type="date" on:change=move |ev| set_to.set(event_target_value(&ev)) /></label>
                 " "
+                <AngleUnitChoice />
+                " "
                 <button id="export-csv" on:click=export>"export CSV"</button>
                 " · "
                 <button id="print" on:click=move |_| window::print()>"print report"</button>
@@ -166,8 +174,10 @@ pub fn ProgressPage() -> impl IntoView {
                 <table class="progress-table" id="progress-table">
                     <thead>
                         <tr>
-                            <th>"date"</th><th>"session"</th><th>"cycles"</th><th>"ROM (rad)"</th><th>"per cycle"</th>
-                            <th>"true ROM"</th><th>"stiff"</th><th>"neutral"</th><th>"compliant"</th>
+                            <th>"date"</th><th>"session"</th><th>"cycles"</th>
+                            <th>"range of motion, estimated"</th><th>"per cycle, narrowest–widest (estimated)"</th>
+                            <th>"range of motion, tracker (truth)"</th><th>"estimate against the tracker"</th>
+                            <th>"time stiff (estimated)"</th><th>"neutral"</th><th>"compliant"</th>
                         </tr>
                     </thead>
                     <tbody>{rows}</tbody>

@@ -1,12 +1,16 @@
 //! The progress chart: per session, the mean range of motion (estimated and true) above the
 //! shares of time spent stiff, neutral and compliant, sessions in date order along the x axis.
+//! Each panel has a legend beside it; the tracker's truth is dashed with hollow points, so that it
+//! tells from the estimates without colour.
 
 use plotters::coord::Shift;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
+use super::legend::{LegendEntry, Swatch, with_entries};
 use super::theme;
 use crate::progress::SessionProgress;
+use crate::units::AngleUnit;
 
 /// Draws the two trend panels of `sessions` (already in date order).
 ///
@@ -14,9 +18,27 @@ use crate::progress::SessionProgress;
 pub fn draw_progress<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     sessions: &[SessionProgress],
+    angles: AngleUnit,
 ) -> DrawResult<(), DB> {
     area.fill(&theme::BACKGROUND)?;
     let (top, bottom) = area.split_vertically(area.dim_in_pixel().1 / 2);
+    let has_truth = sessions.iter().any(|s| s.mean_true_rom_rad().is_some());
+    let mut rom_legend = vec![LegendEntry::new("estimated", theme::ESTIMATE, Swatch::Line)];
+    if has_truth {
+        rom_legend.push(LegendEntry::new(
+            "tracker (truth)",
+            theme::TRUTH,
+            Swatch::Dashed,
+        ));
+    }
+    let top = with_entries(&top, &rom_legend)?;
+    let share_legend = [
+        ("stiff (est.)", theme::STIFF),
+        ("neutral (est.)", theme::NEUTRAL),
+        ("compliant (est.)", theme::COMPLIANT),
+    ]
+    .map(|(label, color)| LegendEntry::new(label, color, Swatch::Line));
+    let bottom = with_entries(&bottom, &share_legend)?;
     let n = sessions.len().max(1) as f64;
     let label = |x: &f64| {
         let idx = x.round();
@@ -28,26 +50,31 @@ pub fn draw_progress<DB: DrawingBackend>(
             .map(|s| s.date.clone())
             .unwrap_or_default()
     };
-    let rom_max = sessions
-        .iter()
-        .flat_map(|s| [s.mean_rom_rad(), s.mean_true_rom_rad()])
-        .flatten()
-        .fold(0.5f64, f64::max)
-        * 1.1;
+    let rom_max = angles.of_radians(
+        sessions
+            .iter()
+            .flat_map(|s| [s.mean_rom_rad(), s.mean_true_rom_rad()])
+            .flatten()
+            .fold(0.5f64, f64::max)
+            * 1.1,
+    );
     let mut chart = ChartBuilder::on(&top)
         .margin(8)
         .x_label_area_size(24)
         .y_label_area_size(56)
         .caption("range of motion per cycle (mean)", theme::text(12))
         .build_cartesian_2d(-0.5..(n - 0.5), 0.0..rom_max)?;
+    let rom_title = format!("range of motion ({})", angles.symbol());
     theme::mesh(&mut chart, 12)
         .x_label_formatter(&label)
         .x_labels(sessions.len().clamp(1, 12))
-        .y_desc("rad")
+        .y_label_formatter(&theme::tick_label)
+        .y_desc(rom_title.as_str())
         .draw()?;
-    for (color, values) in [
+    for (color, truth, values) in [
         (
             theme::ESTIMATE,
+            false,
             sessions
                 .iter()
                 .map(SessionProgress::mean_rom_rad)
@@ -55,6 +82,7 @@ pub fn draw_progress<DB: DrawingBackend>(
         ),
         (
             theme::TRUTH,
+            true,
             sessions
                 .iter()
                 .map(SessionProgress::mean_true_rom_rad)
@@ -64,20 +92,21 @@ pub fn draw_progress<DB: DrawingBackend>(
         let points: Vec<(f64, f64)> = values
             .iter()
             .enumerate()
-            .filter_map(|(idx, v)| Some((idx as f64, (*v)?)))
+            .filter_map(|(idx, v)| Some((idx as f64, angles.of_radians((*v)?))))
             .collect();
-        draw_trend(&mut chart, &points, color)?;
+        draw_trend(&mut chart, &points, color, truth)?;
     }
     let mut chart = ChartBuilder::on(&bottom)
         .margin(8)
         .x_label_area_size(24)
         .y_label_area_size(56)
         .caption("share of time stiff · neutral · compliant", theme::text(12))
-        .build_cartesian_2d(-0.5..(n - 0.5), 0.0..1.0)?;
+        .build_cartesian_2d(-0.5..(n - 0.5), 0.0..100.0)?;
     theme::mesh(&mut chart, 12)
         .x_label_formatter(&label)
         .x_labels(sessions.len().clamp(1, 12))
-        .y_desc("share")
+        .y_label_formatter(&theme::tick_label)
+        .y_desc("share of the session (%)")
         .draw()?;
     for (share_idx, color) in [theme::STIFF, theme::NEUTRAL, theme::COMPLIANT]
         .into_iter()
@@ -86,9 +115,9 @@ pub fn draw_progress<DB: DrawingBackend>(
         let points: Vec<(f64, f64)> = sessions
             .iter()
             .enumerate()
-            .map(|(idx, s)| (idx as f64, s.shares()[share_idx]))
+            .map(|(idx, s)| (idx as f64, 100.0 * s.shares()[share_idx]))
             .collect();
-        draw_trend(&mut chart, &points, color)?;
+        draw_trend(&mut chart, &points, color, false)?;
     }
     area.present()
 }
@@ -98,12 +127,16 @@ fn draw_trend<DB: DrawingBackend>(
     chart: &mut ChartContext<'_, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
     points: &[(f64, f64)],
     color: RGBColor,
+    truth: bool,
 ) -> DrawResult<(), DB> {
-    chart.draw_series(LineSeries::new(
-        points.iter().copied(),
-        color.stroke_width(theme::LINE_WIDTH),
-    ))?;
-    chart.draw_series(points.iter().map(|&p| Circle::new(p, 4, color.filled())))?;
+    let style = color.stroke_width(theme::LINE_WIDTH);
+    if truth {
+        chart.draw_series(DashedLineSeries::new(points.iter().copied(), 6, 4, style))?;
+        chart.draw_series(points.iter().map(|&p| Circle::new(p, 4, style)))?;
+    } else {
+        chart.draw_series(LineSeries::new(points.iter().copied(), style))?;
+        chart.draw_series(points.iter().map(|&p| Circle::new(p, 4, color.filled())))?;
+    }
     Ok(())
 }
 
@@ -130,10 +163,22 @@ mod tests {
             draw_progress(
                 &area,
                 &[session("2026-01-01", 0.8), session("2026-01-08", 1.0)],
+                AngleUnit::Degrees,
             )
             .unwrap();
         }
         assert!(svg.contains("range of motion per cycle"));
+        for label in [
+            "range of motion (°)",
+            "share of the session (%)",
+            "estimated",
+            "stiff (est.)",
+            "neutral (est.)",
+            "compliant (est.)",
+        ] {
+            assert!(svg.contains(label), "no {label:?}");
+        }
+        assert!(!svg.contains("tracker (truth)"), "no truth to name");
         assert!(svg.contains("2026-01-08"));
         // Two sessions: 2 estimate points + 3 × 2 share points; no true range, no grey points.
         assert_eq!(svg.matches("<circle").count(), 8);

@@ -13,7 +13,6 @@ use std::rc::Rc;
 
 use handscope_domain::chart::{self, Reading, format_clock};
 use handscope_domain::recording::Recording;
-use handscope_domain::units::AngleUnit;
 use leptos::html::Canvas;
 use leptos::prelude::*;
 use plotters::prelude::IntoDrawingArea as _;
@@ -22,6 +21,7 @@ use plotters_canvas::CanvasBackend;
 use self::state::{ChartAction, ChartState, JUMP_SECS};
 use crate::adapters::animation::use_animation_frame;
 use crate::adapters::pointer;
+use crate::components::angle_unit::AngleUnitChoice;
 use crate::library::Estimated;
 use crate::state::{AppState, mark_first_draw};
 
@@ -127,24 +127,7 @@ pub fn ReviewChart(
             <button on:click=move |_| act(ChartAction::Zoom(0.5))>"zoom in"</button>
             <button on:click=move |_| act(ChartAction::Zoom(2.0))>"zoom out"</button>
             <button on:click=move |_| act(ChartAction::ShowWhole)>"whole recording"</button>
-            <label>
-                "angles in "
-                <select
-                    id="angle-unit"
-                    on:change=move |event| {
-                        if let Some(unit) = AngleUnit::from_name(&event_target_value(&event)) {
-                            app.set_angles(unit);
-                        }
-                    }
-                    prop:value=move || app.angles.get().name()
-                >
-                    {AngleUnit::ALL
-                        .map(|unit| {
-                            let text = format!("{} ({})", unit.name(), unit.symbol());
-                            view! { <option value=unit.name()>{text}</option> }
-                        })}
-                </select>
-            </label>
+            <AngleUnitChoice />
             <span class="clock" id="clock" title="the playhead on the recording's clock">{clock}</span>
         </div>
         <canvas

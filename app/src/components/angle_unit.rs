@@ -1,0 +1,32 @@
+//! The choice of the unit angles are shown in, app-wide and remembered on this machine.
+
+use handscope_domain::units::AngleUnit;
+use leptos::prelude::*;
+
+use crate::state::AppState;
+
+/// A labelled select between degrees and radians.
+#[component]
+pub fn AngleUnitChoice() -> impl IntoView {
+    let app = expect_context::<AppState>();
+    view! {
+        <label>
+            "angles in "
+            <select
+                id="angle-unit"
+                on:change=move |event| {
+                    if let Some(unit) = AngleUnit::from_name(&event_target_value(&event)) {
+                        app.set_angles(unit);
+                    }
+                }
+                prop:value=move || app.angles.get().name()
+            >
+                {AngleUnit::ALL
+                    .map(|unit| {
+                        let text = format!("{} ({})", unit.name(), unit.symbol());
+                        view! { <option value=unit.name()>{text}</option> }
+                    })}
+            </select>
+        </label>
+    }
+}

@@ -141,9 +141,6 @@ impl HandStateModel {
                     .map(|p| (p.key.as_str(), p.value.as_str())),
             )?,
         };
-        let Some(graph) = &mut proto.graph else {
-            unreachable!("checked above");
-        };
         let signature = Signature::of(graph)?;
         if signature.width != metadata.features.len() {
             return Err(ModelError::WidthMismatch {

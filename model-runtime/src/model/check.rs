@@ -18,13 +18,7 @@ pub(super) struct Signature {
 impl Signature {
     pub(super) fn of(graph: &pb::GraphProto) -> Result<Signature, ModelError> {
         let layout = |problem: String| ModelError::Layout { problem };
-        let initializers: std::collections::HashSet<&str> =
-            graph.initializer.iter().map(|t| t.name.as_str()).collect();
-        let inputs: Vec<&pb::ValueInfoProto> = graph
-            .input
-            .iter()
-            .filter(|i| !initializers.contains(i.name.as_str()))
-            .collect();
+        let inputs = fed_inputs(graph);
         let Some((data, states)) = inputs.split_first() else {
             return Err(layout("the graph has no inputs".to_owned()));
         };
@@ -85,6 +79,18 @@ impl Signature {
             state_shapes,
         })
     }
+}
+
+/// The graph's inputs that the caller feeds: those that are not initializers (weights that
+/// older exporters also list as inputs). The first is the data input, any others LSTM states.
+pub(super) fn fed_inputs(graph: &pb::GraphProto) -> Vec<&pb::ValueInfoProto> {
+    let initializers: std::collections::HashSet<&str> =
+        graph.initializer.iter().map(|t| t.name.as_str()).collect();
+    graph
+        .input
+        .iter()
+        .filter(|i| !initializers.contains(i.name.as_str()))
+        .collect()
 }
 
 /// The dimensions of a graph input or output; `None` for symbolic ones.

@@ -53,12 +53,7 @@ pub(super) fn traced_frames(graph: &pb::GraphProto) -> Option<usize> {
             Value::DimParam(name) => name.parse().ok().filter(|&n| n > 0),
         }
     };
-    let initializers: std::collections::HashSet<&str> =
-        graph.initializer.iter().map(|t| t.name.as_str()).collect();
-    let data = graph
-        .input
-        .iter()
-        .find(|i| !initializers.contains(i.name.as_str()))?;
+    let data = *super::check::fed_inputs(graph).first()?;
     frames_dim(data).or_else(|| frames_dim(graph.output.first()?))
 }
 

@@ -31,6 +31,12 @@ binaryen() {
   npm install --no-audit --no-fund --prefix "$TOOLS_DIR/binaryen-$BINARYEN_VERSION" "binaryen@$BINARYEN_VERSION"
 }
 
+axe_core() {
+  [ -f "$AXE_CORE" ] && return 0
+  mkdir -p "$TOOLS_DIR/axe-core-$AXE_CORE_VERSION"
+  npm install --no-audit --no-fund --prefix "$TOOLS_DIR/axe-core-$AXE_CORE_VERSION" "axe-core@$AXE_CORE_VERSION"
+}
+
 chromium() {
   dpkg -s chromium chromium-driver >/dev/null 2>&1 && return 0
   export DEBIAN_FRONTEND=noninteractive
@@ -49,4 +55,5 @@ step "wasm-bindgen-cli $WASM_BINDGEN_VERSION" cargo_tool wasm-bindgen wasm-bindg
 step "binaryen $BINARYEN_VERSION (wasm-opt) from npm" binaryen
 if [ "$what" = test ]; then
   step "Debian chromium and chromium-driver" chromium
+  step "axe-core $AXE_CORE_VERSION from npm" axe_core
 fi

@@ -47,7 +47,7 @@ step "wasm tests in headless Chromium" env CHROMEDRIVER=/usr/bin/chromedriver \
 scripts/build-app.sh
 # The CLI the native step built, by absolute path (the tests run in tests/).
 cli="$(cd "$TARGET_DIR" && pwd)/debug/handscope"
-step "end-to-end tests in headless Chromium" env HANDSCOPE_CLI="$cli" \
+step "end-to-end tests in headless Chromium" env HANDSCOPE_CLI="$cli" HANDSCOPE_AXE="$AXE_CORE" \
   cargo test "${native[@]}" --test e2e
 # Last: the run ended everything it started (browsers, chromedriver, the wasm tests' runner).
 step "nothing left running: no process of this run, no browser profile" leftovers

@@ -9,13 +9,14 @@
     reason = "the helpers fail the test by panicking, as the tests do"
 )]
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
+use handscope_e2e::axe;
 use handscope_e2e::browser::Browser;
 
 use crate::util::{
-    check_shown, cli_scores, demo_model, open_app, open_review, simulate_user, workspace,
-    write_exo_only_csv,
+    check_shown, cli_scores, demo_model, open_app, open_page, open_review, simulate_user,
+    workspace, write_exo_only_csv,
 };
 
 #[test]
@@ -348,7 +349,7 @@ fn a_folder_of_csv_files_loads_by_picker_and_by_drop_and_scores_like_the_cli() {
         check_shown(&mut browser, name, &expected);
     }
     for (name, meta) in [
-        ("csv/session-a/", "P03 · day 2 · "),
+        ("csv/session-a/", "P03 · day 2"),
         ("csv/P07/2026-03-02/seq1/", "P07 · 2026-03-02 · seq1"),
     ] {
         let shown = browser
@@ -523,5 +524,96 @@ fn a_dynamo_export_picked_with_its_weights_file_scores_like_the_cli() {
     );
     let errors = browser.console_errors().unwrap();
     assert!(errors.is_empty(), "console errors: {errors:?}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// JavaScript: sets the input `selector` inside the facts form of the recording `file` to
+/// `value`, as typing would.
+fn type_fact(file: &str, selector: &str, value: &str) -> String {
+    format!(
+        "(() => {{ const input = document.querySelector('form.facts[data-file={file:?}] {selector}'); \
+           input.value = {value:?}; input.dispatchEvent(new Event('input', {{ bubbles: true }})); }})()"
+    )
+}
+
+#[test]
+fn a_recording_without_patient_or_date_is_given_both_and_keeps_them_after_a_reload() {
+    let dir = std::env::temp_dir().join(format!("handscope-facts-{}", std::process::id()));
+    write_files(&dir, &csv_session(12.0));
+    let (server, mut browser) = open_app("facts");
+    open_review(&mut browser, &server.origin);
+    let files: Vec<_> = ["emg.csv", "exo.csv", "tracker.csv", "segments.csv"]
+        .iter()
+        .map(|name| dir.join(name))
+        .collect();
+    let picked: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
+    browser.set_files("#file-input", &picked).unwrap();
+    browser
+        .eval("document.querySelector('#demo-model').click()")
+        .unwrap();
+    browser
+        .wait_for("document.querySelectorAll('li.recording[data-status=done]').length === 1")
+        .unwrap();
+    let name = browser
+        .eval("document.querySelector('li.recording').dataset.file")
+        .unwrap();
+    let name = name.as_str().unwrap().to_owned();
+    let meta =
+        format!("document.querySelector('li.recording[data-file={name:?}] .meta').textContent");
+    assert_eq!(
+        browser.eval(&meta).unwrap(),
+        "no patient given · no date given"
+    );
+
+    // A date in no known form is refused, saying how to write it; nothing changes.
+    browser
+        .eval(&format!(
+            "document.querySelector('li.recording[data-file={name:?}] .facts-open').click()"
+        ))
+        .unwrap();
+    browser
+        .wait_for(&format!(
+            "document.querySelector('form.facts[data-file={name:?}]')"
+        ))
+        .unwrap();
+    browser
+        .eval(&type_fact(&name, ".facts-patient", "P09"))
+        .unwrap();
+    browser
+        .eval(&type_fact(&name, ".facts-date", "March 4"))
+        .unwrap();
+    let submit =
+        format!("document.querySelector('form.facts[data-file={name:?}]').requestSubmit()");
+    browser.eval(&submit).unwrap();
+    browser
+        .wait_for(&format!(
+            "(document.querySelector('form.facts[data-file={name:?}] [role=alert]')?.textContent ?? '') \
+             .includes('is not a date')"
+        ))
+        .unwrap();
+    assert_eq!(
+        browser.eval(&meta).unwrap(),
+        "no patient given · no date given"
+    );
+    // The form, open with its message, is accessible as the rest of the page.
+    let violations = axe::violations(&mut browser).unwrap();
+    assert!(violations.is_empty(), "{violations:#?}");
+
+    browser
+        .eval(&type_fact(&name, ".facts-date", "2026-03-04"))
+        .unwrap();
+    browser.eval(&submit).unwrap();
+    browser
+        .wait_for(&format!("{meta} === 'P09 · 2026-03-04'"))
+        .unwrap();
+
+    // Progress has the session under the patient and date given, and so after a reload.
+    let progress_lists_it = "(() => { const rows = document.querySelectorAll('#progress-table tr.session'); \
+        return rows.length === 1 && rows[0].querySelector('td').textContent === '2026-03-04' \
+          && document.querySelector('#patient').value === 'P09'; })()";
+    open_page(&mut browser, "progress");
+    browser.wait_for(progress_lists_it).unwrap();
+    browser.reload().unwrap();
+    browser.wait_for(progress_lists_it).unwrap();
     std::fs::remove_dir_all(&dir).ok();
 }

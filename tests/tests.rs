@@ -34,5 +34,8 @@ mod review;
 /// deletion after a confirmation.
 mod progress;
 
+/// Every page at 1400×900 and 1024×768, kept as screenshots.
+mod layout;
+
 /// Storage that fails: no IndexedDB, a full one.
 mod storage;

@@ -14,6 +14,7 @@ use handscope_domain::format::csv::{self, DirFile, Grouped};
 use handscope_domain::format::named::read_named;
 use handscope_domain::format::native::write_recording;
 use handscope_domain::live::{Part, recover};
+use handscope_domain::recording::GivenFactsError;
 use handscope_domain::stream::Stream;
 use handscope_domain::units::AngleUnit;
 
@@ -278,6 +279,7 @@ impl AppState {
             kind: "calibrated".to_owned(),
             name: model.name.clone(),
             patient: model.patient.clone(),
+            date: String::new(),
             part: None,
             note: model.note.clone(),
             bytes: model.bytes.to_vec(),
@@ -309,6 +311,34 @@ impl AppState {
     /// Dismisses every file message.
     pub fn clear_problems(self) {
         self.problems.set(Vec::new());
+    }
+
+    /// Lists the recording `name` under `patient` and `date` from now on, in memory and in
+    /// storage (so Progress has it with the patient's sessions); its file stays as it was.
+    ///
+    /// Errors, changing nothing, when the pseudonym is empty or the date in no form dates are
+    /// read in.
+    pub fn give_facts(self, name: &str, patient: &str, date: &str) -> Result<(), GivenFactsError> {
+        let Some(mut metadata) = self.entries.with_untracked(|entries| {
+            entries
+                .iter()
+                .find(|e| e.name == name)
+                .map(|e| e.recording.metadata.clone())
+        }) else {
+            return Ok(());
+        };
+        metadata.give(patient, date)?;
+        let mut stored = None;
+        self.entries.update(|entries| {
+            if let Some(entry) = entries.iter_mut().find(|e| e.name == name) {
+                Rc::make_mut(&mut entry.recording).metadata = metadata;
+                stored = Some(self.stored_recording(entry));
+            }
+        });
+        if let Some(file) = stored {
+            self.persist(move |storage| async move { storage.put(&file).await });
+        }
+        Ok(())
     }
 
     /// Forgets every recording of `patient`, in memory and in storage.
@@ -384,6 +414,7 @@ impl AppState {
             note: String::new(),
             name: name.to_owned(),
             patient: patient.to_owned(),
+            date: String::new(),
             part: Some(part.seq),
             bytes: part.bytes,
         };
@@ -491,29 +522,46 @@ impl AppState {
         }
     }
 
-    /// A file restored from storage: read again, not stored again.
-    fn add_stored(self, name: String, bytes: Vec<u8>) {
-        match files::kind_of(&name) {
-            Some(FileKind::Model) => self.load_model(name, bytes, |_, _, _| {}),
+    /// A file restored from storage: read again, not stored again. A recording is listed under
+    /// the patient and date stored with it, which a person may have given on the page.
+    fn add_stored(self, file: StoredFile) {
+        match files::kind_of(&file.name) {
+            Some(FileKind::Model) => self.load_model(file.name, file.bytes, |_, _, _| {}),
             Some(FileKind::Recording) => {
-                self.add_recording(name, bytes);
+                if let Some(mut imported) = self.read_recording(&file.name, &file.bytes) {
+                    if !file.date.is_empty() {
+                        // Stored as the page had it: a refusal leaves the file's own.
+                        imported
+                            .recording
+                            .metadata
+                            .give(&file.patient, &file.date)
+                            .ok();
+                    }
+                    self.add_imported(file.name, file.bytes, imported);
+                }
             }
             Some(FileKind::Weights) | None => {
-                self.problem(&name, "a stored file of an unknown kind".to_owned());
+                self.problem(&file.name, "a stored file of an unknown kind".to_owned());
             }
         }
     }
 
     /// Reads a recording and adds it; `None` (with the problem shown) when it cannot be read.
     fn add_recording(self, name: String, bytes: Vec<u8>) -> Option<Entry> {
-        match read_named(&name, bytes.as_slice()) {
+        let imported = self.read_recording(&name, &bytes)?;
+        Some(self.add_imported(name, bytes, imported))
+    }
+
+    /// Reads a recording; `None` (with the problem shown) when it cannot be read or is empty.
+    fn read_recording(self, name: &str, bytes: &[u8]) -> Option<Imported> {
+        match read_named(name, bytes) {
             Ok(imported) if imported.recording.streams.values().all(|s| s.is_empty()) => {
-                self.problem(&name, "the file holds no samples".to_owned());
+                self.problem(name, "the file holds no samples".to_owned());
                 None
             }
-            Ok(imported) => Some(self.add_imported(name, bytes, imported)),
+            Ok(imported) => Some(imported),
             Err(error) => {
-                self.problem(&name, error.to_string());
+                self.problem(name, error.to_string());
                 None
             }
         }
@@ -567,6 +615,7 @@ impl AppState {
             note: String::new(),
             name: entry.name.clone(),
             patient: entry.recording.metadata.patient.clone(),
+            date: entry.recording.metadata.date.clone(),
             part: None,
             bytes: entry.bytes.to_vec(),
         }
@@ -578,6 +627,7 @@ impl AppState {
             note: String::new(),
             name: name.to_owned(),
             patient: String::new(),
+            date: String::new(),
             part: None,
             bytes: bytes.to_vec(),
         };
@@ -714,7 +764,7 @@ impl AppState {
         let (models, recordings): (Vec<_>, Vec<_>) =
             stored.into_iter().partition(|file| file.kind == "model");
         for file in models.into_iter().chain(recordings) {
-            self.add_stored(file.name, file.bytes);
+            self.add_stored(file);
         }
     }
 

@@ -135,10 +135,14 @@ fn info_plot_and_frames_describe_a_recording() {
     ]));
     let svg = std::fs::read_to_string(svg).unwrap();
     for panel in [
-        "EMG envelope",
-        "motor position (rad)",
+        "EMG envelope (armband units)",
+        "EMG 8",
+        "motor position (°)",
         "motor current (A)",
-        "opening y_o (rad)",
+        "hand opening (°), 0 = open",
+        "tracker (truth)",
+        "compliance, −1 opposing … 1 helping",
+        "asked: helping",
     ] {
         assert!(svg.contains(panel), "{panel} missing from the plot");
     }

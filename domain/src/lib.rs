@@ -19,6 +19,7 @@
 //!     opening: vec![Trace { label: "estimate", role: TraceRole::Estimate, points: &opening }],
 //!     compliance: vec![],
 //!     gaps: vec![],
+//!     angles: handscope_domain::units::AngleUnit::Degrees,
 //! };
 //! let mut svg = String::new();
 //! {

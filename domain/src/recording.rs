@@ -3,6 +3,7 @@
 use std::collections::BTreeMap;
 use std::fmt;
 
+use crate::session_date::SessionDate;
 use crate::stream::{Stream, StreamKind, Timestamp};
 
 /// How the patient takes part in a movement: the paper's three acquisition modalities.
@@ -124,6 +125,39 @@ pub struct Metadata {
     pub notes: String,
 }
 
+impl Metadata {
+    /// Sets who and when, as a person gives them for a recording that does not say (or says
+    /// wrongly): a pseudonym, and a date `YYYY-MM-DD` or `day N` (kept in that form).
+    ///
+    /// Errors, changing nothing, on an empty pseudonym or a date in another form.
+    pub fn give(&mut self, patient: &str, date: &str) -> Result<(), GivenFactsError> {
+        let patient = patient.trim();
+        if patient.is_empty() {
+            return Err(GivenFactsError::NoPatient);
+        }
+        let parsed = SessionDate::parse(date.trim());
+        if !parsed.is_known() {
+            return Err(GivenFactsError::Date(date.trim().to_owned()));
+        }
+        self.patient = patient.to_owned();
+        self.date = parsed.canonical();
+        Ok(())
+    }
+}
+
+/// Why a patient and date given for a recording were not taken.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum GivenFactsError {
+    /// The pseudonym is empty.
+    #[error("give the patient's pseudonym")]
+    NoPatient,
+    /// The date is in no form dates are read in.
+    #[error(
+        "{0:?} is not a date: give it as YYYY-MM-DD, or as \"day N\" where the study numbers its days"
+    )]
+    Date(String),
+}
+
 /// One session: its streams as they arrived, modality segments, markers and metadata.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct Recording {
@@ -174,5 +208,40 @@ impl Recording {
     /// Bytes of sample data (timestamps and values) over all streams.
     pub fn sample_bytes(&self) -> usize {
         self.streams.values().map(Stream::sample_bytes).sum()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_patient_and_date_given_are_checked_and_kept_in_their_form() {
+        let mut metadata = Metadata::default();
+        assert_eq!(
+            metadata.give("  ", "2026-03-01"),
+            Err(GivenFactsError::NoPatient)
+        );
+        assert_eq!(
+            metadata.give("P07", "March 1st"),
+            Err(GivenFactsError::Date("March 1st".to_owned()))
+        );
+        let impossible = metadata.give("P07", "2026-02-30").unwrap_err();
+        assert!(
+            impossible.to_string().contains("YYYY-MM-DD"),
+            "{impossible}"
+        );
+        assert_eq!(
+            metadata,
+            Metadata::default(),
+            "nothing changed by a refusal"
+        );
+        metadata.give(" P07 ", "Day_3").unwrap();
+        assert_eq!(
+            (metadata.patient.as_str(), metadata.date.as_str()),
+            ("P07", "day 3")
+        );
+        metadata.give("P07", "2026-03-01").unwrap();
+        assert_eq!(metadata.date, "2026-03-01");
     }
 }

@@ -125,6 +125,21 @@ impl Browser {
         }
     }
 
+    /// Runs the script `source` in the page as a classic script would (its top-level names
+    /// become globals), for a library the tests bring, such as axe-core.
+    pub fn run_script(&mut self, source: &str) -> Result<()> {
+        let params = json!({
+            "expression": source,
+            "target": { "context": self.context },
+            "awaitPromise": false,
+        });
+        let result = self.bidi.command("script.evaluate", params, TIMEOUT)?;
+        if result["type"] == "exception" {
+            bail!("the script threw: {}", result["exceptionDetails"]["text"]);
+        }
+        Ok(())
+    }
+
     /// Sends the Chrome DevTools Protocol command `method` to the page through chromedriver
     /// (`POST /session/{id}/goog/cdp/execute`), for what WebDriver has no command for, such as
     /// `Page.getInstallabilityErrors`.
@@ -327,6 +342,17 @@ impl Browser {
             .command("browsingContext.print", params, TIMEOUT)?;
         Ok(base64::engine::general_purpose::STANDARD
             .decode(printed["data"].as_str().unwrap_or_default())?)
+    }
+
+    /// Gives the page a viewport of `width` × `height` CSS pixels, as a window of that size would.
+    pub fn set_viewport(&mut self, width: u32, height: u32) -> Result<()> {
+        let params = json!({
+            "context": self.context,
+            "viewport": { "width": width, "height": height },
+        });
+        self.bidi
+            .command("browsingContext.setViewport", params, TIMEOUT)?;
+        Ok(())
     }
 
     /// Saves a PNG of the page to `tests/artifacts/<name>.png` and returns its path.

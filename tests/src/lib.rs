@@ -6,6 +6,7 @@
 //! `navigator.serial` shim) and Chromium's Bluetooth emulation (docs/design.md, Testing in a real browser). The client is a plain
 //! WebSocket with JSON messages; no browser is ever downloaded.
 
+pub mod axe;
 pub mod bidi;
 pub mod browser;
 pub mod server;

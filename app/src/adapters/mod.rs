@@ -5,6 +5,7 @@
 pub mod animation;
 pub mod bluetooth;
 pub mod calibration;
+pub mod canvas_fit;
 pub mod clock;
 pub mod files;
 pub mod keys;

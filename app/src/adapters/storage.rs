@@ -1,8 +1,8 @@
 //! IndexedDB: the files the page has loaded, kept across reloads on this computer only.
 //!
 //! One object store, `files`, keyed `recording/<name>`, `model` (the one in use) or
-//! `calibrated/<name>` (a patient's calibrated models), each value `{kind, name, patient, note,
-//! bytes}` with the file's own bytes: the stored form is the file itself, so nothing
+//! `calibrated/<name>` (a patient's calibrated models), each value `{kind, name, patient, date,
+//! note, bytes}` with the file's own bytes: the stored form is the file itself, so nothing
 //! here is a second on-disk format. A recording being made is stored as it grows, in parts
 //! keyed `part/<name>/<seq>` (`{kind: "part", name, patient, part, bytes}`): its parts in order
 //! are the file so far (`domain::live::recorder`). Through the `idb` crate (maintained, builds with our pinned
@@ -30,6 +30,9 @@ pub struct StoredFile {
     pub name: String,
     /// The patient a recording is of (empty for a model).
     pub patient: String,
+    /// A recording's session date; where it is not empty, it and `patient` are what the
+    /// recording is listed under, whatever its file says (a person gave them on the page).
+    pub date: String,
     /// For a part of a recording being made, its number.
     pub part: Option<u32>,
     /// A line kept beside a calibrated model: its validation (empty otherwise).
@@ -127,6 +130,7 @@ impl Storage {
             .and_then(|_| set("name", &file.name.as_str().into()))
             .and_then(|_| set("note", &file.note.as_str().into()))
             .and_then(|_| set("patient", &file.patient.as_str().into()))
+            .and_then(|_| set("date", &file.date.as_str().into()))
             .and_then(|_| match file.part {
                 Some(seq) => set("part", &seq.into()),
                 None => Ok(true),
@@ -282,6 +286,7 @@ fn stored_file(value: &JsValue) -> Option<StoredFile> {
         kind: get("kind")?.as_string()?,
         name: get("name")?.as_string()?,
         patient: get("patient")?.as_string().unwrap_or_default(),
+        date: get("date")?.as_string().unwrap_or_default(),
         part: get("part")?.as_f64().map(|seq| seq as u32),
         note: get("note")?.as_string().unwrap_or_default(),
         bytes: js_sys::Uint8Array::new(&get("bytes")?).to_vec(),

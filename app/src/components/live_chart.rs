@@ -3,16 +3,18 @@
 //! through signals, sample by sample).
 
 use handscope_domain::chart;
+use handscope_domain::units::AngleUnit;
 use leptos::html::Canvas;
 use leptos::prelude::*;
 use plotters::prelude::IntoDrawingArea as _;
 use plotters_canvas::CanvasBackend;
 
 use crate::adapters::animation::use_animation_frame;
+use crate::adapters::canvas_fit::fit_canvas;
 use crate::adapters::clock::now_secs;
 use crate::live::LiveState;
 
-/// Canvas sizes in CSS pixels.
+/// Canvas sizes in pixels until the page's layout gives them their own ([`fit_canvas`]).
 const WIDTH: u32 = 960;
 const HEIGHT: u32 = 420;
 const INPUTS_HEIGHT: u32 = 480;
@@ -21,9 +23,14 @@ const INPUTS_HEIGHT: u32 = 480;
 pub const WINDOWS: [u32; 3] = [10, 30, 60];
 
 /// The opening and compliance estimated live over the last `window_secs`, with the stretches
-/// where a device was lost shaded, and below them the devices' streams over the same window.
+/// where a device was lost shaded, and below them the devices' streams over the same window;
+/// angles in `angles`.
 #[component]
-pub fn LiveChart(live: LiveState, window_secs: RwSignal<u32>) -> impl IntoView {
+pub fn LiveChart(
+    live: LiveState,
+    window_secs: RwSignal<u32>,
+    angles: RwSignal<AngleUnit>,
+) -> impl IntoView {
     let canvas = NodeRef::<Canvas>::new();
     let inputs_canvas = NodeRef::<Canvas>::new();
     let frames = use_animation_frame(move |_| {
@@ -42,20 +49,18 @@ pub fn LiveChart(live: LiveState, window_secs: RwSignal<u32>) -> impl IntoView {
         let now = now_secs();
         let window = f64::from(window_secs.get_untracked());
         let gaps = live.gap_ranges(now);
+        let angles = angles.get_untracked();
         let drawn = live.estimator.with_estimates(|estimates| {
             chart::draw_hand_state(
                 &backend.into_drawing_area(),
-                &estimates.view(now, window, gaps),
+                &estimates.view(now, window, gaps, angles),
             )
         });
         let span = now - window..now;
         let inputs = live.inputs(&span);
-        let inputs_drawn = chart::draw_recording(
+        let inputs_drawn = chart::draw_review(
             &inputs_backend.into_drawing_area(),
-            &chart::RecordingView {
-                recording: &inputs,
-                window_secs: span,
-            },
+            &chart::ReviewView::recording(&inputs, span, angles),
         );
         if let Err(error) = drawn {
             leptos::logging::error!("drawing the live chart failed: {error:?}");
@@ -68,11 +73,18 @@ pub fn LiveChart(live: LiveState, window_secs: RwSignal<u32>) -> impl IntoView {
         live.estimator.drawn(now_secs());
         true
     });
-    Effect::new(move |_| {
-        if canvas.get().is_some() && inputs_canvas.get().is_some() {
-            frames.start();
+    Effect::new({
+        let frames = frames.clone();
+        move |_| {
+            if canvas.get().is_some() && inputs_canvas.get().is_some() {
+                frames.start();
+            }
         }
     });
+    for node in [canvas, inputs_canvas] {
+        let frames = frames.clone();
+        fit_canvas(node, move || frames.start());
+    }
     view! {
         <canvas node_ref=canvas class="chart" id="live-chart" width=WIDTH height=HEIGHT aria-label="live hand-state chart"></canvas>
         <canvas node_ref=inputs_canvas class="chart" id="live-inputs" width=WIDTH height=INPUTS_HEIGHT aria-label="live EMG and motor chart"></canvas>

@@ -1,5 +1,7 @@
-//! The list of loaded recordings with the model's progress on each, and the model in use.
+//! The list of loaded recordings with the model's progress on each, and the model in use; a
+//! recording's patient and date can be given (or corrected) here.
 
+use handscope_domain::recording::Metadata;
 use leptos::prelude::*;
 
 use crate::library::Status;
@@ -21,11 +23,13 @@ pub fn RecordingList() -> impl IntoView {
             .entries
             .with_untracked(|entries| entries.iter().find(|e| e.id == id).cloned())?;
         let name = entry.name.clone();
-        let metadata = &entry.recording.metadata;
-        let meta = format!(
-            "{} · {} · {}",
-            metadata.patient, metadata.date, metadata.session
-        );
+        // Read again when an entry changes: its patient and date can be given here.
+        let meta = move || {
+            state.entries.with(|entries| {
+                let entry = entries.iter().find(|e| e.id == id)?;
+                Some(facts_text(&entry.recording.metadata))
+            })
+        };
         let status = entry.status;
         let class = move || status.with(Status::class);
         let text = {
@@ -55,6 +59,7 @@ pub fn RecordingList() -> impl IntoView {
                 <span class="meta">{meta}</span>
                 <span class=move || format!("status {}", class())>{text}</span>
                 {progress}
+                <FactsEditor id=id name=name.clone() />
             </li>
         })
     };
@@ -67,5 +72,95 @@ pub fn RecordingList() -> impl IntoView {
                 children=row
             />
         </ul>
+    }
+}
+
+/// The patient, date and session as the list shows them, saying which are missing.
+fn facts_text(metadata: &Metadata) -> String {
+    let or = |text: &str, missing: &'static str| {
+        if text.is_empty() {
+            missing.to_owned()
+        } else {
+            text.to_owned()
+        }
+    };
+    let mut parts = vec![
+        or(&metadata.patient, "no patient given"),
+        or(&metadata.date, "no date given"),
+    ];
+    if !metadata.session.is_empty() {
+        parts.push(metadata.session.clone());
+    }
+    parts.join(" · ")
+}
+
+/// A button that opens a small form giving a recording its patient and date: offered as
+/// "give patient and date" where one is missing, as "change patient or date" otherwise.
+#[component]
+fn FactsEditor(id: u64, name: String) -> impl IntoView {
+    let state = expect_context::<AppState>();
+    let open = RwSignal::new(false);
+    let patient = RwSignal::new(String::new());
+    let date = RwSignal::new(String::new());
+    let problem = RwSignal::new(None::<String>);
+    let metadata = move || {
+        state.entries.with(|entries| {
+            entries
+                .iter()
+                .find(|e| e.id == id)
+                .map(|e| e.recording.metadata.clone())
+                .unwrap_or_default()
+        })
+    };
+    let missing = move || {
+        let metadata = metadata();
+        metadata.patient.is_empty() || metadata.date.is_empty()
+    };
+    let start = move |event: leptos::ev::MouseEvent| {
+        event.stop_propagation();
+        let metadata = metadata();
+        patient.set(metadata.patient);
+        date.set(metadata.date);
+        problem.set(None);
+        open.set(true);
+    };
+    let save = {
+        let name = name.clone();
+        move |event: leptos::ev::SubmitEvent| {
+            event.prevent_default();
+            match state.give_facts(&name, &patient.get_untracked(), &date.get_untracked()) {
+                Ok(()) => open.set(false),
+                Err(error) => problem.set(Some(error.to_string())),
+            }
+        }
+    };
+    let patient_id = format!("facts-patient-{id}");
+    let date_id = format!("facts-date-{id}");
+    view! {
+        <Show
+            when=move || open.get()
+            fallback=move || view! {
+                <button class="facts-open" type="button" on:click=start>
+                    {move || if missing() { "give patient and date" } else { "change patient or date" }}
+                </button>
+            }
+        >
+            <form class="facts" data-file=name.clone() on:submit=save.clone() on:click=|event| event.stop_propagation()>
+                <label for=patient_id.clone()>"patient (pseudonym) "</label>
+                <input id=patient_id.clone() class="facts-patient" type="text" autocomplete="off"
+                    prop:value=move || patient.get()
+                    on:input=move |event| patient.set(event_target_value(&event)) />
+                " "
+                <label for=date_id.clone()>"date "</label>
+                <input id=date_id.clone() class="facts-date" type="text" placeholder="YYYY-MM-DD or day N"
+                    prop:value=move || date.get()
+                    on:input=move |event| date.set(event_target_value(&event)) />
+                " "
+                <button type="submit">"save"</button>
+                " "
+                <button type="button" on:click=move |_| open.set(false)>"cancel"</button>
+                <span class="problem" role="alert">{move || problem.get()}</span>
+            </form>
+        </Show>
     }
 }

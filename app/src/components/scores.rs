@@ -85,7 +85,7 @@ pub fn ScoresTable(
             <table class="scores" id="scores">
                 <thead>
                     <tr>
-                        <th></th>
+                        <th scope="col">"scored over"</th>
                         <th>"hand opening: R²"</th>
                         <th>{move || format!("hand opening: typical error ({})", unit())}</th>
                         <th>"compliance: R²"</th>

@@ -2,7 +2,7 @@
 //! aligned by `domain::tracker`, the offset shown for the therapist to accept or correct, then
 //! applied to the recording.
 
-use handscope_domain::chart::{self, RecordingView};
+use handscope_domain::chart::{self, ReviewView};
 use handscope_domain::recording::Recording;
 use handscope_domain::stream::{Stream, StreamKind};
 use handscope_domain::tracker::{OpeningSource, align, read_tracker_csv, shifted};
@@ -12,6 +12,7 @@ use leptos::task::spawn_local;
 use plotters::prelude::IntoDrawingArea as _;
 use plotters_canvas::CanvasBackend;
 
+use crate::adapters::canvas_fit::fitted_canvas;
 use crate::adapters::files;
 use crate::state::AppState;
 
@@ -84,8 +85,10 @@ pub fn TrackerImport(#[prop(into)] patient: Signal<Option<String>>) -> impl Into
     // Bumped when a file is read, so the preview redraws for it.
     let (previewed, set_previewed) = signal(0u32);
     let canvas = NodeRef::<Canvas>::new();
+    let resizes = fitted_canvas(canvas);
     Effect::new(move |_| {
         previewed.track();
+        resizes.track();
         let Ok(offset_secs) = offset.get().trim().parse::<f64>() else {
             return;
         };
@@ -97,11 +100,8 @@ pub fn TrackerImport(#[prop(into)] patient: Signal<Option<String>>) -> impl Into
         let Some(backend) = CanvasBackend::with_canvas_object(element) else {
             return;
         };
-        let view = RecordingView {
-            recording: &recording,
-            window_secs: window,
-        };
-        if let Err(error) = chart::draw_recording(&backend.into_drawing_area(), &view) {
+        let view = ReviewView::recording(&recording, window, app.angles.get());
+        if let Err(error) = chart::draw_review(&backend.into_drawing_area(), &view) {
             leptos::logging::error!("drawing the alignment failed: {error:?}");
         }
     });

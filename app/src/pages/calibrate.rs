@@ -6,11 +6,13 @@ use std::sync::Arc;
 use handscope_domain::calibration_protocol::{Calibration, HeldOut, ValidationRow};
 use handscope_domain::chart::{self, HandStateView, LossesView, Trace, TraceRole};
 use handscope_domain::features::FeatureSet;
+use handscope_domain::units::AngleUnit;
 use leptos::html::Canvas;
 use leptos::prelude::*;
 use plotters::prelude::IntoDrawingArea as _;
 use plotters_canvas::CanvasBackend;
 
+use crate::adapters::canvas_fit::fitted_canvas;
 use crate::calibrate::{CalibrateState, CalibrationState};
 use crate::components::calibrated_models::PatientModels;
 use crate::components::tracker_import::TrackerImport;
@@ -203,7 +205,9 @@ fn Status() -> impl IntoView {
 fn LossChart() -> impl IntoView {
     let calibrate = expect_context::<CalibrateState>();
     let canvas = NodeRef::<Canvas>::new();
+    let resizes = fitted_canvas(canvas);
     Effect::new(move |_| {
+        resizes.track();
         let max_epochs = calibrate.plan.with(|plan| plan.max_epochs);
         calibrate.losses.with(|fits| {
             let Some(element) = canvas.get() else { return };
@@ -229,7 +233,12 @@ fn LossChart() -> impl IntoView {
 fn Results(calibration: Arc<Calibration>) -> impl IntoView {
     let app = expect_context::<AppState>();
     let calibrate = expect_context::<CalibrateState>();
-    let rows = calibration.rows.iter().map(score_row).collect_view();
+    let angles = app.angles.get_untracked();
+    let rows = calibration
+        .rows
+        .iter()
+        .map(|row| score_row(row, angles))
+        .collect_view();
     let held_out = StoredValue::new(Arc::clone(&calibration));
     let names: Vec<String> = calibration
         .held_out
@@ -240,8 +249,11 @@ fn Results(calibration: Arc<Calibration>) -> impl IntoView {
     let canvas = NodeRef::<Canvas>::new();
     // Drawn in a task of its own, after the table: the page's main thread never holds on to
     // the validation's arrival and its drawing in one long task.
+    let resizes = fitted_canvas(canvas);
     Effect::new(move |_| {
+        resizes.track();
         let idx = shown.get();
+        let angles = app.angles.get();
         let Some(element) = canvas.get() else { return };
         set_timeout(
             move || {
@@ -252,9 +264,10 @@ fn Results(calibration: Arc<Calibration>) -> impl IntoView {
                     let Some(backend) = CanvasBackend::with_canvas_object(element) else {
                         return;
                     };
-                    if let Err(error) =
-                        chart::draw_hand_state(&backend.into_drawing_area(), &held_out_view(held))
-                    {
+                    if let Err(error) = chart::draw_hand_state(
+                        &backend.into_drawing_area(),
+                        &held_out_view(held, angles),
+                    ) {
                         leptos::logging::error!("drawing the held-out sequence failed: {error:?}");
                     }
                 });
@@ -269,7 +282,13 @@ fn Results(calibration: Arc<Calibration>) -> impl IntoView {
             "Later day: the fold models on a later session's sequences. R² is 1 for a perfect fit and 0 for no better than the mean."
         </p>
         <table class="scores" id="calibrate-scores">
-            <thead><tr><th>"validated on"</th><th>"opening R²"</th><th>"opening RMSE (rad)"</th><th>"compliance R²"</th><th>"compliance RMSE"</th></tr></thead>
+            <thead><tr>
+                <th scope="col">"validated on"</th>
+                <th scope="col">"hand opening: R²"</th>
+                <th scope="col">{format!("hand opening: typical error ({})", angles.symbol())}</th>
+                <th scope="col">"compliance: R²"</th>
+                <th scope="col">"compliance: typical error"</th>
+            </tr></thead>
             <tbody>{rows}</tbody>
         </table>
         <p>{format!("The model to use: {}.", calibration.summary)}</p>
@@ -296,13 +315,14 @@ fn Results(calibration: Arc<Calibration>) -> impl IntoView {
     }
 }
 
-fn score_row(row: &ValidationRow) -> impl IntoView + use<> {
+/// One validation's scores; the opening's typical error (RMSE) in `angles`.
+fn score_row(row: &ValidationRow, angles: AngleUnit) -> impl IntoView + use<> {
     let [opening, compliance] = row.scores;
     view! {
         <tr data-table=row.table.clone()>
             <td>{row.table.clone()}</td>
             <td class="r2-opening">{format!("{:.3}", opening.r2)}</td>
-            <td>{format!("{:.3}", opening.rmse)}</td>
+            <td>{angles.format(opening.rmse)}</td>
             <td class="r2-compliance">{format!("{:.3}", compliance.r2)}</td>
             <td>{format!("{:.3}", compliance.rmse)}</td>
         </tr>
@@ -311,17 +331,17 @@ fn score_row(row: &ValidationRow) -> impl IntoView + use<> {
 
 /// A held-out recording as the hand-state chart draws it: ground truth and estimate of both
 /// targets over the whole sequence.
-fn held_out_view(held: &HeldOut) -> HandStateView<'_> {
+fn held_out_view(held: &HeldOut, angles: AngleUnit) -> HandStateView<'_> {
     let end = held
         .opening
         .iter()
         .chain(&held.compliance)
         .filter_map(|points| points.last().map(|p| p.0))
         .fold(1.0_f64, f64::max);
-    fn traces(pair: &[Vec<(f64, f64)>; 2]) -> Vec<Trace<'_>> {
+    fn traces<'a>(pair: &'a [Vec<(f64, f64)>; 2], truth: &'a str) -> Vec<Trace<'a>> {
         vec![
             Trace {
-                label: "ground truth",
+                label: truth,
                 role: TraceRole::Truth,
                 points: &pair[0],
             },
@@ -333,9 +353,10 @@ fn held_out_view(held: &HeldOut) -> HandStateView<'_> {
         ]
     }
     HandStateView {
-        opening: traces(&held.opening),
-        compliance: traces(&held.compliance),
+        opening: traces(&held.opening, "tracker (truth)"),
+        compliance: traces(&held.compliance, "label (truth)"),
         window_secs: 0.0..end,
         gaps: Vec::new(),
+        angles,
     }
 }

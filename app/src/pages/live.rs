@@ -8,6 +8,7 @@ use std::time::Duration;
 use handscope_domain::live::{LIVE_MEMORY_SECS, compliance_word};
 use leptos::prelude::*;
 
+use crate::components::angle_unit::AngleUnitChoice;
 use crate::components::armband::ArmbandPanel;
 use crate::components::calibrated_models::ModelChoice;
 use crate::components::exoskeleton::ExoPanel;
@@ -60,7 +61,7 @@ pub fn LivePage() -> impl IntoView {
                 " "
                 <ModelChoice />
             </p>
-            <Readouts live=live />
+            <Readouts live=live app=app />
             <label>
                 "window "
                 <select id="live-window" on:change=move |event| {
@@ -73,23 +74,27 @@ pub fn LivePage() -> impl IntoView {
                     })}
                 </select>
             </label>
+            " "
+            <AngleUnitChoice />
             <ReplayChooser live=live app=app />
             <span class="problem" id="demo-problem">{move || live.demo_problem.get()}</span>
-            <LiveChart live=live window_secs=window_secs />
+            <LiveChart live=live window_secs=window_secs angles=app.angles />
         </section>
     }
 }
 
-/// The current opening and compliance, large enough to read from across the room, and the
-/// delay from a sample's arrival to its estimate drawn.
+/// The current opening (as an angle in the chosen unit and as a share of closed) and
+/// compliance, large enough to read from across the room, and the delay from a sample's arrival
+/// to its estimate drawn.
 #[component]
-fn Readouts(live: LiveState) -> impl IntoView {
+fn Readouts(live: LiveState, app: AppState) -> impl IntoView {
     let snapshot = live.estimator.snapshot;
     let latest = move || snapshot.with(|s| s.latest);
     let opening = move || {
         latest().map_or("—".to_owned(), |[y_o, _]| {
             format!(
-                "{:.0} % closed",
+                "{} ({:.0} % closed)",
+                app.angles.get().format(f64::from(y_o)),
                 (y_o / FRAC_PI_2 * 100.0).clamp(0.0, 100.0)
             )
         })

@@ -8,6 +8,7 @@ use leptos::prelude::*;
 use plotters::prelude::IntoDrawingArea as _;
 use plotters_canvas::CanvasBackend;
 
+use crate::adapters::canvas_fit::fitted_canvas;
 use crate::adapters::files::download_text;
 use crate::adapters::window;
 use crate::components::angle_unit::AngleUnitChoice;
@@ -47,7 +48,9 @@ pub fn ProgressPage() -> impl IntoView {
         progress::between_dates(sessions, &from.get(), &to.get())
     });
     let canvas = NodeRef::<Canvas>::new();
+    let resizes = fitted_canvas(canvas);
     Effect::new(move |_| {
+        resizes.track();
         let sessions = sessions.get();
         let angles = state.angles.get();
         let Some(element) = canvas.get() else { return };

@@ -30,6 +30,28 @@ pub fn ReviewPage() -> impl IntoView {
             .entries
             .with_untracked(|entries| entries.iter().find(|e| e.id == id).cloned())
     };
+    // The files and recordings beside the chart where the window is wide enough (the style
+    // sheet decides); the scores below it, where the table has the chart's width.
+    let scores = move || {
+        let entry = entry(shown.get()?.0)?;
+        let estimated = entry.status.with_untracked(Status::estimated)?;
+        Some(view! { <ScoresTable segments=entry.recording.segments.clone() estimated /> })
+    };
+    let chart = move || {
+        let entry = entry(shown.get()?.0)?;
+        let estimated = entry.status.with_untracked(Status::estimated);
+        let warnings = entry.warnings.clone();
+        Some(view! {
+            <h3 class="shown" data-file=entry.name.clone()>{entry.name.clone()}</h3>
+            {(!warnings.is_empty()).then(|| view! {
+                <details class="warnings">
+                    <summary>{format!("{} warnings while reading", warnings.len())}</summary>
+                    <ul>{warnings.into_iter().map(|w| view! { <li>{w}</li> }).collect_view()}</ul>
+                </details>
+            })}
+            <ReviewChart recording=Rc::clone(&entry.recording) estimated />
+        })
+    };
     view! {
         <section class="page">
             <h2>"Review a recording"</h2>
@@ -37,31 +59,13 @@ pub fn ReviewPage() -> impl IntoView {
                 "Session logs you open here stay on this computer: nothing is uploaded."
             </p>
             {move || state.storage_note.get().map(|note| view! { <p class="storage-note" role="status">{note}</p> })}
-            <FileLoader />
-            <RecordingList />
-            {move || {
-                shown
-                    .get()
-                    .and_then(|(id, _)| entry(id))
-                    .map(|entry| {
-                        let estimated = entry.status.with_untracked(Status::estimated);
-                        let scores = estimated.clone().map(|estimated| {
-                            view! { <ScoresTable segments=entry.recording.segments.clone() estimated /> }
-                        });
-                        let warnings = entry.warnings.clone();
-                        view! {
-                            <h3 class="shown" data-file=entry.name.clone()>{entry.name.clone()}</h3>
-                            {(!warnings.is_empty()).then(|| view! {
-                                <details class="warnings">
-                                    <summary>{format!("{} warnings while reading", warnings.len())}</summary>
-                                    <ul>{warnings.into_iter().map(|w| view! { <li>{w}</li> }).collect_view()}</ul>
-                                </details>
-                            })}
-                            {scores}
-                            <ReviewChart recording=Rc::clone(&entry.recording) estimated />
-                        }
-                    })
-            }}
+            <div class="review-layout">
+                <div class="review-side">
+                    <FileLoader />
+                    <RecordingList />
+                </div>
+                <div class="review-main">{chart} {scores}</div>
+            </div>
         </section>
     }
 }

@@ -1,9 +1,11 @@
-//! `handscope plot`: every stream of a recording on one time axis.
+//! `handscope plot`: every stream of a recording on one time axis, drawn as the Review page draws
+//! a recording before a model has run over it.
 
 use std::path::PathBuf;
 
 use anyhow::{Context as _, Result, anyhow};
-use handscope_domain::chart::{RecordingView, draw_recording};
+use handscope_domain::chart::{ReviewView, draw_review};
+use handscope_domain::units::AngleUnit;
 use plotters::prelude::IntoDrawingArea as _;
 use plotters_svg::SVGBackend;
 
@@ -26,16 +28,24 @@ pub struct Args {
     /// Width and height in pixels.
     #[arg(long, default_value = "1400x900", value_parser = parse_size)]
     size: (u32, u32),
+    /// Angles (the opening, the motor position) in radians rather than degrees.
+    #[arg(long)]
+    radians: bool,
 }
 
 /// Draws the recording into an SVG file.
 pub fn run(args: &Args) -> Result<()> {
     let imported = load::recording(&args.recording)?;
-    let mut view = RecordingView::whole(&imported.recording);
+    let angles = if args.radians {
+        AngleUnit::Radians
+    } else {
+        AngleUnit::Degrees
+    };
+    let mut view = ReviewView::whole(&imported.recording, angles);
     view.window_secs =
         args.from.unwrap_or(view.window_secs.start)..args.to.unwrap_or(view.window_secs.end);
     let area = SVGBackend::new(&args.out, args.size).into_drawing_area();
-    draw_recording(&area, &view)
+    draw_review(&area, &view)
         .map_err(|error| anyhow!("{error:?}"))
         .with_context(|| format!("drawing {}", args.out.display()))?;
     drop(area);

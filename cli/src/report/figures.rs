@@ -6,6 +6,7 @@ use handscope_domain::chart::{
     Bar, BarSeries, BarsView, HandStateView, Trace, TraceRole, draw_bars, draw_hand_state,
 };
 use handscope_domain::features::FeatureSet;
+use handscope_domain::units::AngleUnit;
 use handscope_trainer::ModelKind;
 use handscope_trainer::evaluate::{Evaluation, Spread, TARGETS, Table, Traces};
 use plotters::prelude::*;
@@ -178,7 +179,7 @@ fn hand_state(traces: &Traces) -> Result<String> {
         .collect();
     let panel = |target: usize| -> Vec<Trace<'_>> {
         let mut panel = vec![Trace {
-            label: "ground truth",
+            label: ["tracker (truth)", "label (truth)"][target],
             role: TraceRole::Truth,
             points: &truth[target],
         }];
@@ -195,6 +196,8 @@ fn hand_state(traces: &Traces) -> Result<String> {
         opening: panel(0),
         compliance: panel(1),
         gaps: Vec::new(),
+        // In the paper's unit, as the report's scores are.
+        angles: AngleUnit::Radians,
     };
     let mut svg = String::new();
     {

@@ -1,4 +1,7 @@
-//! The hand-state chart: opening degree above compliance, on one shared time axis.
+//! The hand-state chart: opening degree above compliance, on one shared time axis, each panel
+//! with a legend beside it naming its traces (and the shading of a lost connection). Ground truth
+//! is dashed, so that it tells from an estimate without colour; the opening is in the view's unit
+//! (degrees unless chosen otherwise).
 
 use std::f64::consts::FRAC_PI_2;
 use std::ops::Range;
@@ -7,9 +10,10 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::decimate::decimate_min_max;
-use super::legend::with_legend;
+use super::legend::{LegendEntry, Swatch, with_entries};
 use super::theme;
 use crate::features::FeatureSet;
+use crate::units::AngleUnit;
 
 /// What a trace stands for; it decides the trace's colour.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -29,6 +33,14 @@ impl TraceRole {
             TraceRole::Truth => theme::TRUTH,
             TraceRole::Estimate => theme::ESTIMATE,
             TraceRole::Features(set) => theme::feature_set_color(set),
+        }
+    }
+
+    /// Ground truth is dashed, estimates solid.
+    fn swatch(self) -> Swatch {
+        match self {
+            TraceRole::Truth => Swatch::Dashed,
+            TraceRole::Estimate | TraceRole::Features(_) => Swatch::Line,
         }
     }
 }
@@ -55,7 +67,12 @@ pub struct HandStateView<'a> {
     pub compliance: Vec<Trace<'a>>,
     /// Stretches where a device's connection was lost, shaded behind the traces.
     pub gaps: Vec<Range<f64>>,
+    /// The unit the opening is shown in.
+    pub angles: AngleUnit,
 }
+
+/// The legend text of the shading where a device's connection was lost.
+pub const GAP_LABEL: &str = "device lost";
 
 /// Draws the opening panel above the compliance panel on `area`.
 ///
@@ -65,69 +82,104 @@ pub fn draw_hand_state<DB: DrawingBackend>(
     view: &HandStateView<'_>,
 ) -> DrawResult<(), DB> {
     area.fill(&theme::BACKGROUND)?;
-    // One legend for both panels when there is more than one trace to tell apart.
-    let mut entries: Vec<(&str, RGBColor)> = Vec::new();
-    for trace in view.opening.iter().chain(&view.compliance) {
-        if !entries.iter().any(|(label, _)| *label == trace.label) {
-            entries.push((trace.label, trace.role.color()));
-        }
-    }
-    if entries.len() < 2 {
-        entries.clear();
-    }
-    let area = with_legend(area, &entries)?;
     let (top, bottom) = area.split_vertically(area.dim_in_pixel().1 / 2);
+    let angles = view.angles;
     // A little room beyond the targets' ranges, so that a trace at a limit stays visible.
-    draw_panel(
-        &top,
-        view,
-        "opening y_o (rad)",
-        -0.05..FRAC_PI_2 + 0.05,
-        &view.opening,
-    )?;
-    draw_panel(&bottom, view, "compliance y_c", -1.1..1.1, &view.compliance)?;
+    let pad = angles.of_radians(0.05);
+    let opening = Panel {
+        y_title: &format!("hand opening ({}), 0 = open", angles.symbol()),
+        y_range: -pad..angles.of_radians(FRAC_PI_2) + pad,
+        scale: angles.of_radians(1.0),
+        traces: &view.opening,
+    };
+    let compliance = Panel {
+        y_title: "compliance, −1 opposing … 1 helping",
+        y_range: -1.1..1.1,
+        scale: 1.0,
+        traces: &view.compliance,
+    };
+    draw_panel(&top, view, &opening)?;
+    draw_panel(&bottom, view, &compliance)?;
     area.present()
 }
+
+/// One target's panel: its axis and the traces on it.
+struct Panel<'v, 'a> {
+    y_title: &'v str,
+    /// In the shown unit.
+    y_range: Range<f64>,
+    /// What a stored value is multiplied by to be shown (radians to the view's unit).
+    scale: f64,
+    traces: &'v [Trace<'a>],
+}
+
+impl Panel<'_, '_> {
+    /// One entry per trace label, drawn as the trace is, and the shading when a gap is in view.
+    fn legend(&self, view: &HandStateView<'_>) -> Vec<LegendEntry> {
+        let mut entries: Vec<LegendEntry> = Vec::new();
+        for trace in self.traces {
+            if !entries.iter().any(|entry| entry.label == trace.label) {
+                entries.push(LegendEntry::new(
+                    trace.label,
+                    trace.role.color(),
+                    trace.role.swatch(),
+                ));
+            }
+        }
+        if visible_gaps(view).next().is_some() {
+            entries.push(LegendEntry::new(GAP_LABEL, theme::GAP, Swatch::Band));
+        }
+        entries
+    }
+}
+
+/// The lost stretches clipped to the window, those in it only.
+fn visible_gaps<'v>(view: &'v HandStateView<'_>) -> impl Iterator<Item = Range<f64>> + 'v {
+    view.gaps.iter().filter_map(|gap| {
+        let from = gap.start.max(view.window_secs.start);
+        let to = gap.end.min(view.window_secs.end);
+        (from < to).then_some(from..to)
+    })
+}
+
+/// Width of the y axis's tick labels, in pixels.
+const Y_LABELS_PX: i32 = 44;
 
 fn draw_panel<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     view: &HandStateView<'_>,
-    y_label: &str,
-    y_range: Range<f64>,
-    traces: &[Trace<'_>],
+    panel: &Panel<'_, '_>,
 ) -> DrawResult<(), DB> {
-    let mut chart = ChartBuilder::on(area)
+    let area = with_entries(area, &panel.legend(view))?;
+    let area = theme::titled(&area, panel.y_title, Y_LABELS_PX + 8)?;
+    let mut chart = ChartBuilder::on(&area)
         .margin(8)
-        .x_label_area_size(40)
-        .y_label_area_size(44)
-        .build_cartesian_2d(view.window_secs.clone(), y_range.clone())?;
-    theme::mesh(&mut chart, 13)
+        .margin_top(2)
+        .x_label_area_size(36)
+        .y_label_area_size(Y_LABELS_PX as u32)
+        .build_cartesian_2d(view.window_secs.clone(), panel.y_range.clone())?;
+    theme::mesh(&mut chart, 12)
         .x_desc("time (s)")
-        .y_desc(y_label)
         .x_labels(8)
         .y_labels(5)
+        .x_label_formatter(&theme::tick_label)
+        .y_label_formatter(&theme::tick_label)
         .draw()?;
-    let (y_low, y_high) = (y_range.start, y_range.end);
-    for gap in &view.gaps {
-        let (from, to) = (
-            gap.start.max(view.window_secs.start),
-            gap.end.min(view.window_secs.end),
-        );
-        if from < to {
-            chart.draw_series(std::iter::once(Rectangle::new(
-                [(from, y_low), (to, y_high)],
-                theme::GAP.filled(),
-            )))?;
-        }
+    let (y_low, y_high) = (panel.y_range.start, panel.y_range.end);
+    for gap in visible_gaps(view) {
+        chart.draw_series(std::iter::once(Rectangle::new(
+            [(gap.start, y_low), (gap.end, y_high)],
+            theme::GAP.filled(),
+        )))?;
     }
-    let n_columns = theme::line_columns(area);
-    for trace in traces {
-        let color = trace.role.color();
+    let n_columns = theme::line_columns(&area);
+    for trace in panel.traces {
+        let style = trace.role.color().stroke_width(theme::LINE_WIDTH);
         let visible: Vec<(f64, f64)> = trace
             .points
             .iter()
-            .copied()
-            .filter(|(t, _)| view.window_secs.contains(t))
+            .map(|&(t, value)| (t, value * panel.scale))
+            .filter(|(t, _)| (view.window_secs.start..=view.window_secs.end).contains(t))
             .collect();
         // A missing value (NaN: tracking lost, a stream gap) breaks the line rather than
         // bridging it.
@@ -140,10 +192,11 @@ fn draw_panel<DB: DrawingBackend>(
             } else {
                 run.to_vec()
             };
-            chart.draw_series(LineSeries::new(
-                points,
-                color.stroke_width(theme::LINE_WIDTH),
-            ))?;
+            if trace.role == TraceRole::Truth {
+                chart.draw_series(DashedLineSeries::new(points, 6, 4, style))?;
+            } else {
+                chart.draw_series(LineSeries::new(points, style))?;
+            }
         }
     }
     Ok(())
@@ -155,7 +208,17 @@ mod tests {
 
     use super::*;
 
-    /// The `points` attribute of every data line (mesh lines are 1 px wide, data lines 2 px).
+    /// `#RRGGBB` of `color`, as the SVG backend writes it.
+    fn hex(color: RGBColor) -> String {
+        format!("#{:02X}{:02X}{:02X}", color.0, color.1, color.2)
+    }
+
+    /// Width of the rendered chart; its legend strip is the right 130 px.
+    const WIDTH: u32 = 600;
+
+    /// The stroke and `points` of every data line, in the plot (mesh lines are 1 px wide, data
+    /// lines 2 px; a dashed line comes as many short ones; the legend's swatches are right of
+    /// the plot).
     fn data_lines(svg: &str) -> Vec<(String, String)> {
         svg.split("<polyline")
             .skip(1)
@@ -173,20 +236,38 @@ mod tests {
                 };
                 (attr("stroke"), attr("points"))
             })
+            .filter(|(_, points)| {
+                let x: u32 = points.split(',').next().unwrap().parse().unwrap();
+                x < WIDTH - 130
+            })
             .collect()
     }
 
     fn render(view: &HandStateView<'_>) -> String {
         let mut svg = String::new();
         {
-            let area = SVGBackend::with_string(&mut svg, (400, 300)).into_drawing_area();
+            let area = SVGBackend::with_string(&mut svg, (WIDTH, 300)).into_drawing_area();
             draw_hand_state(&area, view).unwrap();
         }
         svg
     }
 
+    fn one_trace(points: &[(f64, f64)], role: TraceRole) -> HandStateView<'_> {
+        HandStateView {
+            window_secs: 0.0..2.0,
+            opening: vec![Trace {
+                label: "x",
+                role,
+                points,
+            }],
+            compliance: vec![],
+            gaps: vec![],
+            angles: AngleUnit::Degrees,
+        }
+    }
+
     #[test]
-    fn draws_one_polyline_per_trace_in_its_role_colour() {
+    fn names_every_trace_and_axis_and_dashes_the_truth() {
         let truth = [(0.0, 0.1), (1.0, 1.2), (2.0, 0.3)];
         let estimate = [(0.0, 0.0), (1.0, 1.0), (2.0, 0.5)];
         let label = [(0.0, 1.0), (2.0, 1.0)];
@@ -194,7 +275,7 @@ mod tests {
             window_secs: 0.0..2.0,
             opening: vec![
                 Trace {
-                    label: "true",
+                    label: "tracker (truth)",
                     role: TraceRole::Truth,
                     points: &truth,
                 },
@@ -205,32 +286,68 @@ mod tests {
                 },
             ],
             compliance: vec![Trace {
-                label: "label",
+                label: "label (truth)",
                 role: TraceRole::Truth,
                 points: &label,
             }],
             gaps: vec![],
+            angles: AngleUnit::Degrees,
         });
-        let strokes: Vec<String> = data_lines(&svg)
-            .into_iter()
-            .map(|(stroke, _)| stroke)
+        for text in [
+            "hand opening (°), 0 = open",
+            "compliance, −1 opposing … 1 helping",
+            "time (s)",
+            "tracker (truth)",
+            "estimate",
+            "label (truth)",
+        ] {
+            assert!(svg.contains(text), "{text} missing");
+        }
+        assert!(!svg.contains(GAP_LABEL), "no gap to name");
+        // The estimate is one line in its colour through all its points, to the window's end;
+        // the truth is many short dashes.
+        let lines = data_lines(&svg);
+        let estimates: Vec<&(String, String)> = lines
+            .iter()
+            .filter(|(stroke, _)| *stroke == hex(theme::ESTIMATE))
             .collect();
-        assert_eq!(strokes, ["#969696", "#141820", "#969696"]);
+        assert_eq!(estimates.len(), 1, "{lines:?}");
+        assert_eq!(estimates[0].1.split_whitespace().count(), 3);
+        let dashes = lines
+            .iter()
+            .filter(|(stroke, _)| *stroke == hex(theme::TRUTH));
+        assert!(dashes.count() > 20, "{lines:?}");
+        // Whole-degree ticks read as whole numbers.
+        assert!(svg.contains("\n80\n") && !svg.contains("80.0"), "{svg}");
+    }
+
+    #[test]
+    fn the_opening_is_drawn_in_the_chosen_unit() {
+        let points = [(0.0, 0.5), (2.0, 0.5)];
+        let height = |angles| {
+            let svg = render(&HandStateView {
+                angles,
+                ..one_trace(&points, TraceRole::Estimate)
+            });
+            let (_, points) = data_lines(&svg).remove(0);
+            let y: f64 = points.split([' ', ',']).nth(1).unwrap().parse().unwrap();
+            (y, svg)
+        };
+        let (in_degrees, degrees_svg) = height(AngleUnit::Degrees);
+        let (in_radians, radians_svg) = height(AngleUnit::Radians);
+        // The same angle sits at the same height in either unit; only the axis reads differently.
+        assert!(
+            (in_degrees - in_radians).abs() <= 1.0,
+            "{in_degrees} {in_radians}"
+        );
+        assert!(degrees_svg.contains("hand opening (°)"));
+        assert!(radians_svg.contains("hand opening (rad)"));
     }
 
     #[test]
     fn a_missing_value_breaks_the_line_and_estimates_take_their_feature_set_colour() {
         let points = [(0.0, 0.2), (0.5, f64::NAN), (1.0, 0.4), (1.5, 0.5)];
-        let svg = render(&HandStateView {
-            window_secs: 0.0..2.0,
-            opening: vec![Trace {
-                label: "lstm f_emg",
-                role: TraceRole::Features(FeatureSet::Emg),
-                points: &points,
-            }],
-            compliance: vec![],
-            gaps: vec![],
-        });
+        let svg = render(&one_trace(&points, TraceRole::Features(FeatureSet::Emg)));
         let lines = data_lines(&svg);
         assert_eq!(lines.len(), 2, "{lines:?}");
         assert!(
@@ -246,13 +363,7 @@ mod tests {
         let points = [(-5.0, 0.2), (0.5, 0.4), (9.0, 1.0)];
         let svg = render(&HandStateView {
             window_secs: 0.0..1.0,
-            opening: vec![Trace {
-                label: "x",
-                role: TraceRole::Estimate,
-                points: &points,
-            }],
-            compliance: vec![],
-            gaps: vec![],
+            ..one_trace(&points, TraceRole::Estimate)
         });
         let lines = data_lines(&svg);
         assert_eq!(lines.len(), 1);
@@ -260,21 +371,21 @@ mod tests {
     }
 
     #[test]
-    fn a_lost_connection_is_shaded_where_it_is_in_the_window() {
+    fn a_lost_connection_is_shaded_and_named_where_it_is_in_the_window() {
         let points = [(0.0, 0.2), (4.0, 0.4)];
         let view = |gaps| HandStateView {
             window_secs: 0.0..4.0,
-            opening: vec![Trace {
-                label: "x",
-                role: TraceRole::Estimate,
-                points: &points,
-            }],
-            compliance: vec![],
             gaps,
+            ..one_trace(&points, TraceRole::Estimate)
         };
-        // GAP's colour, #FDE2C8, once per panel for the gap in the window, never for one outside.
+        // GAP's colour, #FDE2C8: once per panel for the gap in the window and once in the
+        // opening panel's legend (the compliance panel has no trace, but shows the gap too).
         let shaded = |svg: &str| svg.matches("fill=\"#FDE2C8\"").count();
-        assert_eq!(shaded(&render(&view(vec![1.0..2.0, 5.0..6.0]))), 2);
-        assert_eq!(shaded(&render(&view(vec![]))), 0);
+        let with_gap = render(&view(vec![1.0..2.0, 5.0..6.0]));
+        assert_eq!(shaded(&with_gap), 4);
+        assert!(with_gap.contains(GAP_LABEL));
+        let without = render(&view(vec![5.0..6.0]));
+        assert_eq!(shaded(&without), 0);
+        assert!(!without.contains(GAP_LABEL));
     }
 }

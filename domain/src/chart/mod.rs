@@ -9,16 +9,14 @@ mod hand_state;
 mod legend;
 mod losses;
 mod progress;
-mod recording;
 mod review;
 pub mod theme;
 mod viewport;
 
 pub use bars::{Bar, BarSeries, BarsView, draw_bars};
 pub use decimate::decimate_min_max;
-pub use hand_state::{HandStateView, Trace, TraceRole, draw_hand_state};
+pub use hand_state::{GAP_LABEL, HandStateView, Trace, TraceRole, draw_hand_state};
 pub use losses::{FitLosses, LossesView, draw_losses};
 pub use progress::draw_progress;
-pub use recording::{RecordingView, draw_recording};
 pub use review::{EstimateSeries, Reading, ReviewLayout, ReviewView, draw_review, read_out};
 pub use viewport::{Drag, MIN_WINDOW_SECS, Playback, Viewport, format_clock};

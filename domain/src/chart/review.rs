@@ -46,6 +46,30 @@ pub struct ReviewView<'a> {
     pub angles: AngleUnit,
 }
 
+impl<'a> ReviewView<'a> {
+    /// The recording's own streams, segments and markers over `window_secs`, without estimates
+    /// or cursor: the Live page's inputs, a tracker file's alignment, `handscope plot`.
+    pub fn recording(
+        recording: &'a Recording,
+        window_secs: Range<f64>,
+        angles: AngleUnit,
+    ) -> ReviewView<'a> {
+        ReviewView {
+            recording,
+            estimates: None,
+            window_secs,
+            cursor_secs: None,
+            angles,
+        }
+    }
+
+    /// [`ReviewView::recording`] over the recording's whole length.
+    pub fn whole(recording: &'a Recording, angles: AngleUnit) -> ReviewView<'a> {
+        let (start, end) = recording.time_span().unwrap_or((0.0, 1.0));
+        ReviewView::recording(recording, start..end.max(start + 1e-3), angles)
+    }
+}
+
 /// Where the chart put its time axis: pixel columns to times and back.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ReviewLayout {
@@ -424,6 +448,9 @@ fn panels(view: &ReviewView<'_>) -> Vec<Panel> {
     panels
 }
 
+/// Width of the y axis's tick labels, in pixels.
+const Y_LABELS_PX: i32 = 48;
+
 /// Draws one panel and returns its plot area's pixel columns.
 fn draw_panel<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
@@ -432,7 +459,8 @@ fn draw_panel<DB: DrawingBackend>(
     with_time_axis: bool,
 ) -> Result<Range<i32>, DrawingAreaErrorKind<DB::ErrorType>> {
     let area = with_entries(area, &panel.legend(view))?;
-    let n_columns = area.dim_in_pixel().0 as usize;
+    let area = theme::titled(&area, &panel.y_title, Y_LABELS_PX + 6)?;
+    let n_columns = theme::line_columns(&area);
     let lines: Vec<(&Series, Lines)> = panel
         .series
         .iter()
@@ -447,11 +475,10 @@ fn draw_panel<DB: DrawingBackend>(
         .margin_right(12)
         .margin_top(4)
         .x_label_area_size(if with_time_axis { 36 } else { 4 })
-        .y_label_area_size(64)
+        .y_label_area_size(Y_LABELS_PX as u32)
         .build_cartesian_2d(view.window_secs.clone(), y_range.clone())?;
     let mut mesh = theme::mesh(&mut chart, 12);
-    mesh.y_desc(panel.y_title.as_str())
-        .x_labels(10)
+    mesh.x_labels(10)
         .y_labels(4)
         .y_label_formatter(&theme::tick_label);
     if with_time_axis {

@@ -4,7 +4,10 @@ use plotters::chart::{ChartContext, MeshStyle};
 use plotters::coord::Shift;
 use plotters::coord::cartesian::Cartesian2d;
 use plotters::coord::ranged1d::{Ranged, ValueFormatter};
+use plotters::drawing::DrawingAreaErrorKind;
+use plotters::element::Text;
 use plotters::prelude::{DrawingArea, DrawingBackend, IntoFont as _};
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters::style::{RGBAColor, RGBColor, TextStyle};
 
 use crate::features::FeatureSet;
@@ -104,6 +107,26 @@ where
         .label_style(text(font_size))
         .axis_desc_style(text(font_size));
     mesh
+}
+
+/// Height of a panel's title strip, in pixels.
+const TITLE_HEIGHT: u32 = 18;
+
+/// Writes `title` across the top of `area`, from `left_px` (where the panel's plot begins), and
+/// returns the area below it. A title read across, not up the y axis: a panel a few lines high
+/// has no room for a rotated one, which then runs into its neighbours' titles and ticks.
+pub fn titled<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    title: &str,
+    left_px: i32,
+) -> Result<DrawingArea<DB, Shift>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let (strip, below) = area.split_vertically(TITLE_HEIGHT);
+    strip.draw(&Text::new(
+        title.to_owned(),
+        (left_px, TITLE_HEIGHT as i32 / 2 + 1),
+        text(12).pos(Pos::new(HPos::Left, VPos::Center)),
+    ))?;
+    Ok(below)
 }
 
 /// A tick label without a decimal point where the tick is a whole number (`20`, not `20.0`), and

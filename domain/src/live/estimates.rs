@@ -7,6 +7,7 @@ use std::ops::Range;
 
 use crate::chart::{HandStateView, Trace, TraceRole};
 use crate::stream::Timestamp;
+use crate::units::AngleUnit;
 
 /// How many recent delays the median and 99th percentile look back over.
 const DELAY_WINDOW: usize = 500;
@@ -137,27 +138,29 @@ impl LiveEstimates {
     }
 
     /// The chart of the `window_secs` ending at `now`, with `gaps` (where a device was lost)
-    /// shaded.
+    /// shaded and the opening in `angles`.
     pub fn view<'a>(
         &'a self,
         now: Timestamp,
         window_secs: f64,
         gaps: Vec<std::ops::Range<Timestamp>>,
+        angles: AngleUnit,
     ) -> HandStateView<'a> {
         let window = now - window_secs..now;
-        let with_truth = |estimate: &'a [(f64, f64)], truth: &'a [(f64, f64)]| {
+        let with_truth = |estimate: &'a [(f64, f64)], truth: &'a [(f64, f64)], truth_label| {
             let mut traces = Vec::new();
             if !truth.is_empty() {
-                traces.push(trace(truth, &window, "ground truth", TraceRole::Truth));
+                traces.push(trace(truth, &window, truth_label, TraceRole::Truth));
             }
             traces.push(trace(estimate, &window, "estimate", TraceRole::Estimate));
             traces
         };
         HandStateView {
-            opening: with_truth(&self.opening, &self.truth_opening),
-            compliance: with_truth(&self.compliance, &self.truth_compliance),
+            opening: with_truth(&self.opening, &self.truth_opening, "tracker (truth)"),
+            compliance: with_truth(&self.compliance, &self.truth_compliance, "label (truth)"),
             window_secs: window,
             gaps,
+            angles,
         }
     }
 }
@@ -224,7 +227,7 @@ mod tests {
         estimates.drawn(9.93);
         assert_eq!(estimates.len(), 100);
         assert_eq!(estimates.latest(), Some((9.9, [0.99, 0.5])));
-        let view = estimates.view(9.95, 2.0, Vec::new());
+        let view = estimates.view(9.95, 2.0, Vec::new(), AngleUnit::Degrees);
         assert_eq!(view.opening.len(), 1, "no ground truth, no truth trace");
         let points = view.opening[0].points;
         assert_eq!(
@@ -238,7 +241,7 @@ mod tests {
             "7.9 to 9.9, without the frame that had a gap"
         );
         estimates.push_truth(9.0, 0.5, -1.0);
-        let view = estimates.view(9.95, 2.0, Vec::new());
+        let view = estimates.view(9.95, 2.0, Vec::new(), AngleUnit::Degrees);
         assert_eq!(
             (
                 view.opening.len(),
@@ -274,7 +277,7 @@ mod tests {
         assert_eq!((estimates.len(), estimates.estimated()), (50, 100));
         assert_eq!(estimates.times.first(), Some(&5.0));
         assert_eq!(estimates.latest(), Some((9.9, [0.99, 0.5])));
-        let view = estimates.view(9.95, 10.0, Vec::new());
+        let view = estimates.view(9.95, 10.0, Vec::new(), AngleUnit::Degrees);
         assert_eq!(
             view.opening[0].points,
             &[(9.0, 0.5)][..],
@@ -283,7 +286,10 @@ mod tests {
         assert_eq!(view.opening[1].points.first().unwrap().0, 5.0);
         estimates.forget_before(9.5);
         assert_eq!(
-            estimates.view(9.95, 10.0, Vec::new()).opening.len(),
+            estimates
+                .view(9.95, 10.0, Vec::new(), AngleUnit::Degrees)
+                .opening
+                .len(),
             1,
             "truth forgotten"
         );

@@ -20,14 +20,15 @@ use plotters_canvas::CanvasBackend;
 
 use self::state::{ChartAction, ChartState, JUMP_SECS};
 use crate::adapters::animation::use_animation_frame;
+use crate::adapters::canvas_fit::fit_canvas;
 use crate::adapters::pointer;
 use crate::components::angle_unit::AngleUnitChoice;
 use crate::library::Estimated;
 use crate::state::{AppState, mark_first_draw};
 
-/// Canvas size in device pixels.
+/// Canvas size in pixels until the page's layout gives it its own ([`fit_canvas`]).
 const WIDTH: u32 = 1100;
-const HEIGHT: u32 = 760;
+const HEIGHT: u32 = 700;
 /// Playback speeds offered, recording seconds per second.
 const SPEEDS: [f64; 6] = [0.5, 1.0, 2.0, 4.0, 8.0, 16.0];
 
@@ -84,12 +85,16 @@ pub fn ReviewChart(
     };
     // Handlers run only while the chart is on the page, so the stored handle is alive for them.
     let act = move |action: ChartAction| act.with_value(|act| act(action));
-    Effect::new(move |_| {
-        app.angles.track();
-        if canvas.get().is_some() {
-            redraw();
+    Effect::new({
+        let redraw = Rc::clone(&redraw);
+        move |_| {
+            app.angles.track();
+            if canvas.get().is_some() {
+                redraw();
+            }
         }
     });
+    fit_canvas(canvas, move || redraw());
 
     let on_key = move |event: leptos::ev::KeyboardEvent| {
         if let Some(action) = ChartAction::of_key(&event.key()) {
@@ -102,7 +107,7 @@ pub fn ReviewChart(
         let factor = (event.delta_y() * 0.002).exp();
         act(ChartAction::ZoomAt {
             factor,
-            x_px: pointer::x_in(&event, WIDTH),
+            x_px: pointer::x_in(&event),
         });
     };
     let on_speed = move |event: leptos::ev::Event| {
@@ -139,8 +144,8 @@ pub fn ReviewChart(
             aria-label="recording chart: arrows pan, + and − zoom, space plays"
             on:keydown=on_key
             on:wheel=on_wheel
-            on:mousedown=move |event| act(ChartAction::PointerDown(pointer::x_in(&event, WIDTH)))
-            on:mousemove=move |event| act(ChartAction::PointerMove(pointer::x_in(&event, WIDTH)))
+            on:mousedown=move |event| act(ChartAction::PointerDown(pointer::x_in(&event)))
+            on:mousemove=move |event| act(ChartAction::PointerMove(pointer::x_in(&event)))
             on:mouseup=move |_| act(ChartAction::PointerUp)
             on:mouseleave=move |_| act(ChartAction::PointerLeave)
         ></canvas>

@@ -10,7 +10,10 @@
 use handscope_e2e::axe;
 use handscope_e2e::browser::Browser;
 
-use crate::util::{LIVE_RUNNING, drawn_fraction, open_app, open_page, pick_demo_recording};
+use crate::util::{
+    LIVE_RUNNING, drawn_fraction, estimate_with_demo_model, open_app, open_page,
+    pick_demo_recording,
+};
 
 /// The window sizes, widest first.
 const SIZES: [(u32, u32); 2] = [(1400, 900), (1024, 768)];
@@ -89,8 +92,15 @@ fn rect_of(browser: &mut Browser, selector: &str) -> [f64; 4] {
 fn every_page_fits_both_window_sizes_and_the_review_chart_needs_no_scrolling() {
     let (server, mut browser) = open_app("layout");
     browser.navigate(&format!("{}/", server.origin)).unwrap();
-    // The landing page plays the demo through the demo model.
+    // The landing page plays the demo through the demo model; a screen reader hears the
+    // modality once it holds, not every estimate.
     browser.wait_for(LIVE_RUNNING).unwrap();
+    browser
+        .wait_for(
+            "(document.querySelector('#live-announcement[aria-live=polite]')?.textContent ?? '') \
+             .startsWith('compliance now ')",
+        )
+        .unwrap();
     let mut violations = at_each_size(&mut browser, "live", |browser, (width, _)| {
         let [left, _, right, _] = rect_of(browser, "#live-chart");
         // The chart takes the page's width, less its margins.
@@ -104,12 +114,7 @@ fn every_page_fits_both_window_sizes_and_the_review_chart_needs_no_scrolling() {
 
     open_page(&mut browser, "review");
     pick_demo_recording(&mut browser);
-    browser
-        .eval("document.querySelector('#demo-model').click()")
-        .unwrap();
-    browser
-        .wait_for("document.querySelectorAll('li.recording[data-status=done]').length === 1")
-        .unwrap();
+    estimate_with_demo_model(&mut browser, 1);
     browser
         .wait_for("document.querySelector('canvas.review-chart')")
         .unwrap();
@@ -138,6 +143,27 @@ fn every_page_fits_both_window_sizes_and_the_review_chart_needs_no_scrolling() {
             }
         },
     ));
+
+    // The chart as text: a summary and a table of every series across the window.
+    browser
+        .eval("document.querySelector('#chart-as-text').click()")
+        .unwrap();
+    browser
+        .wait_for("document.querySelectorAll('#review-as-text tbody tr').length === 20")
+        .unwrap();
+    let summary = browser
+        .eval("document.querySelector('#review-summary').textContent")
+        .unwrap();
+    let summary = summary.as_str().unwrap_or_default();
+    for part in [
+        "From 00:00.0 to 03:00.0",
+        "Hand opening: tracker (truth)",
+        "estimate",
+        "Asked: helping 2×",
+    ] {
+        assert!(summary.contains(part), "{part:?} not in {summary:?}");
+    }
+    violations.extend(at_each_size(&mut browser, "review-as-text", |_, _| {}));
 
     open_page(&mut browser, "progress");
     browser
@@ -173,4 +199,36 @@ fn every_page_fits_both_window_sizes_and_the_review_chart_needs_no_scrolling() {
         violations.len(),
         violations.join("\n")
     );
+}
+
+/// JavaScript: how many times the live chart's pixels changed over 3 s, looked at every 100 ms.
+const LIVE_CHART_CHANGES: &str = "new Promise((resolve) => { \
+    const canvas = document.querySelector('#live-chart'); const context = canvas.getContext('2d'); \
+    let last = null, changes = 0, looks = 0; \
+    const look = () => { \
+      const data = context.getImageData(0, 0, canvas.width, canvas.height).data; \
+      let hash = 0; for (let i = 0; i < data.length; i += 61) hash = (hash * 31 + data[i]) >>> 0; \
+      if (last !== null && hash !== last) changes++; last = hash; \
+      if (++looks < 30) setTimeout(look, 100); else resolve(changes); }; \
+    look(); })";
+
+#[test]
+fn the_live_chart_steps_once_a_second_when_the_system_asks_for_less_motion() {
+    let (server, mut browser) = open_app("reduced-motion");
+    let mut changes = Vec::new();
+    for motion in ["reduce", "no-preference"] {
+        browser
+            .cdp(
+                "Emulation.setEmulatedMedia",
+                serde_json::json!({ "features": [{ "name": "prefers-reduced-motion", "value": motion }] }),
+            )
+            .unwrap();
+        browser.navigate(&format!("{}/", server.origin)).unwrap();
+        browser.wait_for(LIVE_RUNNING).unwrap();
+        let counted = browser.eval(LIVE_CHART_CHANGES).unwrap();
+        changes.push(counted.as_u64().unwrap());
+    }
+    // Once a second is at most 4 changes in 3 s; scrolling redraws on nearly every look.
+    assert!(changes[0] <= 4, "with less motion: {changes:?}");
+    assert!(changes[1] >= 15, "without: {changes:?}");
 }

@@ -13,7 +13,10 @@ use std::path::Path;
 
 use handscope_e2e::browser::Browser;
 
-use crate::util::{drawn_fraction, open_app, open_review, simulate_user, write_exo_only_csv};
+use crate::util::{
+    drawn_fraction, estimate_with_demo_model, open_app, open_review, simulate_user,
+    write_exo_only_csv,
+};
 
 #[test]
 fn progress_lists_the_sessions_in_order_exports_prints_and_deletes_only_after_asking() {
@@ -32,12 +35,7 @@ fn progress_lists_the_sessions_in_order_exports_prints_and_deletes_only_after_as
     browser
         .set_files("#file-input", &[&first, &second, &no_patient])
         .unwrap();
-    browser
-        .eval("document.querySelector('#demo-model').click()")
-        .unwrap();
-    browser
-        .wait_for("document.querySelectorAll('li.recording[data-status=done]').length === 2")
-        .unwrap();
+    estimate_with_demo_model(&mut browser, 2);
 
     // Progress: both sessions of the patient, in date order, with a chart.
     browser

@@ -15,8 +15,8 @@ use handscope_e2e::axe;
 use handscope_e2e::browser::Browser;
 
 use crate::util::{
-    check_shown, cli_scores, demo_model, open_app, open_page, open_review, simulate_user,
-    workspace, write_exo_only_csv,
+    check_shown, cli_scores, demo_model, estimate_with_demo_model, open_app, open_page,
+    open_review, simulate_user, workspace, write_exo_only_csv,
 };
 
 #[test]
@@ -548,12 +548,7 @@ fn a_recording_without_patient_or_date_is_given_both_and_keeps_them_after_a_relo
         .collect();
     let picked: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
     browser.set_files("#file-input", &picked).unwrap();
-    browser
-        .eval("document.querySelector('#demo-model').click()")
-        .unwrap();
-    browser
-        .wait_for("document.querySelectorAll('li.recording[data-status=done]').length === 1")
-        .unwrap();
+    estimate_with_demo_model(&mut browser, 1);
     let name = browser
         .eval("document.querySelector('li.recording').dataset.file")
         .unwrap();

@@ -40,6 +40,19 @@ pub fn open_app(name: &str) -> (StaticServer, Browser) {
 pub const LIVE_RUNNING: &str = "document.querySelector('#live-model')?.dataset.state === 'running' \
     && Number(document.querySelector('#live-estimates').dataset.frames) > 100";
 
+/// Presses the Review page's *use the demo model* and waits until it has estimated `recordings`
+/// recordings.
+pub fn estimate_with_demo_model(browser: &mut Browser, recordings: usize) {
+    browser
+        .eval("document.querySelector('#demo-model').click()")
+        .unwrap();
+    browser
+        .wait_for(&format!(
+            "document.querySelectorAll('li.recording[data-status=done]').length === {recordings}"
+        ))
+        .unwrap();
+}
+
 /// Picks the demo recording (`assets/demo/online.hsrec`) in the Review page's file input,
 /// once the page shows it.
 pub fn pick_demo_recording(browser: &mut Browser) {

@@ -1,6 +1,7 @@
 //! The live charts: both estimates, and the devices' EMG, motor position and current, over one
 //! sliding window ending now, redrawn on every animation frame from the live buffers (never
-//! through signals, sample by sample).
+//! through signals, sample by sample); once a second, stepping instead of scrolling, when the
+//! user's system asks for less motion.
 
 use handscope_domain::chart;
 use handscope_domain::units::AngleUnit;
@@ -12,12 +13,17 @@ use plotters_canvas::CanvasBackend;
 use crate::adapters::animation::use_animation_frame;
 use crate::adapters::canvas_fit::fit_canvas;
 use crate::adapters::clock::now_secs;
+use crate::adapters::window;
 use crate::live::LiveState;
 
 /// Canvas sizes in pixels until the page's layout gives them their own ([`fit_canvas`]).
 const WIDTH: u32 = 960;
 const HEIGHT: u32 = 420;
 const INPUTS_HEIGHT: u32 = 480;
+
+/// How often the charts are redrawn when the user asked for less motion, in seconds: the window
+/// steps instead of scrolling.
+const REDUCED_MOTION_STEP_SECS: f64 = 1.0;
 
 /// The window lengths offered, in seconds.
 pub const WINDOWS: [u32; 3] = [10, 30, 60];
@@ -33,7 +39,14 @@ pub fn LiveChart(
 ) -> impl IntoView {
     let canvas = NodeRef::<Canvas>::new();
     let inputs_canvas = NodeRef::<Canvas>::new();
+    let reduced_motion = window::prefers_reduced_motion();
+    let mut last_drawn = f64::NEG_INFINITY;
     let frames = use_animation_frame(move |_| {
+        let now = now_secs();
+        if reduced_motion && now - last_drawn < REDUCED_MOTION_STEP_SECS {
+            return true;
+        }
+        last_drawn = now;
         let (Some(element), Some(inputs_element)) =
             (canvas.get_untracked(), inputs_canvas.get_untracked())
         else {
@@ -46,7 +59,6 @@ pub fn LiveChart(
             leptos::logging::error!("a live chart's canvas has no 2D context");
             return false;
         };
-        let now = now_secs();
         let window = f64::from(window_secs.get_untracked());
         let gaps = live.gap_ranges(now);
         let angles = angles.get_untracked();
@@ -86,7 +98,7 @@ pub fn LiveChart(
         fit_canvas(node, move || frames.start());
     }
     view! {
-        <canvas node_ref=canvas class="chart" id="live-chart" width=WIDTH height=HEIGHT aria-label="live hand-state chart"></canvas>
+        <canvas node_ref=canvas class="chart" id="live-chart" width=WIDTH height=HEIGHT aria-label="live hand-state chart" aria-describedby="live-estimates"></canvas>
         <canvas node_ref=inputs_canvas class="chart" id="live-inputs" width=WIDTH height=INPUTS_HEIGHT aria-label="live EMG and motor chart"></canvas>
     }
 }

@@ -7,8 +7,9 @@ use leptos::prelude::*;
 use crate::library::Status;
 use crate::state::AppState;
 
-/// Loaded recordings, each with its patient, date and status; a click selects one. Keyed by
-/// entry, so a progress message re-renders only its recording's status.
+/// Loaded recordings, each with its patient, date and status; a click on the row, or its name's
+/// button from the keyboard, selects one. Keyed by entry, so a progress message re-renders only
+/// its recording's status.
 #[component]
 pub fn RecordingList() -> impl IntoView {
     let state = expect_context::<AppState>();
@@ -46,7 +47,7 @@ pub fn RecordingList() -> impl IntoView {
                 view! { <progress max=total value=done></progress> }
             })
         };
-        let (select, selected) = (name.clone(), name.clone());
+        let (select, selected, pressed) = (name.clone(), name.clone(), name.clone());
         Some(view! {
             <li
                 class="recording"
@@ -55,7 +56,13 @@ pub fn RecordingList() -> impl IntoView {
                 data-status=class
                 on:click=move |_| state.selected.set(Some(select.clone()))
             >
-                <span class="name">{name.clone()}</span>
+                <button
+                    class="name"
+                    type="button"
+                    aria-pressed=move || (state.selected.get().as_deref() == Some(&pressed)).to_string()
+                >
+                    {name.clone()}
+                </button>
                 <span class="meta">{meta}</span>
                 <span class=move || format!("status {}", class())>{text}</span>
                 {progress}

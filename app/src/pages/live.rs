@@ -5,9 +5,10 @@
 use std::f32::consts::FRAC_PI_2;
 use std::time::Duration;
 
-use handscope_domain::live::{LIVE_MEMORY_SECS, compliance_word};
+use handscope_domain::live::{Announcer, LIVE_MEMORY_SECS, compliance_word};
 use leptos::prelude::*;
 
+use crate::adapters::clock::now_secs;
 use crate::components::angle_unit::AngleUnitChoice;
 use crate::components::armband::ArmbandPanel;
 use crate::components::calibrated_models::ModelChoice;
@@ -104,6 +105,20 @@ fn Readouts(live: LiveState, app: AppState) -> impl IntoView {
             format!("{} ({y_c:+.2})", compliance_word(y_c))
         })
     };
+    // What a screen reader is told: the modality when it changes and holds, with the opening
+    // then, at most every few seconds (`domain::live::announce`).
+    let announcer = StoredValue::new(Announcer::default());
+    let announcement = RwSignal::new(String::new());
+    Effect::new(move |_| {
+        let Some([y_o, y_c]) = latest() else { return };
+        let word = announcer
+            .try_update_value(|a| a.update(now_secs(), y_c))
+            .flatten();
+        if let Some(word) = word {
+            let opening = app.angles.get_untracked().format(f64::from(y_o));
+            announcement.set(format!("compliance now {word}, hand opening {opening}"));
+        }
+    });
     let delay = move || {
         snapshot.with(|s| {
             s.delay.map_or("—".to_owned(), |(median, p99)| {
@@ -124,6 +139,7 @@ fn Readouts(live: LiveState, app: AppState) -> impl IntoView {
             <div class="readout"><span class="label">"opening"</span><span class="value" id="readout-opening">{opening}</span></div>
             <div class="readout"><span class="label">"compliance"</span><span class="value" id="readout-compliance">{compliance}</span></div>
             <div class="readout small"><span class="label">"delay, sample to estimate"</span><span class="value">{delay}</span></div>
+            <p class="sr-only" aria-live="polite" id="live-announcement">{move || announcement.get()}</p>
         </div>
     }
 }

@@ -186,7 +186,7 @@ pub fn ProgressPage() -> impl IntoView {
                     <tbody>{rows}</tbody>
                 </table>
             </Show>
-            <canvas node_ref=canvas class="chart progress-chart" width=900 height=420 aria-label="progress chart"></canvas>
+            <canvas node_ref=canvas class="chart progress-chart" width=900 height=420 aria-label="progress chart" aria-describedby="progress-table"></canvas>
         </section>
     }
 }

@@ -173,7 +173,8 @@ mod tests {
             value_range: 0.0..1.0,
         });
         // The legend's swatch, then two green bars: the longer four times the shorter.
-        let green = rects(&svg, "#2CA02C");
+        let exo = theme::feature_set_color(FeatureSet::Exo);
+        let green = rects(&svg, &format!("#{:02X}{:02X}{:02X}", exo.0, exo.1, exo.2));
         assert_eq!(green.len(), 3, "{green:?}");
         assert_eq!(green[0].1, 14.0, "the swatch comes first");
         let (short, long) = (green[1].1, green[2].1);

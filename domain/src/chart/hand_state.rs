@@ -351,7 +351,9 @@ mod tests {
         let lines = data_lines(&svg);
         assert_eq!(lines.len(), 2, "{lines:?}");
         assert!(
-            lines.iter().all(|(stroke, _)| stroke == "#D62728"),
+            lines
+                .iter()
+                .all(|(stroke, _)| *stroke == hex(theme::feature_set_color(FeatureSet::Emg))),
             "{lines:?}"
         );
         assert_eq!(lines[1].1.split_whitespace().count(), 2);

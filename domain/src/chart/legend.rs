@@ -19,6 +19,52 @@ pub enum Swatch {
     Dashed,
     /// A filled box (a shaded band, a bar).
     Band,
+    /// A point marker of a trend, in its shape, so that trends tell apart without colour.
+    Marker(MarkerShape),
+}
+
+/// The shape of a trend's point markers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MarkerShape {
+    /// A filled disc.
+    Circle,
+    /// A hollow ring (a recorded truth beside its filled estimate).
+    Ring,
+    /// A filled triangle.
+    Triangle,
+    /// A filled square.
+    Square,
+}
+
+/// Draws a marker of `shape` centred on `at`, `size` pixels from centre to edge.
+pub fn draw_marker<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    at: (i32, i32),
+    shape: MarkerShape,
+    size: i32,
+    color: RGBAColor,
+) -> DrawResult<(), DB> {
+    let (x, y) = at;
+    match shape {
+        MarkerShape::Circle => area.draw(&Circle::new(at, size, color.filled())),
+        MarkerShape::Ring => area.draw(&Circle::new(
+            at,
+            size,
+            color.stroke_width(theme::LINE_WIDTH),
+        )),
+        MarkerShape::Triangle => area.draw(&Polygon::new(
+            vec![
+                (x, y - size - 1),
+                (x - size - 1, y + size),
+                (x + size + 1, y + size),
+            ],
+            color.filled(),
+        )),
+        MarkerShape::Square => area.draw(&Rectangle::new(
+            [(x - size, y - size), (x + size, y + size)],
+            color.filled(),
+        )),
+    }
 }
 
 /// One legend entry.
@@ -83,6 +129,13 @@ pub fn with_entries<DB: DrawingBackend>(
                     [(4, y), (22, y)],
                     entry.color.stroke_width(theme::LINE_WIDTH),
                 ))?;
+            }
+            Swatch::Marker(shape) => {
+                legend.draw(&PathElement::new(
+                    [(4, y), (22, y)],
+                    entry.color.stroke_width(1),
+                ))?;
+                draw_marker(&legend, (13, y), shape, 4, entry.color)?;
             }
             Swatch::Dashed => {
                 for x in [4, 12, 20] {

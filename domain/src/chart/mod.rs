@@ -18,5 +18,8 @@ pub use decimate::decimate_min_max;
 pub use hand_state::{GAP_LABEL, HandStateView, Trace, TraceRole, draw_hand_state};
 pub use losses::{FitLosses, LossesView, draw_losses};
 pub use progress::draw_progress;
-pub use review::{EstimateSeries, Reading, ReviewLayout, ReviewView, draw_review, read_out};
+pub use review::{
+    ChartTable, EstimateSeries, Reading, ReviewLayout, ReviewView, draw_review, read_out, summary,
+    table,
+};
 pub use viewport::{Drag, MIN_WINDOW_SECS, Playback, Viewport, format_clock};

@@ -1,13 +1,13 @@
 //! The progress chart: per session, the mean range of motion (estimated and true) above the
 //! shares of time spent stiff, neutral and compliant, sessions in date order along the x axis.
-//! Each panel has a legend beside it; the tracker's truth is dashed with hollow points, so that it
-//! tells from the estimates without colour.
+//! Each panel has a legend beside it; the tracker's truth is dashed with hollow points, and each
+//! share has a marker shape of its own, so that nothing tells apart by colour alone.
 
 use plotters::coord::Shift;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
-use super::legend::{LegendEntry, Swatch, with_entries};
+use super::legend::{LegendEntry, MarkerShape, Swatch, draw_marker, with_entries};
 use super::theme;
 use crate::progress::SessionProgress;
 use crate::units::AngleUnit;
@@ -23,21 +23,21 @@ pub fn draw_progress<DB: DrawingBackend>(
     area.fill(&theme::BACKGROUND)?;
     let (top, bottom) = area.split_vertically(area.dim_in_pixel().1 / 2);
     let has_truth = sessions.iter().any(|s| s.mean_true_rom_rad().is_some());
-    let mut rom_legend = vec![LegendEntry::new("estimated", theme::ESTIMATE, Swatch::Line)];
+    let mut rom_legend = vec![LegendEntry::new(
+        "estimated",
+        theme::ESTIMATE,
+        Swatch::Marker(MarkerShape::Circle),
+    )];
     if has_truth {
         rom_legend.push(LegendEntry::new(
             "tracker (truth)",
             theme::TRUTH,
-            Swatch::Dashed,
+            Swatch::Marker(MarkerShape::Ring),
         ));
     }
     let top = with_entries(&top, &rom_legend)?;
-    let share_legend = [
-        ("stiff (est.)", theme::STIFF),
-        ("neutral (est.)", theme::NEUTRAL),
-        ("compliant (est.)", theme::COMPLIANT),
-    ]
-    .map(|(label, color)| LegendEntry::new(label, color, Swatch::Line));
+    let share_legend =
+        SHARES.map(|(label, color, shape)| LegendEntry::new(label, color, Swatch::Marker(shape)));
     let bottom = with_entries(&bottom, &share_legend)?;
     let n = sessions.len().max(1) as f64;
     let label = |x: &f64| {
@@ -71,10 +71,10 @@ pub fn draw_progress<DB: DrawingBackend>(
         .y_label_formatter(&theme::tick_label)
         .y_desc(rom_title.as_str())
         .draw()?;
-    for (color, truth, values) in [
+    for (color, shape, values) in [
         (
             theme::ESTIMATE,
-            false,
+            MarkerShape::Circle,
             sessions
                 .iter()
                 .map(SessionProgress::mean_rom_rad)
@@ -82,7 +82,7 @@ pub fn draw_progress<DB: DrawingBackend>(
         ),
         (
             theme::TRUTH,
-            true,
+            MarkerShape::Ring,
             sessions
                 .iter()
                 .map(SessionProgress::mean_true_rom_rad)
@@ -94,7 +94,7 @@ pub fn draw_progress<DB: DrawingBackend>(
             .enumerate()
             .filter_map(|(idx, v)| Some((idx as f64, angles.of_radians((*v)?))))
             .collect();
-        draw_trend(&mut chart, &points, color, truth)?;
+        draw_trend(&mut chart, &points, color, shape)?;
     }
     let mut chart = ChartBuilder::on(&bottom)
         .margin(8)
@@ -108,34 +108,44 @@ pub fn draw_progress<DB: DrawingBackend>(
         .y_label_formatter(&theme::tick_label)
         .y_desc("share of the session (%)")
         .draw()?;
-    for (share_idx, color) in [theme::STIFF, theme::NEUTRAL, theme::COMPLIANT]
-        .into_iter()
-        .enumerate()
-    {
+    for (share_idx, (_, color, shape)) in SHARES.into_iter().enumerate() {
         let points: Vec<(f64, f64)> = sessions
             .iter()
             .enumerate()
             .map(|(idx, s)| (idx as f64, 100.0 * s.shares()[share_idx]))
             .collect();
-        draw_trend(&mut chart, &points, color, false)?;
+        draw_trend(&mut chart, &points, color, shape)?;
     }
     area.present()
 }
 
-/// One trend: a line through the sessions' points, each marked with a dot.
+/// The shares' legend entries, colours and marker shapes, in `SessionProgress::shares`' order:
+/// each its own shape, so that they tell apart without colour (and where they coincide).
+const SHARES: [(&str, RGBColor, MarkerShape); 3] = [
+    ("stiff (est.)", theme::STIFF, MarkerShape::Triangle),
+    ("neutral (est.)", theme::NEUTRAL, MarkerShape::Square),
+    ("compliant (est.)", theme::COMPLIANT, MarkerShape::Circle),
+];
+
+/// One trend: a line through the sessions' points (dashed for the truth, drawn as a ring), each
+/// marked in `shape`.
 fn draw_trend<DB: DrawingBackend>(
     chart: &mut ChartContext<'_, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
     points: &[(f64, f64)],
     color: RGBColor,
-    truth: bool,
+    shape: MarkerShape,
 ) -> DrawResult<(), DB> {
     let style = color.stroke_width(theme::LINE_WIDTH);
-    if truth {
+    if shape == MarkerShape::Ring {
         chart.draw_series(DashedLineSeries::new(points.iter().copied(), 6, 4, style))?;
-        chart.draw_series(points.iter().map(|&p| Circle::new(p, 4, style)))?;
     } else {
         chart.draw_series(LineSeries::new(points.iter().copied(), style))?;
-        chart.draw_series(points.iter().map(|&p| Circle::new(p, 4, color.filled())))?;
+    }
+    let area = chart.plotting_area().strip_coord_spec();
+    for &point in points {
+        let at = chart.backend_coord(&point);
+        let (left, top) = area.get_base_pixel();
+        draw_marker(&area, (at.0 - left, at.1 - top), shape, 4, color.to_rgba())?;
     }
     Ok(())
 }
@@ -180,7 +190,10 @@ mod tests {
         }
         assert!(!svg.contains("tracker (truth)"), "no truth to name");
         assert!(svg.contains("2026-01-08"));
-        // Two sessions: 2 estimate points + 3 × 2 share points; no true range, no grey points.
-        assert_eq!(svg.matches("<circle").count(), 8);
+        // Two sessions, each share in its shape (and once more in the legend): discs for the
+        // estimated range and compliant, triangles for stiff; no true range, no rings.
+        assert_eq!(svg.matches("<circle").count(), 2 + 2 + 2);
+        assert_eq!(svg.matches("<polygon").count(), 2 + 1);
+        assert!(!svg.contains("#969696"), "nothing in the truth's grey");
     }
 }

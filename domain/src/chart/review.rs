@@ -18,6 +18,7 @@ use plotters::prelude::*;
 use super::decimate::decimate_min_max;
 use super::legend::{LegendEntry, Swatch, with_entries};
 use super::theme;
+use super::viewport::format_clock;
 use crate::recording::{Modality, Recording};
 use crate::stream::{StreamKind, Timestamp};
 use crate::units::AngleUnit;
@@ -160,6 +161,113 @@ pub fn read_out(view: &ReviewView<'_>, time: f64) -> Vec<Reading> {
         }
     }
     readings
+}
+
+/// The chart as a table: every series read at evenly spaced times across the window, for
+/// readers who cannot see the chart (and anyone who wants the numbers).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ChartTable {
+    /// The column titles after the time's: each series as the read-out names it, with its unit.
+    pub columns: Vec<String>,
+    /// One row per time: the time in seconds and each series' value there, as the read-out
+    /// writes it.
+    pub rows: Vec<(f64, Vec<String>)>,
+}
+
+/// [`ChartTable`] of `view` with `n_rows` rows, from the window's start to its end.
+pub fn table(view: &ReviewView<'_>, n_rows: usize) -> ChartTable {
+    let window = &view.window_secs;
+    let step = (window.end - window.start) / n_rows.saturating_sub(1).max(1) as f64;
+    let rows: Vec<(f64, Vec<String>)> = (0..n_rows)
+        .map(|idx| {
+            let time = window.start + step * idx as f64;
+            let cells = read_out(view, time).iter().map(Reading::text).collect();
+            (time, cells)
+        })
+        .collect();
+    let columns = read_out(view, window.start)
+        .into_iter()
+        .map(|reading| match reading.unit {
+            "" => reading.label,
+            unit => format!("{} ({unit})", reading.label),
+        })
+        .collect();
+    ChartTable { columns, rows }
+}
+
+/// The chart in a few sentences: the window shown, what was asked in it, and the range of every
+/// series there.
+pub fn summary(view: &ReviewView<'_>) -> String {
+    let window = &view.window_secs;
+    let mut sentences = vec![format!(
+        "From {} to {} of the recording.",
+        format_clock(window.start),
+        format_clock(window.end)
+    )];
+    let asked: Vec<String> = Modality::ALL
+        .into_iter()
+        .filter_map(|modality| {
+            let n = view
+                .recording
+                .segments
+                .iter()
+                .filter(|s| s.modality == modality && s.end > window.start && s.start < window.end)
+                .count();
+            (n > 0).then(|| format!("{} {n}×", modality.name()))
+        })
+        .collect();
+    if !asked.is_empty() {
+        sentences.push(format!("Asked: {}.", asked.join(", ")));
+    }
+    for panel in panels(view) {
+        let ranges: Vec<String> = panel
+            .series
+            .iter()
+            .filter_map(|series| {
+                // Min–max decimation keeps every extreme, so a few hundred columns suffice.
+                let lines = series.points(view, SUMMARY_COLUMNS);
+                let (low, high) = lines
+                    .iter()
+                    .flatten()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &(_, v)| {
+                        (lo.min(v), hi.max(v))
+                    });
+                let reading = |value| Reading {
+                    label: String::new(),
+                    value: Some(value),
+                    unit: panel.unit,
+                    decimals: series.decimals,
+                };
+                (low <= high).then(|| {
+                    format!(
+                        "{} {} to {}",
+                        series.label,
+                        reading(low).text(),
+                        reading(high).text()
+                    )
+                })
+            })
+            .collect();
+        if !ranges.is_empty() {
+            sentences.push(format!(
+                "{}: {}.",
+                capitalised(panel.name),
+                ranges.join("; ")
+            ));
+        }
+    }
+    sentences.join(" ")
+}
+
+/// Columns the summary decimates a series to.
+const SUMMARY_COLUMNS: usize = 400;
+
+fn capitalised(text: &str) -> String {
+    let mut chars = text.chars();
+    chars
+        .next()
+        .map(|first| first.to_uppercase().chain(chars).collect())
+        .unwrap_or_default()
 }
 
 /// Where a series' points come from.
@@ -669,5 +777,37 @@ mod tests {
         };
         assert_eq!(read_out(&radians, 1.05)[0].value, Some(0.25));
         assert_eq!(read_out(&radians, 1.05)[0].text(), "0.250 rad");
+    }
+
+    #[test]
+    fn the_chart_reads_as_a_summary_and_a_table() {
+        let recording = recording();
+        let view = ReviewView::whole(&recording, AngleUnit::Degrees);
+        let summary = summary(&view);
+        assert_eq!(
+            summary,
+            "From 00:00.0 to 00:09.9 of the recording. Asked: opposing 1×. \
+             Hand opening: tracker (truth) 14.3° to 14.3°. \
+             Compliance: label (truth) -1.00 to -1.00. \
+             Motor position: motor 0.0° to 567.2°. Motor current: motor 0.500 A to 0.500 A."
+        );
+        let table = table(&view, 3);
+        assert_eq!(
+            table.columns,
+            [
+                "hand opening, tracker (truth) (°)",
+                "compliance, label (truth)",
+                "motor position, motor (°)",
+                "motor current, motor (A)"
+            ]
+        );
+        let times: Vec<f64> = table.rows.iter().map(|(t, _)| *t).collect();
+        assert_eq!(times.len(), 3);
+        assert!(
+            (times[1] - 4.95).abs() < 1e-9 && (times[2] - 9.9).abs() < 1e-9,
+            "{times:?}"
+        );
+        assert_eq!(table.rows[0].1, ["14.3°", "-1.00", "0.0°", "0.500 A"]);
+        assert_eq!(table.rows[2].1[1], "no value here", "no segment at 9.9 s");
     }
 }

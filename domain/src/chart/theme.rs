@@ -1,4 +1,10 @@
 //! Colours and strokes of every chart, in one place, so the app and the reports look the same.
+//!
+//! The hues are Okabe and Ito's palette (Wong, "Points of view: Color blindness", Nature Methods
+//! 8, 441, 2011), told apart with every common colour-vision deficiency: green for helping and
+//! vermillion for opposing, instead of the red and green a deuteranope cannot tell apart. Its
+//! yellow is left out: as a line on white it has too little contrast. Nothing relies on colour
+//! alone besides: truth is dashed, bands and series are named in the legends.
 
 use plotters::chart::{ChartContext, MeshStyle};
 use plotters::coord::Shift;
@@ -31,25 +37,30 @@ pub const FONT: &str = "sans-serif";
 pub const GAP: RGBColor = RGBColor(253, 226, 200);
 /// Marker lines.
 pub const MARKER: RGBColor = RGBColor(120, 60, 160);
+/// Okabe and Ito's vermillion: opposing, stiff, f_emg.
+const VERMILLION: RGBColor = RGBColor(213, 94, 0);
+/// Okabe and Ito's bluish green: helping, compliant, f_exo.
+const BLUISH_GREEN: RGBColor = RGBColor(0, 158, 115);
 /// Time spent stiff (opposing), neutral and compliant (helping) on the progress chart.
-pub const STIFF: RGBColor = RGBColor(214, 39, 40);
+pub const STIFF: RGBColor = VERMILLION;
 /// Neutral.
 pub const NEUTRAL: RGBColor = RGBColor(120, 120, 120);
 /// Compliant.
-pub const COMPLIANT: RGBColor = RGBColor(46, 160, 67);
+pub const COMPLIANT: RGBColor = BLUISH_GREEN;
 /// The playhead and the mouse cursor.
 pub const CURSOR: RGBColor = RGBColor(230, 120, 0);
 
-/// The colours of EMG channels 1 to 8 (and of any multi-channel panel), distinct and printable.
+/// The colours of EMG channels 1 to 8 (and of any multi-channel panel): Okabe and Ito's seven
+/// hues but yellow, then a dark grey; the legend names each.
 const CHANNELS: [RGBColor; 8] = [
-    RGBColor(31, 119, 180),
-    RGBColor(255, 127, 14),
-    RGBColor(44, 160, 44),
-    RGBColor(214, 39, 40),
-    RGBColor(148, 103, 189),
-    RGBColor(140, 86, 75),
-    RGBColor(227, 119, 194),
-    RGBColor(23, 190, 207),
+    RGBColor(0, 114, 178),
+    RGBColor(230, 159, 0),
+    BLUISH_GREEN,
+    VERMILLION,
+    RGBColor(204, 121, 167),
+    RGBColor(86, 180, 233),
+    RGBColor(0, 0, 0),
+    RGBColor(110, 110, 110),
 ];
 
 /// The colour of channel `channel_idx` of a panel.
@@ -57,21 +68,23 @@ pub fn channel_color(channel_idx: usize) -> RGBColor {
     CHANNELS[channel_idx % CHANNELS.len()]
 }
 
-/// The translucent shading of a modality segment: green helping, grey passive, red opposing.
+/// The translucent shading of a modality segment: bluish green helping, grey passive,
+/// vermillion opposing.
 pub fn modality_fill(modality: Modality) -> RGBAColor {
-    match modality {
-        Modality::Helping => RGBAColor(46, 160, 67, 0.12),
-        Modality::Passive => RGBAColor(120, 120, 120, 0.10),
-        Modality::Opposing => RGBAColor(214, 39, 40, 0.12),
-    }
+    let (color, alpha) = match modality {
+        Modality::Helping => (BLUISH_GREEN, 0.12),
+        Modality::Passive => (NEUTRAL, 0.10),
+        Modality::Opposing => (VERMILLION, 0.12),
+    };
+    RGBAColor(color.0, color.1, color.2, alpha)
 }
 
-/// The colour of a model using `set`, as in the paper's figures: f_exo green, f_emg red, f
-/// black.
+/// The colour of a model using `set`, the paper's hues made safe for colour-blind readers: f_exo
+/// green, f_emg vermillion, f black.
 pub fn feature_set_color(set: FeatureSet) -> RGBColor {
     match set {
-        FeatureSet::Exo => RGBColor(44, 160, 44),
-        FeatureSet::Emg => RGBColor(214, 39, 40),
+        FeatureSet::Exo => BLUISH_GREEN,
+        FeatureSet::Emg => VERMILLION,
         FeatureSet::All => ESTIMATE,
     }
 }

@@ -3,7 +3,8 @@
 //! frames a model runs on, built as the samples arrive by the rule a replay uses ([`frames`]),
 //! the estimates that come back, for the live chart ([`estimates`]), and the recording being
 //! made, stored as it grows ([`recorder`]), with the gaps where a device was lost ([`gaps`]), and
-//! the guided calibration protocol that times its sequences ([`protocol`]).
+//! the guided calibration protocol that times its sequences ([`protocol`]), and what a screen
+//! reader is told of the estimates ([`announce`]).
 //! The app's adapters hand over bytes and the arrival time; nothing here reads a clock.
 //!
 //! A live session runs for hours: the streams and estimates in memory keep only the last
@@ -14,6 +15,7 @@
 /// chart window. What is older lives on only in the recording.
 pub const LIVE_MEMORY_SECS: f64 = 120.0;
 
+pub mod announce;
 pub mod estimates;
 pub mod frames;
 pub mod gaps;
@@ -22,6 +24,7 @@ pub mod protocol;
 pub mod recorder;
 pub mod simulated;
 
+pub use announce::Announcer;
 pub use estimates::{LiveEstimates, compliance_word};
 pub use frames::{FrameBuilder, LIVE_INPUTS, LiveFrames};
 pub use gaps::GapLog;

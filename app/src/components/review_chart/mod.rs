@@ -11,7 +11,7 @@ mod state;
 use std::cell::RefCell;
 use std::rc::Rc;
 
-use handscope_domain::chart::{self, Reading, format_clock};
+use handscope_domain::chart::{self, ChartTable, Reading, format_clock};
 use handscope_domain::recording::Recording;
 use leptos::html::Canvas;
 use leptos::prelude::*;
@@ -29,6 +29,8 @@ use crate::state::{AppState, mark_first_draw};
 /// Canvas size in pixels until the page's layout gives it its own ([`fit_canvas`]).
 const WIDTH: u32 = 1100;
 const HEIGHT: u32 = 700;
+/// Rows of the chart's table view, across the window shown.
+const TABLE_ROWS: usize = 20;
 /// Playback speeds offered, recording seconds per second.
 const SPEEDS: [f64; 6] = [0.5, 1.0, 2.0, 4.0, 8.0, 16.0];
 
@@ -47,6 +49,10 @@ pub fn ReviewChart(
     let clock = RwSignal::new(format_clock(chart.borrow().playhead_secs()));
     let playing = RwSignal::new(false);
     let speed = RwSignal::new(1.0);
+    // The chart in words and as a table, for whoever cannot see it: made while it is shown,
+    // for the window shown.
+    let as_text = RwSignal::new(false);
+    let described = RwSignal::new(None::<(String, ChartTable)>);
 
     // Draws the chart and updates the read-out; every handler and the animation loop call it.
     let redraw = {
@@ -59,6 +65,13 @@ pub fn ReviewChart(
             state.angles = app.angles.get_untracked();
             draw(CanvasBackend::with_canvas_object(element), &mut state);
             readings.set(chart::read_out(&state.view(), state.cursor_secs()));
+            if as_text.get_untracked() {
+                let view = state.view();
+                described.set(Some((
+                    chart::summary(&view),
+                    chart::table(&view, TABLE_ROWS),
+                )));
+            }
             clock.set(format_clock(state.playhead_secs()));
             playing.set(state.playing());
         })
@@ -89,6 +102,7 @@ pub fn ReviewChart(
         let redraw = Rc::clone(&redraw);
         move |_| {
             app.angles.track();
+            as_text.track();
             if canvas.get().is_some() {
                 redraw();
             }
@@ -149,6 +163,11 @@ pub fn ReviewChart(
             on:mouseup=move |_| act(ChartAction::PointerUp)
             on:mouseleave=move |_| act(ChartAction::PointerLeave)
         ></canvas>
+        <button id="chart-as-text" type="button" aria-expanded=move || as_text.get().to_string()
+            on:click=move |_| as_text.update(|shown| *shown = !*shown)>
+            {move || if as_text.get() { "hide the chart as text" } else { "the chart as text and a table" }}
+        </button>
+        {move || as_text.get().then(|| view! { <ChartAsText described /> })}
         <dl class="readout" id="readout">
             {move || {
                 readings
@@ -166,6 +185,51 @@ pub fn ReviewChart(
                     .collect_view()
             }}
         </dl>
+    }
+}
+
+/// The chart in words, then as a table of every series at evenly spaced times across the window
+/// shown; both follow the window as it moves.
+#[component]
+fn ChartAsText(described: RwSignal<Option<(String, ChartTable)>>) -> impl IntoView {
+    let summary = move || described.with(|d| d.as_ref().map(|(summary, _)| summary.clone()));
+    let header = move || {
+        described.with(|d| {
+            d.as_ref().map(|(_, table)| {
+                table
+                    .columns
+                    .iter()
+                    .map(|column| view! { <th scope="col">{column.clone()}</th> })
+                    .collect_view()
+            })
+        })
+    };
+    let rows = move || {
+        described.with(|d| {
+            d.as_ref().map(|(_, table)| {
+                table
+                    .rows
+                    .iter()
+                    .map(|(time, cells)| {
+                        view! {
+                            <tr>
+                                <th scope="row">{format_clock(*time)}</th>
+                                {cells.iter().map(|cell| view! { <td>{cell.clone()}</td> }).collect_view()}
+                            </tr>
+                        }
+                    })
+                    .collect_view()
+            })
+        })
+    };
+    view! {
+        <section class="chart-as-text" id="review-as-text" aria-label="the chart as text" tabindex="0">
+            <p id="review-summary">{summary}</p>
+            <table class="scores">
+                <thead><tr><th scope="col">"time"</th>{header}</tr></thead>
+                <tbody>{rows}</tbody>
+            </table>
+        </section>
     }
 }
 

@@ -10,6 +10,7 @@
 use std::fmt::Write as _;
 
 use crate::recording::Recording;
+use crate::session_date::is_calendar_date;
 use crate::stream::StreamKind;
 use crate::units::AngleUnit;
 
@@ -167,17 +168,29 @@ pub fn estimated_session(
 }
 
 /// Keeps the sessions dated from `from` to `to` (inclusive, `YYYY-MM-DD`; an empty bound is
-/// open) and puts them in date order.
+/// open) and puts them in date order. A session without a calendar date (none given, or a
+/// study's `day N`) is kept whatever the bounds: calendar dates say nothing about it, and a
+/// filter that hid it would hide it silently ([`kept_undated`] counts them for the page to say).
 pub fn between_dates(
     mut sessions: Vec<SessionProgress>,
     from: &str,
     to: &str,
 ) -> Vec<SessionProgress> {
     sessions.retain(|s| {
-        (from.is_empty() || s.date.as_str() >= from) && (to.is_empty() || s.date.as_str() <= to)
+        let date = s.date.as_str();
+        !is_calendar_date(date)
+            || ((from.is_empty() || date >= from) && (to.is_empty() || date <= to))
     });
     in_date_order(&mut sessions);
     sessions
+}
+
+/// How many of `sessions` have no calendar date, and so are listed whatever the date filter.
+pub fn kept_undated(sessions: &[SessionProgress]) -> usize {
+    sessions
+        .iter()
+        .filter(|s| !is_calendar_date(&s.date))
+        .count()
 }
 
 /// How far the estimated mean range of motion may be from the tracker's before the report flags
@@ -396,9 +409,16 @@ mod tests {
             ["b", "c"]
         );
         assert_eq!(
-            names(between_dates(all, "2026-03-01", "2026-03-02")),
+            names(between_dates(all.clone(), "2026-03-01", "2026-03-02")),
             ["a", "b"]
         );
+        // Undated and numbered-day sessions stay, whatever the bounds, and are counted.
+        let mut more = all;
+        more.push(session("", "undated", vec![]));
+        more.push(session("day 3", "day", vec![]));
+        let kept = between_dates(more, "2026-03-02", "2026-03-31");
+        assert_eq!(names(kept.clone()), ["b", "day", "undated"]);
+        assert_eq!(kept_undated(&kept), 2);
     }
 
     #[test]

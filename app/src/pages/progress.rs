@@ -157,6 +157,15 @@ pub fn ProgressPage() -> impl IntoView {
                 " · "
                 <button id="delete-patient" on:click=move |_| set_confirming.set(true)>"delete this patient's data…"</button>
             </div>
+            {move || {
+                let filtered = !from.get().is_empty() || !to.get().is_empty();
+                let undated = sessions.with(|s| progress::kept_undated(s));
+                (filtered && undated > 0).then(|| view! {
+                    <p class="hint" id="undated-kept">
+                        {format!("{undated} session(s) without a calendar date are listed whatever the dates chosen.")}
+                    </p>
+                })
+            }}
             <Show when=move || confirming.get()>
                 <div id="delete-confirm" class="erase-confirm no-print" role="alertdialog" aria-labelledby="delete-question">
                     <p id="delete-question">{what_goes}</p>

@@ -172,6 +172,13 @@ fn a_patients_model_is_calibrated_validated_like_the_cli_and_used() {
         }
     }
 
+    let violations = handscope_e2e::axe::violations(&mut browser).unwrap();
+    assert!(
+        violations.is_empty(),
+        "axe-core, {}: {violations:#?}",
+        "the validation's results"
+    );
+
     // Accepted, the model is the one in use; downloaded, `handscope predict` with it gives the
     // scores Review shows with it.
     browser

@@ -202,6 +202,12 @@ fn an_update_is_announced_and_used_and_deleting_everything_leaves_nothing() {
             "{expected:?} not in {listed:?}"
         );
     }
+    let violations = handscope_e2e::axe::violations(&mut browser).unwrap();
+    assert!(
+        violations.is_empty(),
+        "axe-core, {}: {violations:#?}",
+        "the erase panel"
+    );
     // Cancelling deletes nothing.
     browser
         .eval("document.querySelector('#erase-cancel').click()")

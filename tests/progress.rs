@@ -87,6 +87,12 @@ fn progress_lists_the_sessions_in_order_exports_prints_and_deletes_only_after_as
             && question.contains(&format!("{} to {}", dates[0], dates[1])),
         "the confirmation does not name the sessions: {question}"
     );
+    let violations = handscope_e2e::axe::violations(&mut browser).unwrap();
+    assert!(
+        violations.is_empty(),
+        "axe-core, {}: {violations:#?}",
+        "the deletion's question"
+    );
     browser
         .eval("document.querySelector('#delete-cancel').click()")
         .unwrap();

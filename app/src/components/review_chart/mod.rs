@@ -8,11 +8,12 @@
 
 mod state;
 
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 use std::rc::Rc;
 
 use handscope_domain::chart::{self, ChartTable, Reading, format_clock};
 use handscope_domain::recording::Recording;
+use handscope_domain::units::AngleUnit;
 use leptos::html::Canvas;
 use leptos::prelude::*;
 use plotters::prelude::IntoDrawingArea as _;
@@ -50,13 +51,16 @@ pub fn ReviewChart(
     let playing = RwSignal::new(false);
     let speed = RwSignal::new(1.0);
     // The chart in words and as a table, for whoever cannot see it: made while it is shown,
-    // for the window shown.
+    // for the window shown, and again only when the window or the unit changes (not for every
+    // redraw of a cursor moving over the same window).
     let as_text = RwSignal::new(false);
     let described = RwSignal::new(None::<(String, ChartTable)>);
+    let described_for = Rc::new(Cell::new(None::<(f64, f64, AngleUnit)>));
 
     // Draws the chart and updates the read-out; every handler and the animation loop call it.
     let redraw = {
         let chart = Rc::clone(&chart);
+        let described_for = Rc::clone(&described_for);
         Rc::new(move || {
             let Some(element) = canvas.get_untracked() else {
                 return;
@@ -67,10 +71,14 @@ pub fn ReviewChart(
             readings.set(chart::read_out(&state.view(), state.cursor_secs()));
             if as_text.get_untracked() {
                 let view = state.view();
-                described.set(Some((
-                    chart::summary(&view),
-                    chart::table(&view, TABLE_ROWS),
-                )));
+                let shown = (view.window_secs.start, view.window_secs.end, view.angles);
+                if described_for.get() != Some(shown) {
+                    described_for.set(Some(shown));
+                    described.set(Some((
+                        chart::summary(&view),
+                        chart::table(&view, TABLE_ROWS),
+                    )));
+                }
             }
             clock.set(format_clock(state.playhead_secs()));
             playing.set(state.playing());

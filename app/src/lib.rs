@@ -7,6 +7,7 @@ mod adapters;
 mod calibrate;
 mod components;
 mod computer;
+mod i18n;
 mod library;
 mod live;
 mod pages;
@@ -21,6 +22,7 @@ pub use route::Page;
 /// above the session, which ends when everything is deleted.
 #[component]
 pub fn App() -> impl IntoView {
+    provide_context(i18n::Language::new());
     let computer = computer::ThisComputer::new();
     provide_context(computer);
     let kept = Memo::new(move |_| {
@@ -72,6 +74,7 @@ fn Session() -> impl IntoView {
                     })
                     .collect_view()}
             </nav>
+            <i18n::LanguageSwitch />
             <components::this_computer::ThisComputerPanel />
         </header>
         <components::this_computer::UpdateNotice />

@@ -1,0 +1,2 @@
+# Handscope: errors texts (de). docs/translating.md says how to edit this file.
+

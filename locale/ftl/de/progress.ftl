@@ -1,0 +1,2 @@
+# Handscope: progress texts (de). docs/translating.md says how to edit this file.
+

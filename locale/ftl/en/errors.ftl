@@ -1,0 +1,2 @@
+# Handscope: errors texts (en). docs/translating.md says how to edit this file.
+

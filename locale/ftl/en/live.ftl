@@ -1,0 +1,2 @@
+# Handscope: live texts (en). docs/translating.md says how to edit this file.
+

@@ -1,0 +1,2 @@
+# Handscope: charts texts (fr). docs/translating.md says how to edit this file.
+

@@ -1,0 +1,2 @@
+# Handscope: live texts (it). docs/translating.md says how to edit this file.
+

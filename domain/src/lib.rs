@@ -16,10 +16,11 @@
 //! let opening = [(0.0, 0.2), (1.0, 1.4), (2.0, 0.3)];
 //! let view = HandStateView {
 //!     window_secs: 0.0..2.0,
-//!     opening: vec![Trace { label: "estimate", role: TraceRole::Estimate, points: &opening }],
+//!     opening: vec![Trace { label: "estimate".into(), role: TraceRole::Estimate, points: &opening }],
 //!     compliance: vec![],
 //!     gaps: vec![],
 //!     angles: handscope_domain::units::AngleUnit::Degrees,
+//!     locale: handscope_locale::Locale::En,
 //! };
 //! let mut svg = String::new();
 //! {

@@ -2,6 +2,7 @@
 //! confidence interval. R² and RMSE follow scikit-learn's `r2_score` and the square root of its
 //! `mean_squared_error`, conventions included (tested against its output to 1e-9).
 
+use handscope_locale::Locale;
 use statrs::distribution::{ContinuousCDF as _, StudentsT};
 
 /// Why a metric cannot be computed.
@@ -55,16 +56,14 @@ fn varies() -> bool {
     true
 }
 
-/// What a reader is shown for an R² that is not defined, in place of scikit-learn's 0 or 1.
-pub const R2_NOT_DEFINED: &str = "not defined (the truth does not vary)";
-
 impl Scores {
-    /// R² to three decimals, or [`R2_NOT_DEFINED`] for a truth that does not vary.
-    pub fn r2_text(&self) -> String {
+    /// R² to three decimals the locale's way, or, for a truth that does not vary, words that say
+    /// it is not defined (in place of scikit-learn's 0 or 1).
+    pub fn r2_text(&self, locale: Locale) -> String {
         if self.truth_varies {
-            format!("{:.3}", self.r2)
+            locale.number(self.r2, 3)
         } else {
-            R2_NOT_DEFINED.to_owned()
+            locale.t("chart-r2-not-defined")
         }
     }
 }
@@ -164,10 +163,14 @@ mod tests {
         let off = scores(&[1.0, 1.0, 1.0], &[1.0, 0.5, 1.0]).unwrap();
         assert_eq!((perfect.r2, perfect.truth_varies), (1.0, false));
         assert_eq!((off.r2, off.truth_varies), (0.0, false));
-        assert_eq!(off.r2_text(), R2_NOT_DEFINED);
+        assert_eq!(
+            off.r2_text(Locale::En),
+            "not defined (the truth does not vary)"
+        );
         let varying = scores(&[0.0, 1.0, 2.0], &[0.0, 1.0, 1.0]).unwrap();
         assert!(varying.truth_varies);
-        assert_eq!(varying.r2_text(), "0.500");
+        assert_eq!(varying.r2_text(Locale::En), "0.500");
+        assert_eq!(varying.r2_text(Locale::It), "0,500");
         let old: Scores = serde_json::from_str(r#"{"r2":0.25,"rmse":0.1}"#).unwrap();
         assert!(
             old.truth_varies,

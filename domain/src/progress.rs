@@ -9,6 +9,8 @@
 
 use std::fmt::Write as _;
 
+use handscope_locale::{Locale, Value};
+
 use crate::recording::Recording;
 use crate::session_date::is_calendar_date;
 use crate::stream::StreamKind;
@@ -219,9 +221,11 @@ pub struct SessionRow {
 }
 
 impl SessionProgress {
-    /// The session as a row of the report's table, angles in `angles`.
-    pub fn row(&self, angles: AngleUnit) -> SessionRow {
-        let mean = |v: Option<f64>| v.map_or("—".to_owned(), |v| angles.format(v));
+    /// The session as a row of the report's table, angles in `angles`, words and numbers in
+    /// `locale`.
+    pub fn row(&self, angles: AngleUnit, locale: Locale) -> SessionRow {
+        let format = |rad| angles.format(locale, rad);
+        let mean = |v: Option<f64>| v.map_or("—".to_owned(), format);
         let low = self.rom_rad.iter().copied().reduce(f64::min);
         let high = self.rom_rad.iter().copied().reduce(f64::max);
         let agreement =
@@ -232,9 +236,14 @@ impl SessionProgress {
                     let far = gap.abs() > ROM_DISAGREEMENT_RAD;
                     let side = if gap > 0.0 { "above" } else { "below" };
                     let words = if far {
-                        format!("estimate {} {side} the tracker's", angles.format(gap.abs()))
+                        let args = [
+                            ("gap", Value::from(format(gap.abs()))),
+                            ("side", side.into()),
+                        ];
+                        locale.t_args("chart-rom-far", &args)
                     } else {
-                        format!("within {}", angles.format(ROM_DISAGREEMENT_RAD))
+                        let limit = Value::from(format(ROM_DISAGREEMENT_RAD));
+                        locale.t_args("chart-rom-within", &[("limit", limit)])
                     };
                     (words, far)
                 });
@@ -243,21 +252,21 @@ impl SessionProgress {
             mean_rom: mean(self.mean_rom_rad()),
             rom_spread: match (low, high) {
                 (Some(low), Some(high)) => {
-                    format!("{}–{}", angles.format(low), angles.format(high))
+                    format!("{}–{}", format(low), format(high))
                 }
                 _ => "—".to_owned(),
             },
             rom_per_cycle: self
                 .rom_rad
                 .iter()
-                .map(|&r| angles.format(r))
+                .map(|&r| format(r))
                 .collect::<Vec<_>>()
                 .join(" "),
             mean_true_rom: self
                 .mean_true_rom_rad()
-                .map_or("no tracker".to_owned(), |v| angles.format(v)),
+                .map_or_else(|| locale.t("chart-no-tracker"), format),
             agreement,
-            shares: self.shares().map(|x| format!("{:.0} %", 100.0 * x)),
+            shares: self.shares().map(|share| locale.percent(share)),
         }
     }
 }
@@ -423,15 +432,16 @@ mod tests {
 
     #[test]
     fn a_row_formats_every_figure() {
-        let row = session("2026-03-01", "a", vec![1.2, 0.8, 1.0]).row(AngleUnit::Radians);
+        let row =
+            session("2026-03-01", "a", vec![1.2, 0.8, 1.0]).row(AngleUnit::Radians, Locale::En);
         assert_eq!(row.cycles, 3);
         assert_eq!(row.mean_rom, "1.000 rad");
         assert_eq!(row.rom_spread, "0.800 rad–1.200 rad");
         assert_eq!(row.rom_per_cycle, "1.200 rad 0.800 rad 1.000 rad");
         assert_eq!(row.mean_true_rom, "no tracker");
         assert_eq!(row.agreement, None);
-        assert_eq!(row.shares, ["25 %", "50 %", "25 %"].map(String::from));
-        let empty = session("2026-03-01", "a", vec![]).row(AngleUnit::Degrees);
+        assert_eq!(row.shares, ["25%", "50%", "25%"].map(String::from));
+        let empty = session("2026-03-01", "a", vec![]).row(AngleUnit::Degrees, Locale::En);
         assert_eq!(
             (empty.mean_rom.as_str(), empty.rom_spread.as_str()),
             ("—", "—")
@@ -442,16 +452,18 @@ mod tests {
     fn an_estimate_far_from_the_trackers_range_is_flagged() {
         let mut close = session("2026-03-01", "a", vec![1.0]);
         close.true_rom_rad = Some(vec![1.0 + 0.2]);
-        let row = close.row(AngleUnit::Degrees);
+        let row = close.row(AngleUnit::Degrees, Locale::En);
         assert_eq!(row.mean_rom, "57.3°");
         assert_eq!(row.mean_true_rom, "68.8°");
         assert_eq!(row.agreement, Some(("within 15.0°".to_owned(), false)));
         let mut far = close.clone();
         far.true_rom_rad = Some(vec![0.5]);
         assert_eq!(
-            far.row(AngleUnit::Degrees).agreement,
+            far.row(AngleUnit::Degrees, Locale::En).agreement,
             Some(("estimate 28.6° above the tracker's".to_owned(), true))
         );
+        let (words, _) = far.row(AngleUnit::Degrees, Locale::Fr).agreement.unwrap();
+        assert!(words.contains("28,6°"), "{words}");
     }
 
     #[test]

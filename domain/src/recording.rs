@@ -3,6 +3,8 @@
 use std::collections::BTreeMap;
 use std::fmt;
 
+use handscope_locale::Locale;
+
 use crate::session_date::SessionDate;
 use crate::stream::{Stream, StreamKind, Timestamp};
 
@@ -37,6 +39,15 @@ impl Modality {
             Modality::Passive => "passive",
             Modality::Opposing => "opposing",
         }
+    }
+
+    /// The modality as a reader is told it was asked: `helping`, `aiutare`, …
+    pub fn label(self, locale: Locale) -> String {
+        locale.t(match self {
+            Modality::Helping => "chart-modality-helping",
+            Modality::Passive => "chart-modality-passive",
+            Modality::Opposing => "chart-modality-opposing",
+        })
     }
 
     /// The modality a file's name stands for.

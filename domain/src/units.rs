@@ -2,6 +2,8 @@
 //! degrees, or radians, the unit files and models use. Values stay in radians everywhere else;
 //! only what is drawn or printed for a reader is converted.
 
+use handscope_locale::Locale;
+
 /// The unit angles are shown in.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum AngleUnit {
@@ -40,6 +42,15 @@ impl AngleUnit {
         }
     }
 
+    /// The unit as a reader's setting names it, e.g. `degrees (°)`, `gradi (°)`.
+    pub fn label(self, locale: Locale) -> String {
+        let id = match self {
+            AngleUnit::Degrees => "chart-unit-degrees",
+            AngleUnit::Radians => "chart-unit-radians",
+        };
+        locale.t_args(id, &[("symbol", self.symbol().into())])
+    }
+
     /// The unit a stored name stands for.
     pub fn from_name(name: &str) -> Option<AngleUnit> {
         AngleUnit::ALL.into_iter().find(|unit| unit.name() == name)
@@ -53,12 +64,12 @@ impl AngleUnit {
         }
     }
 
-    /// `rad` radians written in this unit, e.g. `14.3°` or `0.250 rad`.
-    pub fn format(self, rad: f64) -> String {
-        let value = self.of_radians(rad);
+    /// `rad` radians written in this unit the locale's way, e.g. `14.3°`, `14,3°` or `0.250 rad`.
+    pub fn format(self, locale: Locale, rad: f64) -> String {
+        let value = locale.number(self.of_radians(rad), self.decimals());
         match self {
-            AngleUnit::Degrees => format!("{value:.1}°"),
-            AngleUnit::Radians => format!("{value:.3} rad"),
+            AngleUnit::Degrees => format!("{value}°"),
+            AngleUnit::Radians => format!("{value} rad"),
         }
     }
 }
@@ -70,8 +81,10 @@ mod tests {
     #[test]
     fn a_right_angle_reads_ninety_degrees_or_half_pi() {
         let right = std::f64::consts::FRAC_PI_2;
-        assert_eq!(AngleUnit::default().format(right), "90.0°");
-        assert_eq!(AngleUnit::Radians.format(right), "1.571 rad");
+        assert_eq!(AngleUnit::default().format(Locale::En, right), "90.0°");
+        assert_eq!(AngleUnit::Radians.format(Locale::En, right), "1.571 rad");
+        assert_eq!(AngleUnit::Radians.format(Locale::De, right), "1,571 rad");
+        assert_eq!(AngleUnit::Degrees.label(Locale::It), "gradi (°)");
         assert_eq!(AngleUnit::from_name("radians"), Some(AngleUnit::Radians));
         assert_eq!(AngleUnit::from_name("grad"), None);
     }

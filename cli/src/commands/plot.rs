@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use anyhow::{Context as _, Result, anyhow};
 use handscope_domain::chart::{ReviewView, draw_review};
 use handscope_domain::units::AngleUnit;
+use handscope_locale::Locale;
 use plotters::prelude::IntoDrawingArea as _;
 use plotters_svg::SVGBackend;
 
@@ -41,7 +42,7 @@ pub fn run(args: &Args) -> Result<()> {
     } else {
         AngleUnit::Degrees
     };
-    let mut view = ReviewView::whole(&imported.recording, angles);
+    let mut view = ReviewView::whole(&imported.recording, angles, Locale::En);
     view.window_secs =
         args.from.unwrap_or(view.window_secs.start)..args.to.unwrap_or(view.window_secs.end);
     let area = SVGBackend::new(&args.out, args.size).into_drawing_area();

@@ -10,6 +10,7 @@ use anyhow::{Context as _, Result, anyhow};
 use handscope_domain::chart::{EstimateSeries, ReviewView, draw_review};
 use handscope_domain::units::AngleUnit;
 use handscope_estimate::estimate;
+use handscope_locale::Locale;
 use plotters::prelude::IntoDrawingArea as _;
 use plotters_svg::SVGBackend;
 
@@ -61,7 +62,11 @@ pub fn run(args: &Args) -> Result<()> {
     );
     for (target, scores) in estimates.targets.iter().zip(estimates.scores()) {
         match scores {
-            Some(scores) => println!("{target}: R² {}, RMSE {:.3}", scores.r2_text(), scores.rmse),
+            Some(scores) => println!(
+                "{target}: R² {}, RMSE {:.3}",
+                scores.r2_text(Locale::En),
+                scores.rmse
+            ),
             None => println!("{target}: no ground truth to score against"),
         }
     }
@@ -72,7 +77,7 @@ pub fn run(args: &Args) -> Result<()> {
             .iter()
             .zip(segment.scores)
             .map(|(target, scores)| match scores {
-                Some(s) => format!("{target} R² {}, RMSE {:.3}", s.r2_text(), s.rmse),
+                Some(s) => format!("{target} R² {}, RMSE {:.3}", s.r2_text(Locale::En), s.rmse),
                 None => format!("{target} unscored"),
             })
             .collect();
@@ -102,6 +107,7 @@ pub fn run(args: &Args) -> Result<()> {
             window_secs: start..end.max(start + 1e-3),
             cursor_secs: None,
             angles: AngleUnit::default(),
+            locale: Locale::En,
         };
         let area = SVGBackend::new(path, (1400, 1000)).into_drawing_area();
         draw_review(&area, &view)

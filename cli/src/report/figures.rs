@@ -7,6 +7,7 @@ use handscope_domain::chart::{
 };
 use handscope_domain::features::FeatureSet;
 use handscope_domain::units::AngleUnit;
+use handscope_locale::Locale;
 use handscope_trainer::ModelKind;
 use handscope_trainer::evaluate::{Evaluation, Spread, TARGETS, Table, Traces};
 use plotters::prelude::*;
@@ -179,12 +180,12 @@ fn hand_state(traces: &Traces) -> Result<String> {
         .collect();
     let panel = |target: usize| -> Vec<Trace<'_>> {
         let mut panel = vec![Trace {
-            label: ["tracker (truth)", "label (truth)"][target],
+            label: Locale::En.t(["chart-tracker-truth", "chart-label-truth"][target]),
             role: TraceRole::Truth,
             points: &truth[target],
         }];
         panel.extend(estimates.iter().map(|(label, features, points)| Trace {
-            label,
+            label: label.clone(),
             role: TraceRole::Features(*features),
             points: &points[target],
         }));
@@ -198,6 +199,7 @@ fn hand_state(traces: &Traces) -> Result<String> {
         gaps: Vec::new(),
         // In the paper's unit, as the report's scores are.
         angles: AngleUnit::Radians,
+        locale: Locale::En,
     };
     let mut svg = String::new();
     {

@@ -6,6 +6,7 @@
 use std::f64::consts::FRAC_PI_2;
 use std::ops::Range;
 
+use handscope_locale::{Locale, Value};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -46,10 +47,10 @@ impl TraceRole {
 }
 
 /// One line on a panel: `(time_secs, value)` points in time order.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct Trace<'a> {
     /// Legend text.
-    pub label: &'a str,
+    pub label: String,
     /// Truth or estimate.
     pub role: TraceRole,
     /// Points as `(time_secs, value)`, sorted by time.
@@ -69,10 +70,9 @@ pub struct HandStateView<'a> {
     pub gaps: Vec<Range<f64>>,
     /// The unit the opening is shown in.
     pub angles: AngleUnit,
+    /// The language of its titles, legends and numbers.
+    pub locale: Locale,
 }
-
-/// The legend text of the shading where a device's connection was lost.
-pub const GAP_LABEL: &str = "device lost";
 
 /// Draws the opening panel above the compliance panel on `area`.
 ///
@@ -86,14 +86,16 @@ pub fn draw_hand_state<DB: DrawingBackend>(
     let angles = view.angles;
     // A little room beyond the targets' ranges, so that a trace at a limit stays visible.
     let pad = angles.of_radians(0.05);
+    let locale = view.locale;
+    let unit = Value::from(angles.symbol());
     let opening = Panel {
-        y_title: &format!("hand opening ({}), 0 = open", angles.symbol()),
+        y_title: &locale.t_args("chart-hand-opening-axis", &[("unit", unit)]),
         y_range: -pad..angles.of_radians(FRAC_PI_2) + pad,
         scale: angles.of_radians(1.0),
         traces: &view.opening,
     };
     let compliance = Panel {
-        y_title: "compliance, −1 opposing … 1 helping",
+        y_title: &locale.t("chart-compliance-axis"),
         y_range: -1.1..1.1,
         scale: 1.0,
         traces: &view.compliance,
@@ -120,14 +122,15 @@ impl Panel<'_, '_> {
         for trace in self.traces {
             if !entries.iter().any(|entry| entry.label == trace.label) {
                 entries.push(LegendEntry::new(
-                    trace.label,
+                    trace.label.clone(),
                     trace.role.color(),
                     trace.role.swatch(),
                 ));
             }
         }
         if visible_gaps(view).next().is_some() {
-            entries.push(LegendEntry::new(GAP_LABEL, theme::GAP, Swatch::Band));
+            let label = view.locale.t("chart-device-lost");
+            entries.push(LegendEntry::new(label, theme::GAP, Swatch::Band));
         }
         entries
     }
@@ -158,12 +161,13 @@ fn draw_panel<DB: DrawingBackend>(
         .x_label_area_size(36)
         .y_label_area_size(Y_LABELS_PX as u32)
         .build_cartesian_2d(view.window_secs.clone(), panel.y_range.clone())?;
+    let tick = |value: &f64| theme::tick_label(view.locale, *value);
     theme::mesh(&mut chart, 12)
-        .x_desc("time (s)")
+        .x_desc(view.locale.t("chart-time-axis"))
         .x_labels(8)
         .y_labels(5)
-        .x_label_formatter(&theme::tick_label)
-        .y_label_formatter(&theme::tick_label)
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .draw()?;
     let (y_low, y_high) = (panel.y_range.start, panel.y_range.end);
     for gap in visible_gaps(view) {
@@ -256,13 +260,14 @@ mod tests {
         HandStateView {
             window_secs: 0.0..2.0,
             opening: vec![Trace {
-                label: "x",
+                label: "x".to_owned(),
                 role,
                 points,
             }],
             compliance: vec![],
             gaps: vec![],
             angles: AngleUnit::Degrees,
+            locale: Locale::En,
         }
     }
 
@@ -275,23 +280,24 @@ mod tests {
             window_secs: 0.0..2.0,
             opening: vec![
                 Trace {
-                    label: "tracker (truth)",
+                    label: "tracker (truth)".to_owned(),
                     role: TraceRole::Truth,
                     points: &truth,
                 },
                 Trace {
-                    label: "estimate",
+                    label: "estimate".to_owned(),
                     role: TraceRole::Estimate,
                     points: &estimate,
                 },
             ],
             compliance: vec![Trace {
-                label: "label (truth)",
+                label: "label (truth)".to_owned(),
                 role: TraceRole::Truth,
                 points: &label,
             }],
             gaps: vec![],
             angles: AngleUnit::Degrees,
+            locale: Locale::En,
         });
         for text in [
             "hand opening (°), 0 = open",
@@ -303,7 +309,7 @@ mod tests {
         ] {
             assert!(svg.contains(text), "{text} missing");
         }
-        assert!(!svg.contains(GAP_LABEL), "no gap to name");
+        assert!(!svg.contains("device lost"), "no gap to name");
         // The estimate is one line in its colour through all its points, to the window's end;
         // the truth is many short dashes.
         let lines = data_lines(&svg);
@@ -385,9 +391,9 @@ mod tests {
         let shaded = |svg: &str| svg.matches("fill=\"#FDE2C8\"").count();
         let with_gap = render(&view(vec![1.0..2.0, 5.0..6.0]));
         assert_eq!(shaded(&with_gap), 4);
-        assert!(with_gap.contains(GAP_LABEL));
+        assert!(with_gap.contains("device lost"));
         let without = render(&view(vec![5.0..6.0]));
         assert_eq!(shaded(&without), 0);
-        assert!(!without.contains(GAP_LABEL));
+        assert!(!without.contains("device lost"));
     }
 }

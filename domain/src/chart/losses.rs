@@ -1,6 +1,7 @@
 //! The training chart: each fit's training and validation loss per epoch, as the fits run (the
 //! Calibrate page draws it live from the worker's epoch reports).
 
+use handscope_locale::Locale;
 use plotters::prelude::*;
 
 use super::legend::with_legend;
@@ -24,6 +25,8 @@ pub struct LossesView<'a> {
     pub fits: &'a [FitLosses],
     /// Epochs the x axis spans (a fit's most epochs).
     pub max_epochs: usize,
+    /// The language of its titles and numbers.
+    pub locale: Locale,
 }
 
 /// Draws each fit's validation loss as a line in its colour and its training loss as a thinner
@@ -51,18 +54,19 @@ pub fn draw_losses<DB: DrawingBackend>(
         .fold(0.0_f64, f64::max);
     let top = if highest > 0.0 { highest * 1.1 } else { 1.0 };
     let epochs = view.max_epochs.max(2) as f64;
+    let locale = view.locale;
     let mut chart = ChartBuilder::on(&area)
         .margin(8)
         .x_label_area_size(40)
         .y_label_area_size(56)
-        .caption(
-            "loss per epoch: validation (thick), training (thin)",
-            theme::text(13),
-        )
+        .caption(locale.t("chart-losses-title"), theme::text(13))
         .build_cartesian_2d(1.0..epochs, 0.0..top)?;
+    let tick = |value: &f64| theme::tick_label(locale, *value);
     theme::mesh(&mut chart, 13)
-        .x_desc("epoch")
-        .y_desc("mean squared error")
+        .x_desc(locale.t("chart-epoch-axis"))
+        .y_desc(locale.t("chart-mse-axis"))
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .x_labels(view.max_epochs.clamp(2, 10))
         .y_labels(5)
         .draw()?;
@@ -108,6 +112,7 @@ mod tests {
                 &LossesView {
                     fits: &fits,
                     max_epochs: 4,
+                    locale: Locale::En,
                 },
             )
             .unwrap();

@@ -3,6 +3,7 @@
 //! Each panel has a legend beside it; the tracker's truth is dashed with hollow points, and each
 //! share has a marker shape of its own, so that nothing tells apart by colour alone.
 
+use handscope_locale::{Locale, Value};
 use plotters::coord::Shift;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
@@ -12,32 +13,34 @@ use super::theme;
 use crate::progress::SessionProgress;
 use crate::units::AngleUnit;
 
-/// Draws the two trend panels of `sessions` (already in date order).
+/// Draws the two trend panels of `sessions` (already in date order), its texts, numbers and dates
+/// in `locale`.
 ///
 /// Returns the backend's error if drawing fails.
 pub fn draw_progress<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     sessions: &[SessionProgress],
     angles: AngleUnit,
+    locale: Locale,
 ) -> DrawResult<(), DB> {
     area.fill(&theme::BACKGROUND)?;
     let (top, bottom) = area.split_vertically(area.dim_in_pixel().1 / 2);
     let has_truth = sessions.iter().any(|s| s.mean_true_rom_rad().is_some());
     let mut rom_legend = vec![LegendEntry::new(
-        "estimated",
+        locale.t("chart-estimated"),
         theme::ESTIMATE,
         Swatch::Marker(MarkerShape::Circle),
     )];
     if has_truth {
         rom_legend.push(LegendEntry::new(
-            "tracker (truth)",
+            locale.t("chart-tracker-truth"),
             theme::TRUTH,
             Swatch::Marker(MarkerShape::Ring),
         ));
     }
     let top = with_entries(&top, &rom_legend)?;
-    let share_legend =
-        SHARES.map(|(label, color, shape)| LegendEntry::new(label, color, Swatch::Marker(shape)));
+    let share_legend = SHARES
+        .map(|(id, color, shape)| LegendEntry::new(locale.t(id), color, Swatch::Marker(shape)));
     let bottom = with_entries(&bottom, &share_legend)?;
     let n = sessions.len().max(1) as f64;
     let label = |x: &f64| {
@@ -47,7 +50,7 @@ pub fn draw_progress<DB: DrawingBackend>(
         }
         sessions
             .get(idx as usize)
-            .map(|s| s.date.clone())
+            .map(|s| locale.date(&s.date))
             .unwrap_or_default()
     };
     let rom_max = angles.of_radians(
@@ -62,13 +65,15 @@ pub fn draw_progress<DB: DrawingBackend>(
         .margin(8)
         .x_label_area_size(24)
         .y_label_area_size(56)
-        .caption("range of motion per cycle (mean)", theme::text(12))
+        .caption(locale.t("chart-rom-per-cycle"), theme::text(12))
         .build_cartesian_2d(-0.5..(n - 0.5), 0.0..rom_max)?;
-    let rom_title = format!("range of motion ({})", angles.symbol());
+    let unit = Value::from(angles.symbol());
+    let rom_title = locale.t_args("chart-rom-axis", &[("unit", unit)]);
+    let tick = |value: &f64| theme::tick_label(locale, *value);
     theme::mesh(&mut chart, 12)
         .x_label_formatter(&label)
         .x_labels(sessions.len().clamp(1, 12))
-        .y_label_formatter(&theme::tick_label)
+        .y_label_formatter(&tick)
         .y_desc(rom_title.as_str())
         .draw()?;
     for (color, shape, values) in [
@@ -100,13 +105,13 @@ pub fn draw_progress<DB: DrawingBackend>(
         .margin(8)
         .x_label_area_size(24)
         .y_label_area_size(56)
-        .caption("share of time stiff · neutral · compliant", theme::text(12))
+        .caption(locale.t("chart-shares"), theme::text(12))
         .build_cartesian_2d(-0.5..(n - 0.5), 0.0..100.0)?;
     theme::mesh(&mut chart, 12)
         .x_label_formatter(&label)
         .x_labels(sessions.len().clamp(1, 12))
-        .y_label_formatter(&theme::tick_label)
-        .y_desc("share of the session (%)")
+        .y_label_formatter(&tick)
+        .y_desc(locale.t("chart-shares-axis"))
         .draw()?;
     for (share_idx, (_, color, shape)) in SHARES.into_iter().enumerate() {
         let points: Vec<(f64, f64)> = sessions
@@ -119,12 +124,17 @@ pub fn draw_progress<DB: DrawingBackend>(
     area.present()
 }
 
-/// The shares' legend entries, colours and marker shapes, in `SessionProgress::shares`' order:
-/// each its own shape, so that they tell apart without colour (and where they coincide).
+/// The shares' legend entries (message ids), colours and marker shapes, in
+/// `SessionProgress::shares`' order: each its own shape, so that they tell apart without colour
+/// (and where they coincide).
 const SHARES: [(&str, RGBColor, MarkerShape); 3] = [
-    ("stiff (est.)", theme::STIFF, MarkerShape::Triangle),
-    ("neutral (est.)", theme::NEUTRAL, MarkerShape::Square),
-    ("compliant (est.)", theme::COMPLIANT, MarkerShape::Circle),
+    ("chart-share-stiff", theme::STIFF, MarkerShape::Triangle),
+    ("chart-share-neutral", theme::NEUTRAL, MarkerShape::Square),
+    (
+        "chart-share-compliant",
+        theme::COMPLIANT,
+        MarkerShape::Circle,
+    ),
 ];
 
 /// One trend: a line through the sessions' points (dashed for the truth, drawn as a ring), each
@@ -167,16 +177,16 @@ mod tests {
             neutral_secs: 2.0,
             compliant_secs: 1.0,
         };
-        let mut svg = String::new();
-        {
-            let area = SVGBackend::with_string(&mut svg, (600, 400)).into_drawing_area();
-            draw_progress(
-                &area,
-                &[session("2026-01-01", 0.8), session("2026-01-08", 1.0)],
-                AngleUnit::Degrees,
-            )
-            .unwrap();
-        }
+        let sessions = [session("2026-01-01", 0.8), session("2026-01-08", 1.0)];
+        let draw = |locale| {
+            let mut svg = String::new();
+            {
+                let area = SVGBackend::with_string(&mut svg, (600, 400)).into_drawing_area();
+                draw_progress(&area, &sessions, AngleUnit::Degrees, locale).unwrap();
+            }
+            svg
+        };
+        let svg = draw(Locale::En);
         assert!(svg.contains("range of motion per cycle"));
         for label in [
             "range of motion (°)",
@@ -195,5 +205,8 @@ mod tests {
         assert_eq!(svg.matches("<circle").count(), 2 + 2 + 2);
         assert_eq!(svg.matches("<polygon").count(), 2 + 1);
         assert!(!svg.contains("#969696"), "nothing in the truth's grey");
+        let italian = draw(Locale::It);
+        assert!(italian.contains("08/01/2026"), "dates the Italian way");
+        assert!(italian.contains("ampiezza di movimento (°)"));
     }
 }

@@ -12,6 +12,7 @@
 use std::f64::consts::FRAC_PI_2;
 use std::ops::Range;
 
+use handscope_locale::{Locale, Value};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -45,6 +46,8 @@ pub struct ReviewView<'a> {
     pub cursor_secs: Option<f64>,
     /// The unit of the opening and the motor position.
     pub angles: AngleUnit,
+    /// The language of its titles, legends and numbers.
+    pub locale: Locale,
 }
 
 impl<'a> ReviewView<'a> {
@@ -54,6 +57,7 @@ impl<'a> ReviewView<'a> {
         recording: &'a Recording,
         window_secs: Range<f64>,
         angles: AngleUnit,
+        locale: Locale,
     ) -> ReviewView<'a> {
         ReviewView {
             recording,
@@ -61,13 +65,14 @@ impl<'a> ReviewView<'a> {
             window_secs,
             cursor_secs: None,
             angles,
+            locale,
         }
     }
 
     /// [`ReviewView::recording`] over the recording's whole length.
-    pub fn whole(recording: &'a Recording, angles: AngleUnit) -> ReviewView<'a> {
+    pub fn whole(recording: &'a Recording, angles: AngleUnit, locale: Locale) -> ReviewView<'a> {
         let (start, end) = recording.time_span().unwrap_or((0.0, 1.0));
-        ReviewView::recording(recording, start..end.max(start + 1e-3), angles)
+        ReviewView::recording(recording, start..end.max(start + 1e-3), angles, locale)
     }
 }
 
@@ -104,12 +109,13 @@ pub struct Reading {
 }
 
 impl Reading {
-    /// The value with its unit, e.g. `14.3°`, or `no value here` where there is none.
-    pub fn text(&self) -> String {
+    /// The value with its unit the locale's way, e.g. `14.3°`, or `no value here` where there
+    /// is none.
+    pub fn text(&self, locale: Locale) -> String {
         match self.value {
-            None => "no value here".to_owned(),
+            None => locale.t("chart-no-value"),
             Some(value) => {
-                let number = format!("{value:.*}", self.decimals);
+                let number = locale.number(value, self.decimals);
                 match self.unit {
                     "" => number,
                     "°" => format!("{number}°"),
@@ -152,8 +158,15 @@ pub fn read_out(view: &ReviewView<'_>, time: f64) -> Vec<Reading> {
     let mut readings = Vec::new();
     for panel in panels(view) {
         for series in &panel.series {
+            let label = view.locale.t_args(
+                "chart-reading",
+                &[
+                    ("panel", Value::from(panel.name.clone())),
+                    ("series", Value::from(series.label.clone())),
+                ],
+            );
             readings.push(Reading {
-                label: format!("{}, {}", panel.name, series.label),
+                label,
                 value: series.value_at(view, time),
                 unit: panel.unit,
                 decimals: series.decimals,
@@ -181,7 +194,10 @@ pub fn table(view: &ReviewView<'_>, n_rows: usize) -> ChartTable {
     let rows: Vec<(f64, Vec<String>)> = (0..n_rows)
         .map(|idx| {
             let time = window.start + step * idx as f64;
-            let cells = read_out(view, time).iter().map(Reading::text).collect();
+            let cells = read_out(view, time)
+                .iter()
+                .map(|reading| reading.text(view.locale))
+                .collect();
             (time, cells)
         })
         .collect();
@@ -199,10 +215,13 @@ pub fn table(view: &ReviewView<'_>, n_rows: usize) -> ChartTable {
 /// series there.
 pub fn summary(view: &ReviewView<'_>) -> String {
     let window = &view.window_secs;
-    let mut sentences = vec![format!(
-        "From {} to {} of the recording.",
-        format_clock(window.start),
-        format_clock(window.end)
+    let locale = view.locale;
+    let mut sentences = vec![locale.t_args(
+        "chart-summary-window",
+        &[
+            ("start", Value::from(format_clock(window.start))),
+            ("end", Value::from(format_clock(window.end))),
+        ],
     )];
     let asked: Vec<String> = Modality::ALL
         .into_iter()
@@ -213,11 +232,18 @@ pub fn summary(view: &ReviewView<'_>) -> String {
                 .iter()
                 .filter(|s| s.modality == modality && s.end > window.start && s.start < window.end)
                 .count();
-            (n > 0).then(|| format!("{} {n}×", modality.name()))
+            (n > 0).then(|| {
+                let modality = Value::from(modality.label(locale));
+                locale.t_args(
+                    "chart-summary-asked-count",
+                    &[("modality", modality), ("count", n.into())],
+                )
+            })
         })
         .collect();
     if !asked.is_empty() {
-        sentences.push(format!("Asked: {}.", asked.join(", ")));
+        let modalities = Value::from(asked.join(", "));
+        sentences.push(locale.t_args("chart-summary-asked", &[("modalities", modalities)]));
     }
     for panel in panels(view) {
         let ranges: Vec<String> = panel
@@ -239,20 +265,24 @@ pub fn summary(view: &ReviewView<'_>) -> String {
                     decimals: series.decimals,
                 };
                 (low <= high).then(|| {
-                    format!(
-                        "{} {} to {}",
-                        series.label,
-                        reading(low).text(),
-                        reading(high).text()
+                    locale.t_args(
+                        "chart-summary-range",
+                        &[
+                            ("series", Value::from(series.label.clone())),
+                            ("low", Value::from(reading(low).text(locale))),
+                            ("high", Value::from(reading(high).text(locale))),
+                        ],
                     )
                 })
             })
             .collect();
         if !ranges.is_empty() {
-            sentences.push(format!(
-                "{}: {}.",
-                capitalised(panel.name),
-                ranges.join("; ")
+            sentences.push(locale.t_args(
+                "chart-summary-panel",
+                &[
+                    ("panel", Value::from(capitalised(&panel.name))),
+                    ("ranges", Value::from(ranges.join("; "))),
+                ],
             ));
         }
     }
@@ -385,7 +415,7 @@ const GAP_SECS: f64 = 0.5;
 
 struct Panel {
     /// What the panel shows, in plain words (the read-out's prefix).
-    name: &'static str,
+    name: String,
     /// The y axis title, with the unit.
     y_title: String,
     /// The unit of its values as the read-out writes it.
@@ -421,7 +451,8 @@ impl Panel {
                     let band = theme::modality_fill(modality);
                     // The band's colour, opaque enough to read beside its label.
                     let color = RGBAColor(band.0, band.1, band.2, (band.3 * 3.0).min(1.0));
-                    let label = format!("asked: {}", modality.name());
+                    let modality = Value::from(modality.label(view.locale));
+                    let label = view.locale.t_args("chart-asked", &[("modality", modality)]);
                     entries.push(LegendEntry::new(label, color, Swatch::Band));
                 }
             }
@@ -434,9 +465,14 @@ fn panels(view: &ReviewView<'_>) -> Vec<Panel> {
     let has = |kind| view.recording.stream(kind).is_some_and(|s| !s.is_empty());
     let estimated = view.estimates.is_some();
     let angles = view.angles;
+    let t = |id| view.locale.t(id);
+    let unit = |id, symbol: &str| {
+        view.locale
+            .t_args(id, &[("unit", Value::from(symbol.to_owned()))])
+    };
     let angle_scale = angles.of_radians(1.0);
     let estimate = |target, scale, decimals| Series {
-        label: "estimate".to_owned(),
+        label: t("chart-estimate"),
         source: Source::Estimate(target),
         color: theme::ESTIMATE,
         width: theme::LINE_WIDTH,
@@ -444,8 +480,8 @@ fn panels(view: &ReviewView<'_>) -> Vec<Panel> {
         scale,
         decimals,
     };
-    let truth = |source, label: &str, scale, decimals| Series {
-        label: label.to_owned(),
+    let truth = |source, label: String, scale, decimals| Series {
+        label,
         source,
         color: theme::TRUTH,
         width: theme::LINE_WIDTH,
@@ -468,7 +504,7 @@ fn panels(view: &ReviewView<'_>) -> Vec<Panel> {
         let source = Source::Stream(StreamKind::Tracker, 0);
         opening.push(truth(
             source,
-            "tracker (truth)",
+            t("chart-tracker-truth"),
             angle_scale,
             angles.decimals(),
         ));
@@ -480,8 +516,8 @@ fn panels(view: &ReviewView<'_>) -> Vec<Panel> {
         let closed = angles.of_radians(FRAC_PI_2);
         let pad = angles.of_radians(0.1);
         panels.push(Panel {
-            name: "hand opening",
-            y_title: format!("hand opening ({}), 0 = open", angles.symbol()),
+            name: t("chart-hand-opening"),
+            y_title: unit("chart-hand-opening-axis", angles.symbol()),
             unit: angles.symbol(),
             y_range: Some(-pad..closed + pad),
             series: opening,
@@ -490,15 +526,15 @@ fn panels(view: &ReviewView<'_>) -> Vec<Panel> {
     }
     let mut compliance = Vec::new();
     if !view.recording.segments.is_empty() {
-        compliance.push(truth(Source::Label, "label (truth)", 1.0, 2));
+        compliance.push(truth(Source::Label, t("chart-label-truth"), 1.0, 2));
     }
     if estimated {
         compliance.push(estimate(1, 1.0, 2));
     }
     if !compliance.is_empty() {
         panels.push(Panel {
-            name: "compliance",
-            y_title: "compliance, −1 opposing … 1 helping".to_owned(),
+            name: t("chart-compliance"),
+            y_title: t("chart-compliance-axis"),
             unit: "",
             y_range: Some(-1.4..1.4),
             series: compliance,
@@ -511,7 +547,8 @@ fn panels(view: &ReviewView<'_>) -> Vec<Panel> {
                 channel(
                     StreamKind::Emg,
                     idx,
-                    format!("EMG {}", idx + 1),
+                    view.locale
+                        .t_args("chart-emg-channel", &[("channel", (idx + 1).into())]),
                     idx,
                     1.0,
                     0,
@@ -519,8 +556,8 @@ fn panels(view: &ReviewView<'_>) -> Vec<Panel> {
             })
             .collect();
         panels.push(Panel {
-            name: "EMG envelope",
-            y_title: "EMG envelope (armband units)".to_owned(),
+            name: t("chart-emg-envelope"),
+            y_title: t("chart-emg-envelope-axis"),
             unit: "",
             y_range: None,
             series,
@@ -531,25 +568,25 @@ fn panels(view: &ReviewView<'_>) -> Vec<Panel> {
         let position = channel(
             StreamKind::Exo,
             0,
-            "motor".to_owned(),
+            t("chart-motor"),
             0,
             angle_scale,
             angles.decimals(),
         );
         panels.push(Panel {
-            name: "motor position",
-            y_title: format!("motor position ({})", angles.symbol()),
+            name: t("chart-motor-position"),
+            y_title: unit("chart-motor-position-axis", angles.symbol()),
             unit: angles.symbol(),
             y_range: None,
             series: vec![position],
             bands: false,
         });
         panels.push(Panel {
-            name: "motor current",
-            y_title: "motor current (A)".to_owned(),
+            name: t("chart-motor-current"),
+            y_title: t("chart-motor-current-axis"),
             unit: "A",
             y_range: None,
-            series: vec![channel(StreamKind::Exo, 1, "motor".to_owned(), 1, 1.0, 3)],
+            series: vec![channel(StreamKind::Exo, 1, t("chart-motor"), 1, 1.0, 3)],
             bands: false,
         });
     }
@@ -585,13 +622,13 @@ fn draw_panel<DB: DrawingBackend>(
         .x_label_area_size(if with_time_axis { 36 } else { 4 })
         .y_label_area_size(Y_LABELS_PX as u32)
         .build_cartesian_2d(view.window_secs.clone(), y_range.clone())?;
+    let locale = view.locale;
+    let tick = |value: &f64| theme::tick_label(locale, *value);
+    let time_title = locale.t("chart-time-axis");
     let mut mesh = theme::mesh(&mut chart, 12);
-    mesh.x_labels(10)
-        .y_labels(4)
-        .y_label_formatter(&theme::tick_label);
+    mesh.x_labels(10).y_labels(4).y_label_formatter(&tick);
     if with_time_axis {
-        mesh.x_desc("time (s)")
-            .x_label_formatter(&theme::tick_label);
+        mesh.x_desc(time_title).x_label_formatter(&tick);
     } else {
         mesh.x_label_formatter(&|_| String::new());
     }
@@ -694,6 +731,7 @@ mod tests {
             window_secs: 0.0..10.0,
             cursor_secs: Some(2.5),
             angles: AngleUnit::Degrees,
+            locale: Locale::En,
         };
         let mut svg = String::new();
         let layout = {
@@ -752,7 +790,7 @@ mod tests {
             .find(|r| r.label == "hand opening, estimate")
             .unwrap();
         assert_eq!(estimate.value, Some(f64::from(0.3f32).to_degrees()));
-        assert_eq!(estimate.text(), "17.2°");
+        assert_eq!(estimate.text(Locale::En), "17.2°");
         assert_eq!(value("compliance, label (truth)"), Some(-1.0));
         assert_eq!(
             value("motor position, motor"),
@@ -762,27 +800,27 @@ mod tests {
             .iter()
             .find(|r| r.label == "motor current, motor")
             .unwrap();
-        assert_eq!(current.text(), "0.500 A");
+        assert_eq!(current.text(Locale::En), "0.500 A");
         assert_eq!(
             read_out(&view, 2.5)[1].value,
             None,
             "a frame without estimate"
         );
         assert_eq!(read_out(&view, 7.0)[2].value, None, "no segment at 7 s");
-        assert_eq!(read_out(&view, 7.0)[2].text(), "no value here");
+        assert_eq!(read_out(&view, 7.0)[2].text(Locale::En), "no value here");
 
         let radians = ReviewView {
             angles: AngleUnit::Radians,
             ..view
         };
         assert_eq!(read_out(&radians, 1.05)[0].value, Some(0.25));
-        assert_eq!(read_out(&radians, 1.05)[0].text(), "0.250 rad");
+        assert_eq!(read_out(&radians, 1.05)[0].text(Locale::En), "0.250 rad");
     }
 
     #[test]
     fn the_chart_reads_as_a_summary_and_a_table() {
         let recording = recording();
-        let view = ReviewView::whole(&recording, AngleUnit::Degrees);
+        let view = ReviewView::whole(&recording, AngleUnit::Degrees, Locale::En);
         let summary = summary(&view);
         assert_eq!(
             summary,
@@ -809,5 +847,32 @@ mod tests {
         );
         assert_eq!(table.rows[0].1, ["14.3°", "-1.00", "0.0°", "0.500 A"]);
         assert_eq!(table.rows[2].1[1], "no value here", "no segment at 9.9 s");
+    }
+
+    #[test]
+    fn the_chart_speaks_the_readers_language() {
+        let recording = recording();
+        let view = ReviewView::whole(&recording, AngleUnit::Degrees, Locale::De);
+        let mut svg = String::new();
+        {
+            let area = SVGBackend::with_string(&mut svg, (800, 600)).into_drawing_area();
+            draw_review(&area, &view).unwrap();
+        }
+        for label in [
+            "Handöffnung (°), 0 = offen",
+            "Zeit (s)",
+            "Tracker (Referenz)",
+        ] {
+            assert!(svg.contains(label), "{label} missing");
+        }
+        assert!(
+            !svg.contains("hand opening"),
+            "English left in the German chart"
+        );
+        assert!(summary(&view).starts_with("Von 00:00.0 bis 00:09.9 der Aufzeichnung."));
+        assert_eq!(
+            table(&view, 3).rows[0].1,
+            ["14,3°", "-1,00", "0,0°", "0,500 A"]
+        );
     }
 }

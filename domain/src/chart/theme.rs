@@ -16,6 +16,8 @@ use plotters::prelude::{DrawingArea, DrawingBackend, IntoFont as _};
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters::style::{RGBAColor, RGBColor, TextStyle};
 
+use handscope_locale::Locale;
+
 use crate::features::FeatureSet;
 use crate::recording::Modality;
 
@@ -142,27 +144,36 @@ pub fn titled<DB: DrawingBackend>(
     Ok(below)
 }
 
-/// A tick label without a decimal point where the tick is a whole number (`20`, not `20.0`), and
-/// with the fewest decimals that show it otherwise (`0.5`, `0.25`).
-pub fn tick_label(value: &f64) -> String {
-    let value = if value.abs() < 1e-9 { 0.0 } else { *value };
-    (0..=3)
-        .map(|decimals| format!("{value:.decimals$}"))
-        .find(|text| {
-            text.parse::<f64>()
+/// A tick label without a decimal mark where the tick is a whole number (`20`, not `20.0`), with
+/// the fewest decimals that show it otherwise (`0.5`, `0.25`), written the locale's way (`0,5`).
+pub fn tick_label(locale: Locale, value: f64) -> String {
+    let value = if value.abs() < 1e-9 { 0.0 } else { value };
+    let decimals = (0..=6)
+        .find(|&decimals| {
+            format!("{value:.decimals$}")
+                .parse::<f64>()
                 .is_ok_and(|back| (back - value).abs() < 1e-9)
         })
-        .unwrap_or_else(|| format!("{value}"))
+        .unwrap_or(6);
+    locale.number(value, decimals)
 }
 
 #[cfg(test)]
 mod tests {
+    use handscope_locale::Locale;
+
     #[test]
     fn whole_ticks_read_as_whole_numbers() {
-        let labels: Vec<String> = [20.0, 0.5, -1.0, 0.25, 1e-12, 2.5e-4]
-            .iter()
-            .map(super::tick_label)
-            .collect();
-        assert_eq!(labels, ["20", "0.5", "-1", "0.25", "0", "0.00025"]);
+        let labels = |locale| -> Vec<String> {
+            [20.0, 0.5, -1.0, 0.25, 1e-12, 2.5e-4]
+                .into_iter()
+                .map(|value| super::tick_label(locale, value))
+                .collect()
+        };
+        assert_eq!(
+            labels(Locale::En),
+            ["20", "0.5", "-1", "0.25", "0", "0.00025"]
+        );
+        assert_eq!(labels(Locale::Fr)[1], "0,5");
     }
 }

@@ -2,7 +2,8 @@
 //! when it changes and holds, and never more often than every few seconds. Fifty estimates a
 //! second read out would drown everything else the page says; the numbers stay on the page.
 
-use super::compliance_word;
+use super::nearest_modality;
+use crate::recording::Modality;
 use crate::stream::Timestamp;
 
 /// How long a new modality must hold before it is announced, in seconds: a compliance estimate
@@ -15,21 +16,21 @@ pub const MIN_GAP_SECS: f64 = 5.0;
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Announcer {
     /// The modality last announced.
-    announced: Option<&'static str>,
+    announced: Option<Modality>,
     /// A different modality seen since, and from when.
-    candidate: Option<(&'static str, Timestamp)>,
+    candidate: Option<(Modality, Timestamp)>,
     /// When the last announcement was made.
     last_at: Option<Timestamp>,
 }
 
 impl Announcer {
-    /// Takes the compliance estimate `y_c` at `time`; returns the modality's word (`helping`,
-    /// `passive`, `opposing`) when it is to be announced now.
-    pub fn update(&mut self, time: Timestamp, y_c: f32) -> Option<&'static str> {
+    /// Takes the compliance estimate `y_c` at `time`; returns the modality it is nearest to
+    /// when that is to be announced now (in words: [`Modality::label`]).
+    pub fn update(&mut self, time: Timestamp, y_c: f32) -> Option<Modality> {
         if !y_c.is_finite() {
             return None;
         }
-        let word = compliance_word(y_c);
+        let word = nearest_modality(y_c);
         if self.announced == Some(word) {
             self.candidate = None;
             return None;
@@ -58,7 +59,7 @@ mod tests {
     use super::*;
 
     /// Feeds `y_c` every 20 ms from `from` to `to` seconds; the announcements with their times.
-    fn feed(announcer: &mut Announcer, from: f64, to: f64, y_c: f32) -> Vec<(f64, &'static str)> {
+    fn feed(announcer: &mut Announcer, from: f64, to: f64, y_c: f32) -> Vec<(f64, Modality)> {
         let mut said = Vec::new();
         let mut time = from;
         while time < to {
@@ -75,7 +76,7 @@ mod tests {
         let mut announcer = Announcer::default();
         let said = feed(&mut announcer, 0.0, 10.0, 0.8);
         assert_eq!(said.len(), 1, "{said:?}");
-        assert_eq!(said[0].1, "helping");
+        assert_eq!(said[0].1, Modality::Helping);
         assert!((said[0].0 - HOLD_SECS).abs() < 0.03, "{said:?}");
         // A dip into passive for half a second is not news.
         assert!(feed(&mut announcer, 10.0, 10.5, 0.0).is_empty());
@@ -83,7 +84,7 @@ mod tests {
         // Opposing for long is, a hold after it began.
         let said = feed(&mut announcer, 12.0, 20.0, -0.9);
         assert_eq!(said.len(), 1, "{said:?}");
-        assert_eq!(said[0].1, "opposing");
+        assert_eq!(said[0].1, Modality::Opposing);
         assert!((said[0].0 - 13.0).abs() < 0.03, "{said:?}");
         // A missing estimate says nothing and changes nothing.
         assert_eq!(announcer.update(21.0, f32::NAN), None);

@@ -5,7 +5,10 @@
 
 use std::ops::Range;
 
+use handscope_locale::Locale;
+
 use crate::chart::{HandStateView, Trace, TraceRole};
+use crate::recording::Modality;
 use crate::stream::Timestamp;
 use crate::units::AngleUnit;
 
@@ -138,13 +141,14 @@ impl LiveEstimates {
     }
 
     /// The chart of the `window_secs` ending at `now`, with `gaps` (where a device was lost)
-    /// shaded and the opening in `angles`.
+    /// shaded, the opening in `angles` and its texts in `locale`.
     pub fn view<'a>(
         &'a self,
         now: Timestamp,
         window_secs: f64,
         gaps: Vec<std::ops::Range<Timestamp>>,
         angles: AngleUnit,
+        locale: Locale,
     ) -> HandStateView<'a> {
         let window = now - window_secs..now;
         let with_truth = |estimate: &'a [(f64, f64)], truth: &'a [(f64, f64)], truth_label| {
@@ -152,35 +156,39 @@ impl LiveEstimates {
             if !truth.is_empty() {
                 traces.push(trace(truth, &window, truth_label, TraceRole::Truth));
             }
-            traces.push(trace(estimate, &window, "estimate", TraceRole::Estimate));
+            let label = locale.t("chart-estimate");
+            traces.push(trace(estimate, &window, label, TraceRole::Estimate));
             traces
         };
+        let tracker = locale.t("chart-tracker-truth");
+        let label = locale.t("chart-label-truth");
         HandStateView {
-            opening: with_truth(&self.opening, &self.truth_opening, "tracker (truth)"),
-            compliance: with_truth(&self.compliance, &self.truth_compliance, "label (truth)"),
+            opening: with_truth(&self.opening, &self.truth_opening, tracker),
+            compliance: with_truth(&self.compliance, &self.truth_compliance, label),
             window_secs: window,
             gaps,
             angles,
+            locale,
         }
     }
 }
 
-/// The modality a compliance estimate is nearest to, in a word: opposing below -1/3, helping
-/// above 1/3, passive between.
-pub fn compliance_word(y_c: f32) -> &'static str {
+/// The modality a compliance estimate is nearest to: opposing below -1/3, helping above 1/3,
+/// passive between (a reader is told it in words by [`Modality::label`]).
+pub fn nearest_modality(y_c: f32) -> Modality {
     if y_c > 1.0 / 3.0 {
-        "helping"
+        Modality::Helping
     } else if y_c < -1.0 / 3.0 {
-        "opposing"
+        Modality::Opposing
     } else {
-        "passive"
+        Modality::Passive
     }
 }
 
 fn trace<'a>(
     points: &'a [(f64, f64)],
     window: &Range<f64>,
-    label: &'a str,
+    label: String,
     role: TraceRole,
 ) -> Trace<'a> {
     // One point either side of the window, so lines reach its edges.
@@ -227,7 +235,7 @@ mod tests {
         estimates.drawn(9.93);
         assert_eq!(estimates.len(), 100);
         assert_eq!(estimates.latest(), Some((9.9, [0.99, 0.5])));
-        let view = estimates.view(9.95, 2.0, Vec::new(), AngleUnit::Degrees);
+        let view = estimates.view(9.95, 2.0, Vec::new(), AngleUnit::Degrees, Locale::En);
         assert_eq!(view.opening.len(), 1, "no ground truth, no truth trace");
         let points = view.opening[0].points;
         assert_eq!(
@@ -241,7 +249,7 @@ mod tests {
             "7.9 to 9.9, without the frame that had a gap"
         );
         estimates.push_truth(9.0, 0.5, -1.0);
-        let view = estimates.view(9.95, 2.0, Vec::new(), AngleUnit::Degrees);
+        let view = estimates.view(9.95, 2.0, Vec::new(), AngleUnit::Degrees, Locale::En);
         assert_eq!(
             (
                 view.opening.len(),
@@ -259,12 +267,8 @@ mod tests {
         assert_eq!(lines[2], "0.1,0.01,0.5");
         assert_eq!(lines[96], "9.5,,");
         assert_eq!(
-            [
-                compliance_word(0.9),
-                compliance_word(0.1),
-                compliance_word(-0.5)
-            ],
-            ["helping", "passive", "opposing"]
+            [0.9, 0.1, -0.5].map(nearest_modality),
+            [Modality::Helping, Modality::Passive, Modality::Opposing]
         );
         // From each newest input to the chart that first showed its estimate: the first
         // batch's 50 delays from 4.915 s down to 0.015 s, the second's from 4.935 s to 0.035 s.
@@ -277,7 +281,7 @@ mod tests {
         assert_eq!((estimates.len(), estimates.estimated()), (50, 100));
         assert_eq!(estimates.times.first(), Some(&5.0));
         assert_eq!(estimates.latest(), Some((9.9, [0.99, 0.5])));
-        let view = estimates.view(9.95, 10.0, Vec::new(), AngleUnit::Degrees);
+        let view = estimates.view(9.95, 10.0, Vec::new(), AngleUnit::Degrees, Locale::En);
         assert_eq!(
             view.opening[0].points,
             &[(9.0, 0.5)][..],
@@ -287,7 +291,7 @@ mod tests {
         estimates.forget_before(9.5);
         assert_eq!(
             estimates
-                .view(9.95, 10.0, Vec::new(), AngleUnit::Degrees)
+                .view(9.95, 10.0, Vec::new(), AngleUnit::Degrees, Locale::En)
                 .opening
                 .len(),
             1,

@@ -25,7 +25,7 @@ pub mod recorder;
 pub mod simulated;
 
 pub use announce::Announcer;
-pub use estimates::{LiveEstimates, compliance_word};
+pub use estimates::{LiveEstimates, nearest_modality};
 pub use frames::{FrameBuilder, LIVE_INPUTS, LiveFrames};
 pub use gaps::GapLog;
 pub use ingest::{Counts, EmgIngest, ExoIngest};

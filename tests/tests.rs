@@ -39,3 +39,7 @@ mod layout;
 
 /// Storage that fails: no IndexedDB, a full one.
 mod storage;
+
+/// Each page in each of the four languages, the switch remembered, the browser's language
+/// followed, the printed report translated.
+mod languages;

@@ -89,6 +89,13 @@ const fn rule(
 }
 
 const RULES: &[Rule] = &[
+    // The catalogues are plain data: the domain, the workers and the CLI use them too.
+    rule(
+        "handscope-locale",
+        &[HOST, WASM],
+        None,
+        &["leptos*", "web-sys", "js-sys", "wasm-bindgen", "tract-*", "handscope-*"],
+    ),
     rule(
         "handscope-domain",
         &[HOST, WASM],

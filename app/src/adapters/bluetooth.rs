@@ -6,9 +6,11 @@
 //! CCCD descriptor is on Web Bluetooth's blocklist): docs/design.md, "Myo armband over
 //! Bluetooth LE".
 
+use std::fmt;
 use std::rc::Rc;
 
 use handscope_domain::myo::{self, EmgMode, Firmware};
+use handscope_locale::{Locale, Localize, Value};
 use js_sys::{JsString, Uint8Array};
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::*;
@@ -20,34 +22,53 @@ use web_sys::{
 
 use super::js_message;
 
-/// Why the armband could not be connected.
-#[derive(Clone, Debug, thiserror::Error)]
+/// Why the armband could not be connected; its text is in each language (`Localize`), its
+/// `Display` the English one.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum BluetoothError {
     /// The browser has no Web Bluetooth (Firefox, Safari, or Chromium on Linux without the
     /// feature flag).
-    #[error(
-        "this browser has no Web Bluetooth: use Chrome or Edge (on Linux, start it with \
-         --enable-features=WebBluetooth), or the simulated armband"
-    )]
     Unsupported,
     /// The user closed the chooser, or no armband was found.
-    #[error("no armband was chosen ({0})")]
     NotChosen(String),
+    /// The device has no GATT server to connect to.
+    NoGattServer,
     /// A step of the connection failed.
-    #[error("{step} failed: {detail}")]
     Failed {
-        /// What was being done.
+        /// What was being done: the id of the message saying it failed.
         step: &'static str,
         /// The browser's message.
         detail: String,
     },
 }
 
+impl Localize for BluetoothError {
+    fn localize(&self, locale: Locale) -> String {
+        match self {
+            BluetoothError::Unsupported => locale.t("live-bluetooth-unsupported"),
+            BluetoothError::NotChosen(detail) => locale.t_args(
+                "live-bluetooth-not-chosen",
+                &[("detail", Value::from(detail.as_str()))],
+            ),
+            BluetoothError::NoGattServer => locale.t("live-bluetooth-no-gatt-server"),
+            BluetoothError::Failed { step, detail } => {
+                locale.t_args(step, &[("detail", Value::from(detail.as_str()))])
+            }
+        }
+    }
+}
+
+impl fmt::Display for BluetoothError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.localize(Locale::En))
+    }
+}
+
 /// What the armband said when it connected.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ArmbandInfo {
-    /// The device's name.
-    pub name: String,
+    /// The device's name, if it has one.
+    pub name: Option<String>,
     /// Its firmware, if the characteristic could be read.
     pub firmware: Option<Firmware>,
     /// Its battery level in percent, if it has the battery service.
@@ -144,13 +165,10 @@ impl Armband {
     /// Connects the GATT server and sets the armband up; the listeners replace the old ones
     /// only once every step has worked.
     async fn set_up(&mut self) -> Result<ArmbandInfo, BluetoothError> {
-        let server = self.device.gatt().ok_or(BluetoothError::Failed {
-            step: "connecting",
-            detail: "the device has no GATT server".to_owned(),
-        })?;
+        let server = self.device.gatt().ok_or(BluetoothError::NoGattServer)?;
         let server: BluetoothRemoteGattServer = JsFuture::from(server.connect())
             .await
-            .map_err(failed("connecting"))?
+            .map_err(failed("live-bluetooth-connecting-failed"))?
             .unchecked_into();
 
         let control = service(&server, &myo::uuid(myo::CONTROL_SERVICE)).await?;
@@ -163,8 +181,13 @@ impl Armband {
                 Err(_) => None,
             };
         let command = characteristic(&control, &myo::uuid(myo::COMMAND_CHARACTERISTIC)).await?;
-        write(&command, &myo::NEVER_SLEEP, "keeping the armband awake").await?;
-        write(&command, &myo::set_mode(self.mode), "setting the EMG mode").await?;
+        write(&command, &myo::NEVER_SLEEP, "live-bluetooth-awake-failed").await?;
+        write(
+            &command,
+            &myo::set_mode(self.mode),
+            "live-bluetooth-mode-failed",
+        )
+        .await?;
 
         let mut listeners = Vec::new();
         let emg_characteristics: Vec<(String, u16)> = match self.mode {
@@ -205,7 +228,7 @@ impl Armband {
         listeners.push(disconnected);
         self._listeners = listeners;
         Ok(ArmbandInfo {
-            name: self.device.name().unwrap_or_else(|| "armband".to_owned()),
+            name: self.device.name(),
             firmware,
             battery,
         })
@@ -218,7 +241,7 @@ async fn service(
 ) -> Result<BluetoothRemoteGattService, BluetoothError> {
     Ok(JsFuture::from(server.get_primary_service_with_str(uuid))
         .await
-        .map_err(failed("finding a service"))?
+        .map_err(failed("live-bluetooth-service-failed"))?
         .unchecked_into())
 }
 
@@ -228,7 +251,7 @@ async fn characteristic(
 ) -> Result<BluetoothRemoteGattCharacteristic, BluetoothError> {
     Ok(JsFuture::from(service.get_characteristic_with_str(uuid))
         .await
-        .map_err(failed("finding a characteristic"))?
+        .map_err(failed("live-bluetooth-characteristic-failed"))?
         .unchecked_into())
 }
 
@@ -237,7 +260,7 @@ async fn read(
 ) -> Result<Vec<u8>, BluetoothError> {
     let view: js_sys::DataView = JsFuture::from(characteristic.read_value())
         .await
-        .map_err(failed("reading a characteristic"))?
+        .map_err(failed("live-bluetooth-read-failed"))?
         .unchecked_into();
     Ok(bytes_of(&view))
 }
@@ -271,7 +294,7 @@ async fn subscribe(
     characteristic.set_oncharacteristicvaluechanged(Some(listener.as_ref().unchecked_ref()));
     JsFuture::from(characteristic.start_notifications())
         .await
-        .map_err(failed("subscribing to notifications"))?;
+        .map_err(failed("live-bluetooth-subscribe-failed"))?;
     Ok(listener)
 }
 

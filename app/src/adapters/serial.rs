@@ -3,8 +3,10 @@
 //! moves bytes; what they mean is `domain::exo`'s (the protocol is in docs/exoskeleton.md).
 
 use std::cell::Cell;
+use std::fmt;
 use std::rc::Rc;
 
+use handscope_locale::{Locale, Localize, Value};
 use js_sys::Uint8Array;
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::*;
@@ -16,26 +18,42 @@ use web_sys::{
 
 use super::js_message;
 
-/// Why the exoskeleton's port could not be used.
-#[derive(Clone, Debug, thiserror::Error)]
+/// Why the exoskeleton's port could not be used; its text is in each language (`Localize`), its
+/// `Display` the English one.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum SerialError {
     /// The browser has no Web Serial (Firefox, Safari).
-    #[error(
-        "this browser has no Web Serial: use Chrome or Edge to connect the exoskeleton, or the \
-         simulated exoskeleton"
-    )]
     Unsupported,
     /// The user closed the chooser, or chose no port.
-    #[error("no serial port was chosen ({0})")]
     NotChosen(String),
     /// A step failed; the browser's message says why.
-    #[error("{step} failed: {detail}")]
     Failed {
-        /// What was being done.
+        /// What was being done: the id of the message saying it failed.
         step: &'static str,
         /// The browser's message.
         detail: String,
     },
+}
+
+impl Localize for SerialError {
+    fn localize(&self, locale: Locale) -> String {
+        match self {
+            SerialError::Unsupported => locale.t("live-serial-unsupported"),
+            SerialError::NotChosen(detail) => locale.t_args(
+                "live-serial-not-chosen",
+                &[("detail", Value::from(detail.as_str()))],
+            ),
+            SerialError::Failed { step, detail } => {
+                locale.t_args(step, &[("detail", Value::from(detail.as_str()))])
+            }
+        }
+    }
+}
+
+impl fmt::Display for SerialError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.localize(Locale::En))
+    }
 }
 
 /// Where the port's bytes go; shared, so a reopened port sends them to the same place.
@@ -63,8 +81,8 @@ pub struct ExoPort {
     writer: WritableStreamDefaultWriter,
     /// Set when the port is being closed on purpose, so the read loop's end is not a fault.
     closing: Rc<Cell<bool>>,
-    /// What the port says about itself, for the diagnostics strip.
-    pub description: String,
+    /// The USB vendor and product ids the port reports, if it is a USB one.
+    usb: Option<(u16, u16)>,
 }
 
 impl Drop for ExoPort {
@@ -134,20 +152,14 @@ impl ChosenPort {
         let options = SerialOptions::new(self.baud);
         JsFuture::from(port.open(&options))
             .await
-            .map_err(failed("opening the port"))?;
+            .map_err(failed("live-serial-open-failed"))?;
         let reader: ReadableStreamDefaultReader = port.readable().get_reader().unchecked_into();
         let writer = port
             .writable()
             .get_writer()
-            .map_err(failed("opening the port for writing"))?;
+            .map_err(failed("live-serial-writer-failed"))?;
         let info = port.get_info();
-        let baud = self.baud;
-        let description = match (info.get_usb_vendor_id(), info.get_usb_product_id()) {
-            (Some(vendor), Some(product)) => {
-                format!("USB serial {vendor:04x}:{product:04x}, {baud} baud")
-            }
-            _ => format!("serial port, {baud} baud"),
-        };
+        let usb = info.get_usb_vendor_id().zip(info.get_usb_product_id());
         let closing = Rc::new(Cell::new(false));
         spawn_local(read_loop(
             reader.clone(),
@@ -159,7 +171,7 @@ impl ChosenPort {
             reader,
             writer,
             closing,
-            description,
+            usb,
         })
     }
 }
@@ -189,6 +201,24 @@ async fn read_loop(
 }
 
 impl ExoPort {
+    /// What the port says about itself, in `locale`, for the diagnostics strip: its USB ids
+    /// (when it has them) and the baud rate.
+    pub fn description(&self, locale: Locale) -> String {
+        // Ids and the baud rate as the device's documentation writes them, not as numbers.
+        let baud = Value::from(self.chosen.baud.to_string());
+        match self.usb {
+            Some((vendor, product)) => locale.t_args(
+                "live-serial-usb",
+                &[
+                    ("vendor", Value::from(format!("{vendor:04x}"))),
+                    ("product", Value::from(format!("{product:04x}"))),
+                    ("baud", baud),
+                ],
+            ),
+            None => locale.t_args("live-serial-port", &[("baud", baud)]),
+        }
+    }
+
     /// The port, to open it again once it is lost.
     pub fn chosen(&self) -> ChosenPort {
         self.chosen.clone()
@@ -198,7 +228,7 @@ impl ExoPort {
     pub async fn send(&self, bytes: &[u8]) -> Result<(), SerialError> {
         JsFuture::from(self.writer.write_with_chunk(&Uint8Array::from(bytes)))
             .await
-            .map_err(failed("sending a command"))?;
+            .map_err(failed("live-serial-send-failed"))?;
         Ok(())
     }
 }

@@ -4,6 +4,7 @@ use handscope_domain::myo::EmgMode;
 use leptos::prelude::*;
 
 use super::stream_counts::StreamCounts;
+use crate::i18n::{language, tr};
 use crate::live::LiveState;
 
 /// The armband (Myo, by Web Bluetooth).
@@ -21,28 +22,29 @@ pub fn ArmbandPanel() -> impl IntoView {
         armband.mode.set(mode);
     };
     let battery = move || armband.battery.get();
+    let language = language();
     view! {
         <div class="device armband">
-            <h3>"Armband (Myo, Bluetooth)"</h3>
+            <h3>{tr("live-armband-heading")}</h3>
             {(!armband.supported()).then(|| view! {
                 <p class="hint" id="no-bluetooth">
-                    "This browser has no Web Bluetooth: open Handscope in Chrome or Edge to connect the armband."
+                    {tr("live-armband-no-bluetooth")}
                 </p>
             })}
             <label>
                 "EMG "
                 <select id="emg-mode" on:change=on_mode>
-                    <option value="filtered">"filtered, 50 Hz"</option>
-                    <option value="raw">"raw, 200 Hz (research)"</option>
+                    <option value="filtered">{tr("live-emg-filtered")}</option>
+                    <option value="raw">{tr("live-emg-raw")}</option>
                 </select>
             </label>
             " "
-            <button id="connect-armband" on:click=move |_| armband.connect()>"connect armband"</button>
+            <button id="connect-armband" on:click=move |_| armband.connect()>{tr("live-armband-connect")}</button>
             " "
-            <button id="disconnect-armband" on:click=move |_| armband.disconnect()>"disconnect"</button>
+            <button id="disconnect-armband" on:click=move |_| armband.disconnect()>{tr("live-disconnect")}</button>
             " "
             <button id="simulate-armband" on:click=move |_| armband.connect_simulated(live.simulated_patient())>
-                "simulated armband"
+                {tr("live-armband-simulate")}
             </button>
             <dl
                 class="diagnostics"
@@ -53,9 +55,11 @@ pub fn ArmbandPanel() -> impl IntoView {
                 data-last=move || snapshot.with(|s| s.last_text())
                 data-battery=move || battery().map(|b| b.to_string()).unwrap_or_default()
             >
-                <div><dt>"connection"</dt><dd class="connection">{move || connection.with(|c| c.text())}</dd></div>
-                <div><dt>"battery"</dt><dd>{move || battery().map_or("—".to_owned(), |b| format!("{b} %"))}</dd></div>
-                <StreamCounts snapshot=snapshot malformed="malformed packets" />
+                <div><dt>{tr("live-strip-connection")}</dt><dd class="connection">{move || connection.with(|c| c.text(language.get()))}</dd></div>
+                <div><dt>{tr("live-strip-battery")}</dt><dd>{move || battery().map_or("—".to_owned(), |b| {
+                    language.get().t_args("live-battery-level", &[("level", b.into())])
+                })}</dd></div>
+                <StreamCounts snapshot=snapshot malformed="live-strip-malformed-packets" />
             </dl>
         </div>
     }

@@ -5,6 +5,7 @@ use handscope_domain::exo::{Command, LineFormat, MappingField};
 use leptos::prelude::*;
 
 use super::stream_counts::StreamCounts;
+use crate::i18n::{language, tr};
 use crate::live::{BAUD_RATES, ExoLive, LiveState};
 
 /// The exoskeleton (by Web Serial).
@@ -19,19 +20,21 @@ pub fn ExoPanel() -> impl IntoView {
             exo.set_baud(baud);
         }
     };
+    // `label`: the id of the button's text.
     let command = move |id: &'static str, command: Command, label: &'static str| {
-        view! { <button id=id on:click=move |_| exo.send(command)>{label}</button> " " }
+        view! { <button id=id on:click=move |_| exo.send(command)>{tr(label)}</button> " " }
     };
+    let language = language();
     view! {
         <div class="device exoskeleton">
-            <h3>"Exoskeleton (USB serial)"</h3>
+            <h3>{tr("live-exo-heading")}</h3>
             {(!exo.supported()).then(|| view! {
                 <p class="hint" id="no-serial">
-                    "This browser has no Web Serial: open Handscope in Chrome or Edge to connect the exoskeleton."
+                    {tr("live-exo-no-serial")}
                 </p>
             })}
             <label>
-                "baud "
+                {tr("live-exo-baud")} " "
                 <select id="exo-baud" on:change=on_baud>
                     {BAUD_RATES.map(|baud| view! {
                         <option value=baud.to_string() selected=move || exo.baud.get() == baud>{baud}</option>
@@ -39,17 +42,17 @@ pub fn ExoPanel() -> impl IntoView {
                 </select>
             </label>
             " "
-            <button id="connect-exo" on:click=move |_| exo.connect()>"connect exoskeleton"</button>
+            <button id="connect-exo" on:click=move |_| exo.connect()>{tr("live-exo-connect")}</button>
             " "
-            <button id="disconnect-exo" on:click=move |_| exo.disconnect()>"disconnect"</button>
+            <button id="disconnect-exo" on:click=move |_| exo.disconnect()>{tr("live-disconnect")}</button>
             " "
             <button id="simulate-exo" on:click=move |_| exo.connect_simulated(live.simulated_patient())>
-                "simulated exoskeleton"
+                {tr("live-exo-simulate")}
             </button>
             <div class="commands">
-                {command("exo-start", Command::StartCycle, "start cycle")}
-                {command("exo-stop-cycle", Command::StopCycle, "stop after this cycle")}
-                {command("exo-stop", Command::Stop, "stop motor")}
+                {command("exo-start", Command::StartCycle, "live-exo-start-cycle")}
+                {command("exo-stop-cycle", Command::StopCycle, "live-exo-stop-after-cycle")}
+                {command("exo-stop", Command::Stop, "live-exo-stop-motor")}
                 <span class="hint" id="exo-command-note">{move || exo.command_note.get()}</span>
             </div>
             <MappingEditor exo=exo />
@@ -62,8 +65,8 @@ pub fn ExoPanel() -> impl IntoView {
                 data-dropped=move || snapshot.with(|s| s.dropped)
                 data-last=move || snapshot.with(|s| s.last_text())
             >
-                <div><dt>"connection"</dt><dd class="connection">{move || connection.with(|c| c.text())}</dd></div>
-                <StreamCounts snapshot=snapshot malformed="lines not understood" />
+                <div><dt>{tr("live-strip-connection")}</dt><dd class="connection">{move || connection.with(|c| c.text(language.get()))}</dd></div>
+                <StreamCounts snapshot=snapshot malformed="live-strip-malformed-lines" />
             </dl>
         </div>
     }
@@ -97,13 +100,13 @@ fn MappingEditor(exo: ExoLive) -> impl IntoView {
     });
     view! {
         <details class="mapping" id="exo-mapping">
-            <summary>"line format (for another device's lines)"</summary>
+            <summary>{tr("live-exo-mapping")}</summary>
             <div class="fields">{fields}</div>
             <p class="problem" id="exo-mapping-problem">{move || problem.get()}</p>
             <button id="exo-mapping-reset" on:click=move |_| {
                 problem.set(None);
                 exo.set_format(LineFormat::default());
-            }>"Handscope's own protocol"</button>
+            }>{tr("live-exo-mapping-reset")}</button>
         </details>
     }
 }

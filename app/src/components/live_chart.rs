@@ -14,6 +14,7 @@ use crate::adapters::animation::use_animation_frame;
 use crate::adapters::canvas_fit::fit_canvas;
 use crate::adapters::clock::now_secs;
 use crate::adapters::window;
+use crate::i18n::tr;
 use crate::live::LiveState;
 
 /// Canvas sizes in pixels until the page's layout gives them their own ([`fit_canvas`]).
@@ -98,7 +99,7 @@ pub fn LiveChart(
         fit_canvas(node, move || frames.start());
     }
     view! {
-        <canvas node_ref=canvas class="chart" id="live-chart" width=WIDTH height=HEIGHT aria-label="live hand-state chart" aria-describedby="live-estimates"></canvas>
-        <canvas node_ref=inputs_canvas class="chart" id="live-inputs" width=WIDTH height=INPUTS_HEIGHT aria-label="live EMG and motor chart"></canvas>
+        <canvas node_ref=canvas class="chart" id="live-chart" width=WIDTH height=HEIGHT aria-label=tr("live-chart-label") aria-describedby="live-estimates"></canvas>
+        <canvas node_ref=inputs_canvas class="chart" id="live-inputs" width=WIDTH height=INPUTS_HEIGHT aria-label=tr("live-inputs-chart-label")></canvas>
     }
 }

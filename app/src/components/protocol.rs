@@ -3,8 +3,10 @@
 
 use handscope_domain::live::ProtocolStep;
 use handscope_domain::live::protocol::{PAPER_SEQUENCE_SECS, instruction};
+use handscope_locale::{Value, decimal};
 use leptos::prelude::*;
 
+use crate::i18n::{language, tr};
 use crate::live::LiveState;
 use crate::state::AppState;
 
@@ -17,31 +19,38 @@ pub fn ProtocolPanel() -> impl IntoView {
     let (secs, set_secs) = signal(PAPER_SEQUENCE_SECS.to_string());
     let step = protocol.step;
     let recording = move || live.recorder.recording.with(Option::is_some);
-    let status = move || match step.get() {
-        None => String::new(),
-        Some(ProtocolStep::Ready { idx, modality }) => format!(
-            "Sequence {} of {}, {}: ask the patient to {}, then start it.",
-            idx + 1,
-            protocol.total(),
-            modality.name(),
-            instruction(modality)
-        ),
-        Some(ProtocolStep::Running {
-            idx,
-            modality,
-            left_secs,
-        }) => format!(
-            "Recording sequence {} of {}, {}: the patient should {}. {left_secs:.0} s left.",
-            idx + 1,
-            protocol.total(),
-            modality.name(),
-            instruction(modality)
-        ),
-        Some(ProtocolStep::Finished) => {
-            format!(
-                "All {} sequences are recorded (on Review): calibrate the patient's model on the Calibrate page.",
-                protocol.total()
-            )
+    let language = language();
+    let status = move || {
+        let locale = language.get();
+        match step.get() {
+            None => String::new(),
+            Some(ProtocolStep::Ready { idx, modality }) => locale.t_args(
+                "live-protocol-ready",
+                &[
+                    ("number", (idx + 1).into()),
+                    ("total", protocol.total().into()),
+                    ("modality", Value::from(modality.name())),
+                    ("instruction", Value::from(instruction(modality))),
+                ],
+            ),
+            Some(ProtocolStep::Running {
+                idx,
+                modality,
+                left_secs,
+            }) => locale.t_args(
+                "live-protocol-running",
+                &[
+                    ("number", (idx + 1).into()),
+                    ("total", protocol.total().into()),
+                    ("modality", Value::from(modality.name())),
+                    ("instruction", Value::from(instruction(modality))),
+                    ("left", decimal(left_secs, 0)),
+                ],
+            ),
+            Some(ProtocolStep::Finished) => locale.t_args(
+                "live-protocol-finished",
+                &[("total", protocol.total().into())],
+            ),
         }
     };
     let word = move || match step.get() {
@@ -60,25 +69,21 @@ pub fn ProtocolPanel() -> impl IntoView {
     };
     view! {
         <details class="protocol" id="protocol">
-            <summary>"Guided calibration: the paper's 3 sequences each of helping, passive and opposing"</summary>
-            <p class="hint">
-                "Each sequence is its own recording with its modality, for the Calibrate page. Type the patient's "
-                "pseudonym above and connect (or simulate) both devices; the hand tracker's file can be added on "
-                "the Calibrate page (simulated devices record their patient's tracker themselves)."
-            </p>
-            <label>"seconds per sequence "
+            <summary>{tr("live-protocol-summary")}</summary>
+            <p class="hint">{tr("live-protocol-hint")}</p>
+            <label>{tr("live-protocol-secs")} " "
                 <input type="number" min="1" id="protocol-secs" prop:value=secs
                     on:input=move |event| set_secs.set(event_target_value(&event)) />
             </label>
             " "
-            <button id="protocol-begin" on:click=begin disabled=move || step.with(Option::is_some)>"begin"</button>
+            <button id="protocol-begin" on:click=begin disabled=move || step.with(Option::is_some)>{tr("live-protocol-begin")}</button>
             <p id="protocol-status" data-step=word>{status}</p>
             <button id="protocol-start"
                 disabled=move || !matches!(step.get(), Some(ProtocolStep::Ready { .. })) || recording() || !live.any_connected()
-                on:click=move |_| protocol.start_sequence(live)>"start this sequence"</button>
+                on:click=move |_| protocol.start_sequence(live)>{tr("live-protocol-start")}</button>
             " "
             <button id="protocol-end" disabled=move || step.with(Option::is_none)
-                on:click=move |_| protocol.end(live, app)>"end the guided calibration"</button>
+                on:click=move |_| protocol.end(live, app)>{tr("live-protocol-end")}</button>
             <ul class="protocol-recorded">
                 {move || protocol.recorded.get().into_iter().map(|name| view! { <li>{name}</li> }).collect_view()}
             </ul>

@@ -4,9 +4,11 @@
 //! for helping, passive, opposing, and `0` ends the label.
 
 use handscope_domain::recording::Modality;
+use handscope_locale::{Value, decimal};
 use leptos::prelude::*;
 
 use crate::adapters::keys;
+use crate::i18n::{language, tr};
 use crate::live::LiveState;
 use crate::state::AppState;
 
@@ -48,6 +50,8 @@ pub fn RecorderPanel() -> impl IntoView {
     on_cleanup(move || listener.remove());
     let summary = recorder.summary;
     let modality = move || summary.with(|s| s.modality);
+    let language = language();
+    // `label`: the id of the button's text.
     let modality_button = move |id: &'static str, choice: Option<Modality>, label: &'static str| {
         view! {
             <button
@@ -56,7 +60,7 @@ pub fn RecorderPanel() -> impl IntoView {
                 disabled=move || !recording()
                 on:click=move |_| live.set_modality(choice)
             >
-                {label}
+                {tr(label)}
             </button>
             " "
         }
@@ -73,7 +77,7 @@ pub fn RecorderPanel() -> impl IntoView {
         >
             <Unfinished app=app />
             <label>
-                "patient (pseudonym) "
+                {tr("live-record-patient")} " "
                 <input
                     id="record-patient"
                     prop:value=move || recorder.patient.get()
@@ -83,25 +87,30 @@ pub fn RecorderPanel() -> impl IntoView {
             </label>
             " "
             {move || if recording() {
-                view! { <button id="record-stop" class="recording" on:click=move |_| live.stop_recording(app)>"stop recording"</button> }.into_any()
+                view! { <button id="record-stop" class="recording" on:click=move |_| live.stop_recording(app)>{tr("live-record-stop")}</button> }.into_any()
             } else {
-                view! { <button id="record-start" on:click=move |_| live.start_recording()>"start recording"</button> }.into_any()
+                view! { <button id="record-start" on:click=move |_| live.start_recording()>{tr("live-record-start")}</button> }.into_any()
             }}
             " "
-            <button id="record-mark" disabled=move || !recording() on:click=move |_| live.mark()>"marker (m)"</button>
-            " asked for: "
-            {modality_button("modality-helping", Some(Modality::Helping), "helping (1)")}
-            {modality_button("modality-passive", Some(Modality::Passive), "passive (2)")}
-            {modality_button("modality-opposing", Some(Modality::Opposing), "opposing (3)")}
-            {modality_button("modality-none", None, "no label (0)")}
+            <button id="record-mark" disabled=move || !recording() on:click=move |_| live.mark()>{tr("live-record-mark")}</button>
+            " " {tr("live-record-asked-for")} " "
+            {modality_button("modality-helping", Some(Modality::Helping), "live-record-helping")}
+            {modality_button("modality-passive", Some(Modality::Passive), "live-record-passive")}
+            {modality_button("modality-opposing", Some(Modality::Opposing), "live-record-opposing")}
+            {modality_button("modality-none", None, "live-record-no-label")}
             <p class="recording-status">
-                {move || recorder.recording.get().map(|name| summary.with(|s| format!(
-                    "recording {name}: {:.0} s, {} samples, {} marker(s)",
-                    s.secs, s.samples, s.markers
+                {move || recorder.recording.get().map(|name| summary.with(|s| language.get().t_args(
+                    "live-record-status",
+                    &[
+                        ("name", Value::from(name)),
+                        ("secs", decimal(s.secs, 0)),
+                        ("samples", s.samples.into()),
+                        ("markers", s.markers.into()),
+                    ],
                 )))}
             </p>
             {move || recording().then(|| view! {
-                <button id="record-export" on:click=move |_| recorder.export(app)>"export the recording so far"</button>
+                <button id="record-export" on:click=move |_| recorder.export(app)>{tr("live-record-export")}</button>
             })}
             <p class="problem" id="record-problem">{move || recorder.storage_problem.get()}</p>
         </div>
@@ -112,14 +121,20 @@ pub fn RecorderPanel() -> impl IntoView {
 /// recovers it.
 #[component]
 fn Unfinished(app: AppState) -> impl IntoView {
+    let language = language();
     view! {
         <div id="unfinished" data-count=move || app.unfinished.with(Vec::len)>
             {move || app.unfinished.get().into_iter().map(|unfinished| {
                 let name = unfinished.name.clone();
+                let text = {
+                    let name = unfinished.name.clone();
+                    move || language.get().t_args("live-unfinished", &[("name", Value::from(name.as_str()))])
+                };
                 view! {
                     <p class="problem unfinished" data-name=unfinished.name.clone()>
-                        {format!("“{}” was being recorded when the page closed; what was stored is kept. ", unfinished.name)}
-                        <button class="recover" on:click=move |_| app.recover(&name)>"recover it"</button>
+                        {text}
+                        " "
+                        <button class="recover" on:click=move |_| app.recover(&name)>{tr("live-unfinished-recover")}</button>
                     </p>
                 }
             }).collect_view()}

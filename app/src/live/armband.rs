@@ -14,9 +14,10 @@ use handscope_domain::stream::{Stream, StreamKind};
 use leptos::prelude::*;
 use leptos::task::spawn_local;
 
-use super::{Connection, StreamSnapshot, reconnect};
+use super::{Connection, DeviceError, LostReason, StreamSnapshot, reconnect};
 use crate::adapters::bluetooth::{self, Armband, ArmbandHandlers, ArmbandInfo};
 use crate::adapters::clock::now_secs;
+use crate::i18n::Language;
 
 /// Handles to the armband's state.
 #[derive(Clone, Copy)]
@@ -36,11 +37,13 @@ pub struct ArmbandLive {
     /// Counts the user's connects and disconnects: a reconnection loop started before one
     /// stops.
     generation: StoredValue<u64>,
+    /// The page's language, for the names given here.
+    language: Language,
 }
 
 impl ArmbandLive {
-    /// Not connected; its losses and returns go to `gaps`.
-    pub fn new(gaps: Rc<RefCell<GapLog>>) -> ArmbandLive {
+    /// Not connected; its losses and returns go to `gaps`; names are given in `language`.
+    pub fn new(gaps: Rc<RefCell<GapLog>>, language: Language) -> ArmbandLive {
         ArmbandLive {
             connection: RwSignal::new(Connection::Idle),
             mode: RwSignal::new(EmgMode::Filtered50Hz),
@@ -53,6 +56,7 @@ impl ArmbandLive {
             simulated: StoredValue::new_local(None),
             gaps: StoredValue::new_local(gaps),
             generation: StoredValue::new(0),
+            language,
         }
     }
 
@@ -104,7 +108,9 @@ impl ArmbandLive {
                     self.armband.set_value(Some(armband));
                     self.connected(info);
                 }
-                Err(error) => self.connection.set(Connection::Failed(error.to_string())),
+                Err(error) => self
+                    .connection
+                    .set(Connection::Failed(DeviceError::Armband(error))),
             }
         });
     }
@@ -122,8 +128,11 @@ impl ArmbandLive {
             .get_value()
             .borrow_mut()
             .back(StreamKind::Emg, now_secs());
+        let name = info
+            .name
+            .unwrap_or_else(|| self.language.now().t("live-armband-unnamed"));
         self.connection.set(Connection::Connected {
-            name: info.name,
+            name,
             firmware: info.firmware.map(|firmware| firmware.to_string()),
         });
     }
@@ -155,9 +164,9 @@ impl ArmbandLive {
             };
             match reconnect::reconnect(self.connection, current, attempt).await {
                 Some(info) => self.connected(info),
-                None if current() => self.connection.set(Connection::Lost(Some(
-                    "the armband did not answer: connect it again".to_owned(),
-                ))),
+                None if current() => self
+                    .connection
+                    .set(Connection::Lost(LostReason::ArmbandSilent)),
                 None => {}
             }
         });
@@ -173,7 +182,7 @@ impl ArmbandLive {
         self.simulated.set_value(Some(patient));
         self.battery.set(None);
         self.connection.set(Connection::Connected {
-            name: "simulated armband".to_owned(),
+            name: self.language.now().t("live-armband-simulated"),
             firmware: None,
         });
     }

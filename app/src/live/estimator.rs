@@ -12,6 +12,7 @@ use std::rc::Rc;
 use handscope_domain::live::{FrameBuilder, LiveEstimates};
 use handscope_domain::stream::{Stream, StreamKind};
 use handscope_domain::sync::SyncConfig;
+use handscope_locale::{Locale, Value};
 use leptos::prelude::*;
 
 use crate::adapters::worker::{ModelWorker, Reply};
@@ -29,6 +30,8 @@ pub enum RunState {
     Running,
     /// The run failed; the message says why.
     Failed(String),
+    /// The run failed: the worker answered other frames than were sent.
+    Mismatched,
 }
 
 impl RunState {
@@ -39,30 +42,43 @@ impl RunState {
             RunState::Starting => "starting",
             RunState::Waiting(_) => "waiting",
             RunState::Running => "running",
-            RunState::Failed(_) => "failed",
+            RunState::Failed(_) | RunState::Mismatched => "failed",
         }
     }
 
-    /// The state as the page says it.
-    pub fn text(&self) -> String {
+    /// The state as the page says it, in `locale`.
+    pub fn text(&self, locale: Locale) -> String {
+        let failed = |message: String| {
+            locale.t_args("live-run-failed", &[("message", Value::from(message))])
+        };
         match self {
-            RunState::NoModel => "no model: load one on Review, or use the demo model".to_owned(),
-            RunState::Starting => "starting the model…".to_owned(),
+            RunState::NoModel => locale.t("live-run-no-model"),
+            RunState::Starting => locale.t("live-run-starting"),
             RunState::Waiting(needed) => {
-                let names: Vec<&str> = needed.iter().map(|kind| device_name(*kind)).collect();
-                format!("waiting for the {}", names.join(" and the "))
+                let names: Vec<String> = needed
+                    .iter()
+                    .map(|kind| locale.t(device_name(*kind)))
+                    .collect();
+                // " and " around the word, which Fluent would trim.
+                let and = format!(" {} ", locale.t("live-run-waiting-and"));
+                locale.t_args(
+                    "live-run-waiting",
+                    &[("devices", Value::from(names.join(&and)))],
+                )
             }
-            RunState::Running => "estimating live".to_owned(),
-            RunState::Failed(message) => format!("the live estimates stopped: {message}"),
+            RunState::Running => locale.t("live-run-running"),
+            RunState::Failed(message) => failed(message.clone()),
+            RunState::Mismatched => failed(locale.t("live-run-mismatched")),
         }
     }
 }
 
+/// The id of the device's name as the run waits for it.
 fn device_name(kind: StreamKind) -> &'static str {
     match kind {
-        StreamKind::Emg => "armband",
-        StreamKind::Exo => "exoskeleton",
-        StreamKind::Tracker => "hand tracker",
+        StreamKind::Emg => "live-run-waiting-armband",
+        StreamKind::Exo => "live-run-waiting-exo",
+        StreamKind::Tracker => "live-run-waiting-tracker",
     }
 }
 
@@ -200,9 +216,7 @@ impl Estimator {
                 }
                 Reply::LiveEstimates { .. } => {
                     guard.builder = None;
-                    state.set(RunState::Failed(
-                        "the model worker answered other frames than were sent".to_owned(),
-                    ));
+                    state.set(RunState::Mismatched);
                 }
                 Reply::Error(message) => {
                     guard.builder = None;

@@ -14,10 +14,13 @@ use handscope_domain::stream::{Stream, StreamKind};
 use leptos::prelude::*;
 use leptos::task::spawn_local;
 
-use super::{Connection, StreamSnapshot, reconnect};
+use handscope_locale::{Localize as _, Value};
+
+use super::{Connection, DeviceError, LostReason, StreamSnapshot, reconnect};
 use crate::adapters::clock::now_secs;
 use crate::adapters::serial::{self, ChosenPort, ExoPort, PortHandlers};
 use crate::adapters::settings;
+use crate::i18n::Language;
 
 /// The baud rates offered; the exoskeleton's firmware runs at 115,200 (docs/exoskeleton.md).
 pub const BAUD_RATES: [u32; 6] = [9_600, 38_400, 57_600, 115_200, 230_400, 921_600];
@@ -46,12 +49,14 @@ pub struct ExoLive {
     gaps: StoredValue<Rc<RefCell<GapLog>>, LocalStorage>,
     /// Counts the user's connects and disconnects: a reconnection started before one stops.
     generation: StoredValue<u64>,
+    /// The page's language, for the names and notes made here.
+    language: Language,
 }
 
 impl ExoLive {
     /// Not connected, with the baud rate and mapping saved on this machine (or the defaults);
-    /// its losses and returns go to `gaps`.
-    pub fn new(gaps: Rc<RefCell<GapLog>>) -> ExoLive {
+    /// its losses and returns go to `gaps`; names and notes are made in `language`.
+    pub fn new(gaps: Rc<RefCell<GapLog>>, language: Language) -> ExoLive {
         let baud = settings::load(BAUD_KEY)
             .and_then(|text| text.parse().ok())
             .unwrap_or(DEFAULT_BAUD);
@@ -70,6 +75,7 @@ impl ExoLive {
             simulated: StoredValue::new_local(None),
             gaps: StoredValue::new_local(gaps),
             generation: StoredValue::new(0),
+            language,
         }
     }
 
@@ -130,7 +136,9 @@ impl ExoLive {
             }
             match opened {
                 Ok(port) => self.opened(port),
-                Err(error) => self.connection.set(Connection::Failed(error.to_string())),
+                Err(error) => self
+                    .connection
+                    .set(Connection::Failed(DeviceError::Exo(error))),
             }
         });
     }
@@ -148,7 +156,7 @@ impl ExoLive {
             .borrow_mut()
             .back(StreamKind::Exo, now_secs());
         self.connection.set(Connection::Connected {
-            name: port.description.clone(),
+            name: port.description(self.language.now()),
             firmware: None,
         });
         self.chosen.set_value(Some(port.chosen()));
@@ -164,7 +172,9 @@ impl ExoLive {
             .lost(StreamKind::Exo, now_secs());
         self.port.set_value(None);
         let Some(chosen) = self.chosen.get_value() else {
-            self.connection.set(Connection::Lost(reason));
+            self.connection.set(Connection::Lost(
+                reason.map_or(LostReason::Unexplained, LostReason::Browser),
+            ));
             return;
         };
         let generation = self.generation.get_value();
@@ -173,12 +183,9 @@ impl ExoLive {
             let attempt = || async { chosen.open().await.ok() };
             match reconnect::reconnect(self.connection, current, attempt).await {
                 Some(port) => self.opened(port),
-                None if current() => {
-                    let why = reason.map_or(String::new(), |reason| format!("{reason}; "));
-                    self.connection.set(Connection::Lost(Some(format!(
-                        "{why}the port did not come back: connect it again"
-                    ))));
-                }
+                None if current() => self
+                    .connection
+                    .set(Connection::Lost(LostReason::PortGone(reason))),
                 None => {}
             }
         });
@@ -194,7 +201,7 @@ impl ExoLive {
             .set_value(Rc::new(RefCell::new(ExoIngest::new(LineFormat::default()))));
         self.simulated.set_value(Some(patient));
         self.connection.set(Connection::Connected {
-            name: "simulated exoskeleton".to_owned(),
+            name: self.language.now().t("live-exo-simulated"),
             firmware: None,
         });
     }
@@ -227,20 +234,24 @@ impl ExoLive {
 
     /// Sends `command` to the device; the note under the buttons says it was sent, or why not.
     pub fn send(self, command: Command) {
+        let locale = self.language.now();
         let Some(port) = self.port.get_value() else {
             let note = if self.simulated.with_value(Option::is_some) {
-                "the simulated exoskeleton runs its cycle by itself"
+                "live-exo-note-simulated"
             } else {
-                "connect the exoskeleton first"
+                "live-exo-note-connect-first"
             };
-            self.command_note.set(Some(note.to_owned()));
+            self.command_note.set(Some(locale.t(note)));
             return;
         };
         let note = self.command_note;
         spawn_local(async move {
             note.set(Some(match port.send(command.bytes()).await {
-                Ok(()) => format!("sent: {}", command.describe()),
-                Err(error) => error.to_string(),
+                Ok(()) => locale.t_args(
+                    "live-exo-note-sent",
+                    &[("command", Value::from(command.describe()))],
+                ),
+                Err(error) => error.localize(locale),
             }));
         });
     }

@@ -20,11 +20,15 @@ use handscope_domain::format::native::{Limits, read_recording, write_recording};
 use handscope_domain::live::{Counts, GapLog, LIVE_MEMORY_SECS, SimulatedPatient};
 use handscope_domain::recording::{Device, Metadata, Modality, Recording};
 use handscope_domain::stream::{Stream, StreamKind};
+use handscope_locale::{Locale, Localize, Value, decimal};
 use leptos::prelude::*;
 use leptos::task::spawn_local;
 
+use crate::adapters::bluetooth::BluetoothError;
 use crate::adapters::clock::now_secs;
 use crate::adapters::files;
+use crate::adapters::serial::SerialError;
+use crate::i18n::{Language, language};
 use crate::route;
 use crate::state::AppState;
 
@@ -66,10 +70,41 @@ pub enum Connection {
         /// How many are made before the user is asked.
         of: usize,
     },
-    /// The connection was lost; what was recorded is kept. The browser's reason, if it gave one.
-    Lost(Option<String>),
-    /// The connection could not be made; the message says why.
-    Failed(String),
+    /// The connection was lost; what was recorded is kept.
+    Lost(LostReason),
+    /// The connection could not be made, for this reason.
+    Failed(DeviceError),
+}
+
+/// Why a device's connection was lost, as its strip says it.
+#[derive(Clone, Debug, PartialEq)]
+pub enum LostReason {
+    /// The browser gave no reason.
+    Unexplained,
+    /// The browser's reason.
+    Browser(String),
+    /// The armband did not answer the attempts to connect it again.
+    ArmbandSilent,
+    /// The port did not come back after the browser's reason (if it gave one).
+    PortGone(Option<String>),
+}
+
+/// Why a device could not be connected.
+#[derive(Clone, Debug, PartialEq)]
+pub enum DeviceError {
+    /// The armband, by Web Bluetooth.
+    Armband(BluetoothError),
+    /// The exoskeleton's port, by Web Serial.
+    Exo(SerialError),
+}
+
+impl Localize for DeviceError {
+    fn localize(&self, locale: Locale) -> String {
+        match self {
+            DeviceError::Armband(error) => error.localize(locale),
+            DeviceError::Exo(error) => error.localize(locale),
+        }
+    }
 }
 
 impl Connection {
@@ -85,23 +120,43 @@ impl Connection {
         }
     }
 
-    /// The state as the strip says it.
-    pub fn text(&self) -> String {
+    /// The state as the strip says it, in `locale`.
+    pub fn text(&self, locale: Locale) -> String {
         match self {
-            Connection::Idle => "not connected".to_owned(),
-            Connection::Connecting => "connecting…".to_owned(),
+            Connection::Idle => locale.t("live-connection-idle"),
+            Connection::Connecting => locale.t("live-connection-connecting"),
             Connection::Connected { name, firmware } => match firmware {
-                Some(firmware) => format!("{name}, firmware {firmware}"),
+                Some(firmware) => locale.t_args(
+                    "live-connection-firmware",
+                    &[
+                        ("name", Value::from(name.as_str())),
+                        ("firmware", Value::from(firmware.as_str())),
+                    ],
+                ),
                 None => name.clone(),
             },
-            Connection::Reconnecting { attempt, of } => {
-                format!("connection lost: reconnecting (attempt {attempt} of {of})…")
+            Connection::Reconnecting { attempt, of } => locale.t_args(
+                "live-connection-reconnecting",
+                &[("attempt", (*attempt).into()), ("of", (*of).into())],
+            ),
+            Connection::Lost(LostReason::Unexplained) => locale.t("live-connection-lost"),
+            Connection::Lost(reason) => {
+                let reason = match reason {
+                    LostReason::Browser(reason) => reason.clone(),
+                    LostReason::ArmbandSilent => locale.t("live-lost-armband-silent"),
+                    LostReason::PortGone(None) => locale.t("live-lost-port-gone"),
+                    LostReason::PortGone(Some(reason)) => locale.t_args(
+                        "live-lost-port-gone-after",
+                        &[("reason", Value::from(reason.as_str()))],
+                    ),
+                    LostReason::Unexplained => String::new(),
+                };
+                locale.t_args(
+                    "live-connection-lost-because",
+                    &[("reason", Value::from(reason))],
+                )
             }
-            Connection::Lost(None) => "connection lost: the samples so far are kept".to_owned(),
-            Connection::Lost(Some(reason)) => {
-                format!("connection lost ({reason}): the samples so far are kept")
-            }
-            Connection::Failed(message) => message.clone(),
+            Connection::Failed(error) => error.localize(locale),
         }
     }
 
@@ -150,10 +205,11 @@ impl StreamSnapshot {
         }
     }
 
-    /// The measured rate as the strip says it.
-    pub fn rate_text(&self) -> String {
-        self.rate_hz
-            .map_or("—".to_owned(), |rate| format!("{rate:.0} Hz"))
+    /// The measured rate as the strip says it, in `locale`.
+    pub fn rate_text(&self, locale: Locale) -> String {
+        self.rate_hz.map_or("—".to_owned(), |rate| {
+            locale.t_args("live-rate-hz", &[("rate", decimal(rate, 0))])
+        })
     }
 
     /// The last sample's values, separated by spaces (for the strip's `data-last`).
@@ -191,6 +247,8 @@ pub struct LiveState {
     truth: StoredValue<Rc<RefCell<Stream>>, LocalStorage>,
     /// The guided calibration, when one is under way.
     pub protocol: ProtocolLive,
+    /// The page's language, for the messages made here.
+    language: Language,
 }
 
 impl LiveState {
@@ -198,11 +256,12 @@ impl LiveState {
     /// a fresh run, which estimates the frames as they come due while the app is open.
     pub fn new(app: AppState) -> LiveState {
         let gaps = Rc::new(RefCell::new(GapLog::default()));
+        let language = language();
         let live = LiveState {
-            armband: ArmbandLive::new(Rc::clone(&gaps)),
-            exo: ExoLive::new(Rc::clone(&gaps)),
+            armband: ArmbandLive::new(Rc::clone(&gaps), language),
+            exo: ExoLive::new(Rc::clone(&gaps), language),
             estimator: Estimator::new(),
-            recorder: RecorderLive::new(),
+            recorder: RecorderLive::new(language),
             export_error: RwSignal::new(None),
             demo_problem: RwSignal::new(None),
             patient: StoredValue::new_local(None),
@@ -210,6 +269,7 @@ impl LiveState {
             forgotten_at: StoredValue::new(0.0),
             truth: StoredValue::new_local(Rc::new(RefCell::new(Stream::new(StreamKind::Tracker)))),
             protocol: ProtocolLive::new(),
+            language,
         };
         Effect::new(move |_| {
             if app.model.with(Option::is_some)
@@ -298,9 +358,11 @@ impl LiveState {
         });
         match recording {
             Some(recording) => self.replay(recording),
-            None => self
-                .demo_problem
-                .set(Some(format!("{name} is no longer loaded"))),
+            None => self.demo_problem.set(Some(
+                self.language
+                    .now()
+                    .t_args("live-replay-gone", &[("name", Value::from(name))]),
+            )),
         }
     }
 
@@ -416,10 +478,11 @@ impl LiveState {
 
     /// Sets a marker now, numbered in the recording.
     pub fn mark(self) {
-        let label = format!(
-            "marker {}",
-            self.recorder.summary.get_untracked().markers + 1
-        );
+        let number = self.recorder.summary.get_untracked().markers + 1;
+        let label = self
+            .language
+            .now()
+            .t_args("live-marker-label", &[("number", number.into())]);
         self.recorder.mark(now_secs(), label);
     }
 
@@ -460,9 +523,10 @@ impl LiveState {
             .with_estimates(|estimates| estimates.write_csv(&mut csv))
         {
             Ok(()) => files::download_bytes("live-estimates.csv", &csv),
-            Err(error) => self
-                .export_error
-                .set(Some(format!("the estimates could not be written: {error}"))),
+            Err(error) => self.export_error.set(Some(self.language.now().t_args(
+                "live-export-estimates-failed",
+                &[("error", Value::from(error.to_string()))],
+            ))),
         }
     }
 
@@ -472,7 +536,7 @@ impl LiveState {
         let mut recording = Recording {
             metadata: Metadata {
                 devices: self.devices(),
-                notes: "recorded live in Handscope".to_owned(),
+                notes: self.language.now().t("live-recorded-notes"),
                 ..Metadata::default()
             },
             ..Recording::default()
@@ -488,9 +552,10 @@ impl LiveState {
                 self.export_error.set(None);
                 files::download_bytes("live-session.hsrec", &bytes);
             }
-            Err(error) => self
-                .export_error
-                .set(Some(format!("the recording could not be written: {error}"))),
+            Err(error) => self.export_error.set(Some(self.language.now().t_args(
+                "live-export-recording-failed",
+                &[("error", Value::from(error.to_string()))],
+            ))),
         }
     }
 }

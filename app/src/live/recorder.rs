@@ -14,10 +14,12 @@ use handscope_domain::format::native::end_chunk;
 use handscope_domain::live::{LiveRecorder, Part, RecorderSummary};
 use handscope_domain::recording::{Device, Marker, Metadata, Modality};
 use handscope_domain::stream::{Stream, StreamKind};
+use handscope_locale::{Locale, Value};
 use leptos::prelude::*;
 use leptos::task::spawn_local;
 
 use crate::adapters::{clock, files, settings};
+use crate::i18n::Language;
 use crate::state::AppState;
 
 /// How often the recording's new bytes are stored.
@@ -36,6 +38,8 @@ pub struct RecorderLive {
     /// Why the recording is kept in memory only, if it is.
     pub storage_problem: RwSignal<Option<String>>,
     active: StoredValue<Option<Active>, LocalStorage>,
+    /// The page's language, for the problems and notes made here.
+    language: Language,
 }
 
 /// A recording being made, with where its storing stands.
@@ -51,14 +55,16 @@ struct Active {
 }
 
 impl RecorderLive {
-    /// Not recording; the patient's pseudonym as last typed on this machine.
-    pub fn new() -> RecorderLive {
+    /// Not recording; the patient's pseudonym as last typed on this machine; problems are said
+    /// in `language`.
+    pub fn new(language: Language) -> RecorderLive {
         RecorderLive {
             recording: RwSignal::new(None),
             summary: RwSignal::new(RecorderSummary::default()),
             patient: RwSignal::new(settings::load(PATIENT_KEY).unwrap_or_default()),
             storage_problem: RwSignal::new(None),
             active: StoredValue::new_local(None),
+            language,
         }
     }
 
@@ -86,7 +92,7 @@ impl RecorderLive {
             session: format!("live {}", time.replace('-', ":")),
             date,
             devices,
-            notes: "recorded live in Handscope".to_owned(),
+            notes: self.language.now().t("live-recorded-notes"),
             ..Metadata::default()
         };
         self.active.set_value(Some(Active {
@@ -128,7 +134,7 @@ impl RecorderLive {
             }
             active.last_part_at = now;
             if let Some(part) = active.recorder.take_part() {
-                keep(app, active, part, storage_problem);
+                keep(app, active, part, storage_problem, self.language);
             }
         });
     }
@@ -174,18 +180,20 @@ impl RecorderLive {
         let pending = self.active.try_update_value(|active| {
             let active = active.as_mut()?;
             if let Some(part) = active.recorder.take_part() {
-                keep(app, active, part, storage_problem);
+                keep(app, active, part, storage_problem, self.language);
             }
             Some((active.name.clone(), Rc::clone(&active.in_memory)))
         });
         let Some(Some((name, in_memory))) = pending else {
             return;
         };
+        let locale = self.language.now();
         spawn_local(async move {
-            match assemble(app, &name, &in_memory, end_chunk()).await {
+            match assemble(app, &name, &in_memory, end_chunk(), locale).await {
                 Ok(bytes) => files::download_bytes(&name, &bytes),
-                Err(problem) => storage_problem.set(Some(format!(
-                    "the recording so far could not be exported: {problem}"
+                Err(problem) => storage_problem.set(Some(locale.t_args(
+                    "live-record-export-failed",
+                    &[("problem", Value::from(problem))],
                 ))),
             }
         });
@@ -199,18 +207,20 @@ impl RecorderLive {
         };
         self.recording.set(None);
         let storage_problem = self.storage_problem;
+        let locale = self.language.now();
         let last = match active.recorder.finish(now) {
             Ok(last) => last,
             Err(error) => {
-                storage_problem.set(Some(format!(
-                    "the recording could not be finished: {error}"
+                storage_problem.set(Some(locale.t_args(
+                    "live-record-finish-failed",
+                    &[("error", Value::from(error.to_string()))],
                 )));
                 return;
             }
         };
         let parts = last.seq + 1;
         spawn_local(async move {
-            match assemble(app, &active.name, &active.in_memory, last.bytes).await {
+            match assemble(app, &active.name, &active.in_memory, last.bytes, locale).await {
                 Ok(bytes) => {
                     // Kept in memory only: the file is offered at once, as well as kept on the
                     // pages.
@@ -219,8 +229,9 @@ impl RecorderLive {
                     }
                     app.add_recorded(active.name, bytes, parts);
                 }
-                Err(problem) => storage_problem.set(Some(format!(
-                    "the recording could not be finished: {problem}; its stored parts are offered for recovery on the next load"
+                Err(problem) => storage_problem.set(Some(locale.t_args(
+                    "live-record-assemble-failed",
+                    &[("problem", Value::from(problem))],
                 ))),
             }
         });
@@ -238,30 +249,43 @@ impl RecorderLive {
 }
 
 /// Stores `part` of `active`, or keeps it in memory when storage has failed before or fails
-/// now (said through `storage_problem`).
-fn keep(app: AppState, active: &Active, part: Part, storage_problem: RwSignal<Option<String>>) {
+/// now (said through `storage_problem`, in `language`).
+fn keep(
+    app: AppState,
+    active: &Active,
+    part: Part,
+    storage_problem: RwSignal<Option<String>>,
+    language: Language,
+) {
     if storage_problem.with_untracked(Option::is_some) {
         active.in_memory.borrow_mut().push(part);
         return;
     }
     let in_memory = Rc::clone(&active.in_memory);
-    app.store_part(&active.name, &active.metadata.patient, part, move |error, part| {
-        in_memory.borrow_mut().push(part);
-        storage_problem.try_set(Some(format!(
-            "{error}: the recording goes on in memory only; export it before closing the tab (stopping offers it too)"
-        )));
-    });
+    app.store_part(
+        &active.name,
+        &active.metadata.patient,
+        part,
+        move |error, part| {
+            in_memory.borrow_mut().push(part);
+            storage_problem.try_set(Some(language.now().t_args(
+                "live-record-in-memory",
+                &[("error", Value::from(error.to_string()))],
+            )));
+        },
+    );
 }
 
 /// The recording called `name` as a file: its stored parts and those `in_memory`, in order,
 /// then `tail` (the last part, or an end chunk for a file as of now).
 ///
-/// Errors, naming it, when storage cannot be read or a part is missing.
+/// Errors, naming it (in `locale`), when storage cannot be read or a part is missing.
 async fn assemble(
     app: AppState,
     name: &str,
     in_memory: &RefCell<Vec<Part>>,
     tail: Vec<u8>,
+    locale: Locale,
 ) -> Result<Vec<u8>, String> {
     let mut parts = app
         .stored_parts(name)
@@ -271,7 +295,7 @@ async fn assemble(
     parts.sort_by_key(|part| part.seq);
     parts.dedup_by_key(|part| part.seq);
     if let Some(missing) = (0..).zip(&parts).find(|(seq, part)| part.seq != *seq) {
-        return Err(format!("part {} of it is missing", missing.0));
+        return Err(locale.t_args("live-record-part-missing", &[("part", missing.0.into())]));
     }
     let mut bytes: Vec<u8> = parts.into_iter().flat_map(|part| part.bytes).collect();
     bytes.extend(tail);

@@ -6,6 +6,7 @@ use std::f32::consts::FRAC_PI_2;
 use std::time::Duration;
 
 use handscope_domain::live::{Announcer, LIVE_MEMORY_SECS, compliance_word};
+use handscope_locale::{Locale, Value, decimal};
 use leptos::prelude::*;
 
 use crate::adapters::clock::now_secs;
@@ -16,6 +17,7 @@ use crate::components::exoskeleton::ExoPanel;
 use crate::components::live_chart::{LiveChart, WINDOWS};
 use crate::components::protocol::ProtocolPanel;
 use crate::components::recorder::RecorderPanel;
+use crate::i18n::{language, tr};
 use crate::live::{LiveState, RunState};
 use crate::state::AppState;
 
@@ -35,28 +37,41 @@ pub fn LivePage() -> impl IntoView {
     let window_secs = RwSignal::new(30);
     let run = live.estimator.state;
     let no_model = move || run.with(|state| *state == RunState::NoModel);
+    let language = language();
+    let minutes = move |id| {
+        language
+            .get()
+            .t_args(id, &[("minutes", Value::from(KEPT_MINUTES))])
+    };
     view! {
         <section class="page">
-            <h2>"Live session"</h2>
+            <h2>{tr("live-heading")}</h2>
             <div class="devices">
                 <ArmbandPanel />
                 <ExoPanel />
             </div>
             <RecorderPanel />
             <ProtocolPanel />
-            <button id="export-live" on:click=move |_| live.export()>{format!("export the last {KEPT_MINUTES} minutes streamed (.hsrec)")}</button>
+            <button id="export-live" on:click=move |_| live.export()>{move || minutes("live-export-streamed")}</button>
             " "
-            <button id="export-estimates" on:click=move |_| live.export_estimates()>{format!("export the last {KEPT_MINUTES} minutes' estimates (.csv)")}</button>
+            <button id="export-estimates" on:click=move |_| live.export_estimates()>{move || minutes("live-export-estimates")}</button>
             <span class="problem" id="export-problem">{move || live.export_error.get()}</span>
             <p class="live-model" id="live-model" data-state=move || run.with(|s| s.word())>
-                {move || app.model.with(|model| model.as_ref().map(|m| format!("model: {} ({}). ", m.name, m.summary)))}
-                {move || run.with(|s| s.text())}
+                {move || app.model.with(|model| model.as_ref().map(|m| {
+                    let model = language.get().t_args(
+                        "live-model-in-use",
+                        &[("name", Value::from(m.name.as_str())), ("summary", Value::from(m.summary.as_str()))],
+                    );
+                    // The space after the sentence, which Fluent would trim.
+                    format!("{model} ")
+                }))}
+                {move || run.with(|s| s.text(language.get()))}
                 " "
                 {move || no_model().then(|| view! {
-                    <button id="live-demo-model" on:click=move |_| app.use_demo_model()>"use the demo model"</button>
+                    <button id="live-demo-model" on:click=move |_| app.use_demo_model()>{tr("live-use-demo-model")}</button>
                     " "
                     <button id="live-demo" on:click=move |_| live.play_demo(app)>
-                        "play the demo: the demo model on a recorded session"
+                        {tr("live-play-demo")}
                     </button>
                 })}
                 " "
@@ -64,7 +79,7 @@ pub fn LivePage() -> impl IntoView {
             </p>
             <Readouts live=live app=app />
             <label>
-                "window "
+                {tr("live-window")} " "
                 <select id="live-window" on:change=move |event| {
                     if let Ok(secs) = event_target_value(&event).parse() {
                         window_secs.set(secs);
@@ -89,20 +104,34 @@ pub fn LivePage() -> impl IntoView {
 /// to its estimate drawn.
 #[component]
 fn Readouts(live: LiveState, app: AppState) -> impl IntoView {
+    let language = language();
     let snapshot = live.estimator.snapshot;
     let latest = move || snapshot.with(|s| s.latest);
     let opening = move || {
         latest().map_or("—".to_owned(), |[y_o, _]| {
-            format!(
-                "{} ({:.0} % closed)",
-                app.angles.get().format(f64::from(y_o)),
-                (y_o / FRAC_PI_2 * 100.0).clamp(0.0, 100.0)
+            language.get().t_args(
+                "live-readout-opening-value",
+                &[
+                    (
+                        "opening",
+                        Value::from(app.angles.get().format(f64::from(y_o))),
+                    ),
+                    (
+                        "closed",
+                        decimal(f64::from((y_o / FRAC_PI_2 * 100.0).clamp(0.0, 100.0)), 0),
+                    ),
+                ],
             )
         })
     };
     let compliance = move || {
         latest().map_or("—".to_owned(), |[_, y_c]| {
-            format!("{} ({y_c:+.2})", compliance_word(y_c))
+            let locale = language.get();
+            format!(
+                "{} ({})",
+                compliance_word(y_c),
+                signed(locale, f64::from(y_c), 2)
+            )
         })
     };
     // What a screen reader is told: the modality when it changes and holds, with the opening
@@ -116,13 +145,25 @@ fn Readouts(live: LiveState, app: AppState) -> impl IntoView {
             .flatten();
         if let Some(word) = word {
             let opening = app.angles.get_untracked().format(f64::from(y_o));
-            announcement.set(format!("compliance now {word}, hand opening {opening}"));
+            announcement.set(language.now().t_args(
+                "live-announcement",
+                &[
+                    ("word", Value::from(word)),
+                    ("opening", Value::from(opening)),
+                ],
+            ));
         }
     });
     let delay = move || {
         snapshot.with(|s| {
             s.delay.map_or("—".to_owned(), |(median, p99)| {
-                format!("{:.0} ms (99 %: {:.0} ms)", median * 1e3, p99 * 1e3)
+                language.get().t_args(
+                    "live-delay-value",
+                    &[
+                        ("median", decimal(median * 1e3, 0)),
+                        ("p99", decimal(p99 * 1e3, 0)),
+                    ],
+                )
             })
         })
     };
@@ -136,9 +177,9 @@ fn Readouts(live: LiveState, app: AppState) -> impl IntoView {
             data-delay-median=move || snapshot.with(|s| s.delay.map(|d| d.0.to_string()).unwrap_or_default())
             data-delay-p99=move || snapshot.with(|s| s.delay.map(|d| d.1.to_string()).unwrap_or_default())
         >
-            <div class="readout"><span class="label">"opening"</span><span class="value" id="readout-opening">{opening}</span></div>
-            <div class="readout"><span class="label">"compliance"</span><span class="value" id="readout-compliance">{compliance}</span></div>
-            <div class="readout small"><span class="label">"delay, sample to estimate"</span><span class="value">{delay}</span></div>
+            <div class="readout"><span class="label">{tr("live-readout-opening")}</span><span class="value" id="readout-opening">{opening}</span></div>
+            <div class="readout"><span class="label">{tr("live-readout-compliance")}</span><span class="value" id="readout-compliance">{compliance}</span></div>
+            <div class="readout small"><span class="label">{tr("live-readout-delay")}</span><span class="value">{delay}</span></div>
             <p class="sr-only" aria-live="polite" id="live-announcement">{move || announcement.get()}</p>
         </div>
     }
@@ -157,9 +198,9 @@ fn ReplayChooser(live: LiveState, app: AppState) -> impl IntoView {
         <Show when=move || app.entries.with(|entries| !entries.is_empty())>
             <p class="replay">
                 <label>
-                    "replay a loaded recording as if it were live: "
+                    {tr("live-replay-label")} " "
                     <select id="live-replay" on:change=move |event| chosen.set(event_target_value(&event))>
-                        <option value="">"choose…"</option>
+                        <option value="">{tr("live-replay-choose")}</option>
                         {move || names().into_iter().map(|name| view! {
                             <option value=name.clone()>{name.clone()}</option>
                         }).collect_view()}
@@ -171,9 +212,16 @@ fn ReplayChooser(live: LiveState, app: AppState) -> impl IntoView {
                     disabled=move || chosen.with(String::is_empty)
                     on:click=move |_| live.replay_loaded(app, &chosen.get_untracked())
                 >
-                    "replay"
+                    {tr("live-replay-start")}
                 </button>
             </p>
         </Show>
     }
+}
+
+/// `value` with `decimals` decimals in `locale`, always signed ("+0.25", "-0.25"): the sign of
+/// a negative value that rounds to zero kept, as Rust's `{:+}` keeps it.
+fn signed(locale: Locale, value: f64, decimals: usize) -> String {
+    let sign = if value.is_sign_negative() { '-' } else { '+' };
+    format!("{sign}{}", locale.number(value.abs(), decimals))
 }

@@ -89,6 +89,22 @@ pub enum LostReason {
     PortGone(Option<String>),
 }
 
+impl LostReason {
+    /// The reason in `locale`, if there is one to give.
+    fn text(&self, locale: Locale) -> Option<String> {
+        match self {
+            LostReason::Unexplained => None,
+            LostReason::Browser(reason) => Some(reason.clone()),
+            LostReason::ArmbandSilent => Some(locale.t("live-lost-armband-silent")),
+            LostReason::PortGone(None) => Some(locale.t("live-lost-port-gone")),
+            LostReason::PortGone(Some(reason)) => Some(locale.t_args(
+                "live-lost-port-gone-after",
+                &[("reason", Value::from(reason.as_str()))],
+            )),
+        }
+    }
+}
+
 /// Why a device could not be connected.
 #[derive(Clone, Debug, PartialEq)]
 pub enum DeviceError {
@@ -139,23 +155,13 @@ impl Connection {
                 "live-connection-reconnecting",
                 &[("attempt", (*attempt).into()), ("of", (*of).into())],
             ),
-            Connection::Lost(LostReason::Unexplained) => locale.t("live-connection-lost"),
-            Connection::Lost(reason) => {
-                let reason = match reason {
-                    LostReason::Browser(reason) => reason.clone(),
-                    LostReason::ArmbandSilent => locale.t("live-lost-armband-silent"),
-                    LostReason::PortGone(None) => locale.t("live-lost-port-gone"),
-                    LostReason::PortGone(Some(reason)) => locale.t_args(
-                        "live-lost-port-gone-after",
-                        &[("reason", Value::from(reason.as_str()))],
-                    ),
-                    LostReason::Unexplained => String::new(),
-                };
-                locale.t_args(
+            Connection::Lost(reason) => match reason.text(locale) {
+                Some(reason) => locale.t_args(
                     "live-connection-lost-because",
                     &[("reason", Value::from(reason))],
-                )
-            }
+                ),
+                None => locale.t("live-connection-lost"),
+            },
             Connection::Failed(error) => error.localize(locale),
         }
     }

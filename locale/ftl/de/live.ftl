@@ -20,7 +20,7 @@ live-inputs-chart-label = Live-Diagramm von EMG und Motor
 
 ## The model's live run
 
-live-run-no-model = kein Modell: Laden Sie eines in Auswertung oder verwenden Sie das Demo-Modell
+live-run-no-model = kein Modell: Laden Sie eines auf der Seite Auswertung oder verwenden Sie das Demo-Modell
 live-run-starting = Modell wird gestartet…
 # $devices: the devices below (live-run-waiting-armband…), joined by live-run-waiting-and.
 live-run-waiting = warte auf { $devices }
@@ -140,7 +140,7 @@ live-record-stop = Aufzeichnung beenden
 # A button; (m) is its key, which stays m.
 live-record-mark = Markierung (m)
 # Before the modality buttons: what the patient is asked to do.
-live-record-asked-for = verlangt:
+live-record-asked-for = gefordert:
 # A modality button; (1) is its key.
 live-record-helping = hilft (1)
 # A modality button; (2) is its key.
@@ -181,7 +181,7 @@ live-export-recording-failed = die Aufzeichnung konnte nicht geschrieben werden:
 ## The guided calibration
 
 # The paper: the study Handscope's model comes from.
-live-protocol-summary = Geführte Kalibrierung: je 3 Sequenzen der Studie für hilft, passiv und widersetzt sich
+live-protocol-summary = Geführte Kalibrierung: die 3 Sequenzen der Studie je Modalität (hilft, passiv, widersetzt sich)
 live-protocol-hint = Jede Sequenz ist eine eigene Aufzeichnung mit ihrer Modalität, für die Seite Kalibrierung. Geben Sie oben das Pseudonym des Patienten ein und verbinden (oder simulieren) Sie beide Geräte; die Datei des Hand-Trackers kann auf der Seite Kalibrierung hinzugefügt werden (simulierte Geräte zeichnen den Tracker ihres Patienten selbst auf).
 live-protocol-secs = Sekunden pro Sequenz
 live-protocol-begin = beginnen

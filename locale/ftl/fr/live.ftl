@@ -181,7 +181,7 @@ live-export-recording-failed = l'enregistrement n'a pas pu être écrit : { $er
 ## The guided calibration
 
 # The paper: the study Handscope's model comes from.
-live-protocol-summary = Calibrage guidé : les 3 séquences de l'article pour chaque modalité, aide, passive et s'oppose
+live-protocol-summary = Calibrage guidé : les 3 séquences de l'article pour chaque modalité (aide, passive, s'oppose)
 live-protocol-hint = Chaque séquence est un enregistrement à part avec sa modalité, pour la page Calibrage. Saisissez ci-dessus le pseudonyme du patient et connectez (ou simulez) les deux appareils ; le fichier du suivi de la main peut être ajouté sur la page Calibrage (les appareils simulés enregistrent eux-mêmes le suivi de leur patient).
 live-protocol-secs = secondes par séquence
 live-protocol-begin = commencez

@@ -144,7 +144,7 @@ live-record-asked-for = richiesto:
 # A modality button; (1) is its key.
 live-record-helping = aiuta (1)
 # A modality button; (2) is its key.
-live-record-passive = passivo (2)
+live-record-passive = passiva (2)
 # A modality button; (3) is its key.
 live-record-opposing = si oppone (3)
 # A button: no modality asked for; (0) is its key.
@@ -181,7 +181,7 @@ live-export-recording-failed = non è stato possibile scrivere la registrazione:
 ## The guided calibration
 
 # The paper: the study Handscope's model comes from.
-live-protocol-summary = Calibrazione guidata: le 3 sequenze dell'articolo per ciascuna modalità, aiuta, passiva e si oppone
+live-protocol-summary = Calibrazione guidata: le 3 sequenze dell'articolo per ciascuna modalità (aiuta, passiva, si oppone)
 live-protocol-hint = Ogni sequenza è una registrazione a sé con la sua modalità, per la pagina Calibrazione. Scrivi sopra lo pseudonimo del paziente e collega (o simula) entrambi i dispositivi; il file del tracker della mano si può aggiungere nella pagina Calibrazione (i dispositivi simulati registrano da sé il tracker del loro paziente).
 live-protocol-secs = secondi per sequenza
 live-protocol-begin = inizia

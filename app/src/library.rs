@@ -8,6 +8,7 @@
 use std::cell::Cell;
 use std::rc::Rc;
 
+use handscope_locale::{Locale, Value, decimal};
 use leptos::prelude::*;
 
 use handscope_domain::recording::Recording;
@@ -85,15 +86,16 @@ impl Status {
         }
     }
 
-    /// The status as the recording's row says it (a failure's message as it is).
-    pub fn text(&self) -> String {
+    /// The status as the recording's row says it in `locale` (a failure's message as it is).
+    pub fn text(&self, locale: Locale) -> String {
         match self {
-            Status::Waiting => "waiting for a model".to_owned(),
-            Status::Running { done, total } if *total > 0 => {
-                format!("estimating {:.0} %", 100.0 * *done as f64 / *total as f64)
-            }
-            Status::Running { .. } => "estimating".to_owned(),
-            Status::Done(_) => "estimated".to_owned(),
+            Status::Waiting => locale.t("review-status-waiting"),
+            Status::Running { done, total } if *total > 0 => locale.t_args(
+                "review-status-estimating-percent",
+                &[("percent", decimal(100.0 * *done as f64 / *total as f64, 0))],
+            ),
+            Status::Running { .. } => locale.t("review-status-estimating"),
+            Status::Done(_) => locale.t("review-status-estimated"),
             Status::Failed(message) => message.clone(),
         }
     }
@@ -198,9 +200,14 @@ pub fn unused_folder_name(folder: &str, entries: &[Entry]) -> String {
         .unwrap_or_else(|| folder.to_owned())
 }
 
-/// What deleting `patient`'s data removes, for its confirmation: the recordings (with the dates
-/// they span) and calibrated models.
-pub fn patient_data(entries: &[Entry], calibrated: &[CalibratedModel], patient: &str) -> String {
+/// What deleting `patient`'s data removes, for its confirmation in `locale`: the recordings
+/// (with the dates they span) and calibrated models.
+pub fn patient_data(
+    entries: &[Entry],
+    calibrated: &[CalibratedModel],
+    patient: &str,
+    locale: Locale,
+) -> String {
     let mut dates: Vec<&str> = entries
         .iter()
         .filter(|entry| entry.recording.metadata.patient == patient)
@@ -209,25 +216,40 @@ pub fn patient_data(entries: &[Entry], calibrated: &[CalibratedModel], patient: 
     let recordings = dates.len();
     dates.retain(|date| !date.is_empty());
     dates.sort_unstable();
-    let span = match (dates.first(), dates.last()) {
-        (Some(first), Some(last)) if first != last => format!(", {first} to {last}"),
-        (Some(date), _) => format!(", {date}"),
-        _ => String::new(),
+    let recordings = locale.t_args("progress-data-recordings", &[("count", recordings.into())]);
+    let text = match (dates.first(), dates.last()) {
+        (Some(first), Some(last)) if first != last => locale.t_args(
+            "progress-data-recordings-between",
+            &[
+                ("recordings", Value::from(recordings)),
+                ("first", Value::from(locale.date(first))),
+                ("last", Value::from(locale.date(last))),
+            ],
+        ),
+        (Some(date), _) => locale.t_args(
+            "progress-data-recordings-on",
+            &[
+                ("recordings", Value::from(recordings)),
+                ("date", Value::from(locale.date(date))),
+            ],
+        ),
+        _ => recordings,
     };
     let models = calibrated
         .iter()
         .filter(|model| model.patient == patient)
         .count();
-    let plural =
-        |n: usize, one: &str, many: &str| format!("{n} {}", if n == 1 { one } else { many });
-    let mut text = format!("{}{span}", plural(recordings, "recording", "recordings"));
-    if models > 0 {
-        text.push_str(&format!(
-            " and {}",
-            plural(models, "calibrated model", "calibrated models")
-        ));
+    if models == 0 {
+        return text;
     }
-    text
+    let models = locale.t_args("progress-data-models", &[("count", models.into())]);
+    locale.t_args(
+        "progress-data-and-models",
+        &[
+            ("recordings", Value::from(text)),
+            ("models", Value::from(models)),
+        ],
+    )
 }
 
 /// Stored parts `(recording name, part number, bytes)`, in any order, as the unfinished

@@ -17,12 +17,14 @@ use handscope_domain::live::{Part, recover};
 use handscope_domain::recording::GivenFactsError;
 use handscope_domain::stream::Stream;
 use handscope_domain::units::AngleUnit;
+use handscope_locale::{Localize as _, Value};
 
 use crate::adapters::clock;
 use crate::adapters::files::{self, FileKind, PickedFile};
 use crate::adapters::settings;
 use crate::adapters::storage::{self, Storage, StorageError, StoredFile};
 use crate::adapters::worker::{ModelWorker, Reply};
+use crate::i18n::{self, Language};
 use crate::library::{self, CalibratedModel, Entry, FileProblem, LoadedModel, Status, Unfinished};
 
 /// The bundled demo model, trained by `scripts/make-demo.sh`.
@@ -61,10 +63,13 @@ pub struct AppState {
     storage: StoredValue<Option<Storage>, LocalStorage>,
     /// The root's reactive owner, for what outlives the page that made it.
     root: StoredValue<Owner, LocalStorage>,
+    /// The page's language, which problems and notes are written in when they are made.
+    language: Language,
 }
 
 impl AppState {
-    /// Starts the worker, opens storage and restores what it holds.
+    /// Starts the worker, opens storage and restores what it holds. Called under the root, after
+    /// the page's [`Language`] is provided.
     pub fn new() -> AppState {
         let worker = ModelWorker::start();
         let state = AppState {
@@ -84,15 +89,22 @@ impl AppState {
             worker: StoredValue::new_local(worker.as_ref().ok().cloned()),
             storage: StoredValue::new_local(None),
             root: StoredValue::new_local(Owner::current().unwrap_or_default()),
+            language: i18n::language(),
         };
         if let Err(error) = worker {
-            state.problem("model worker", error.to_string());
+            let name = state.locale().t("review-problem-model-worker");
+            state.problem(&name, error.to_string());
         }
         spawn_local(async move {
             state.restore().await;
             state.restored.set(true);
         });
         state
+    }
+
+    /// The page's language now, for a message made once.
+    fn locale(self) -> handscope_locale::Locale {
+        self.language.now()
     }
 
     /// Shows angles in `unit` from now on, and remembers it.
@@ -157,13 +169,15 @@ impl AppState {
         let name = file.name();
         let bytes = match file.bytes().await {
             Ok(bytes) => bytes,
-            Err(error) => return self.problem(&name, error.to_string()),
+            Err(error) => return self.problem(&name, error.localize(self.locale())),
         };
         let mut read = Vec::with_capacity(weights.len());
         for weights_file in weights {
             match weights_file.bytes().await {
                 Ok(data) => read.push((weights_file.name(), data)),
-                Err(error) => return self.problem(&weights_file.name(), error.to_string()),
+                Err(error) => {
+                    return self.problem(&weights_file.name(), error.localize(self.locale()));
+                }
             }
         }
         self.load_model_with(name, bytes, &read, Self::store_model);
@@ -174,7 +188,7 @@ impl AppState {
         clock::mark("handscope:load-start");
         match file.bytes().await {
             Ok(bytes) => self.add_picked(name, bytes),
-            Err(error) => self.problem(&name, error.to_string()),
+            Err(error) => self.problem(&name, error.localize(self.locale())),
         }
     }
 
@@ -191,7 +205,9 @@ impl AppState {
         for (role, file) in members {
             match file.bytes().await {
                 Ok(bytes) => read.push((role, bytes)),
-                Err(error) => self.problem(&format!("{label}{role}"), error.to_string()),
+                Err(error) => {
+                    self.problem(&format!("{label}{role}"), error.localize(self.locale()));
+                }
             }
         }
         // Loose files are named once read, with no await until their entry is added: two sets
@@ -204,19 +220,22 @@ impl AppState {
         };
         let (dir, bytes) = match files::read_folder(path, &read) {
             Ok(read) => read,
-            Err(error) => return self.problem(&folder, error.to_string()),
+            Err(error) => return self.problem(&folder, error.localize(self.locale())),
         };
         let empty = dir.imported.recording.streams.is_empty();
         for failed in &dir.failed {
-            let rest = if empty {
-                String::new()
+            let message = if empty {
+                failed.error.to_string()
             } else {
-                format!("; the rest of {folder} is read without it")
+                self.locale().t_args(
+                    "review-problem-rest-read-without",
+                    &[
+                        ("error", Value::from(failed.error.to_string())),
+                        ("folder", Value::from(folder.as_str())),
+                    ],
+                )
             };
-            self.problem(
-                &format!("{folder}{}", failed.file),
-                format!("{}{rest}", failed.error),
-            );
+            self.problem(&format!("{folder}{}", failed.file), message);
         }
         if empty {
             let missing = dir
@@ -224,13 +243,11 @@ impl AppState {
                 .iter()
                 .map(|f| f.name())
                 .collect::<Vec<_>>();
-            return self.problem(
-                &folder,
-                format!(
-                    "no stream could be read: {} missing or unreadable",
-                    missing.join(", ")
-                ),
+            let message = self.locale().t_args(
+                "review-problem-no-stream",
+                &[("files", Value::from(missing.join(", ")))],
             );
+            return self.problem(&folder, message);
         }
         let entry = self.add_imported(folder, bytes, dir.imported);
         self.store_recording(&entry);
@@ -255,19 +272,31 @@ impl AppState {
                     .find(|entry| entry.name == name)
                     .map(|entry| Rc::clone(&entry.recording))
             })
-            .ok_or_else(|| format!("{name} is no longer loaded"))?;
+            .ok_or_else(|| {
+                self.locale()
+                    .t_args("review-truth-not-loaded", &[("name", Value::from(name))])
+            })?;
         let aligned = handscope_domain::tracker::with_tracker(&recording, tracker, offset_secs);
         let bytes = write_recording(&aligned, Vec::new()).map_err(|error| {
-            format!("{name} could not be written with its ground truth: {error}")
+            self.locale().t_args(
+                "review-truth-not-written",
+                &[
+                    ("name", Value::from(name)),
+                    ("error", Value::from(error.to_string())),
+                ],
+            )
         })?;
         let new_name = if name.ends_with(".hsrec") {
             name.to_owned()
         } else {
             format!("{name}.hsrec")
         };
-        let entry = self
-            .add_recording(new_name.clone(), bytes)
-            .ok_or_else(|| format!("{new_name} could not be read back"))?;
+        let entry = self.add_recording(new_name.clone(), bytes).ok_or_else(|| {
+            self.locale().t_args(
+                "review-truth-not-read-back",
+                &[("name", Value::from(new_name.as_str()))],
+            )
+        })?;
         self.store_recording(&entry);
         Ok(new_name)
     }
@@ -303,7 +332,7 @@ impl AppState {
         spawn_local(async move {
             match files::fetch_bundled(DEMO_MODEL).await {
                 Ok(bytes) => self.load_model("model.onnx".to_owned(), bytes, Self::store_model),
-                Err(error) => self.problem("model.onnx", error.to_string()),
+                Err(error) => self.problem("model.onnx", error.localize(self.locale())),
             }
         });
     }
@@ -404,7 +433,9 @@ impl AppState {
         let Some(storage) = self.storage.get_value() else {
             let why = self.storage_note.get_untracked();
             failed(
-                StorageError::Unavailable(why.unwrap_or_else(|| "not open".to_owned())),
+                StorageError::Unavailable(
+                    why.unwrap_or_else(|| self.locale().t("review-storage-not-open")),
+                ),
                 part,
             );
             return;
@@ -481,7 +512,11 @@ impl AppState {
         match recover(&unfinished.parts) {
             Ok(recovered) => {
                 if let Some(first) = recovered.warnings.first() {
-                    self.problem(name, format!("recovered in part: {first}"));
+                    let message = self.locale().t_args(
+                        "review-problem-recovered-in-part",
+                        &[("warning", Value::from(first.to_string()))],
+                    );
+                    self.problem(name, message);
                 }
                 let Some(entry) = self.add_recording(name.to_owned(), recovered.bytes) else {
                     return;
@@ -497,7 +532,13 @@ impl AppState {
                     storage.delete(&keys).await
                 });
             }
-            Err(error) => self.problem(name, format!("could not be recovered: {error}")),
+            Err(error) => {
+                let message = self.locale().t_args(
+                    "review-problem-not-recovered",
+                    &[("error", Value::from(error.to_string()))],
+                );
+                self.problem(name, message);
+            }
         }
         self.unfinished.update(|all| all.retain(|u| u.name != name));
     }
@@ -505,15 +546,11 @@ impl AppState {
     /// A file the user picked or dropped: read, and kept in storage if it is usable.
     fn add_picked(self, name: String, bytes: Vec<u8>) {
         match files::kind_of(&name) {
-            None => self.problem(
-                &name,
-                "not a recording or model: expected .hsrec, .xdf, .csv or .onnx".to_owned(),
-            ),
+            None => self.problem(&name, self.locale().t("review-problem-unknown-kind")),
             Some(FileKind::Model) => self.load_model(name, bytes, Self::store_model),
-            Some(FileKind::Weights) => self.problem(
-                &name,
-                "holds a model's weights: pick or drop it together with its .onnx file".to_owned(),
-            ),
+            Some(FileKind::Weights) => {
+                self.problem(&name, self.locale().t("review-problem-weights-alone"));
+            }
             Some(FileKind::Recording) => {
                 if let Some(entry) = self.add_recording(name, bytes) {
                     self.store_recording(&entry);
@@ -541,7 +578,7 @@ impl AppState {
                 }
             }
             Some(FileKind::Weights) | None => {
-                self.problem(&file.name, "a stored file of an unknown kind".to_owned());
+                self.problem(&file.name, self.locale().t("review-problem-stored-unknown"));
             }
         }
     }
@@ -556,7 +593,7 @@ impl AppState {
     fn read_recording(self, name: &str, bytes: &[u8]) -> Option<Imported> {
         match read_named(name, bytes) {
             Ok(imported) if imported.recording.streams.values().all(|s| s.is_empty()) => {
-                self.problem(name, "the file holds no samples".to_owned());
+                self.problem(name, self.locale().t("review-problem-no-samples"));
                 None
             }
             Ok(imported) => Some(imported),
@@ -573,13 +610,14 @@ impl AppState {
         clock::mark("handscope:loaded");
         if let Some(first) = imported.warnings.first() {
             // A torn or damaged file loads in part: say so next to the files that failed.
-            self.problem(
-                &name,
-                format!(
-                    "read in part, {} problem(s), the first: {first}",
-                    imported.warnings.len()
-                ),
+            let message = self.locale().t_args(
+                "review-problem-read-in-part",
+                &[
+                    ("count", imported.warnings.len().into()),
+                    ("first", Value::from(first.to_string())),
+                ],
             );
+            self.problem(&name, message);
         }
         let entry = Entry {
             id: library::next_id(),
@@ -725,8 +763,7 @@ impl AppState {
         let storage = match Storage::open().await {
             Ok(storage) => storage,
             Err(error) => {
-                self.storage_note
-                    .set(Some(format!("{error}: files are kept in memory only")));
+                self.storage_note.set(Some(self.memory_only(&error)));
                 return;
             }
         };
@@ -734,8 +771,7 @@ impl AppState {
         let stored = match storage.all().await {
             Ok(stored) => stored,
             Err(error) => {
-                self.storage_note
-                    .set(Some(format!("{error}: files are kept in memory only")));
+                self.storage_note.set(Some(self.memory_only(&error)));
                 return;
             }
         };
@@ -768,6 +804,15 @@ impl AppState {
         }
     }
 
+    /// The note that files stay in memory because of storage's `error`.
+    fn memory_only(self, error: &StorageError) -> String {
+        let locale = self.locale();
+        locale.t_args(
+            "review-storage-memory-only",
+            &[("error", Value::from(error.localize(locale)))],
+        )
+    }
+
     /// Runs a storage write; a failure is shown once, and the page keeps working in memory.
     fn persist<F>(self, write: impl FnOnce(Storage) -> F + 'static)
     where
@@ -778,8 +823,7 @@ impl AppState {
         };
         spawn_local(async move {
             if let Err(error) = write(storage).await {
-                self.storage_note
-                    .set(Some(format!("{error}: files are kept in memory only")));
+                self.storage_note.set(Some(self.memory_only(&error)));
             }
         });
     }

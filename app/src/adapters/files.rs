@@ -4,30 +4,73 @@
 use handscope_domain::format::csv::{CsvDir, DirFile, PathFacts, read_csv_dir};
 use handscope_domain::format::named::RecordingFormat;
 use handscope_domain::format::native::write_recording;
+use handscope_locale::{Locale, Localize, Value};
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen_futures::JsFuture;
 
-/// Why a file's bytes could not be had.
-#[derive(Clone, Debug, thiserror::Error)]
+/// Why a file's bytes could not be had. Said in each language ([`Localize`]); its `Display` is
+/// the English text.
+#[derive(Clone, Debug)]
 pub enum FileError {
     /// The browser could not read a picked or dropped file.
-    #[error(
-        "the browser could not read it ({0}); a folder is opened with \u{201c}choose a folder\u{201d}, \
-         or by dropping the files inside it"
-    )]
     Unreadable(String),
     /// A file bundled with the app could not be fetched from its origin.
-    #[error("fetching {path} failed: {detail}")]
     FetchFailed {
         /// The file's path on the origin.
         path: String,
-        /// The browser's message, or the status it answered.
+        /// The browser's message.
         detail: String,
     },
+    /// The origin answered a bundled file's request with an error status.
+    FetchRefused {
+        /// The file's path on the origin.
+        path: String,
+        /// The HTTP status it answered.
+        status: u16,
+    },
     /// A folder's recording could not be kept in the project's format.
-    #[error("could not keep the recording: {0}")]
     NotKept(String),
 }
+
+impl Localize for FileError {
+    fn localize(&self, locale: Locale) -> String {
+        match self {
+            FileError::Unreadable(detail) => locale.t_args(
+                "review-file-unreadable",
+                &[
+                    ("detail", Value::from(detail.as_str())),
+                    ("folder", Value::from(locale.t("review-drop-choose-folder"))),
+                ],
+            ),
+            FileError::FetchFailed { path, detail } => locale.t_args(
+                "review-file-fetch-failed",
+                &[
+                    ("path", Value::from(path.as_str())),
+                    ("detail", Value::from(detail.as_str())),
+                ],
+            ),
+            FileError::FetchRefused { path, status } => locale.t_args(
+                "review-file-fetch-refused",
+                &[
+                    ("path", Value::from(path.as_str())),
+                    ("status", Value::from(status.to_string())),
+                ],
+            ),
+            FileError::NotKept(detail) => locale.t_args(
+                "review-file-not-kept",
+                &[("detail", Value::from(detail.as_str()))],
+            ),
+        }
+    }
+}
+
+impl std::fmt::Display for FileError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.localize(Locale::En))
+    }
+}
+
+impl std::error::Error for FileError {}
 
 /// What a file is, from its name.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -164,7 +207,10 @@ pub async fn fetch_bundled(path: &str) -> Result<Vec<u8>, FileError> {
         .map_err(|error| failed(format!("{error:?}")))?;
     let response: web_sys::Response = response.unchecked_into();
     if !response.ok() {
-        return Err(failed(format!("the server answered {}", response.status())));
+        return Err(FileError::FetchRefused {
+            path: path.to_owned(),
+            status: response.status(),
+        });
     }
     let buffer = response
         .array_buffer()

@@ -13,6 +13,7 @@
 //! When a write fails, for example because the disk quota is used up (`QuotaExceededError`),
 //! the error says so and the caller keeps the file in memory only.
 
+use handscope_locale::{Locale, Localize, Value};
 use idb::{Database, DatabaseEvent as _, Factory, ObjectStore, TransactionMode};
 use wasm_bindgen::{JsCast as _, JsValue};
 use wasm_bindgen_futures::JsFuture;
@@ -66,25 +67,54 @@ pub fn key(kind: &str, name: &str) -> String {
     }
 }
 
-/// Why IndexedDB could not be used; the page keeps its files in memory then.
-#[derive(Clone, Debug, thiserror::Error)]
+/// Why IndexedDB could not be used; the page keeps its files in memory then. Said in each
+/// language ([`Localize`]); its `Display` is the English text.
+#[derive(Clone, Debug)]
 pub enum StorageError {
     /// The browser has no IndexedDB or refuses it (private windows, blocked storage).
-    #[error("IndexedDB is unavailable: {0}")]
     Unavailable(String),
     /// The database could not be opened.
-    #[error("IndexedDB could not be opened: {0}")]
     NotOpened(String),
     /// The disk quota is used up (`QuotaExceededError`).
-    #[error("IndexedDB is full (QuotaExceededError: {0})")]
     Full(String),
     /// A write failed for another reason.
-    #[error("writing to IndexedDB failed: {0}")]
     WriteFailed(String),
+    /// A file's value could not be built for writing.
+    NotBuilt,
+    /// The write's transaction was aborted, the browser saying no more.
+    Aborted,
     /// Reading the stored files failed.
-    #[error("reading the stored files failed: {0}")]
     ReadFailed(String),
 }
+
+impl Localize for StorageError {
+    fn localize(&self, locale: Locale) -> String {
+        let with = |id: &str, detail: &str| locale.t_args(id, &[("detail", Value::from(detail))]);
+        match self {
+            StorageError::Unavailable(detail) => with("review-storage-unavailable", detail),
+            StorageError::NotOpened(detail) => with("review-storage-not-opened", detail),
+            StorageError::Full(detail) => with("review-storage-full", detail),
+            StorageError::WriteFailed(detail) => with("review-storage-write-failed", detail),
+            StorageError::NotBuilt => with(
+                "review-storage-write-failed",
+                &locale.t("review-storage-not-built"),
+            ),
+            StorageError::Aborted => with(
+                "review-storage-write-failed",
+                &locale.t("review-storage-aborted"),
+            ),
+            StorageError::ReadFailed(detail) => with("review-storage-read-failed", detail),
+        }
+    }
+}
+
+impl std::fmt::Display for StorageError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.localize(Locale::En))
+    }
+}
+
+impl std::error::Error for StorageError {}
 
 /// The page's database.
 #[derive(Clone, Debug)]
@@ -141,9 +171,7 @@ impl Storage {
                     &js_sys::Uint8Array::from(file.bytes.as_slice()).into(),
                 )
             })
-            .map_err(|_| {
-                StorageError::WriteFailed("could not build the stored value".to_owned())
-            })?;
+            .map_err(|_| StorageError::NotBuilt)?;
         self.write(|store| {
             store
                 .put(&value, Some(&JsValue::from_str(&file.key())))
@@ -248,7 +276,7 @@ impl Storage {
             Ok(_) => Ok(()),
             Err(_) => Err(match raw.error() {
                 Some(exception) => describe(&exception.name(), &exception.message()),
-                None => StorageError::WriteFailed("the transaction was aborted".to_owned()),
+                None => StorageError::Aborted,
             }),
         }
     }

@@ -3,6 +3,7 @@
 use handscope_domain::units::AngleUnit;
 use leptos::prelude::*;
 
+use crate::i18n::tr;
 use crate::state::AppState;
 
 /// A labelled select between degrees and radians.
@@ -11,7 +12,8 @@ pub fn AngleUnitChoice() -> impl IntoView {
     let app = expect_context::<AppState>();
     view! {
         <label>
-            "angles in "
+            {tr("review-angles-in")}
+            " "
             <select
                 id="angle-unit"
                 on:change=move |event| {

@@ -4,6 +4,7 @@ use leptos::prelude::*;
 
 use crate::adapters::files;
 use crate::components::calibrated_models::ModelChoice;
+use crate::i18n::tr;
 use crate::state::AppState;
 
 /// The drop zone and picker for recordings and models; files stay in the browser.
@@ -29,10 +30,10 @@ pub fn FileLoader() -> impl IntoView {
             on:drop=on_drop
         >
             <p>
-                "Drop session logs (.hsrec, .xdf, .csv, or a folder's per-stream CSV files) and a \
-                 model (.onnx, with its .onnx.data file if it has one) here, or "
+                {tr("review-drop-lead")}
+                " "
                 <label class="button">
-                    "choose files"
+                    {tr("review-drop-choose-files")}
                     <input
                         type="file"
                         id="file-input"
@@ -41,19 +42,19 @@ pub fn FileLoader() -> impl IntoView {
                         on:change=on_pick
                     />
                 </label>
-                " or "
+                " " {tr("review-drop-or")} " "
                 <label class="button">
-                    "choose a folder"
+                    {tr("review-drop-choose-folder")}
                     <input type="file" id="folder-input" prop:webkitdirectory=true on:change=on_pick />
                 </label>
-                " or "
+                " " {tr("review-drop-or")} " "
                 <button id="demo-model" on:click=move |_| state.use_demo_model()>
-                    "use the demo model"
+                    {tr("review-drop-demo-model")}
                 </button>
                 " "
                 <ModelChoice />
             </p>
-            <p class="hint">"Nothing is uploaded: the files stay in this browser."</p>
+            <p class="hint">{tr("review-drop-hint")}</p>
         </div>
         <Show when=move || state.problems.with(|p| !p.is_empty())>
             <ul class="problems" role="alert">
@@ -68,7 +69,7 @@ pub fn FileLoader() -> impl IntoView {
                         {problem.message.clone()}
                     </li>
                 </For>
-                <button on:click=move |_| state.clear_problems()>"dismiss"</button>
+                <button on:click=move |_| state.clear_problems()>{tr("review-problems-dismiss")}</button>
             </ul>
         </Show>
     }

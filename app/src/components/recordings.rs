@@ -2,8 +2,10 @@
 //! recording's patient and date can be given (or corrected) here.
 
 use handscope_domain::recording::Metadata;
+use handscope_locale::{Locale, Value};
 use leptos::prelude::*;
 
+use crate::i18n::{language, tr};
 use crate::library::Status;
 use crate::state::AppState;
 
@@ -13,10 +15,18 @@ use crate::state::AppState;
 #[component]
 pub fn RecordingList() -> impl IntoView {
     let state = expect_context::<AppState>();
+    let language = language();
     let model = move || {
+        let locale = language.get();
         state.model.with(|model| match model {
-            Some(model) => format!("Model: {} ({})", model.name, model.summary),
-            None => "No model loaded: drop an .onnx file or use the demo model.".to_owned(),
+            Some(model) => locale.t_args(
+                "review-model-loaded",
+                &[
+                    ("name", Value::from(model.name.as_str())),
+                    ("summary", Value::from(model.summary.as_str())),
+                ],
+            ),
+            None => locale.t("review-model-none"),
         })
     };
     let row = move |id: u64| {
@@ -28,7 +38,7 @@ pub fn RecordingList() -> impl IntoView {
         let meta = move || {
             state.entries.with(|entries| {
                 let entry = entries.iter().find(|e| e.id == id)?;
-                Some(facts_text(&entry.recording.metadata))
+                Some(facts_text(&entry.recording.metadata, language.get()))
             })
         };
         let status = entry.status;
@@ -36,9 +46,10 @@ pub fn RecordingList() -> impl IntoView {
         let text = {
             let name = name.clone();
             move || {
+                let locale = language.get();
                 status.with(|status| match status {
-                    Status::Failed(_) => format!("{name}: {}", status.text()),
-                    _ => status.text(),
+                    Status::Failed(_) => format!("{name}: {}", status.text(locale)),
+                    _ => status.text(locale),
                 })
             }
         };
@@ -83,17 +94,17 @@ pub fn RecordingList() -> impl IntoView {
 }
 
 /// The patient, date and session as the list shows them, saying which are missing.
-fn facts_text(metadata: &Metadata) -> String {
-    let or = |text: &str, missing: &'static str| {
+fn facts_text(metadata: &Metadata, locale: Locale) -> String {
+    let or = |text: String, missing: &'static str| {
         if text.is_empty() {
-            missing.to_owned()
+            locale.t(missing)
         } else {
-            text.to_owned()
+            text
         }
     };
     let mut parts = vec![
-        or(&metadata.patient, "no patient given"),
-        or(&metadata.date, "no date given"),
+        or(metadata.patient.clone(), "review-facts-no-patient"),
+        or(locale.date(&metadata.date), "review-facts-no-date"),
     ];
     if !metadata.session.is_empty() {
         parts.push(metadata.session.clone());
@@ -106,6 +117,7 @@ fn facts_text(metadata: &Metadata) -> String {
 #[component]
 fn FactsEditor(id: u64, name: String) -> impl IntoView {
     let state = expect_context::<AppState>();
+    let language = language();
     let open = RwSignal::new(false);
     let patient = RwSignal::new(String::new());
     let date = RwSignal::new(String::new());
@@ -127,7 +139,8 @@ fn FactsEditor(id: u64, name: String) -> impl IntoView {
         event.stop_propagation();
         let metadata = metadata();
         patient.set(metadata.patient);
-        date.set(metadata.date);
+        // Shown the way this language writes dates, read back into the stored form on saving.
+        date.set(language.now().date(&metadata.date));
         problem.set(None);
         open.set(true);
     };
@@ -135,7 +148,8 @@ fn FactsEditor(id: u64, name: String) -> impl IntoView {
         let name = name.clone();
         move |event: leptos::ev::SubmitEvent| {
             event.prevent_default();
-            match state.give_facts(&name, &patient.get_untracked(), &date.get_untracked()) {
+            let date = language.now().stored_date(&date.get_untracked());
+            match state.give_facts(&name, &patient.get_untracked(), &date) {
                 Ok(()) => open.set(false),
                 Err(error) => problem.set(Some(error.to_string())),
             }
@@ -143,29 +157,41 @@ fn FactsEditor(id: u64, name: String) -> impl IntoView {
     };
     let patient_id = format!("facts-patient-{id}");
     let date_id = format!("facts-date-{id}");
+    // The forms a date is typed in: this language's pattern, or a study's day number.
+    let date_hint = move || {
+        let locale = language.get();
+        let day = locale.t_args("date-study-day", &[("day", Value::from("N"))]);
+        locale.t_args(
+            "review-facts-date-hint",
+            &[
+                ("pattern", Value::from(locale.date_pattern())),
+                ("day", Value::from(day)),
+            ],
+        )
+    };
     view! {
         <Show
             when=move || open.get()
             fallback=move || view! {
                 <button class="facts-open" type="button" on:click=start>
-                    {move || if missing() { "give patient and date" } else { "change patient or date" }}
+                    {move || language.get().t(if missing() { "review-facts-give" } else { "review-facts-change" })}
                 </button>
             }
         >
             <form class="facts" data-file=name.clone() on:submit=save.clone() on:click=|event| event.stop_propagation()>
-                <label for=patient_id.clone()>"patient (pseudonym) "</label>
+                <label for=patient_id.clone()>{tr("review-facts-patient")} " "</label>
                 <input id=patient_id.clone() class="facts-patient" type="text" autocomplete="off"
                     prop:value=move || patient.get()
                     on:input=move |event| patient.set(event_target_value(&event)) />
                 " "
-                <label for=date_id.clone()>"date "</label>
-                <input id=date_id.clone() class="facts-date" type="text" placeholder="YYYY-MM-DD or day N"
+                <label for=date_id.clone()>{tr("review-facts-date")} " "</label>
+                <input id=date_id.clone() class="facts-date" type="text" placeholder=date_hint
                     prop:value=move || date.get()
                     on:input=move |event| date.set(event_target_value(&event)) />
                 " "
-                <button type="submit">"save"</button>
+                <button type="submit">{tr("review-facts-save")}</button>
                 " "
-                <button type="button" on:click=move |_| open.set(false)>"cancel"</button>
+                <button type="button" on:click=move |_| open.set(false)>{tr("review-facts-cancel")}</button>
                 <span class="problem" role="alert">{move || problem.get()}</span>
             </form>
         </Show>

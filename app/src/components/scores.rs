@@ -4,8 +4,10 @@ use handscope_domain::metrics::Scores;
 use handscope_domain::paper;
 use handscope_domain::recording::Segment;
 use handscope_domain::units::AngleUnit;
+use handscope_locale::{Value, decimal};
 use leptos::prelude::*;
 
+use crate::i18n::{language, tr};
 use crate::library::Estimated;
 use crate::state::AppState;
 
@@ -19,11 +21,9 @@ pub fn ScoresTable(
 ) -> impl IntoView {
     // The opening's typical error, the header and the guide follow the angle unit chosen.
     let angles = expect_context::<AppState>().angles;
-    let mut rows = vec![(
-        "whole recording".to_owned(),
-        "recording".to_owned(),
-        estimated.scores.whole,
-    )];
+    let language = language();
+    // Each row's scope: the whole recording, or a segment's start, end and modality.
+    let mut rows = vec![(None, "recording".to_owned(), estimated.scores.whole)];
     rows.extend(
         segments
             .iter()
@@ -31,10 +31,7 @@ pub fn ScoresTable(
             .enumerate()
             .map(|(idx, (segment, scores))| {
                 (
-                    format!(
-                        "{:.1}–{:.1} s {}",
-                        segment.start, segment.end, segment.modality
-                    ),
+                    Some((segment.start, segment.end, segment.modality.to_string())),
                     format!("segment-{idx}"),
                     *scores,
                 )
@@ -49,7 +46,7 @@ pub fn ScoresTable(
             scores.map_or("—".to_owned(), |s| match metric_name.as_str() {
                 "r2" => s.r2_text(),
                 _ if opening_rmse => angles.get().format(s.rmse),
-                _ => format!("{:.3}", s.rmse),
+                _ => language.get().number(s.rmse, 3),
             })
         };
         // The full-precision value (scikit-learn's R² even where it is not defined, the RMSE in
@@ -66,7 +63,25 @@ pub fn ScoresTable(
     let body = rows
         .into_iter()
         .map(
-            |(label, scope, [opening, compliance]): (String, String, [Option<Scores>; 2])| {
+            |(segment, scope, [opening, compliance]): (
+                Option<(f64, f64, String)>,
+                String,
+                [Option<Scores>; 2],
+            )| {
+                let label = move || {
+                    let locale = language.get();
+                    match &segment {
+                        None => locale.t("review-scores-whole"),
+                        Some((start, end, modality)) => locale.t_args(
+                            "review-scores-segment",
+                            &[
+                                ("start", decimal(*start, 1)),
+                                ("end", decimal(*end, 1)),
+                                ("modality", Value::from(modality.as_str())),
+                            ],
+                        ),
+                    }
+                };
                 view! {
                     <tr>
                         <th scope="row">{label}</th>
@@ -85,11 +100,17 @@ pub fn ScoresTable(
             <table class="scores" id="scores">
                 <thead>
                     <tr>
-                        <th scope="col">"scored over"</th>
-                        <th>"hand opening: R²"</th>
-                        <th>{move || format!("hand opening: typical error ({})", unit())}</th>
-                        <th>"compliance: R²"</th>
-                        <th>"compliance: typical error"</th>
+                        <th scope="col">{tr("review-scores-over")}</th>
+                        <th>{tr("review-scores-opening-r2")}</th>
+                        <th>
+                            {move || {
+                                language
+                                    .get()
+                                    .t_args("review-scores-opening-rmse", &[("unit", Value::from(unit()))])
+                            }}
+                        </th>
+                        <th>{tr("review-scores-compliance-r2")}</th>
+                        <th>{tr("review-scores-compliance-rmse")}</th>
                     </tr>
                 </thead>
                 <tbody>{body}</tbody>
@@ -103,37 +124,43 @@ pub fn ScoresTable(
 /// reference point.
 #[component]
 fn ScoreGuide(angles: AngleUnit) -> impl IntoView {
+    let language = language();
     let (cv, online) = (paper::CROSS_VALIDATION, paper::ONLINE);
-    let reference = format!(
-        "For reference, the paper's model on its five users: hand opening R² {:.2}, typical \
-         error {}; compliance R² {:.2}, typical error {:.2} (each user's sessions, held out in \
-         turn). In an online run: {:.2}, {}; {:.2}, {:.2}.",
-        cv.opening.0,
-        angles.format(cv.opening.1),
-        cv.compliance.0,
-        cv.compliance.1,
-        online.opening.0,
-        angles.format(online.opening.1),
-        online.compliance.0,
-        online.compliance.1,
-    );
+    let reference = move || {
+        language.get().t_args(
+            "review-guide-reference",
+            &[
+                ("cv-opening-r2", decimal(cv.opening.0, 2)),
+                ("cv-opening-rmse", Value::from(angles.format(cv.opening.1))),
+                ("cv-compliance-r2", decimal(cv.compliance.0, 2)),
+                ("cv-compliance-rmse", decimal(cv.compliance.1, 2)),
+                ("online-opening-r2", decimal(online.opening.0, 2)),
+                (
+                    "online-opening-rmse",
+                    Value::from(angles.format(online.opening.1)),
+                ),
+                ("online-compliance-r2", decimal(online.compliance.0, 2)),
+                ("online-compliance-rmse", decimal(online.compliance.1, 2)),
+            ],
+        )
+    };
+    let rmse = move || {
+        language.get().t_args(
+            "review-guide-rmse",
+            &[
+                ("unit", Value::from(angles.name())),
+                (
+                    "closed",
+                    Value::from(angles.format(std::f64::consts::FRAC_PI_2)),
+                ),
+            ],
+        )
+    };
     view! {
-        <aside class="score-guide" id="score-guide" aria-label="how to read these scores">
-            <h4>"How to read these scores"</h4>
-            <p>
-                "R² says how much of the movement the estimate follows: 1 is perfect, 0 no \
-                 better than always guessing the average, below 0 worse than that. It is not \
-                 defined where the truth does not vary (a segment has one compliance label)."
-            </p>
-            <p>
-                {format!(
-                    "The typical error (RMSE) is the size of a usual miss in the target's unit: \
-                     hand opening in {} (0 open, {} closed), compliance on its scale from −1 \
-                     (opposing) to 1 (helping).",
-                    angles.name(),
-                    angles.format(std::f64::consts::FRAC_PI_2),
-                )}
-            </p>
+        <aside class="score-guide" id="score-guide" aria-label=tr("review-guide-label")>
+            <h4>{tr("review-guide-heading")}</h4>
+            <p>{tr("review-guide-r2")}</p>
+            <p>{rmse}</p>
             <p>{reference}</p>
         </aside>
     }

@@ -3,6 +3,7 @@
 
 use handscope_domain::chart;
 use handscope_domain::progress::{self, ProgressConfig, SessionProgress};
+use handscope_locale::{Locale, Value};
 use leptos::html::Canvas;
 use leptos::prelude::*;
 use plotters::prelude::IntoDrawingArea as _;
@@ -12,6 +13,7 @@ use crate::adapters::canvas_fit::fitted_canvas;
 use crate::adapters::files::download_text;
 use crate::adapters::window;
 use crate::components::angle_unit::AngleUnitChoice;
+use crate::i18n::{language, tr};
 use crate::library::{self, Entry, Status};
 use crate::state::AppState;
 
@@ -19,10 +21,37 @@ use crate::state::AppState;
 #[component]
 pub fn ProgressPage() -> impl IntoView {
     let state = expect_context::<AppState>();
+    let language = language();
     let patients = Memo::new(move |_| state.entries.with(|entries| library::patients(entries)));
     let (patient, set_patient) = signal(None::<String>);
+    // The dates the filter compares, in the stored form (`2026-03-04`): typed the page
+    // language's way into text fields (a date input would speak the browser's language).
     let (from, set_from) = signal(String::new());
     let (to, set_to) = signal(String::new());
+    let (from_typed, set_from_typed) = signal(String::new());
+    let (to_typed, set_to_typed) = signal(String::new());
+    let read_date =
+        move |typed: String, set: WriteSignal<String>, set_typed: WriteSignal<String>| {
+            let stored = language.now().stored_date(&typed);
+            set.set(if is_iso_date(&stored) {
+                stored
+            } else {
+                String::new()
+            });
+            set_typed.set(typed);
+        };
+    // What a field shows: the date it holds in the page's language, else what was typed.
+    let shown = move |stored: ReadSignal<String>, typed: ReadSignal<String>| {
+        let stored = stored.get();
+        if stored.is_empty() {
+            typed.get()
+        } else {
+            language.get().date(&stored)
+        }
+    };
+    let invalid = move |stored: ReadSignal<String>, typed: ReadSignal<String>| {
+        (stored.get().is_empty() && !typed.get().trim().is_empty()).then_some("true")
+    };
     // Until one is picked: the first patient with an estimated session.
     let chosen = move || {
         patient.get().or_else(|| {
@@ -75,26 +104,28 @@ pub fn ProgressPage() -> impl IntoView {
         set_confirming.set(false);
     };
     let what_goes = move || {
+        let locale = language.get();
         let patient = chosen().unwrap_or_default();
         let data = state.entries.with(|entries| {
             state
                 .calibrated
-                .with(|calibrated| library::patient_data(entries, calibrated, &patient))
+                .with(|calibrated| library::patient_data(entries, calibrated, &patient, locale))
         });
         let filtered = !from.get().is_empty() || !to.get().is_empty();
-        format!(
-            "Delete all of {}'s data from this computer: {data}?{}",
-            if patient.is_empty() {
-                "the sessions without a pseudonym"
-            } else {
-                &patient
-            },
-            if filtered {
-                " The date filter does not limit this: every session goes."
-            } else {
-                ""
-            }
-        )
+        let whose = if patient.is_empty() {
+            locale.t("progress-delete-no-pseudonym")
+        } else {
+            patient
+        };
+        let question = locale.t_args(
+            "progress-delete-question",
+            &[("patient", Value::from(whose)), ("data", Value::from(data))],
+        );
+        if filtered {
+            format!("{question} {}", locale.t("progress-delete-filter-note"))
+        } else {
+            question
+        }
     };
     let rows = move || {
         sessions
@@ -107,7 +138,7 @@ pub fn ProgressPage() -> impl IntoView {
                 let (agreement, far) = row.agreement.unwrap_or_default();
                 view! {
                     <tr class="session" data-session=s.session.clone()>
-                        <td>{s.date.clone()}</td>
+                        <td>{language.get().date(&s.date)}</td>
                         <td>{s.session.clone()}</td>
                         <td>{row.cycles}</td>
                         <td class="estimate" title=row.rom_per_cycle>{row.mean_rom}</td>
@@ -126,19 +157,21 @@ pub fn ProgressPage() -> impl IntoView {
     };
     view! {
         <section class="page progress-report">
-            <h2>"Progress over sessions"</h2>
-            <p class="hint no-print">"Range of motion and engagement, session after session."</p>
+            <h2>{tr("progress-heading")}</h2>
+            <p class="hint no-print">{tr("progress-hint")}</p>
             <div class="progress-actions no-print">
                 <label>
-                    "patient "
+                    {tr("progress-patient")}
+                    " "
                     <select id="patient" on:change=move |ev| set_patient.set(Some(event_target_value(&ev)))>
                         {move || {
                             let current = chosen();
+                            let locale = language.get();
                             patients
                                 .get()
                                 .into_iter()
                                 .map(|p| {
-                                    let label = if p.is_empty() { "(no pseudonym)".to_owned() } else { p.clone() };
+                                    let label = if p.is_empty() { locale.t("progress-no-pseudonym") } else { p.clone() };
                                     let selected = current.as_deref() == Some(p.as_str());
                                     view! { <option value=p.clone() selected=selected>{label}</option> }
                                 })
@@ -146,58 +179,105 @@ pub fn ProgressPage() -> impl IntoView {
                         }}
                     </select>
                 </label>
-                <label>" from " <input type="date" on:change=move |ev| set_from.set(event_target_value(&ev)) /></label>
-                <label>" to " <input type="date" on:change=move |ev| set_to.set(event_target_value(&ev)) /></label>
+                <label>
+                    " " {tr("progress-from")} " "
+                    <input type="text" id="progress-from" autocomplete="off"
+                        placeholder=move || language.get().date_pattern()
+                        aria-invalid=move || invalid(from, from_typed)
+                        prop:value=move || shown(from, from_typed)
+                        on:change=move |ev| read_date(event_target_value(&ev), set_from, set_from_typed) />
+                </label>
+                <label>
+                    " " {tr("progress-to")} " "
+                    <input type="text" id="progress-to" autocomplete="off"
+                        placeholder=move || language.get().date_pattern()
+                        aria-invalid=move || invalid(to, to_typed)
+                        prop:value=move || shown(to, to_typed)
+                        on:change=move |ev| read_date(event_target_value(&ev), set_to, set_to_typed) />
+                </label>
                 " "
                 <AngleUnitChoice />
                 " "
-                <button id="export-csv" on:click=export>"export CSV"</button>
+                <button id="export-csv" on:click=export>{tr("progress-export-csv")}</button>
                 " · "
-                <button id="print" on:click=move |_| window::print()>"print report"</button>
+                <button id="print" on:click=move |_| window::print()>{tr("progress-print")}</button>
                 " · "
-                <button id="delete-patient" on:click=move |_| set_confirming.set(true)>"delete this patient's data…"</button>
+                <button id="delete-patient" on:click=move |_| set_confirming.set(true)>{tr("progress-delete")}</button>
             </div>
             {move || {
                 let filtered = !from.get().is_empty() || !to.get().is_empty();
                 let undated = sessions.with(|s| progress::kept_undated(s));
                 (filtered && undated > 0).then(|| view! {
                     <p class="hint" id="undated-kept">
-                        {format!("{undated} session(s) without a calendar date are listed whatever the dates chosen.")}
+                        {move || language.get().t_args("progress-undated-kept", &[("count", undated.into())])}
                     </p>
                 })
             }}
             <Show when=move || confirming.get()>
                 <div id="delete-confirm" class="erase-confirm no-print" role="alertdialog" aria-labelledby="delete-question">
                     <p id="delete-question">{what_goes}</p>
-                    <button id="delete-confirm-button" class="danger" on:click=delete>"delete"</button>
+                    <button id="delete-confirm-button" class="danger" on:click=delete>{tr("progress-delete-confirm")}</button>
                     " "
-                    <button id="delete-cancel" on:click=move |_| set_confirming.set(false)>"cancel"</button>
+                    <button id="delete-cancel" on:click=move |_| set_confirming.set(false)>{tr("progress-delete-cancel")}</button>
                 </div>
             </Show>
             <p class="print-only">
-                {move || format!("Patient {} · sessions {} to {}", chosen().unwrap_or_default(),
-                    if from.get().is_empty() { "first".to_owned() } else { from.get() },
-                    if to.get().is_empty() { "last".to_owned() } else { to.get() })}
+                {move || print_heading(language.get(), chosen().unwrap_or_default(), &from.get(), &to.get())}
             </p>
             <Show
                 when=move || !sessions.get().is_empty()
-                fallback=|| view! { <p class="hint" id="no-sessions">"No estimated sessions yet: load recordings and a model on the Review page."</p> }
+                fallback=|| view! { <p class="hint" id="no-sessions">{tr("progress-no-sessions")}</p> }
             >
                 <table class="progress-table" id="progress-table">
                     <thead>
                         <tr>
-                            <th>"date"</th><th>"session"</th><th>"cycles"</th>
-                            <th>"range of motion, estimated"</th><th>"per cycle, narrowest–widest (estimated)"</th>
-                            <th>"range of motion, tracker (truth)"</th><th>"estimate against the tracker"</th>
-                            <th>"time stiff (estimated)"</th><th>"neutral"</th><th>"compliant"</th>
+                            <th>{tr("progress-column-date")}</th>
+                            <th>{tr("progress-column-session")}</th>
+                            <th>{tr("progress-column-cycles")}</th>
+                            <th>{tr("progress-column-rom")}</th>
+                            <th>{tr("progress-column-rom-spread")}</th>
+                            <th>{tr("progress-column-true-rom")}</th>
+                            <th>{tr("progress-column-agreement")}</th>
+                            <th>{tr("progress-column-stiff")}</th>
+                            <th>{tr("progress-column-neutral")}</th>
+                            <th>{tr("progress-column-compliant")}</th>
                         </tr>
                     </thead>
                     <tbody>{rows}</tbody>
                 </table>
             </Show>
-            <canvas node_ref=canvas class="chart progress-chart" width=900 height=420 aria-label="progress chart" aria-describedby="progress-table"></canvas>
+            <canvas node_ref=canvas class="chart progress-chart" width=900 height=420 aria-label=tr("progress-chart-label") aria-describedby="progress-table"></canvas>
         </section>
     }
+}
+
+/// The printed report's line naming the patient and the sessions' dates.
+fn print_heading(locale: Locale, patient: String, from: &str, to: &str) -> String {
+    let or = |date: &str, id: &str| {
+        if date.is_empty() {
+            locale.t(id)
+        } else {
+            locale.date(date)
+        }
+    };
+    locale.t_args(
+        "progress-print-heading",
+        &[
+            ("patient", Value::from(patient)),
+            ("from", Value::from(or(from, "progress-print-first"))),
+            ("to", Value::from(or(to, "progress-print-last"))),
+        ],
+    )
+}
+
+/// Whether `text` is a date in the stored form, `YYYY-MM-DD`, which the filter compares.
+fn is_iso_date(text: &str) -> bool {
+    let bytes = text.as_bytes();
+    bytes.len() == 10
+        && bytes.iter().enumerate().all(|(i, b)| match i {
+            4 | 7 => *b == b'-',
+            _ => b.is_ascii_digit(),
+        })
 }
 
 /// The figures of an estimated recording; `None` while it has no estimates.

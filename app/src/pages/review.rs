@@ -9,6 +9,7 @@ use crate::components::loader::FileLoader;
 use crate::components::recordings::RecordingList;
 use crate::components::review_chart::ReviewChart;
 use crate::components::scores::ScoresTable;
+use crate::i18n::{language, tr};
 use crate::library::Status;
 use crate::state::AppState;
 
@@ -16,6 +17,7 @@ use crate::state::AppState;
 #[component]
 pub fn ReviewPage() -> impl IntoView {
     let state = expect_context::<AppState>();
+    let language = language();
     // The chart is built again when another recording is shown, or the shown one's status
     // changes class (its estimates arrive, or a new model starts): not on every progress message.
     let shown = Memo::new(move |_| {
@@ -41,11 +43,14 @@ pub fn ReviewPage() -> impl IntoView {
         let entry = entry(shown.get()?.0)?;
         let estimated = entry.status.with_untracked(Status::estimated);
         let warnings = entry.warnings.clone();
+        let count = warnings.len();
         Some(view! {
             <h3 class="shown" data-file=entry.name.clone()>{entry.name.clone()}</h3>
             {(!warnings.is_empty()).then(|| view! {
                 <details class="warnings">
-                    <summary>{format!("{} warnings while reading", warnings.len())}</summary>
+                    <summary>
+                        {move || language.get().t_args("review-warnings", &[("count", count.into())])}
+                    </summary>
                     <ul>{warnings.into_iter().map(|w| view! { <li>{w}</li> }).collect_view()}</ul>
                 </details>
             })}
@@ -54,10 +59,8 @@ pub fn ReviewPage() -> impl IntoView {
     };
     view! {
         <section class="page">
-            <h2>"Review a recording"</h2>
-            <p class="hint">
-                "Session logs you open here stay on this computer: nothing is uploaded."
-            </p>
+            <h2>{tr("review-heading")}</h2>
+            <p class="hint">{tr("review-hint")}</p>
             {move || state.storage_note.get().map(|note| view! { <p class="storage-note" role="status">{note}</p> })}
             <div class="review-layout">
                 <div class="review-side">

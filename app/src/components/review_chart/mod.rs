@@ -24,6 +24,7 @@ use crate::adapters::animation::use_animation_frame;
 use crate::adapters::canvas_fit::fit_canvas;
 use crate::adapters::pointer;
 use crate::components::angle_unit::AngleUnitChoice;
+use crate::i18n::{language, tr};
 use crate::library::Estimated;
 use crate::state::{AppState, mark_first_draw};
 
@@ -44,6 +45,7 @@ pub fn ReviewChart(
     estimated: Option<Rc<Estimated>>,
 ) -> impl IntoView {
     let app = expect_context::<AppState>();
+    let language = language();
     let chart = Rc::new(RefCell::new(ChartState::new(recording, estimated)));
     let canvas = NodeRef::<Canvas>::new();
     let readings = RwSignal::new(Vec::<Reading>::new());
@@ -141,21 +143,27 @@ pub fn ReviewChart(
     view! {
         <div class="chart-controls">
             <button id="play" on:click=move |_| act(ChartAction::PlayPause)>
-                {move || if playing.get() { "pause" } else { "play" }}
+                {move || language.get().t(if playing.get() { "review-chart-pause" } else { "review-chart-play" })}
             </button>
             <button id="back" on:click=move |_| act(ChartAction::Jump(-JUMP_SECS))>"− 5 s"</button>
             <button id="forward" on:click=move |_| act(ChartAction::Jump(JUMP_SECS))>"+ 5 s"</button>
             <label>
-                "speed "
+                {tr("review-chart-speed")}
+                " "
                 <select id="speed" on:change=on_speed prop:value=move || speed.get().to_string()>
-                    {SPEEDS.map(|s| view! { <option value=s.to_string()>{format!("{s}×")}</option> })}
+                    {SPEEDS.map(|s| {
+                        // 0.5× or 0,5×, 2×: a decimal only where the speed has one.
+                        let decimals = if s.fract() == 0.0 { 0 } else { 1 };
+                        let text = move || format!("{}×", language.get().number(s, decimals));
+                        view! { <option value=s.to_string()>{text}</option> }
+                    })}
                 </select>
             </label>
-            <button on:click=move |_| act(ChartAction::Zoom(0.5))>"zoom in"</button>
-            <button on:click=move |_| act(ChartAction::Zoom(2.0))>"zoom out"</button>
-            <button on:click=move |_| act(ChartAction::ShowWhole)>"whole recording"</button>
+            <button on:click=move |_| act(ChartAction::Zoom(0.5))>{tr("review-chart-zoom-in")}</button>
+            <button on:click=move |_| act(ChartAction::Zoom(2.0))>{tr("review-chart-zoom-out")}</button>
+            <button on:click=move |_| act(ChartAction::ShowWhole)>{tr("review-chart-whole")}</button>
             <AngleUnitChoice />
-            <span class="clock" id="clock" title="the playhead on the recording's clock">{clock}</span>
+            <span class="clock" id="clock" title=tr("review-chart-clock-title")>{clock}</span>
         </div>
         <canvas
             node_ref=canvas
@@ -163,7 +171,7 @@ pub fn ReviewChart(
             width=WIDTH
             height=HEIGHT
             tabindex="0"
-            aria-label="recording chart: arrows pan, + and − zoom, space plays"
+            aria-label=tr("review-chart-label")
             on:keydown=on_key
             on:wheel=on_wheel
             on:mousedown=move |event| act(ChartAction::PointerDown(pointer::x_in(&event)))
@@ -173,7 +181,11 @@ pub fn ReviewChart(
         ></canvas>
         <button id="chart-as-text" type="button" aria-expanded=move || as_text.get().to_string()
             on:click=move |_| as_text.update(|shown| *shown = !*shown)>
-            {move || if as_text.get() { "hide the chart as text" } else { "the chart as text and a table" }}
+            {move || {
+                language
+                    .get()
+                    .t(if as_text.get() { "review-chart-hide-text" } else { "review-chart-as-text" })
+            }}
         </button>
         {move || as_text.get().then(|| view! { <ChartAsText described /> })}
         <dl class="readout" id="readout">
@@ -231,10 +243,10 @@ fn ChartAsText(described: RwSignal<Option<(String, ChartTable)>>) -> impl IntoVi
         })
     };
     view! {
-        <section class="chart-as-text" id="review-as-text" aria-label="the chart as text" tabindex="0">
+        <section class="chart-as-text" id="review-as-text" aria-label=tr("review-chart-text-label") tabindex="0">
             <p id="review-summary">{summary}</p>
             <table class="scores">
-                <thead><tr><th scope="col">"time"</th>{header}</tr></thead>
+                <thead><tr><th scope="col">{tr("review-chart-time")}</th>{header}</tr></thead>
                 <tbody>{rows}</tbody>
             </table>
         </section>

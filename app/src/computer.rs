@@ -4,10 +4,11 @@
 //! Provided above the session (`App`), so that deleting everything can end the session (its
 //! devices, workers, recording and database connection) and still say what it did.
 
+use handscope_locale::{Locale, Value};
 use leptos::prelude::*;
 use leptos::task::spawn_local;
 
-use crate::adapters::offline::{self, OfflineStatus};
+use crate::adapters::offline::{self, EraseError, OfflineStatus};
 use crate::adapters::storage;
 use crate::library::Entry;
 use crate::state::AppState;
@@ -22,8 +23,8 @@ pub enum Erasure {
     Erasing { blocked: bool },
     /// Everything is gone.
     Erased,
-    /// Something could not be removed; the message names it.
-    Failed(String),
+    /// Something could not be removed; the error names it.
+    Failed(EraseError),
 }
 
 /// Handles to what this computer keeps, provided once at the root.
@@ -62,47 +63,43 @@ impl ThisComputer {
             let outcome = offline::erase_everything(storage::DB_NAME, blocked).await;
             self.erasure.set(match outcome {
                 Ok(()) => Erasure::Erased,
-                Err(error) => Erasure::Failed(error.to_string()),
+                Err(error) => Erasure::Failed(error),
             });
         });
     }
 }
 
-/// What deleting everything would remove, one line each, for its confirmation.
-pub fn what_goes(app: AppState, recording_now: Option<String>) -> Vec<String> {
+/// What deleting everything would remove, one line each in `locale`, for its confirmation.
+pub fn what_goes(app: AppState, recording_now: Option<String>, locale: Locale) -> Vec<String> {
     let mut lines = Vec::new();
     app.entries.with(|entries| {
         if !entries.is_empty() {
-            lines.push(recordings_line(entries));
+            lines.push(recordings_line(entries, locale));
         }
     });
     let calibrated = app.calibrated.with(Vec::len);
     if calibrated > 0 {
-        lines.push(count(calibrated, "calibrated model", "calibrated models"));
+        lines.push(count(locale, "app-goes-calibrated-models", calibrated));
     }
     if let Some(model) = app
         .model
         .with(|model| model.as_ref().map(|m| m.name.clone()))
     {
-        lines.push(format!("the model in use ({model})"));
+        lines.push(locale.t_args("app-goes-model-in-use", &[("model", Value::from(model))]));
     }
     let unfinished = app.unfinished.with(Vec::len);
     if unfinished > 0 {
-        lines.push(count(
-            unfinished,
-            "unfinished recording offered for recovery",
-            "unfinished recordings offered for recovery",
-        ));
+        lines.push(count(locale, "app-goes-unfinished", unfinished));
     }
     if let Some(name) = recording_now {
-        lines.push(format!("the recording in progress ({name}), which stops"));
+        lines.push(locale.t_args("app-goes-recording-now", &[("name", Value::from(name))]));
     }
-    lines.push("the settings (patient pseudonym, exoskeleton columns and the like)".to_owned());
-    lines.push("the offline copy of the app".to_owned());
+    lines.push(locale.t("app-goes-settings"));
+    lines.push(locale.t("app-goes-offline-copy"));
     lines
 }
 
-fn recordings_line(entries: &[Entry]) -> String {
+fn recordings_line(entries: &[Entry], locale: Locale) -> String {
     let mut patients: Vec<&str> = entries
         .iter()
         .map(|entry| entry.recording.metadata.patient.as_str())
@@ -110,17 +107,24 @@ fn recordings_line(entries: &[Entry]) -> String {
         .collect();
     patients.sort_unstable();
     patients.dedup();
-    let recordings = count(entries.len(), "recording", "recordings");
+    let recordings = count(locale, "app-goes-recordings", entries.len());
     match patients.len() {
         0 => recordings,
-        _ => format!(
-            "{recordings} of {} ({})",
-            count(patients.len(), "patient", "patients"),
-            patients.join(", ")
+        _ => locale.t_args(
+            "app-goes-recordings-of-patients",
+            &[
+                ("recordings", Value::from(recordings)),
+                (
+                    "patients",
+                    Value::from(count(locale, "app-goes-patients", patients.len())),
+                ),
+                ("names", Value::from(patients.join(", "))),
+            ],
         ),
     }
 }
 
-fn count(n: usize, one: &str, many: &str) -> String {
-    format!("{n} {}", if n == 1 { one } else { many })
+/// Message `id`, which says `n` of something (its plural form picked by `n`).
+fn count(locale: Locale, id: &str, n: usize) -> String {
+    locale.t_args(id, &[("count", n.into())])
 }

@@ -68,7 +68,7 @@ fn Session() -> impl IntoView {
                                 class:active=move || page.get() == entry
                                 data-page=entry.slug()
                             >
-                                {entry.title()}
+                                {i18n::tr(entry.title_id())}
                             </a>
                         }
                     })

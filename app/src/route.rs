@@ -46,13 +46,13 @@ impl Page {
         format!("#/{}", self.slug())
     }
 
-    /// The navigation entry's text.
-    pub fn title(self) -> &'static str {
+    /// The message id of the navigation entry's text (`app-nav-live`, …).
+    pub fn title_id(self) -> &'static str {
         match self {
-            Page::Live => "Live",
-            Page::Review => "Review",
-            Page::Calibrate => "Calibrate",
-            Page::Progress => "Progress",
+            Page::Live => "app-nav-live",
+            Page::Review => "app-nav-review",
+            Page::Calibrate => "app-nav-calibrate",
+            Page::Progress => "app-nav-progress",
         }
     }
 }

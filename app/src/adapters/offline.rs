@@ -2,6 +2,9 @@
 //! (`app/static/sw.js`, which serves the app's files with no network), its updates, and the
 //! erasing of the database, the caches, the service worker and the settings (docs/offline.md).
 
+use std::fmt;
+
+use handscope_locale::{Locale, Localize, Value};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen_futures::JsFuture;
 
@@ -18,7 +21,37 @@ pub enum OfflineStatus {
     /// Handscope tab open.
     UpdateReady,
     /// The browser keeps no offline copy (no service workers here, or registering failed).
-    Unavailable(String),
+    Unavailable(Unavailable),
+}
+
+/// Why the browser keeps no offline copy of the app.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Unavailable {
+    /// No service workers here: the page comes neither from https nor from this computer.
+    NoServiceWorkers,
+    /// Registering the service worker failed, with the browser's message.
+    NotRegistered(String),
+    /// A file of the app could not be fetched while saving it.
+    NotSaved,
+}
+
+impl Localize for Unavailable {
+    fn localize(&self, locale: Locale) -> String {
+        match self {
+            Unavailable::NoServiceWorkers => locale.t("app-offline-no-service-workers"),
+            Unavailable::NotRegistered(detail) => locale.t_args(
+                "app-offline-not-registered",
+                &[("detail", Value::from(detail.as_str()))],
+            ),
+            Unavailable::NotSaved => locale.t("app-offline-not-saved"),
+        }
+    }
+}
+
+impl fmt::Display for Unavailable {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.localize(Locale::En))
+    }
 }
 
 /// Registers the service worker and reports its state to `report` as it changes.
@@ -27,19 +60,14 @@ pub enum OfflineStatus {
 /// started); one still waiting now waits for Handscope's other tabs to close, and is reported.
 pub async fn register(report: impl Fn(OfflineStatus) + Clone + 'static) {
     let Some(container) = container() else {
-        return report(OfflineStatus::Unavailable(
-            "this browser keeps no offline copy here (no service workers: the page must come \
-             from https or from this computer)"
-                .to_owned(),
-        ));
+        return report(OfflineStatus::Unavailable(Unavailable::NoServiceWorkers));
     };
     report(OfflineStatus::Saving);
     let registration = match JsFuture::from(container.register("./sw.js")).await {
         Ok(registration) => registration.unchecked_into::<web_sys::ServiceWorkerRegistration>(),
         Err(error) => {
-            return report(OfflineStatus::Unavailable(format!(
-                "the service worker could not be registered: {}",
-                js_message(&error)
+            return report(OfflineStatus::Unavailable(Unavailable::NotRegistered(
+                js_message(&error),
             )));
         }
     };
@@ -78,9 +106,9 @@ fn watch(
     let on_change = Closure::<dyn FnMut()>::new(move || match worker.state() {
         web_sys::ServiceWorkerState::Installed if controlled => report(OfflineStatus::UpdateReady),
         web_sys::ServiceWorkerState::Activated if !controlled => report(OfflineStatus::Ready),
-        web_sys::ServiceWorkerState::Redundant => report(OfflineStatus::Unavailable(
-            "saving the app for offline use failed (a file could not be fetched)".to_owned(),
-        )),
+        web_sys::ServiceWorkerState::Redundant => {
+            report(OfflineStatus::Unavailable(Unavailable::NotSaved))
+        }
         _ => {}
     });
     installing.set_onstatechange(Some(on_change.as_ref().unchecked_ref()));
@@ -95,21 +123,40 @@ fn container() -> Option<web_sys::ServiceWorkerContainer> {
 }
 
 /// What could not be removed, named for the page.
-#[derive(Clone, Debug, thiserror::Error)]
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub enum EraseError {
+    /// The page has no window to reach the database through.
+    NoWindow,
     /// The browser refused to delete the database.
-    #[error("the database could not be deleted: {0}")]
     Database(String),
     /// A cache of the app's files could not be deleted.
-    #[error("the offline copy could not be deleted: {0}")]
     Caches(String),
     /// The service worker could not be unregistered.
-    #[error("the service worker could not be removed: {0}")]
     ServiceWorker(String),
     /// `localStorage` could not be cleared.
-    #[error("the settings could not be deleted: {0}")]
     Settings(String),
 }
+
+impl Localize for EraseError {
+    fn localize(&self, locale: Locale) -> String {
+        let (id, detail) = match self {
+            EraseError::NoWindow => return locale.t("app-erase-no-window"),
+            EraseError::Database(detail) => ("app-erase-database", detail),
+            EraseError::Caches(detail) => ("app-erase-caches", detail),
+            EraseError::ServiceWorker(detail) => ("app-erase-service-worker", detail),
+            EraseError::Settings(detail) => ("app-erase-settings", detail),
+        };
+        locale.t_args(id, &[("detail", Value::from(detail.as_str()))])
+    }
+}
+
+impl fmt::Display for EraseError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.localize(Locale::En))
+    }
+}
+
+impl std::error::Error for EraseError {}
 
 /// Deletes everything the app keeps in this browser: the IndexedDB database `database` (its
 /// connections must be closed first; while another tab keeps one open, `on_blocked` is called
@@ -121,7 +168,7 @@ pub async fn erase_everything(
     database: &str,
     on_blocked: impl Fn() + 'static,
 ) -> Result<(), EraseError> {
-    let window = web_sys::window().ok_or_else(|| EraseError::Database("no window".to_owned()))?;
+    let window = web_sys::window().ok_or(EraseError::NoWindow)?;
     let factory = idb::Factory::new().map_err(|error| EraseError::Database(error.to_string()))?;
     let mut request = factory
         .delete(database)

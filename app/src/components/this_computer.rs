@@ -2,10 +2,12 @@
 //! and deleting everything the app keeps here (with a confirmation naming what goes); and the
 //! page that replaces the app once everything is deleted.
 
+use handscope_locale::{Localize as _, Value};
 use leptos::prelude::*;
 
 use crate::adapters::offline::OfflineStatus;
 use crate::computer::{self, Erasure, ThisComputer};
+use crate::i18n::{language, tr};
 use crate::live::LiveState;
 use crate::state::AppState;
 
@@ -15,23 +17,23 @@ pub fn ThisComputerPanel() -> impl IntoView {
     let computer = expect_context::<ThisComputer>();
     let app = expect_context::<AppState>();
     let live = expect_context::<LiveState>();
+    let language = language();
     let (open, set_open) = signal(false);
     let (confirming, set_confirming) = signal(false);
     let status = move || {
+        let locale = language.get();
         computer.offline.with(|status| match status {
-            OfflineStatus::Saving => {
-                "Saving the app on this computer for use without a network…".to_owned()
-            }
-            OfflineStatus::Ready => {
-                "Works without a network: this version of the app is kept on this computer."
-                    .to_owned()
-            }
-            OfflineStatus::UpdateReady => update_text().to_owned(),
-            OfflineStatus::Unavailable(why) => format!("Needs the network to open: {why}."),
+            OfflineStatus::Saving => locale.t("app-offline-saving"),
+            OfflineStatus::Ready => locale.t("app-offline-ready"),
+            OfflineStatus::UpdateReady => locale.t("app-offline-update-ready"),
+            OfflineStatus::Unavailable(why) => locale.t_args(
+                "app-offline-unavailable",
+                &[("reason", Value::from(why.localize(locale)))],
+            ),
         })
     };
     let goes = move || {
-        computer::what_goes(app, live.recorder.recording.get())
+        computer::what_goes(app, live.recorder.recording.get(), language.get())
             .into_iter()
             .map(|line| view! { <li>{line}</li> })
             .collect_view()
@@ -44,40 +46,34 @@ pub fn ThisComputerPanel() -> impl IntoView {
             aria-controls="computer-panel"
             on:click=move |_| set_open.update(|open| *open = !*open)
         >
-            "this computer"
+            {tr("app-computer-button")}
         </button>
         <Show when=move || open.get()>
-            <section id="computer-panel" class="computer-panel" aria-label="This computer">
+            <section id="computer-panel" class="computer-panel" aria-label=tr("app-computer-panel-label")>
                 <p id="offline-status">{status}</p>
-                <p class="hint">
-                    "Recordings, models and settings stay in this browser on this computer; \
-                     nothing is sent anywhere."
-                </p>
+                <p class="hint">{tr("app-computer-privacy")}</p>
                 <Show
                     when=move || confirming.get()
                     fallback=move || {
                         view! {
                             <button id="erase-start" on:click=move |_| set_confirming.set(true)>
-                                "delete everything Handscope keeps on this computer…"
+                                {tr("app-erase-start")}
                             </button>
                         }
                     }
                 >
                     <div id="erase-confirm" class="erase-confirm" role="alertdialog"
                         aria-labelledby="erase-question">
-                        <p id="erase-question">"This deletes from this computer, for good:"</p>
+                        <p id="erase-question">{tr("app-erase-question")}</p>
                         <ul id="erase-list">{goes}</ul>
-                        <p>
-                            "Files you exported or downloaded elsewhere are not touched. Another \
-                             Handscope tab must be closed for the deletion to finish."
-                        </p>
+                        <p>{tr("app-erase-untouched")}</p>
                         <button id="erase-confirm-button" class="danger"
                             on:click=move |_| computer.erase_everything(app)>
-                            "delete everything"
+                            {tr("app-erase-confirm")}
                         </button>
                         " "
                         <button id="erase-cancel" on:click=move |_| set_confirming.set(false)>
-                            "cancel"
+                            {tr("app-erase-cancel")}
                         </button>
                     </div>
                 </Show>
@@ -92,37 +88,25 @@ pub fn UpdateNotice() -> impl IntoView {
     let computer = expect_context::<ThisComputer>();
     view! {
         <Show when=move || computer.offline.with(|status| *status == OfflineStatus::UpdateReady)>
-            <p id="update-ready" class="update-notice" role="status">{update_text()}</p>
+            <p id="update-ready" class="update-notice" role="status">{tr("app-offline-update-ready")}</p>
         </Show>
     }
-}
-
-fn update_text() -> &'static str {
-    "A new version of Handscope is ready: it is used the next time Handscope loads with no \
-     other Handscope tab open."
 }
 
 /// What replaces the app while and after everything is deleted.
 #[component]
 pub fn Erased() -> impl IntoView {
     let computer = expect_context::<ThisComputer>();
+    let language = language();
     let text = move || {
+        let locale = language.get();
         computer.erasure.with(|erasure| match erasure {
-            Erasure::Kept | Erasure::Erasing { blocked: false } => {
-                "Deleting everything Handscope keeps on this computer…".to_owned()
-            }
-            Erasure::Erasing { blocked: true } => {
-                "Waiting for Handscope's other tabs to close: they hold its database open. \
-                 Close them and the deletion finishes."
-                    .to_owned()
-            }
-            Erasure::Erased => "Everything Handscope kept on this computer is deleted: its \
-                 database of recordings and models, its settings and its offline copy. Nothing \
-                 of it is left. Close this tab; opening Handscope again starts empty."
-                .to_owned(),
-            Erasure::Failed(why) => format!(
-                "Not everything could be deleted: {why}. Delete this site's data in the \
-                 browser's settings (Privacy, Site data) to finish."
+            Erasure::Kept | Erasure::Erasing { blocked: false } => locale.t("app-erased-erasing"),
+            Erasure::Erasing { blocked: true } => locale.t("app-erased-blocked"),
+            Erasure::Erased => locale.t("app-erased-done"),
+            Erasure::Failed(why) => locale.t_args(
+                "app-erased-failed",
+                &[("reason", Value::from(why.localize(locale)))],
             ),
         })
     };

@@ -9,9 +9,10 @@ use std::sync::Arc;
 use handscope_domain::calibration_protocol::{Calibration, CalibrationReply, CalibrationRequest};
 use handscope_domain::chart::FitLosses;
 use handscope_domain::features::FeatureSet;
+use handscope_locale::{Locale, Localize, Value};
 use leptos::prelude::*;
 
-use crate::adapters::calibration::CalibrationRun;
+use crate::adapters::calibration::{CalibrationRun, Received, RunError};
 use crate::adapters::clock::now_secs;
 use crate::adapters::files;
 use crate::library::CalibratedModel;
@@ -32,9 +33,30 @@ pub enum CalibrationState {
     /// Done: the validation, for the therapist to accept or not.
     Done(Arc<Calibration>),
     /// It could not run, or failed; why.
-    Failed(String),
+    Failed(Failure),
     /// Cancelled by the therapist.
     Cancelled,
+}
+
+/// Why a calibration did not run to its end.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Failure {
+    /// The worker could not start, be reached or be understood.
+    Run(RunError),
+    /// The worker finished without sending the model.
+    NoModel,
+    /// The trainer's own message (in English, from the domain).
+    Trainer(String),
+}
+
+impl Localize for Failure {
+    fn localize(&self, locale: Locale) -> String {
+        match self {
+            Failure::Run(error) => error.localize(locale),
+            Failure::NoModel => locale.t("calibrate-error-no-model"),
+            Failure::Trainer(message) => message.clone(),
+        }
+    }
 }
 
 impl CalibrationState {
@@ -147,12 +169,14 @@ impl CalibrateState {
         self.state
             .set(CalibrationState::Running { fit: 0, epochs: 0 });
         let patient = patient.to_owned();
-        let started = CalibrationRun::start(&request, &files, move |reply, model| {
-            self.receive(&patient, reply, model);
+        let started = CalibrationRun::start(&request, &files, move |received| {
+            self.receive(&patient, received);
         });
         match started {
             Ok(run) => self.run.set_value(Some(run)),
-            Err(message) => self.state.set(CalibrationState::Failed(message)),
+            Err(error) => self
+                .state
+                .set(CalibrationState::Failed(Failure::Run(error))),
         }
     }
 
@@ -164,7 +188,16 @@ impl CalibrateState {
         }
     }
 
-    fn receive(self, patient: &str, reply: CalibrationReply, model: Option<Vec<u8>>) {
+    fn receive(self, patient: &str, received: Received) {
+        let (reply, model) = match received {
+            Ok(received) => received,
+            Err(error) => {
+                self.run.set_value(None);
+                return self
+                    .state
+                    .set(CalibrationState::Failed(Failure::Run(error)));
+            }
+        };
         match reply {
             CalibrationReply::Planned {
                 fits,
@@ -221,14 +254,13 @@ impl CalibrateState {
                         self.state
                             .set(CalibrationState::Done(Arc::from(calibration)));
                     }
-                    None => self.state.set(CalibrationState::Failed(
-                        "the calibration worker sent no model".to_owned(),
-                    )),
+                    None => self.state.set(CalibrationState::Failed(Failure::NoModel)),
                 }
             }
             CalibrationReply::Failed { message } => {
                 self.run.set_value(None);
-                self.state.set(CalibrationState::Failed(message));
+                self.state
+                    .set(CalibrationState::Failed(Failure::Trainer(message)));
             }
         }
     }
@@ -250,8 +282,8 @@ impl CalibrateState {
     }
 
     /// Uses the calibrated model: it is kept among the patient's models and becomes the model
-    /// in use (Live and Review), both stored.
-    pub fn accept(self, app: AppState) {
+    /// in use (Live and Review), both stored; its validation noted in `locale`.
+    pub fn accept(self, app: AppState, locale: Locale) {
         let (Some(calibrated), CalibrationState::Done(calibration)) =
             (self.result.get_value(), self.state.get_untracked())
         else {
@@ -260,7 +292,7 @@ impl CalibrateState {
         app.keep_calibrated(CalibratedModel {
             name: calibrated.name.clone(),
             patient: calibrated.patient.clone(),
-            note: validation_note(&calibration),
+            note: validation_note(&calibration, locale),
             bytes: Rc::clone(&calibrated.model),
         });
         app.use_model(calibrated.name.clone(), calibrated.model.to_vec());
@@ -277,14 +309,18 @@ impl CalibrateState {
 
 /// A calibration's validation in one line, kept beside its model: R² of opening and compliance
 /// per way of validating, and what the model was trained on.
-pub fn validation_note(calibration: &Calibration) -> String {
+pub fn validation_note(calibration: &Calibration, locale: Locale) -> String {
     let rows: Vec<String> = calibration
         .rows
         .iter()
         .map(|row| {
-            format!(
-                "{} R² {:.2} (opening) / {:.2} (compliance)",
-                row.table, row.scores[0].r2, row.scores[1].r2
+            locale.t_args(
+                "calibrate-note-row",
+                &[
+                    ("table", Value::from(row.table.as_str())),
+                    ("opening", handscope_locale::decimal(row.scores[0].r2, 2)),
+                    ("compliance", handscope_locale::decimal(row.scores[1].r2, 2)),
+                ],
             )
         })
         .collect();

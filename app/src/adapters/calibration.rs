@@ -2,9 +2,58 @@
 //! ended when it is done or cancelled. Its messages are
 //! [`handscope_domain::calibration_protocol`]'s; the recordings go to it as transferred buffers.
 
+use std::fmt;
+
 use handscope_domain::calibration_protocol::{CalibrationReply, CalibrationRequest};
+use handscope_locale::{Locale, Localize, Value};
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::*;
+
+/// What went wrong with the calibration worker itself (the trainer's own failures come as
+/// [`CalibrationReply::Failed`]).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum RunError {
+    /// The worker did not start, with the browser's message.
+    NotStarted(String),
+    /// The request could not be put in a message.
+    RequestNotBuilt,
+    /// The recordings could not be posted to the worker, with the browser's message.
+    NotSent(String),
+    /// The trainer stopped, with what the worker caught.
+    Crashed(String),
+    /// A message from the worker held no reply.
+    NoReply,
+    /// A message from the worker could not be read, with the reason.
+    Unreadable(String),
+}
+
+impl Localize for RunError {
+    fn localize(&self, locale: Locale) -> String {
+        let detail = |id: &str, detail: &str| locale.t_args(id, &[("detail", Value::from(detail))]);
+        match self {
+            RunError::NotStarted(message) => detail("calibrate-error-not-started", message),
+            RunError::RequestNotBuilt => locale.t("calibrate-error-request"),
+            RunError::NotSent(message) => detail("calibrate-error-not-sent", message),
+            RunError::Crashed(message) => detail("calibrate-error-crashed", message),
+            RunError::NoReply => detail(
+                "calibrate-error-unreadable",
+                &locale.t("calibrate-error-no-reply"),
+            ),
+            RunError::Unreadable(message) => detail("calibrate-error-unreadable", message),
+        }
+    }
+}
+
+impl fmt::Display for RunError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.localize(Locale::En))
+    }
+}
+
+impl std::error::Error for RunError {}
+
+/// What the worker sent: a reply (and the model beside a `Done`), or what kept it from replying.
+pub type Received = Result<(CalibrationReply, Option<Vec<u8>>), RunError>;
 
 /// A calibration running in its own worker; dropping it ends the worker (cancel).
 pub struct CalibrationRun {
@@ -16,28 +65,22 @@ pub struct CalibrationRun {
 impl CalibrationRun {
     /// Starts `calibrate.js` and sends it `request` with `files` (name and bytes of each
     /// recording); `on_reply` gets every reply, the last one ([`CalibrationReply::Done`], with
-    /// the model's ONNX bytes, or [`CalibrationReply::Failed`]) included.
+    /// the model's ONNX bytes, or [`CalibrationReply::Failed`]) included, or the worker's
+    /// failure to reply.
     ///
     /// Errors with the browser's message if the worker cannot start.
     pub fn start(
         request: &CalibrationRequest,
         files: &[(String, std::rc::Rc<Vec<u8>>)],
-        mut on_reply: impl FnMut(CalibrationReply, Option<Vec<u8>>) + 'static,
-    ) -> Result<CalibrationRun, String> {
+        mut on_reply: impl FnMut(Received) + 'static,
+    ) -> Result<CalibrationRun, RunError> {
         let options = web_sys::WorkerOptions::new();
         options.set_type(web_sys::WorkerType::Module);
-        let worker =
-            web_sys::Worker::new_with_options("./calibrate.js", &options).map_err(|error| {
-                format!(
-                    "the calibration worker did not start: {}",
-                    super::js_message(&error)
-                )
-            })?;
+        let worker = web_sys::Worker::new_with_options("./calibrate.js", &options)
+            .map_err(|error| RunError::NotStarted(super::js_message(&error)))?;
         let on_message = Closure::<dyn FnMut(web_sys::MessageEvent)>::new(
             move |event: web_sys::MessageEvent| {
-                let data = event.data();
-                let (reply, model) = read(&data);
-                on_reply(reply, model);
+                on_reply(read(&event.data()));
             },
         );
         worker.set_onmessage(Some(on_message.as_ref().unchecked_ref()));
@@ -58,15 +101,10 @@ impl CalibrationRun {
         set("request", &request.to_json().into())
             .and_then(|_| set("names", &names))
             .and_then(|_| set("files", &buffers))
-            .map_err(|_| "the calibration request could not be built".to_owned())?;
+            .map_err(|_| RunError::RequestNotBuilt)?;
         worker
             .post_message_with_transfer(&message, &buffers)
-            .map_err(|error| {
-                format!(
-                    "the recordings could not be sent to the calibration worker: {}",
-                    super::js_message(&error)
-                )
-            })?;
+            .map_err(|error| RunError::NotSent(super::js_message(&error)))?;
         Ok(CalibrationRun {
             worker,
             _on_message: on_message,
@@ -82,25 +120,17 @@ impl Drop for CalibrationRun {
 }
 
 /// The reply in a message from the worker, and the model beside a `Done`.
-fn read(data: &JsValue) -> (CalibrationReply, Option<Vec<u8>>) {
+fn read(data: &JsValue) -> Received {
     let get = |key: &str| js_sys::Reflect::get(data, &key.into()).unwrap_or(JsValue::UNDEFINED);
     if let Some(crashed) = get("crashed").as_string() {
-        let message =
-            format!("the trainer stopped ({crashed}): try again, or with other recordings");
-        return (CalibrationReply::Failed { message }, None);
+        return Err(RunError::Crashed(crashed));
     }
-    let reply = get("reply")
-        .as_string()
-        .ok_or_else(|| "no reply".to_owned())
-        .and_then(|json| CalibrationReply::from_json(&json).map_err(|error| error.to_string()))
-        .unwrap_or_else(|error| CalibrationReply::Failed {
-            message: format!(
-                "the calibration worker's message could not be read ({error}); reload the page"
-            ),
-        });
+    let json = get("reply").as_string().ok_or(RunError::NoReply)?;
+    let reply = CalibrationReply::from_json(&json)
+        .map_err(|error| RunError::Unreadable(error.to_string()))?;
     let model = get("model")
         .dyn_into::<js_sys::Uint8Array>()
         .ok()
         .map(|bytes| bytes.to_vec());
-    (reply, model)
+    Ok((reply, model))
 }

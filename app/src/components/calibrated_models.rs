@@ -4,6 +4,7 @@
 use leptos::prelude::*;
 
 use crate::adapters::files;
+use crate::i18n::tr;
 use crate::library::CalibratedModel;
 use crate::state::AppState;
 
@@ -23,10 +24,10 @@ pub fn ModelChoice() -> impl IntoView {
     };
     view! {
         <Show when=move || !app.calibrated.with(Vec::is_empty)>
-            <label class="model-choice">"a patient's calibrated model: "
+            <label class="model-choice">{tr("calibrate-model-choice")} " "
                 <select class="model-choice" on:change=choose>
                     <option value="" selected=move || !app.calibrated.with(|all| all.iter().any(|m| Some(&m.name) == in_use().as_ref()))>
-                        "choose one…"
+                        {tr("calibrate-model-choice-none")}
                     </option>
                     {move || app.calibrated.get().into_iter().map(|model| {
                         let name = model.name.clone();
@@ -54,7 +55,7 @@ pub fn PatientModels(#[prop(into)] patient: Signal<Option<String>>) -> impl Into
     };
     view! {
         <Show when=move || !models().is_empty()>
-            <h3>"This patient's calibrated models"</h3>
+            <h3>{tr("calibrate-models-heading")}</h3>
             <ul class="calibrated-models" id="calibrated-models">
                 {move || models().into_iter().map(|model| {
                     let (use_name, download_name) = (model.name.clone(), model.name.clone());
@@ -65,13 +66,13 @@ pub fn PatientModels(#[prop(into)] patient: Signal<Option<String>>) -> impl Into
                                 if let Some(model) = find(app, &use_name) {
                                     app.use_model(model.name, model.bytes.to_vec());
                                 }
-                            }>"use"</button>
+                            }>{tr("calibrate-models-use")}</button>
                             " "
                             <button class="download-model" on:click=move |_| {
                                 if let Some(model) = find(app, &download_name) {
                                     files::download_bytes(&model.name, &model.bytes);
                                 }
-                            }>"download"</button>
+                            }>{tr("calibrate-models-download")}</button>
                         </li>
                     }
                 }).collect_view()}

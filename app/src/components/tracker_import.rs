@@ -6,6 +6,7 @@ use handscope_domain::chart::{self, ReviewView};
 use handscope_domain::recording::Recording;
 use handscope_domain::stream::{Stream, StreamKind};
 use handscope_domain::tracker::{OpeningSource, align, read_tracker_csv, shifted};
+use handscope_locale::{Locale, Value, decimal};
 use leptos::html::Canvas;
 use leptos::prelude::*;
 use leptos::task::spawn_local;
@@ -14,6 +15,7 @@ use plotters_canvas::CanvasBackend;
 
 use crate::adapters::canvas_fit::fitted_canvas;
 use crate::adapters::files;
+use crate::i18n::{language, tr};
 use crate::state::AppState;
 
 /// Seconds of the alignment's preview: the motor and the opening, from the recording's start.
@@ -50,6 +52,7 @@ impl Pending {
 #[component]
 pub fn TrackerImport(#[prop(into)] patient: Signal<Option<String>>) -> impl IntoView {
     let app = expect_context::<AppState>();
+    let language = language();
     let recordings = move || {
         let Some(patient) = patient.get() else {
             return Vec::new();
@@ -106,78 +109,91 @@ pub fn TrackerImport(#[prop(into)] patient: Signal<Option<String>>) -> impl Into
         }
     });
 
-    let on_file =
-        move |event: leptos::ev::Event| {
-            let Some(recording) = chosen() else { return };
-            set_problem.set(None);
-            set_summary.set(None);
-            spawn_local(async move {
-                let Some((file, bytes)) = files::first_picked(event).await else {
-                    return;
-                };
-                let bytes = match bytes {
-                    Ok(bytes) => bytes,
-                    Err(error) => return set_problem.set(Some(format!("{file}: {error}"))),
-                };
-                let read = match read_tracker_csv(bytes.as_slice()) {
-                    Ok(read) => read,
-                    Err(error) => return set_problem.set(Some(format!("{file}: {error}"))),
-                };
-                let target = app.entries.with_untracked(|entries| {
-                    entries
-                        .iter()
-                        .find(|entry| entry.name == recording)
-                        .map(|entry| std::rc::Rc::clone(&entry.recording))
-                });
-                let Some(target) = target else { return };
-                match align(&target, &read.stream) {
-                    Ok(alignment) => {
-                        let source = match read.source {
-                            OpeningSource::Column => "its opening degree",
-                            OpeningSource::Joints => "the opening degree from its finger joints",
-                        };
-                        let clock = if alignment.same_clock {
-                            "on the recording's clock"
-                        } else {
-                            "on another clock, its start put at the recording's"
-                        };
-                        set_summary.set(Some(format!(
-                        "{file}: {} samples of {source}, {clock}; {} rows skipped. Offset {:+.3} s \
-                         from the cross-correlation with the motor position (correlation {:.2}{}).",
-                        read.stream.len(),
-                        read.skipped,
-                        alignment.offset_secs,
-                        alignment.correlation,
-                        if alignment.correlation < 0.5 { ": low, check the offset" } else { "" },
-                    )));
-                        set_offset.set(format!("{:.3}", alignment.offset_secs));
-                        let exo = target
-                            .stream(StreamKind::Exo)
-                            .cloned()
-                            .unwrap_or_else(|| Stream::new(StreamKind::Exo));
-                        pending.set_value(Some(Pending {
-                            recording,
-                            exo,
-                            tracker: read.stream,
-                        }));
-                        set_previewed.update(|n| *n += 1);
-                    }
-                    Err(error) => set_problem.set(Some(format!("{file}: {error}"))),
-                }
+    let on_file = move |event: leptos::ev::Event| {
+        let Some(recording) = chosen() else { return };
+        let locale = language.now();
+        set_problem.set(None);
+        set_summary.set(None);
+        spawn_local(async move {
+            let Some((file, bytes)) = files::first_picked(event).await else {
+                return;
+            };
+            let bytes = match bytes {
+                Ok(bytes) => bytes,
+                Err(error) => return set_problem.set(Some(format!("{file}: {error}"))),
+            };
+            let read = match read_tracker_csv(bytes.as_slice()) {
+                Ok(read) => read,
+                Err(error) => return set_problem.set(Some(format!("{file}: {error}"))),
+            };
+            let target = app.entries.with_untracked(|entries| {
+                entries
+                    .iter()
+                    .find(|entry| entry.name == recording)
+                    .map(|entry| std::rc::Rc::clone(&entry.recording))
             });
-        };
+            let Some(target) = target else { return };
+            match align(&target, &read.stream) {
+                Ok(alignment) => {
+                    let source = match read.source {
+                        OpeningSource::Column => "calibrate-tracker-source-column",
+                        OpeningSource::Joints => "calibrate-tracker-source-joints",
+                    };
+                    let clock = if alignment.same_clock {
+                        "calibrate-tracker-same-clock"
+                    } else {
+                        "calibrate-tracker-other-clock"
+                    };
+                    let id = if alignment.correlation < 0.5 {
+                        "calibrate-tracker-aligned-low"
+                    } else {
+                        "calibrate-tracker-aligned"
+                    };
+                    set_summary.set(Some(locale.t_args(
+                        id,
+                        &[
+                            ("file", Value::from(file.as_str())),
+                            ("samples", read.stream.len().into()),
+                            ("source", Value::from(locale.t(source))),
+                            ("clock", Value::from(locale.t(clock))),
+                            ("skipped", read.skipped.into()),
+                            ("offset", Value::from(signed(locale, alignment.offset_secs))),
+                            ("correlation", decimal(alignment.correlation, 2)),
+                        ],
+                    )));
+                    set_offset.set(format!("{:.3}", alignment.offset_secs));
+                    let exo = target
+                        .stream(StreamKind::Exo)
+                        .cloned()
+                        .unwrap_or_else(|| Stream::new(StreamKind::Exo));
+                    pending.set_value(Some(Pending {
+                        recording,
+                        exo,
+                        tracker: read.stream,
+                    }));
+                    set_previewed.update(|n| *n += 1);
+                }
+                Err(error) => set_problem.set(Some(format!("{file}: {error}"))),
+            }
+        });
+    };
     let apply = move |_| {
         let Some(next) = pending.get_value() else {
             return;
         };
+        let locale = language.now();
         let Ok(offset_secs) = offset.get_untracked().trim().parse::<f64>() else {
-            return set_problem.set(Some("the offset must be a number of seconds".to_owned()));
+            return set_problem.set(Some(locale.t("calibrate-tracker-offset-not-number")));
         };
         match app.add_ground_truth(&next.recording, &next.tracker, offset_secs) {
             Ok(name) => {
                 pending.set_value(None);
-                set_summary.set(Some(format!(
-                    "{name} has its ground truth, offset {offset_secs:+.3} s"
+                set_summary.set(Some(locale.t_args(
+                    "calibrate-tracker-applied",
+                    &[
+                        ("name", Value::from(name)),
+                        ("offset", Value::from(signed(locale, offset_secs))),
+                    ],
                 )));
             }
             Err(message) => set_problem.set(Some(message)),
@@ -186,16 +202,19 @@ pub fn TrackerImport(#[prop(into)] patient: Signal<Option<String>>) -> impl Into
 
     view! {
         <details class="tracker-import" id="tracker-import">
-            <summary>"Ground truth from a hand tracker's file"</summary>
+            <summary>{tr("calibrate-tracker-summary")}</summary>
             <p class="hint">
-                "For a recording without a tracker stream: a CSV of time and opening degree, or of OpenXR's finger joint rotations (docs/tracker.md). "
-                "It is aligned with the recording by time and by its correlation with the motor position."
+                {tr("calibrate-tracker-hint-format")} " " {tr("calibrate-tracker-hint-align")}
             </p>
-            <label>"recording "
+            <label>{tr("calibrate-tracker-recording")} " "
                 <select id="tracker-recording" on:change=move |event| set_target.set(Some(event_target_value(&event)))>
                     {move || recordings().into_iter().map(|(name, has_truth)| {
                         let selected = chosen().as_deref() == Some(name.as_str());
-                        let label = if has_truth { format!("{name} (has ground truth)") } else { name.clone() };
+                        let label = if has_truth {
+                            language.get().t_args("calibrate-tracker-has-truth", &[("name", Value::from(name.as_str()))])
+                        } else {
+                            name.clone()
+                        };
                         view! { <option value=name.clone() selected=selected>{label}</option> }
                     }).collect_view()}
                 </select>
@@ -204,15 +223,25 @@ pub fn TrackerImport(#[prop(into)] patient: Signal<Option<String>>) -> impl Into
             <input type="file" id="tracker-file" accept=".csv,text/csv" on:change=on_file />
             <p id="tracker-alignment">{move || summary.get()}</p>
             <canvas node_ref=canvas class="chart" id="tracker-chart" width=960 height=300
-                aria-label="the motor and the tracker's opening, aligned"
+                aria-label=tr("calibrate-tracker-chart-label")
                 hidden=move || previewed.get() == 0></canvas>
-            <label>"offset (s) "
+            <label>{tr("calibrate-tracker-offset")} " "
                 <input type="number" step="0.001" id="tracker-offset" prop:value=offset
                     on:input=move |event| set_offset.set(event_target_value(&event)) />
             </label>
             " "
-            <button id="tracker-apply" on:click=apply disabled=move || offset.with(String::is_empty)>"apply to the recording"</button>
+            <button id="tracker-apply" on:click=apply disabled=move || offset.with(String::is_empty)>{tr("calibrate-tracker-apply")}</button>
             <p class="problem" id="tracker-problem">{move || problem.get()}</p>
         </details>
+    }
+}
+
+/// Seconds with 3 decimals and their sign always written, `+0.120` or `-1.500`, the locale's way.
+fn signed(locale: Locale, secs: f64) -> String {
+    let number = locale.number(secs, 3);
+    match number.strip_prefix('-') {
+        Some(_) => number,
+        None if secs.is_sign_negative() => format!("-{number}"),
+        None => format!("+{number}"),
     }
 }

@@ -7,6 +7,7 @@ use handscope_domain::calibration_protocol::{Calibration, HeldOut, ValidationRow
 use handscope_domain::chart::{self, HandStateView, LossesView, Trace, TraceRole};
 use handscope_domain::features::FeatureSet;
 use handscope_domain::units::AngleUnit;
+use handscope_locale::{Localize as _, Value, decimal};
 use leptos::html::Canvas;
 use leptos::prelude::*;
 use plotters::prelude::IntoDrawingArea as _;
@@ -16,21 +17,22 @@ use crate::adapters::canvas_fit::fitted_canvas;
 use crate::calibrate::{CalibrateState, CalibrationState};
 use crate::components::calibrated_models::PatientModels;
 use crate::components::tracker_import::TrackerImport;
+use crate::i18n::{language, tr};
 use crate::library;
 use crate::state::AppState;
 
-/// The models offered, by the trainer's names.
+/// The models offered, by the trainer's names, with their labels' message ids.
 const MODELS: [(&str, &str); 3] = [
-    ("lstm", "LSTM (the paper's)"),
-    ("mlp", "MLP"),
-    ("linear", "linear"),
+    ("lstm", "calibrate-model-lstm"),
+    ("mlp", "calibrate-model-mlp"),
+    ("linear", "calibrate-model-linear"),
 ];
 
-/// The feature sets offered.
+/// The feature sets offered, with their labels' message ids.
 const FEATURE_SETS: [(FeatureSet, &str); 3] = [
-    (FeatureSet::All, "exoskeleton and EMG (f)"),
-    (FeatureSet::Exo, "exoskeleton only (f_exo)"),
-    (FeatureSet::Emg, "EMG only (f_emg)"),
+    (FeatureSet::All, "calibrate-features-all"),
+    (FeatureSet::Exo, "calibrate-features-exo"),
+    (FeatureSet::Emg, "calibrate-features-emg"),
 ];
 
 /// Calibrating a patient's model from recorded sessions.
@@ -38,6 +40,7 @@ const FEATURE_SETS: [(FeatureSet, &str); 3] = [
 pub fn CalibratePage() -> impl IntoView {
     let app = expect_context::<AppState>();
     let calibrate = expect_context::<CalibrateState>();
+    let language = language();
     let patients = Memo::new(move |_| {
         app.entries.with(|entries| {
             library::patients(entries)
@@ -60,6 +63,7 @@ pub fn CalibratePage() -> impl IntoView {
         let Some(patient) = chosen() else {
             return Vec::new();
         };
+        let locale = language.get();
         app.entries.with(|entries| {
             entries
                 .iter()
@@ -74,18 +78,24 @@ pub fn CalibratePage() -> impl IntoView {
                         .collect();
                     let mut modalities = modalities;
                     modalities.dedup();
-                    let labels = if modalities.is_empty() {
-                        "no modality segments".to_owned()
+                    let segments = if modalities.is_empty() {
+                        locale.t("calibrate-segments-none")
                     } else {
-                        modalities.join(" then ")
+                        modalities.join(&format!(" {} ", locale.t("calibrate-segments-then")))
                     };
-                    let has_truth = entry.recording.has_tracker();
-                    let truth = if has_truth {
-                        ""
+                    let id = if entry.recording.has_tracker() {
+                        "calibrate-recording"
                     } else {
-                        "; no ground truth yet"
+                        "calibrate-recording-no-truth"
                     };
-                    format!("{} ({}, {labels}{truth})", entry.name, metadata.date)
+                    locale.t_args(
+                        id,
+                        &[
+                            ("name", Value::from(entry.name.as_str())),
+                            ("date", Value::from(locale.date(&metadata.date))),
+                            ("segments", Value::from(segments)),
+                        ],
+                    )
                 })
                 .collect()
         })
@@ -98,17 +108,13 @@ pub fn CalibratePage() -> impl IntoView {
 
     view! {
         <section class="page">
-            <h2>"Calibrate a patient's model"</h2>
-            <p class="hint">
-                "A model works for the patient it was trained on. Load the patient's calibration recordings \
-                 (3 sequences each of helping, passive and opposing, recorded with a hand tracker) on Review, \
-                 then train and validate here: the page stays usable, and the live estimates go on meanwhile."
-            </p>
+            <h2>{tr("calibrate-heading")}</h2>
+            <p class="hint">{tr("calibrate-intro")}</p>
             <Show when=move || !patients.with(Vec::is_empty) fallback=|| view! {
-                <p class="hint" id="calibrate-empty">"No recordings of a named patient are loaded yet."</p>
+                <p class="hint" id="calibrate-empty">{tr("calibrate-empty")}</p>
             }>
                 <div class="calibrate-settings">
-                    <label>"patient "
+                    <label>{tr("calibrate-patient")} " "
                         <select id="calibrate-patient" on:change=move |event| settings.patient.set(Some(event_target_value(&event)))>
                             {move || patients.get().into_iter().map(|p| {
                                 let selected = chosen().as_deref() == Some(p.as_str());
@@ -117,22 +123,22 @@ pub fn CalibratePage() -> impl IntoView {
                         </select>
                     </label>
                     " "
-                    <label>"model "
+                    <label>{tr("calibrate-model")} " "
                         <select id="calibrate-model" on:change=move |event| settings.model.set(event_target_value(&event))>
                             {MODELS.into_iter().map(|(name, label)| view! {
-                                <option value=name selected=move || settings.model.with(|m| m == name)>{label}</option>
+                                <option value=name selected=move || settings.model.with(|m| m == name)>{tr(label)}</option>
                             }).collect_view()}
                         </select>
                     </label>
                     " "
-                    <label>"features "
+                    <label>{tr("calibrate-features")} " "
                         <select id="calibrate-features" on:change=move |event| {
                             if let Some(set) = FeatureSet::from_name(&event_target_value(&event)) {
                                 settings.features.set(set);
                             }
                         }>
                             {FEATURE_SETS.into_iter().map(|(set, label)| view! {
-                                <option value=set.name() selected=move || settings.features.get() == set>{label}</option>
+                                <option value=set.name() selected=move || settings.features.get() == set>{tr(label)}</option>
                             }).collect_view()}
                         </select>
                     </label>
@@ -140,7 +146,7 @@ pub fn CalibratePage() -> impl IntoView {
                     <label>
                         <input type="checkbox" id="calibrate-quick" prop:checked=settings.quick
                             on:change=move |event| settings.quick.set(event_target_checked(&event)) />
-                        " quick (short fits, for a first look)"
+                        " " {tr("calibrate-quick")}
                     </label>
                 </div>
                 <ul class="calibrate-recordings" id="calibrate-recordings">
@@ -148,9 +154,9 @@ pub fn CalibratePage() -> impl IntoView {
                 </ul>
                 <TrackerImport patient=Signal::derive(chosen) />
                 <PatientModels patient=Signal::derive(chosen) />
-                <button id="calibrate-start" on:click=start disabled=running>"train and validate"</button>
+                <button id="calibrate-start" on:click=start disabled=running>{tr("calibrate-start")}</button>
                 " "
-                <button id="calibrate-cancel" on:click=move |_| calibrate.cancel() disabled=move || !running()>"cancel"</button>
+                <button id="calibrate-cancel" on:click=move |_| calibrate.cancel() disabled=move || !running()>{tr("calibrate-cancel")}</button>
             </Show>
             <Status />
             <LossChart />
@@ -166,28 +172,45 @@ pub fn CalibratePage() -> impl IntoView {
 #[component]
 fn Status() -> impl IntoView {
     let calibrate = expect_context::<CalibrateState>();
-    let text = move || match calibrate.state.get() {
-        CalibrationState::Idle => String::new(),
-        CalibrationState::Running { fit, epochs } => {
-            let (fits, max_epochs) = calibrate
-                .plan
-                .with(|plan| (plan.fits.clone(), plan.max_epochs));
-            match fits.get(fit) {
-                Some(label) => format!(
-                    "training {label} of the patient's model: epoch {epochs} of at most {max_epochs}"
-                ),
-                None => "reading the recordings…".to_owned(),
+    let language = language();
+    let text = move || {
+        let locale = language.get();
+        match calibrate.state.get() {
+            CalibrationState::Idle => String::new(),
+            CalibrationState::Running { fit, epochs } => {
+                let (fits, max_epochs) = calibrate
+                    .plan
+                    .with(|plan| (plan.fits.clone(), plan.max_epochs));
+                match fits.get(fit) {
+                    Some(label) => locale.t_args(
+                        "calibrate-status-training",
+                        &[
+                            ("fit", Value::from(label.as_str())),
+                            ("epoch", epochs.into()),
+                            ("max", max_epochs.into()),
+                        ],
+                    ),
+                    None => locale.t("calibrate-status-reading"),
+                }
             }
+            CalibrationState::Done(_) => locale.t("calibrate-status-done"),
+            CalibrationState::Failed(failure) => locale.t_args(
+                "calibrate-status-failed",
+                &[("reason", Value::from(failure.localize(locale)))],
+            ),
+            CalibrationState::Cancelled => locale.t("calibrate-status-cancelled"),
         }
-        CalibrationState::Done(_) => {
-            "done: check the validation below, then use the model or not".to_owned()
-        }
-        CalibrationState::Failed(message) => format!("the calibration did not run: {message}"),
-        CalibrationState::Cancelled => "cancelled: nothing was kept".to_owned(),
     };
     let left = move || {
         let (_, left) = calibrate.progress();
-        left.map(|secs| format!(" · about {} s left", secs.ceil()))
+        let locale = language.get();
+        left.map(|secs| {
+            let secs = decimal(secs.ceil(), 0);
+            format!(
+                " · {}",
+                locale.t_args("calibrate-time-left", &[("secs", secs)])
+            )
+        })
     };
     view! {
         <p class="calibrate-status" id="calibrate-status" data-state=move || calibrate.state.with(CalibrationState::word)>
@@ -222,7 +245,7 @@ fn LossChart() -> impl IntoView {
     });
     view! {
         <canvas node_ref=canvas class="chart" id="calibrate-losses" width=960 height=280
-            aria-label="training and validation loss per epoch"
+            aria-label=tr("calibrate-losses-label")
             hidden=move || calibrate.losses.with(Vec::is_empty)></canvas>
     }
 }
@@ -233,6 +256,7 @@ fn LossChart() -> impl IntoView {
 fn Results(calibration: Arc<Calibration>) -> impl IntoView {
     let app = expect_context::<AppState>();
     let calibrate = expect_context::<CalibrateState>();
+    let language = language();
     let angles = app.angles.get_untracked();
     let rows = calibration
         .rows
@@ -254,6 +278,7 @@ fn Results(calibration: Arc<Calibration>) -> impl IntoView {
         resizes.track();
         let idx = shown.get();
         let angles = app.angles.get();
+        let locale = language.get();
         let Some(element) = canvas.get() else { return };
         set_timeout(
             move || {
@@ -264,9 +289,14 @@ fn Results(calibration: Arc<Calibration>) -> impl IntoView {
                     let Some(backend) = CanvasBackend::with_canvas_object(element) else {
                         return;
                     };
+                    let labels = [
+                        locale.t("calibrate-trace-tracker"),
+                        locale.t("calibrate-trace-label"),
+                        locale.t("calibrate-trace-estimate"),
+                    ];
                     if let Err(error) = chart::draw_hand_state(
                         &backend.into_drawing_area(),
-                        &held_out_view(held, angles),
+                        &held_out_view(held, angles, &labels),
                     ) {
                         leptos::logging::error!("drawing the held-out sequence failed: {error:?}");
                     }
@@ -276,23 +306,28 @@ fn Results(calibration: Arc<Calibration>) -> impl IntoView {
         );
     });
     view! {
-        <h3>"Validation on the patient's own data"</h3>
+        <h3>{tr("calibrate-validation-heading")}</h3>
         <p class="hint">
-            "Cross-validation: each fold's model estimates the sequences it was not trained on (one of each modality). "
-            "Later day: the fold models on a later session's sequences. R² is 1 for a perfect fit and 0 for no better than the mean."
+            {tr("calibrate-validation-cross")} " " {tr("calibrate-validation-later")}
         </p>
         <table class="scores" id="calibrate-scores">
             <thead><tr>
-                <th scope="col">"validated on"</th>
-                <th scope="col">"hand opening: R²"</th>
-                <th scope="col">{format!("hand opening: typical error ({})", angles.symbol())}</th>
-                <th scope="col">"compliance: R²"</th>
-                <th scope="col">"compliance: typical error"</th>
+                <th scope="col">{tr("calibrate-column-validated-on")}</th>
+                <th scope="col">{tr("calibrate-column-opening-r2")}</th>
+                <th scope="col">{move || language.get().t_args(
+                    "calibrate-column-opening-error",
+                    &[("unit", Value::from(angles.symbol()))],
+                )}</th>
+                <th scope="col">{tr("calibrate-column-compliance-r2")}</th>
+                <th scope="col">{tr("calibrate-column-compliance-error")}</th>
             </tr></thead>
             <tbody>{rows}</tbody>
         </table>
-        <p>{format!("The model to use: {}.", calibration.summary)}</p>
-        <label>"held-out sequence "
+        <p>{move || language.get().t_args(
+            "calibrate-model-to-use",
+            &[("summary", Value::from(calibration.summary.as_str()))],
+        )}</p>
+        <label>{tr("calibrate-held-out")} " "
             <select id="calibrate-held-out" on:change=move |event| {
                 if let Ok(idx) = event_target_value(&event).parse() {
                     set_shown.set(idx);
@@ -302,15 +337,17 @@ fn Results(calibration: Arc<Calibration>) -> impl IntoView {
             </select>
         </label>
         <canvas node_ref=canvas class="chart" id="calibrate-held-out-chart" width=960 height=380
-            aria-label="a held-out sequence: ground truth and estimate"></canvas>
+            aria-label=tr("calibrate-held-out-label")></canvas>
         <p>
-            <button id="calibrate-accept" on:click=move |_| calibrate.accept(app) disabled=move || calibrate.accepted.with(Option::is_some)>
-                "use this model"
+            <button id="calibrate-accept" on:click=move |_| calibrate.accept(app, language.now()) disabled=move || calibrate.accepted.with(Option::is_some)>
+                {tr("calibrate-accept")}
             </button>
             " "
-            <button id="calibrate-download" on:click=move |_| calibrate.download()>"download the model (.onnx)"</button>
+            <button id="calibrate-download" on:click=move |_| calibrate.download()>{tr("calibrate-download")}</button>
             " "
-            <span id="calibrate-accepted">{move || calibrate.accepted.get().map(|name| format!("in use on Live and Review as {name}"))}</span>
+            <span id="calibrate-accepted">{move || calibrate.accepted.get().map(|name| {
+                language.get().t_args("calibrate-accepted", &[("name", Value::from(name))])
+            })}</span>
         </p>
     }
 }
@@ -318,27 +355,38 @@ fn Results(calibration: Arc<Calibration>) -> impl IntoView {
 /// One validation's scores; the opening's typical error (RMSE) in `angles`.
 fn score_row(row: &ValidationRow, angles: AngleUnit) -> impl IntoView + use<> {
     let [opening, compliance] = row.scores;
+    let language = language();
+    let number = move |x: f64| move || language.get().number(x, 3);
     view! {
         <tr data-table=row.table.clone()>
             <td>{row.table.clone()}</td>
-            <td class="r2-opening">{format!("{:.3}", opening.r2)}</td>
+            <td class="r2-opening">{number(opening.r2)}</td>
             <td>{angles.format(opening.rmse)}</td>
-            <td class="r2-compliance">{format!("{:.3}", compliance.r2)}</td>
-            <td>{format!("{:.3}", compliance.rmse)}</td>
+            <td class="r2-compliance">{number(compliance.r2)}</td>
+            <td>{number(compliance.rmse)}</td>
         </tr>
     }
 }
 
 /// A held-out recording as the hand-state chart draws it: ground truth and estimate of both
-/// targets over the whole sequence.
-fn held_out_view(held: &HeldOut, angles: AngleUnit) -> HandStateView<'_> {
+/// targets over the whole sequence, its traces named by `labels` (the tracker's, the label's and
+/// the estimate's).
+fn held_out_view<'a>(
+    held: &'a HeldOut,
+    angles: AngleUnit,
+    labels: &'a [String; 3],
+) -> HandStateView<'a> {
     let end = held
         .opening
         .iter()
         .chain(&held.compliance)
         .filter_map(|points| points.last().map(|p| p.0))
         .fold(1.0_f64, f64::max);
-    fn traces<'a>(pair: &'a [Vec<(f64, f64)>; 2], truth: &'a str) -> Vec<Trace<'a>> {
+    fn traces<'a>(
+        pair: &'a [Vec<(f64, f64)>; 2],
+        truth: &'a str,
+        estimate: &'a str,
+    ) -> Vec<Trace<'a>> {
         vec![
             Trace {
                 label: truth,
@@ -346,15 +394,15 @@ fn held_out_view(held: &HeldOut, angles: AngleUnit) -> HandStateView<'_> {
                 points: &pair[0],
             },
             Trace {
-                label: "estimate",
+                label: estimate,
                 role: TraceRole::Estimate,
                 points: &pair[1],
             },
         ]
     }
     HandStateView {
-        opening: traces(&held.opening, "tracker (truth)"),
-        compliance: traces(&held.compliance, "label (truth)"),
+        opening: traces(&held.opening, &labels[0], &labels[2]),
+        compliance: traces(&held.compliance, &labels[1], &labels[2]),
         window_secs: 0.0..end,
         gaps: Vec::new(),
         angles,

@@ -29,11 +29,11 @@ app-offline-no-service-workers = ce navigateur ne conserve pas de copie hors lig
 app-offline-not-registered = le service worker n'a pas pu être enregistré : { $detail }
 app-offline-not-saved = l'enregistrement de l'application pour une utilisation hors ligne a échoué (un fichier n'a pas pu être récupéré)
 app-computer-privacy = Les enregistrements, modèles et réglages restent dans ce navigateur sur cet ordinateur ; rien n'est envoyé ailleurs.
-app-erase-start = supprimer tout ce que Handscope conserve sur cet ordinateur…
+app-erase-start = supprimez tout ce que Handscope conserve sur cet ordinateur…
 app-erase-question = Ceci supprime de cet ordinateur, définitivement :
 app-erase-untouched = Les fichiers que vous avez exportés ou téléchargés ailleurs ne sont pas touchés. Tout autre onglet Handscope doit être fermé pour que la suppression se termine.
-app-erase-confirm = tout supprimer
-app-erase-cancel = annuler
+app-erase-confirm = supprimez tout
+app-erase-cancel = annulez
 
 ## What deleting everything removes, one line each in the confirmation
 

@@ -2,6 +2,8 @@
 //! aligned by `domain::tracker`, the offset shown for the therapist to accept or correct, then
 //! applied to the recording.
 
+use std::sync::Arc;
+
 use handscope_domain::chart::{self, ReviewView};
 use handscope_domain::recording::Recording;
 use handscope_domain::stream::{Stream, StreamKind};
@@ -17,6 +19,14 @@ use crate::adapters::canvas_fit::fitted_canvas;
 use crate::adapters::files;
 use crate::i18n::{language, tr};
 use crate::state::AppState;
+
+/// A text said in the page's language at the time it is shown (the language may change after).
+type Text = Arc<dyn Fn(Locale) -> String + Send + Sync>;
+
+/// A text that reads the same in every language (a file's name and a message from elsewhere).
+fn fixed(text: String) -> Text {
+    Arc::new(move |_| text.clone())
+}
 
 /// Seconds of the alignment's preview: the motor and the opening, from the recording's start.
 const PREVIEW_SECS: f64 = 30.0;
@@ -82,9 +92,9 @@ pub fn TrackerImport(#[prop(into)] patient: Signal<Option<String>>) -> impl Into
             })
     };
     let pending = StoredValue::new_local(None::<Pending>);
-    let (summary, set_summary) = signal(None::<String>);
+    let (summary, set_summary) = signal(None::<Text>);
     let (offset, set_offset) = signal(String::new());
-    let (problem, set_problem) = signal(None::<String>);
+    let (problem, set_problem) = signal(None::<Text>);
     // Bumped when a file is read, so the preview redraws for it.
     let (previewed, set_previewed) = signal(0u32);
     let canvas = NodeRef::<Canvas>::new();
@@ -111,7 +121,6 @@ pub fn TrackerImport(#[prop(into)] patient: Signal<Option<String>>) -> impl Into
 
     let on_file = move |event: leptos::ev::Event| {
         let Some(recording) = chosen() else { return };
-        let locale = language.now();
         set_problem.set(None);
         set_summary.set(None);
         spawn_local(async move {
@@ -120,11 +129,11 @@ pub fn TrackerImport(#[prop(into)] patient: Signal<Option<String>>) -> impl Into
             };
             let bytes = match bytes {
                 Ok(bytes) => bytes,
-                Err(error) => return set_problem.set(Some(format!("{file}: {error}"))),
+                Err(error) => return set_problem.set(Some(fixed(format!("{file}: {error}")))),
             };
             let read = match read_tracker_csv(bytes.as_slice()) {
                 Ok(read) => read,
-                Err(error) => return set_problem.set(Some(format!("{file}: {error}"))),
+                Err(error) => return set_problem.set(Some(fixed(format!("{file}: {error}")))),
             };
             let target = app.entries.with_untracked(|entries| {
                 entries
@@ -149,18 +158,22 @@ pub fn TrackerImport(#[prop(into)] patient: Signal<Option<String>>) -> impl Into
                     } else {
                         "calibrate-tracker-aligned"
                     };
-                    set_summary.set(Some(locale.t_args(
-                        id,
-                        &[
-                            ("file", Value::from(file.as_str())),
-                            ("samples", read.stream.len().into()),
-                            ("source", Value::from(locale.t(source))),
-                            ("clock", Value::from(locale.t(clock))),
-                            ("skipped", read.skipped.into()),
-                            ("offset", Value::from(signed(locale, alignment.offset_secs))),
-                            ("correlation", decimal(alignment.correlation, 2)),
-                        ],
-                    )));
+                    let (file, samples, skipped) = (file.clone(), read.stream.len(), read.skipped);
+                    let (offset_secs, correlation) = (alignment.offset_secs, alignment.correlation);
+                    set_summary.set(Some(Arc::new(move |locale: Locale| {
+                        locale.t_args(
+                            id,
+                            &[
+                                ("file", Value::from(file.as_str())),
+                                ("samples", samples.into()),
+                                ("source", Value::from(locale.t(source))),
+                                ("clock", Value::from(locale.t(clock))),
+                                ("skipped", skipped.into()),
+                                ("offset", Value::from(signed(locale, offset_secs))),
+                                ("correlation", decimal(correlation, 2)),
+                            ],
+                        )
+                    })));
                     set_offset.set(format!("{:.3}", alignment.offset_secs));
                     let exo = target
                         .stream(StreamKind::Exo)
@@ -173,7 +186,7 @@ pub fn TrackerImport(#[prop(into)] patient: Signal<Option<String>>) -> impl Into
                     }));
                     set_previewed.update(|n| *n += 1);
                 }
-                Err(error) => set_problem.set(Some(format!("{file}: {error}"))),
+                Err(error) => set_problem.set(Some(fixed(format!("{file}: {error}")))),
             }
         });
     };
@@ -181,22 +194,25 @@ pub fn TrackerImport(#[prop(into)] patient: Signal<Option<String>>) -> impl Into
         let Some(next) = pending.get_value() else {
             return;
         };
-        let locale = language.now();
         let Ok(offset_secs) = offset.get_untracked().trim().parse::<f64>() else {
-            return set_problem.set(Some(locale.t("calibrate-tracker-offset-not-number")));
+            return set_problem.set(Some(Arc::new(|locale: Locale| {
+                locale.t("calibrate-tracker-offset-not-number")
+            })));
         };
         match app.add_ground_truth(&next.recording, &next.tracker, offset_secs) {
             Ok(name) => {
                 pending.set_value(None);
-                set_summary.set(Some(locale.t_args(
-                    "calibrate-tracker-applied",
-                    &[
-                        ("name", Value::from(name)),
-                        ("offset", Value::from(signed(locale, offset_secs))),
-                    ],
-                )));
+                set_summary.set(Some(Arc::new(move |locale: Locale| {
+                    locale.t_args(
+                        "calibrate-tracker-applied",
+                        &[
+                            ("name", Value::from(name.as_str())),
+                            ("offset", Value::from(signed(locale, offset_secs))),
+                        ],
+                    )
+                })));
             }
-            Err(message) => set_problem.set(Some(message)),
+            Err(message) => set_problem.set(Some(fixed(message))),
         }
     };
 
@@ -221,7 +237,7 @@ pub fn TrackerImport(#[prop(into)] patient: Signal<Option<String>>) -> impl Into
             </label>
             " "
             <input type="file" id="tracker-file" accept=".csv,text/csv" on:change=on_file />
-            <p id="tracker-alignment">{move || summary.get()}</p>
+            <p id="tracker-alignment">{move || summary.get().map(|text| text(language.get()))}</p>
             <canvas node_ref=canvas class="chart" id="tracker-chart" width=960 height=300
                 aria-label=tr("calibrate-tracker-chart-label")
                 hidden=move || previewed.get() == 0></canvas>
@@ -231,7 +247,7 @@ pub fn TrackerImport(#[prop(into)] patient: Signal<Option<String>>) -> impl Into
             </label>
             " "
             <button id="tracker-apply" on:click=apply disabled=move || offset.with(String::is_empty)>{tr("calibrate-tracker-apply")}</button>
-            <p class="problem" id="tracker-problem">{move || problem.get()}</p>
+            <p class="problem" id="tracker-problem">{move || problem.get().map(|text| text(language.get()))}</p>
         </details>
     }
 }

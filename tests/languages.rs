@@ -15,9 +15,7 @@ use handscope_e2e::browser::Browser;
 use handscope_locale::Locale;
 use serde_json::json;
 
-use crate::util::{
-    dist_dir, estimate_with_demo_model, open_app, open_page, pick_demo_recording,
-};
+use crate::util::{dist_dir, estimate_with_demo_model, open_app, open_page, pick_demo_recording};
 
 /// The pages, in the navigation's order.
 const PAGES: [&str; 4] = ["live", "review", "calibrate", "progress"];
@@ -132,7 +130,10 @@ fn every_page_speaks_the_chosen_language_remembers_it_and_prints_in_it() {
         let heading = browser
             .eval("document.querySelector('main h2').textContent")
             .unwrap();
-        english.insert(page, (heading.as_str().unwrap().to_owned(), texts(&mut browser)));
+        english.insert(
+            page,
+            (heading.as_str().unwrap().to_owned(), texts(&mut browser)),
+        );
     }
 
     let mut left_in_english = Vec::new();

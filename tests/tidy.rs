@@ -94,7 +94,14 @@ const RULES: &[Rule] = &[
         "handscope-locale",
         &[HOST, WASM],
         None,
-        &["leptos*", "web-sys", "js-sys", "wasm-bindgen", "tract-*", "handscope-*"],
+        &[
+            "leptos*",
+            "web-sys",
+            "js-sys",
+            "wasm-bindgen",
+            "tract-*",
+            "handscope-*",
+        ],
     ),
     rule(
         "handscope-domain",

@@ -2,6 +2,7 @@
 //! samples through a column mapping a therapist can change, sequence numbers into counts of
 //! dropped lines, and the commands' bytes. The protocol, with units, is in docs/exoskeleton.md.
 
+use handscope_locale::{Locale, Value};
 use serde::{Deserialize, Serialize};
 
 /// A line longer than this is noise, not a sample: it is dropped and counted.
@@ -94,18 +95,18 @@ impl MappingField {
         }
     }
 
-    /// What the setting means, for its label.
-    pub fn label(self) -> &'static str {
-        match self {
-            MappingField::Tag => "first field of a sample line (empty: every line)",
-            MappingField::Separator => "separator",
-            MappingField::SeqColumn => "sequence number column (empty: none)",
-            MappingField::TimeColumn => "device time (ms) column (empty: none)",
-            MappingField::PositionColumn => "motor position column",
-            MappingField::PositionScale => "radians per position unit",
-            MappingField::CurrentColumn => "motor current column",
-            MappingField::CurrentScale => "amperes per current unit",
-        }
+    /// What the setting means, for its label, in `locale`.
+    pub fn label(self, locale: Locale) -> String {
+        locale.t(match self {
+            MappingField::Tag => "live-mapping-tag",
+            MappingField::Separator => "live-mapping-separator",
+            MappingField::SeqColumn => "live-mapping-seq-column",
+            MappingField::TimeColumn => "live-mapping-time-column",
+            MappingField::PositionColumn => "live-mapping-position-column",
+            MappingField::PositionScale => "live-mapping-position-scale",
+            MappingField::CurrentColumn => "live-mapping-current-column",
+            MappingField::CurrentScale => "live-mapping-current-scale",
+        })
     }
 
     /// The setting's value in `format`, as text.
@@ -127,20 +128,27 @@ impl MappingField {
     ///
     /// Errors, saying what is expected, when `text` is not a column number (from 0), a single
     /// separator character, or a finite, non-zero scale.
-    pub fn set(self, format: &LineFormat, text: &str) -> Result<LineFormat, String> {
+    pub fn set(
+        self,
+        format: &LineFormat,
+        text: &str,
+        locale: Locale,
+    ) -> Result<LineFormat, String> {
         // A separator may be a space or a tab: it is the one setting not trimmed.
         let raw = text;
         let text = text.trim();
+        let refused =
+            |id, text: &str| locale.t_args(id, &[("text", Value::from(format!("{text:?}")))]);
         let column = |text: &str| {
             text.parse::<usize>()
-                .map_err(|_| format!("{text:?} is not a column number (0 is the first column)"))
+                .map_err(|_| refused("live-mapping-not-column", text))
         };
         let optional = |text: &str| (!text.is_empty()).then(|| column(text)).transpose();
         let scale = |text: &str| {
             text.parse::<f64>()
                 .ok()
                 .filter(|scale| scale.is_finite() && *scale != 0.0)
-                .ok_or_else(|| format!("{text:?} is not a scale (a number other than 0)"))
+                .ok_or_else(|| refused("live-mapping-not-scale", text))
         };
         let mut format = format.clone();
         match self {
@@ -149,7 +157,7 @@ impl MappingField {
                 let mut chars = raw.chars();
                 format.separator = match (chars.next(), chars.next()) {
                     (Some(separator), None) => separator,
-                    _ => return Err(format!("{raw:?} is not one separator character")),
+                    _ => return Err(refused("live-mapping-not-separator", raw)),
                 };
             }
             MappingField::SeqColumn => format.seq_column = optional(text)?,
@@ -352,13 +360,13 @@ impl Command {
         }
     }
 
-    /// What the command does, in words.
-    pub fn describe(self) -> &'static str {
-        match self {
-            Command::StartCycle => "start the open–close cycle",
-            Command::StopCycle => "stop after this cycle",
-            Command::Stop => "stop the motor",
-        }
+    /// What the command does, in words, in `locale`.
+    pub fn describe(self, locale: Locale) -> String {
+        locale.t(match self {
+            Command::StartCycle => "live-command-start-cycle",
+            Command::StopCycle => "live-command-stop-cycle",
+            Command::Stop => "live-command-stop",
+        })
     }
 }
 
@@ -432,27 +440,45 @@ mod tests {
         let default = LineFormat::default();
         for field in MappingField::ALL {
             assert_eq!(
-                field.set(&default, &field.value(&default)),
+                field.set(&default, &field.value(&default), Locale::En),
                 Ok(default.clone())
             );
         }
-        let format = MappingField::SeqColumn.set(&default, " ").unwrap();
-        let format = MappingField::CurrentScale.set(&format, "0.001").unwrap();
-        let format = MappingField::Separator.set(&format, ";").unwrap();
+        let format = MappingField::SeqColumn
+            .set(&default, " ", Locale::En)
+            .unwrap();
+        let format = MappingField::CurrentScale
+            .set(&format, "0.001", Locale::En)
+            .unwrap();
+        let format = MappingField::Separator
+            .set(&format, ";", Locale::En)
+            .unwrap();
         assert_eq!(
             (format.seq_column, format.current_scale, format.separator),
             (None, 0.001, ';')
         );
         assert_eq!(
-            MappingField::PositionColumn.set(&default, "-1"),
+            MappingField::PositionColumn.set(&default, "-1", Locale::En),
             Err("\"-1\" is not a column number (0 is the first column)".to_owned())
         );
-        assert!(MappingField::PositionScale.set(&default, "0").is_err());
-        assert!(MappingField::CurrentScale.set(&default, "inf").is_err());
-        assert!(MappingField::Separator.set(&default, ",;").is_err());
+        assert!(
+            MappingField::PositionScale
+                .set(&default, "0", Locale::En)
+                .is_err()
+        );
+        assert!(
+            MappingField::CurrentScale
+                .set(&default, "inf", Locale::En)
+                .is_err()
+        );
+        assert!(
+            MappingField::Separator
+                .set(&default, ",;", Locale::En)
+                .is_err()
+        );
         assert_eq!(
             MappingField::Separator
-                .set(&default, "\t")
+                .set(&default, "\t", Locale::En)
                 .unwrap()
                 .separator,
             '\t'

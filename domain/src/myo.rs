@@ -4,6 +4,8 @@
 
 use std::fmt;
 
+use handscope_locale::{Locale, Value};
+
 /// A 128-bit UUID of the Myo's own services, from its 16-bit short id: the base is
 /// `d506XXXX-a904-deb9-4748-2c7f4a124842`.
 pub fn uuid(short: u16) -> String {
@@ -78,13 +80,23 @@ pub struct Firmware {
     pub hardware_rev: u16,
 }
 
+impl Firmware {
+    /// The version as a reader is shown it, `1.5.1970 (hardware rev. 2)`, in `locale`.
+    pub fn text(&self, locale: Locale) -> String {
+        let version = format!("{}.{}.{}", self.major, self.minor, self.patch);
+        locale.t_args(
+            "live-firmware",
+            &[
+                ("version", Value::from(version)),
+                ("revision", self.hardware_rev.into()),
+            ],
+        )
+    }
+}
+
 impl fmt::Display for Firmware {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "{}.{}.{} (hardware rev. {})",
-            self.major, self.minor, self.patch, self.hardware_rev
-        )
+        f.write_str(&self.text(Locale::En))
     }
 }
 

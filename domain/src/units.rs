@@ -51,6 +51,14 @@ impl AngleUnit {
         locale.t_args(id, &[("symbol", self.symbol().into())])
     }
 
+    /// The unit's name in a sentence: `degrees`, `gradi`, `Grad`, …
+    pub fn word(self, locale: Locale) -> String {
+        locale.t(match self {
+            AngleUnit::Degrees => "chart-unit-degrees-word",
+            AngleUnit::Radians => "chart-unit-radians-word",
+        })
+    }
+
     /// The unit a stored name stands for.
     pub fn from_name(name: &str) -> Option<AngleUnit> {
         AngleUnit::ALL.into_iter().find(|unit| unit.name() == name)

@@ -3,13 +3,14 @@
 use handscope_domain::units::AngleUnit;
 use leptos::prelude::*;
 
-use crate::i18n::tr;
+use crate::i18n::{language, tr};
 use crate::state::AppState;
 
 /// A labelled select between degrees and radians.
 #[component]
 pub fn AngleUnitChoice() -> impl IntoView {
     let app = expect_context::<AppState>();
+    let language = language();
     view! {
         <label>
             {tr("review-angles-in")}
@@ -25,7 +26,7 @@ pub fn AngleUnitChoice() -> impl IntoView {
             >
                 {AngleUnit::ALL
                     .map(|unit| {
-                        let text = format!("{} ({})", unit.name(), unit.symbol());
+                        let text = move || unit.label(language.get());
                         view! { <option value=unit.name()>{text}</option> }
                     })}
             </select>

@@ -77,19 +77,25 @@ pub fn ExoPanel() -> impl IntoView {
 #[component]
 fn MappingEditor(exo: ExoLive) -> impl IntoView {
     let problem = RwSignal::new(None::<String>);
+    let language = language();
     let fields = MappingField::ALL.map(|field| {
-        let on_change = move |event: leptos::ev::Event| match field
-            .set(&exo.format.get_untracked(), &event_target_value(&event))
-        {
-            Ok(format) => {
-                problem.set(None);
-                exo.set_format(format);
+        let on_change = move |event: leptos::ev::Event| {
+            let locale = language.now();
+            match field.set(
+                &exo.format.get_untracked(),
+                &event_target_value(&event),
+                locale,
+            ) {
+                Ok(format) => {
+                    problem.set(None);
+                    exo.set_format(format);
+                }
+                Err(message) => problem.set(Some(format!("{}: {message}", field.label(locale)))),
             }
-            Err(message) => problem.set(Some(format!("{}: {message}", field.label()))),
         };
         view! {
             <label>
-                {field.label()}
+                {move || field.label(language.get())}
                 <input
                     id=format!("exo-{}", field.key())
                     prop:value=move || exo.format.with(|format| field.value(format))

@@ -14,7 +14,7 @@ use crate::adapters::animation::use_animation_frame;
 use crate::adapters::canvas_fit::fit_canvas;
 use crate::adapters::clock::now_secs;
 use crate::adapters::window;
-use crate::i18n::tr;
+use crate::i18n::{language, tr};
 use crate::live::LiveState;
 
 /// Canvas sizes in pixels until the page's layout gives them their own ([`fit_canvas`]).
@@ -41,6 +41,7 @@ pub fn LiveChart(
     let canvas = NodeRef::<Canvas>::new();
     let inputs_canvas = NodeRef::<Canvas>::new();
     let reduced_motion = window::prefers_reduced_motion();
+    let language = language();
     let mut last_drawn = f64::NEG_INFINITY;
     let frames = use_animation_frame(move |_| {
         let now = now_secs();
@@ -63,17 +64,18 @@ pub fn LiveChart(
         let window = f64::from(window_secs.get_untracked());
         let gaps = live.gap_ranges(now);
         let angles = angles.get_untracked();
+        let locale = language.now();
         let drawn = live.estimator.with_estimates(|estimates| {
             chart::draw_hand_state(
                 &backend.into_drawing_area(),
-                &estimates.view(now, window, gaps, angles),
+                &estimates.view(now, window, gaps, angles, locale),
             )
         });
         let span = now - window..now;
         let inputs = live.inputs(&span);
         let inputs_drawn = chart::draw_review(
             &inputs_backend.into_drawing_area(),
-            &chart::ReviewView::recording(&inputs, span, angles),
+            &chart::ReviewView::recording(&inputs, span, angles, locale),
         );
         if let Err(error) = drawn {
             leptos::logging::error!("drawing the live chart failed: {error:?}");
@@ -89,6 +91,8 @@ pub fn LiveChart(
     Effect::new({
         let frames = frames.clone();
         move |_| {
+            // Drawn again in a language chosen while nothing else moves (a paused replay).
+            language.get();
             if canvas.get().is_some() && inputs_canvas.get().is_some() {
                 frames.start();
             }

@@ -29,8 +29,8 @@ pub fn ProtocolPanel() -> impl IntoView {
                 &[
                     ("number", (idx + 1).into()),
                     ("total", protocol.total().into()),
-                    ("modality", Value::from(modality.name())),
-                    ("instruction", Value::from(instruction(modality))),
+                    ("modality", Value::from(modality.label(locale))),
+                    ("instruction", Value::from(instruction(modality, locale))),
                 ],
             ),
             Some(ProtocolStep::Running {
@@ -42,8 +42,8 @@ pub fn ProtocolPanel() -> impl IntoView {
                 &[
                     ("number", (idx + 1).into()),
                     ("total", protocol.total().into()),
-                    ("modality", Value::from(modality.name())),
-                    ("instruction", Value::from(instruction(modality))),
+                    ("modality", Value::from(modality.label(locale))),
+                    ("instruction", Value::from(instruction(modality, locale))),
                     ("left", decimal(left_secs, 0)),
                 ],
             ),

@@ -2,7 +2,7 @@
 
 use handscope_domain::metrics::Scores;
 use handscope_domain::paper;
-use handscope_domain::recording::Segment;
+use handscope_domain::recording::{Modality, Segment};
 use handscope_domain::units::AngleUnit;
 use handscope_locale::{Value, decimal};
 use leptos::prelude::*;
@@ -31,7 +31,7 @@ pub fn ScoresTable(
             .enumerate()
             .map(|(idx, (segment, scores))| {
                 (
-                    Some((segment.start, segment.end, segment.modality.to_string())),
+                    Some((segment.start, segment.end, segment.modality)),
                     format!("segment-{idx}"),
                     *scores,
                 )
@@ -44,8 +44,8 @@ pub fn ScoresTable(
         let opening_rmse = target == "y_o" && metric == "rmse";
         let text = move || {
             scores.map_or("—".to_owned(), |s| match metric_name.as_str() {
-                "r2" => s.r2_text(),
-                _ if opening_rmse => angles.get().format(s.rmse),
+                "r2" => s.r2_text(language.get()),
+                _ if opening_rmse => angles.get().format(language.get(), s.rmse),
                 _ => language.get().number(s.rmse, 3),
             })
         };
@@ -64,7 +64,7 @@ pub fn ScoresTable(
         .into_iter()
         .map(
             |(segment, scope, [opening, compliance]): (
-                Option<(f64, f64, String)>,
+                Option<(f64, f64, Modality)>,
                 String,
                 [Option<Scores>; 2],
             )| {
@@ -77,7 +77,7 @@ pub fn ScoresTable(
                             &[
                                 ("start", decimal(*start, 1)),
                                 ("end", decimal(*end, 1)),
-                                ("modality", Value::from(modality.as_str())),
+                                ("modality", Value::from(modality.label(locale))),
                             ],
                         ),
                     }
@@ -127,17 +127,21 @@ fn ScoreGuide(angles: AngleUnit) -> impl IntoView {
     let language = language();
     let (cv, online) = (paper::CROSS_VALIDATION, paper::ONLINE);
     let reference = move || {
-        language.get().t_args(
+        let locale = language.get();
+        locale.t_args(
             "review-guide-reference",
             &[
                 ("cv-opening-r2", decimal(cv.opening.0, 2)),
-                ("cv-opening-rmse", Value::from(angles.format(cv.opening.1))),
+                (
+                    "cv-opening-rmse",
+                    Value::from(angles.format(locale, cv.opening.1)),
+                ),
                 ("cv-compliance-r2", decimal(cv.compliance.0, 2)),
                 ("cv-compliance-rmse", decimal(cv.compliance.1, 2)),
                 ("online-opening-r2", decimal(online.opening.0, 2)),
                 (
                     "online-opening-rmse",
-                    Value::from(angles.format(online.opening.1)),
+                    Value::from(angles.format(locale, online.opening.1)),
                 ),
                 ("online-compliance-r2", decimal(online.compliance.0, 2)),
                 ("online-compliance-rmse", decimal(online.compliance.1, 2)),
@@ -145,13 +149,14 @@ fn ScoreGuide(angles: AngleUnit) -> impl IntoView {
         )
     };
     let rmse = move || {
-        language.get().t_args(
+        let locale = language.get();
+        locale.t_args(
             "review-guide-rmse",
             &[
-                ("unit", Value::from(angles.name())),
+                ("unit", Value::from(angles.word(locale))),
                 (
                     "closed",
-                    Value::from(angles.format(std::f64::consts::FRAC_PI_2)),
+                    Value::from(angles.format(locale, std::f64::consts::FRAC_PI_2)),
                 ),
             ],
         )

@@ -113,7 +113,7 @@ pub fn TrackerImport(#[prop(into)] patient: Signal<Option<String>>) -> impl Into
         let Some(backend) = CanvasBackend::with_canvas_object(element) else {
             return;
         };
-        let view = ReviewView::recording(&recording, window, app.angles.get());
+        let view = ReviewView::recording(&recording, window, app.angles.get(), language.get());
         if let Err(error) = chart::draw_review(&backend.into_drawing_area(), &view) {
             leptos::logging::error!("drawing the alignment failed: {error:?}");
         }

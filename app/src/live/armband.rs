@@ -133,7 +133,9 @@ impl ArmbandLive {
             .unwrap_or_else(|| self.language.now().t("live-armband-unnamed"));
         self.connection.set(Connection::Connected {
             name,
-            firmware: info.firmware.map(|firmware| firmware.to_string()),
+            firmware: info
+                .firmware
+                .map(|firmware| firmware.text(self.language.now())),
         });
     }
 

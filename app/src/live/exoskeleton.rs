@@ -249,7 +249,7 @@ impl ExoLive {
             note.set(Some(match port.send(command.bytes()).await {
                 Ok(()) => locale.t_args(
                     "live-exo-note-sent",
-                    &[("command", Value::from(command.describe()))],
+                    &[("command", Value::from(command.describe(locale)))],
                 ),
                 Err(error) => error.localize(locale),
             }));

@@ -7,7 +7,7 @@ use handscope_domain::calibration_protocol::{Calibration, HeldOut, ValidationRow
 use handscope_domain::chart::{self, HandStateView, LossesView, Trace, TraceRole};
 use handscope_domain::features::FeatureSet;
 use handscope_domain::units::AngleUnit;
-use handscope_locale::{Localize as _, Value, decimal};
+use handscope_locale::{Locale, Localize as _, Value, decimal};
 use leptos::html::Canvas;
 use leptos::prelude::*;
 use plotters::prelude::IntoDrawingArea as _;
@@ -229,15 +229,21 @@ fn LossChart() -> impl IntoView {
     let calibrate = expect_context::<CalibrateState>();
     let canvas = NodeRef::<Canvas>::new();
     let resizes = fitted_canvas(canvas);
+    let language = language();
     Effect::new(move |_| {
         resizes.track();
+        let locale = language.get();
         let max_epochs = calibrate.plan.with(|plan| plan.max_epochs);
         calibrate.losses.with(|fits| {
             let Some(element) = canvas.get() else { return };
             let Some(backend) = CanvasBackend::with_canvas_object(element) else {
                 return;
             };
-            let view = LossesView { fits, max_epochs };
+            let view = LossesView {
+                fits,
+                max_epochs,
+                locale,
+            };
             if let Err(error) = chart::draw_losses(&backend.into_drawing_area(), &view) {
                 leptos::logging::error!("drawing the losses failed: {error:?}");
             }
@@ -289,14 +295,9 @@ fn Results(calibration: Arc<Calibration>) -> impl IntoView {
                     let Some(backend) = CanvasBackend::with_canvas_object(element) else {
                         return;
                     };
-                    let labels = [
-                        locale.t("calibrate-trace-tracker"),
-                        locale.t("calibrate-trace-label"),
-                        locale.t("calibrate-trace-estimate"),
-                    ];
                     if let Err(error) = chart::draw_hand_state(
                         &backend.into_drawing_area(),
-                        &held_out_view(held, angles, &labels),
+                        &held_out_view(held, angles, locale),
                     ) {
                         leptos::logging::error!("drawing the held-out sequence failed: {error:?}");
                     }
@@ -361,7 +362,7 @@ fn score_row(row: &ValidationRow, angles: AngleUnit) -> impl IntoView + use<> {
         <tr data-table=row.table.clone()>
             <td>{row.table.clone()}</td>
             <td class="r2-opening">{number(opening.r2)}</td>
-            <td>{angles.format(opening.rmse)}</td>
+            <td>{move || angles.format(language.get(), opening.rmse)}</td>
             <td class="r2-compliance">{number(compliance.r2)}</td>
             <td>{number(compliance.rmse)}</td>
         </tr>
@@ -369,24 +370,15 @@ fn score_row(row: &ValidationRow, angles: AngleUnit) -> impl IntoView + use<> {
 }
 
 /// A held-out recording as the hand-state chart draws it: ground truth and estimate of both
-/// targets over the whole sequence, its traces named by `labels` (the tracker's, the label's and
-/// the estimate's).
-fn held_out_view<'a>(
-    held: &'a HeldOut,
-    angles: AngleUnit,
-    labels: &'a [String; 3],
-) -> HandStateView<'a> {
+/// targets over the whole sequence, in `locale`.
+fn held_out_view(held: &HeldOut, angles: AngleUnit, locale: Locale) -> HandStateView<'_> {
     let end = held
         .opening
         .iter()
         .chain(&held.compliance)
         .filter_map(|points| points.last().map(|p| p.0))
         .fold(1.0_f64, f64::max);
-    fn traces<'a>(
-        pair: &'a [Vec<(f64, f64)>; 2],
-        truth: &'a str,
-        estimate: &'a str,
-    ) -> Vec<Trace<'a>> {
+    fn traces(pair: &[Vec<(f64, f64)>; 2], truth: String, estimate: String) -> Vec<Trace<'_>> {
         vec![
             Trace {
                 label: truth,
@@ -400,11 +392,17 @@ fn held_out_view<'a>(
             },
         ]
     }
+    let estimate = locale.t("chart-estimate");
     HandStateView {
-        opening: traces(&held.opening, &labels[0], &labels[2]),
-        compliance: traces(&held.compliance, &labels[1], &labels[2]),
+        opening: traces(
+            &held.opening,
+            locale.t("chart-tracker-truth"),
+            estimate.clone(),
+        ),
+        compliance: traces(&held.compliance, locale.t("chart-label-truth"), estimate),
         window_secs: 0.0..end,
         gaps: Vec::new(),
         angles,
+        locale,
     }
 }

@@ -5,7 +5,7 @@
 use std::f32::consts::FRAC_PI_2;
 use std::time::Duration;
 
-use handscope_domain::live::{Announcer, LIVE_MEMORY_SECS, compliance_word};
+use handscope_domain::live::{Announcer, LIVE_MEMORY_SECS, nearest_modality};
 use handscope_locale::{Locale, Value, decimal};
 use leptos::prelude::*;
 
@@ -109,12 +109,13 @@ fn Readouts(live: LiveState, app: AppState) -> impl IntoView {
     let latest = move || snapshot.with(|s| s.latest);
     let opening = move || {
         latest().map_or("—".to_owned(), |[y_o, _]| {
-            language.get().t_args(
+            let locale = language.get();
+            locale.t_args(
                 "live-readout-opening-value",
                 &[
                     (
                         "opening",
-                        Value::from(app.angles.get().format(f64::from(y_o))),
+                        Value::from(app.angles.get().format(locale, f64::from(y_o))),
                     ),
                     (
                         "closed",
@@ -129,7 +130,7 @@ fn Readouts(live: LiveState, app: AppState) -> impl IntoView {
             let locale = language.get();
             format!(
                 "{} ({})",
-                compliance_word(y_c),
+                nearest_modality(y_c).label(locale),
                 signed(locale, f64::from(y_c), 2)
             )
         })
@@ -143,12 +144,13 @@ fn Readouts(live: LiveState, app: AppState) -> impl IntoView {
         let word = announcer
             .try_update_value(|a| a.update(now_secs(), y_c))
             .flatten();
-        if let Some(word) = word {
-            let opening = app.angles.get_untracked().format(f64::from(y_o));
-            announcement.set(language.now().t_args(
+        if let Some(modality) = word {
+            let locale = language.now();
+            let opening = app.angles.get_untracked().format(locale, f64::from(y_o));
+            announcement.set(locale.t_args(
                 "live-announcement",
                 &[
-                    ("word", Value::from(word)),
+                    ("word", Value::from(modality.label(locale))),
                     ("opening", Value::from(opening)),
                 ],
             ));

@@ -82,11 +82,13 @@ pub fn ProgressPage() -> impl IntoView {
         resizes.track();
         let sessions = sessions.get();
         let angles = state.angles.get();
+        let locale = language.get();
         let Some(element) = canvas.get() else { return };
         let Some(backend) = CanvasBackend::with_canvas_object(element) else {
             return;
         };
-        if let Err(error) = chart::draw_progress(&backend.into_drawing_area(), &sessions, angles) {
+        let area = backend.into_drawing_area();
+        if let Err(error) = chart::draw_progress(&area, &sessions, angles, locale) {
             leptos::logging::error!("drawing the progress chart failed: {error:?}");
         }
     });
@@ -133,7 +135,7 @@ pub fn ProgressPage() -> impl IntoView {
             .into_iter()
             .map(|s| {
                 // Every cycle's range on hover, the narrowest and widest in the table.
-                let row = s.row(state.angles.get());
+                let row = s.row(state.angles.get(), language.get());
                 let [stiff, neutral, compliant] = row.shares;
                 let (agreement, far) = row.agreement.unwrap_or_default();
                 view! {

@@ -3,6 +3,8 @@
 //! so that the calibration finds them as its sequences. Nothing here reads a clock: the page
 //! passes the session time.
 
+use handscope_locale::Locale;
+
 use crate::recording::Modality;
 use crate::stream::Timestamp;
 
@@ -121,13 +123,14 @@ impl GuidedProtocol {
     }
 }
 
-/// What the therapist asks the patient to do in a sequence of `modality`.
-pub fn instruction(modality: Modality) -> &'static str {
-    match modality {
-        Modality::Helping => "help the exoskeleton: open and close the hand with it",
-        Modality::Passive => "relax and let the exoskeleton move the hand",
-        Modality::Opposing => "resist: hold against the exoskeleton's movement",
-    }
+/// What the therapist asks the patient to do in a sequence of `modality`, as a verb phrase in
+/// `locale` ("help the exoskeleton: …").
+pub fn instruction(modality: Modality, locale: Locale) -> String {
+    locale.t(match modality {
+        Modality::Helping => "live-instruction-helping",
+        Modality::Passive => "live-instruction-passive",
+        Modality::Opposing => "live-instruction-opposing",
+    })
 }
 
 #[cfg(test)]

@@ -34,6 +34,9 @@ chart-time-axis = Zeit (s)
 
 chart-unit-degrees = Grad ({ $symbol })
 chart-unit-radians = Radiant ({ $symbol })
+# The unit in a sentence ("hand opening in degrees").
+chart-unit-degrees-word = Grad
+chart-unit-radians-word = Radiant
 
 ## Ablesungen und Zusammenfassungen
 

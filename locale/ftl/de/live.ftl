@@ -185,10 +185,14 @@ live-protocol-summary = Geführte Kalibrierung: die 3 Sequenzen der Studie je Mo
 live-protocol-hint = Jede Sequenz ist eine eigene Aufzeichnung mit ihrer Modalität, für die Seite Kalibrierung. Geben Sie oben das Pseudonym des Patienten ein und verbinden (oder simulieren) Sie beide Geräte; die Datei des Hand-Trackers kann auf der Seite Kalibrierung hinzugefügt werden (simulierte Geräte zeichnen den Tracker ihres Patienten selbst auf).
 live-protocol-secs = Sekunden pro Sequenz
 live-protocol-begin = beginnen
+# What the patient is asked to do, a verb phrase that completes live-protocol-ready and live-protocol-running.
+live-instruction-helping = dem Exoskelett zu helfen und die Hand mit ihm zu öffnen und zu schließen
+live-instruction-passive = sich zu entspannen und das Exoskelett die Hand bewegen zu lassen
+live-instruction-opposing = Widerstand zu leisten und gegen die Bewegung des Exoskeletts zu halten
 # $modality: helping, passive or opposing; $instruction: what the patient does ("help the exoskeleton: open and close the hand with it").
-live-protocol-ready = Sequenz { $number } von { $total }, { $modality }: Bitten Sie den Patienten: { $instruction }. Starten Sie sie dann.
+live-protocol-ready = Sequenz { $number } von { $total }, { $modality }: Bitten Sie den Patienten, { $instruction }, und starten Sie sie dann.
 # $left: the seconds left in the sequence.
-live-protocol-running = Sequenz { $number } von { $total } wird aufgezeichnet, { $modality }: Der Patient soll: { $instruction }. Noch { $left } s.
+live-protocol-running = Sequenz { $number } von { $total } wird aufgezeichnet, { $modality }: Der Patient soll versuchen, { $instruction }. Noch { $left } s.
 live-protocol-finished = Alle { $total } Sequenzen sind aufgezeichnet (in Auswertung): Kalibrieren Sie das Modell des Patienten auf der Seite Kalibrierung.
 live-protocol-start = diese Sequenz starten
 live-protocol-end = geführte Kalibrierung beenden
@@ -221,3 +225,27 @@ live-serial-send-failed = Senden eines Befehls fehlgeschlagen: { $detail }
 live-serial-usb = USB-seriell { $vendor }:{ $product }, { $baud } Baud
 # A port's name when it is not a USB one.
 live-serial-port = serieller Anschluss, { $baud } Baud
+
+## Das Zeilenformat des Exoskeletts
+
+live-mapping-tag = erstes Feld einer Messzeile (leer: jede Zeile)
+live-mapping-separator = Trennzeichen
+live-mapping-seq-column = Spalte der Sequenznummer (leer: keine)
+live-mapping-time-column = Spalte der Gerätezeit (ms) (leer: keine)
+live-mapping-position-column = Spalte der Motorposition
+live-mapping-position-scale = Radiant je Positionseinheit
+live-mapping-current-column = Spalte des Motorstroms
+live-mapping-current-scale = Ampere je Stromeinheit
+live-mapping-not-column = { $text } ist keine Spaltennummer (0 ist die erste Spalte)
+live-mapping-not-scale = { $text } ist kein Maßstab (eine Zahl ungleich 0)
+live-mapping-not-separator = { $text } ist nicht genau ein Trennzeichen
+
+## Die Befehle des Exoskeletts
+
+live-command-start-cycle = den Öffnen–Schließen-Zyklus starten
+live-command-stop-cycle = nach diesem Zyklus anhalten
+live-command-stop = den Motor anhalten
+
+## The armband's firmware ($version is like 1.5.1970)
+
+live-firmware = { $version } (Hardware-Revision { $revision })

@@ -71,10 +71,6 @@ calibrate-model-to-use = The model to use: { $summary }.
 calibrate-held-out = held-out sequence
 # The held-out sequence's chart, for screen readers.
 calibrate-held-out-label = a held-out sequence: ground truth and estimate
-# The held-out chart's traces.
-calibrate-trace-tracker = tracker (truth)
-calibrate-trace-label = label (truth)
-calibrate-trace-estimate = estimate
 calibrate-accept = use this model
 calibrate-download = download the model (.onnx)
 # $name is the model's file name.

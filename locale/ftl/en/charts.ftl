@@ -41,6 +41,9 @@ chart-time-axis = time (s)
 
 chart-unit-degrees = degrees ({ $symbol })
 chart-unit-radians = radians ({ $symbol })
+# The unit in a sentence ("hand opening in degrees").
+chart-unit-degrees-word = degrees
+chart-unit-radians-word = radians
 
 ## Read-outs and summaries
 

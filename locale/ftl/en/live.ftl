@@ -179,6 +179,10 @@ live-protocol-summary = Guided calibration: the paper's 3 sequences each of help
 live-protocol-hint = Each sequence is its own recording with its modality, for the Calibrate page. Type the patient's pseudonym above and connect (or simulate) both devices; the hand tracker's file can be added on the Calibrate page (simulated devices record their patient's tracker themselves).
 live-protocol-secs = seconds per sequence
 live-protocol-begin = begin
+# What the patient is asked to do, a verb phrase that completes live-protocol-ready and live-protocol-running.
+live-instruction-helping = help the exoskeleton: open and close the hand with it
+live-instruction-passive = relax and let the exoskeleton move the hand
+live-instruction-opposing = resist: hold against the exoskeleton's movement
 # $modality: helping, passive or opposing; $instruction: what the patient does ("help the exoskeleton: open and close the hand with it").
 live-protocol-ready = Sequence { $number } of { $total }, { $modality }: ask the patient to { $instruction }, then start it.
 # $left: the seconds left in the sequence.
@@ -215,3 +219,28 @@ live-serial-send-failed = sending a command failed: { $detail }
 live-serial-usb = USB serial { $vendor }:{ $product }, { $baud } baud
 # A port's name when it is not a USB one.
 live-serial-port = serial port, { $baud } baud
+
+## The exoskeleton's line format (its settings' labels and what they refuse)
+
+live-mapping-tag = first field of a sample line (empty: every line)
+live-mapping-separator = separator
+live-mapping-seq-column = sequence number column (empty: none)
+live-mapping-time-column = device time (ms) column (empty: none)
+live-mapping-position-column = motor position column
+live-mapping-position-scale = radians per position unit
+live-mapping-current-column = motor current column
+live-mapping-current-scale = amperes per current unit
+# $text is what was typed, in quotes.
+live-mapping-not-column = { $text } is not a column number (0 is the first column)
+live-mapping-not-scale = { $text } is not a scale (a number other than 0)
+live-mapping-not-separator = { $text } is not one separator character
+
+## The exoskeleton's commands, in words
+
+live-command-start-cycle = start the open–close cycle
+live-command-stop-cycle = stop after this cycle
+live-command-stop = stop the motor
+
+## The armband's firmware ($version is like 1.5.1970)
+
+live-firmware = { $version } (hardware rev. { $revision })

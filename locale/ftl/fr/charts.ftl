@@ -8,7 +8,7 @@ chart-tracker-truth = suivi (référence)
 chart-label-truth = étiquette (référence)
 chart-estimate = estimation
 chart-device-lost = appareil perdu
-chart-asked = demandé : { $modality }
+chart-asked = demandé : { $modality }
 chart-modality-helping = aider
 chart-modality-passive = passif
 chart-modality-opposing = s'opposer
@@ -34,21 +34,24 @@ chart-time-axis = temps (s)
 
 chart-unit-degrees = degrés ({ $symbol })
 chart-unit-radians = radians ({ $symbol })
+# The unit in a sentence ("hand opening in degrees").
+chart-unit-degrees-word = degrés
+chart-unit-radians-word = radians
 
 ## Lectures et résumés
 
 chart-no-value = aucune valeur ici
 chart-reading = { $panel }, { $series }
 chart-summary-window = De { $start } à { $end } de l'enregistrement.
-chart-summary-asked = Demandé : { $modalities }.
+chart-summary-asked = Demandé : { $modalities }.
 chart-summary-asked-count = { $modality } { $count }×
 chart-summary-range = { $series } de { $low } à { $high }
-chart-summary-panel = { $panel } : { $ranges }.
+chart-summary-panel = { $panel } : { $ranges }.
 chart-r2-not-defined = non défini (la référence ne varie pas)
 
 ## Le graphique de l'entraînement (Calibrage)
 
-chart-losses-title = perte par époque : validation (épaisse), entraînement (fine)
+chart-losses-title = perte par époque : validation (épaisse), entraînement (fine)
 chart-epoch-axis = époque
 chart-mse-axis = erreur quadratique moyenne
 

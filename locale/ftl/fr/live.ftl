@@ -185,6 +185,10 @@ live-protocol-summary = Calibrage guidé : les 3 séquences de l'article pour c
 live-protocol-hint = Chaque séquence est un enregistrement à part avec sa modalité, pour la page Calibrage. Saisissez ci-dessus le pseudonyme du patient et connectez (ou simulez) les deux appareils ; le fichier du suivi de la main peut être ajouté sur la page Calibrage (les appareils simulés enregistrent eux-mêmes le suivi de leur patient).
 live-protocol-secs = secondes par séquence
 live-protocol-begin = commencez
+# What the patient is asked to do, a verb phrase that completes live-protocol-ready and live-protocol-running.
+live-instruction-helping = participer au mouvement : ouvrir et fermer la main avec l'exosquelette
+live-instruction-passive = se détendre et laisser l'exosquelette bouger la main
+live-instruction-opposing = résister : s'opposer au mouvement de l'exosquelette
 # $modality: helping, passive or opposing; $instruction: what the patient does ("help the exoskeleton: open and close the hand with it").
 live-protocol-ready = Séquence { $number } sur { $total }, { $modality } : demandez au patient de { $instruction }, puis démarrez-la.
 # $left: the seconds left in the sequence.
@@ -221,3 +225,27 @@ live-serial-send-failed = échec de l'envoi d'une commande : { $detail }
 live-serial-usb = série USB { $vendor }:{ $product }, { $baud } bauds
 # A port's name when it is not a USB one.
 live-serial-port = port série, { $baud } bauds
+
+## Le format des lignes de l'exosquelette
+
+live-mapping-tag = premier champ d'une ligne d'échantillon (vide : chaque ligne)
+live-mapping-separator = séparateur
+live-mapping-seq-column = colonne du numéro de séquence (vide : aucune)
+live-mapping-time-column = colonne du temps de l'appareil (ms) (vide : aucune)
+live-mapping-position-column = colonne de la position du moteur
+live-mapping-position-scale = radians par unité de position
+live-mapping-current-column = colonne du courant du moteur
+live-mapping-current-scale = ampères par unité de courant
+live-mapping-not-column = { $text } n'est pas un numéro de colonne (0 est la première colonne)
+live-mapping-not-scale = { $text } n'est pas une échelle (un nombre autre que 0)
+live-mapping-not-separator = { $text } n'est pas un seul caractère de séparation
+
+## Les commandes de l'exosquelette
+
+live-command-start-cycle = démarrer le cycle ouverture–fermeture
+live-command-stop-cycle = s'arrêter après ce cycle
+live-command-stop = arrêter le moteur
+
+## The armband's firmware ($version is like 1.5.1970)
+
+live-firmware = { $version } (révision matérielle { $revision })

@@ -33,6 +33,9 @@ chart-time-axis = tempo (s)
 
 chart-unit-degrees = gradi ({ $symbol })
 chart-unit-radians = radianti ({ $symbol })
+# The unit in a sentence ("hand opening in degrees").
+chart-unit-degrees-word = gradi
+chart-unit-radians-word = radianti
 
 ## Letture e riassunti
 

@@ -185,6 +185,10 @@ live-protocol-summary = Calibrazione guidata: le 3 sequenze dell'articolo per ci
 live-protocol-hint = Ogni sequenza è una registrazione a sé con la sua modalità, per la pagina Calibrazione. Scrivi sopra lo pseudonimo del paziente e collega (o simula) entrambi i dispositivi; il file del tracker della mano si può aggiungere nella pagina Calibrazione (i dispositivi simulati registrano da sé il tracker del loro paziente).
 live-protocol-secs = secondi per sequenza
 live-protocol-begin = inizia
+# What the patient is asked to do, a verb phrase that completes live-protocol-ready and live-protocol-running.
+live-instruction-helping = aiutare l'esoscheletro: aprire e chiudere la mano insieme a lui
+live-instruction-passive = rilassarsi e lasciare che l'esoscheletro muova la mano
+live-instruction-opposing = resistere: opporsi al movimento dell'esoscheletro
 # $modality: helping, passive or opposing; $instruction: what the patient does ("help the exoskeleton: open and close the hand with it").
 live-protocol-ready = Sequenza { $number } di { $total }, { $modality }: chiedi al paziente di { $instruction }, poi avviala.
 # $left: the seconds left in the sequence.
@@ -221,3 +225,27 @@ live-serial-send-failed = invio di un comando non riuscito: { $detail }
 live-serial-usb = seriale USB { $vendor }:{ $product }, { $baud } baud
 # A port's name when it is not a USB one.
 live-serial-port = porta seriale, { $baud } baud
+
+## Il formato delle righe dell'esoscheletro
+
+live-mapping-tag = primo campo di una riga di campioni (vuoto: ogni riga)
+live-mapping-separator = separatore
+live-mapping-seq-column = colonna del numero di sequenza (vuoto: nessuna)
+live-mapping-time-column = colonna del tempo del dispositivo (ms) (vuoto: nessuna)
+live-mapping-position-column = colonna della posizione del motore
+live-mapping-position-scale = radianti per unità di posizione
+live-mapping-current-column = colonna della corrente del motore
+live-mapping-current-scale = ampere per unità di corrente
+live-mapping-not-column = { $text } non è un numero di colonna (0 è la prima colonna)
+live-mapping-not-scale = { $text } non è una scala (un numero diverso da 0)
+live-mapping-not-separator = { $text } non è un solo carattere separatore
+
+## I comandi dell'esoscheletro
+
+live-command-start-cycle = avvia il ciclo apertura–chiusura
+live-command-stop-cycle = fermati dopo questo ciclo
+live-command-stop = ferma il motore
+
+## The armband's firmware ($version is like 1.5.1970)
+
+live-firmware = { $version } (revisione hardware { $revision })

@@ -14,6 +14,7 @@ use std::rc::Rc;
 use handscope_domain::chart::{self, ChartTable, Reading, format_clock};
 use handscope_domain::recording::Recording;
 use handscope_domain::units::AngleUnit;
+use handscope_locale::Locale;
 use leptos::html::Canvas;
 use leptos::prelude::*;
 use plotters::prelude::IntoDrawingArea as _;
@@ -57,7 +58,7 @@ pub fn ReviewChart(
     // redraw of a cursor moving over the same window).
     let as_text = RwSignal::new(false);
     let described = RwSignal::new(None::<(String, ChartTable)>);
-    let described_for = Rc::new(Cell::new(None::<(f64, f64, AngleUnit)>));
+    let described_for = Rc::new(Cell::new(None::<(f64, f64, AngleUnit, Locale)>));
 
     // Draws the chart and updates the read-out; every handler and the animation loop call it.
     let redraw = {
@@ -69,11 +70,13 @@ pub fn ReviewChart(
             };
             let mut state = chart.borrow_mut();
             state.angles = app.angles.get_untracked();
+            state.locale = language.now();
             draw(CanvasBackend::with_canvas_object(element), &mut state);
             readings.set(chart::read_out(&state.view(), state.cursor_secs()));
             if as_text.get_untracked() {
                 let view = state.view();
-                let shown = (view.window_secs.start, view.window_secs.end, view.angles);
+                let window = &view.window_secs;
+                let shown = (window.start, window.end, view.angles, view.locale);
                 if described_for.get() != Some(shown) {
                     described_for.set(Some(shown));
                     described.set(Some((
@@ -112,6 +115,7 @@ pub fn ReviewChart(
         let redraw = Rc::clone(&redraw);
         move |_| {
             app.angles.track();
+            language.get();
             as_text.track();
             if canvas.get().is_some() {
                 redraw();
@@ -194,7 +198,7 @@ pub fn ReviewChart(
                     .get()
                     .into_iter()
                     .map(|reading| {
-                        let value = reading.text();
+                        let value = reading.text(language.get());
                         view! {
                             <div>
                                 <dt>{reading.label}</dt>

@@ -7,6 +7,7 @@ use std::rc::Rc;
 use handscope_domain::chart::{Drag, EstimateSeries, Playback, ReviewLayout, ReviewView, Viewport};
 use handscope_domain::recording::Recording;
 use handscope_domain::units::AngleUnit;
+use handscope_locale::Locale;
 
 use crate::library::Estimated;
 
@@ -80,6 +81,8 @@ pub struct ChartState {
     pub drawn: bool,
     /// The unit of the angles drawn and read out.
     pub angles: AngleUnit,
+    /// The language of the chart's texts and numbers.
+    pub locale: Locale,
 }
 
 impl ChartState {
@@ -97,6 +100,7 @@ impl ChartState {
             last_frame_ms: None,
             drawn: false,
             angles: AngleUnit::default(),
+            locale: Locale::default(),
         }
     }
 
@@ -182,6 +186,7 @@ impl ChartState {
             window_secs: self.viewport.window_secs.clone(),
             cursor_secs: self.hover_secs.or(Some(self.playback.time_secs)),
             angles: self.angles,
+            locale: self.locale,
         }
     }
 }

@@ -42,6 +42,7 @@ fn request(patient: &str) -> CalibrationRequest {
         features: FeatureSet::All,
         quick: true,
         seed: 11,
+        locale: "en".to_owned(),
     }
 }
 

@@ -28,6 +28,14 @@ pub struct CalibrationRequest {
     pub quick: bool,
     /// The seed every fit's seed derives from, as `handscope evaluate --seed`.
     pub seed: u64,
+    /// The page's language, a BCP 47 tag (`en`, `it`, `fr`, `de`), which the worker's failures
+    /// are written in; `en` when the header has none (a page from before the catalogues).
+    #[serde(default = "english")]
+    pub locale: String,
+}
+
+fn english() -> String {
+    handscope_locale::Locale::En.tag().to_owned()
 }
 
 /// What the training worker reports.
@@ -114,6 +122,11 @@ pub struct HeldOut {
 }
 
 impl CalibrationRequest {
+    /// The language to answer in: the tag's, English for a tag we do not speak.
+    pub fn locale(&self) -> handscope_locale::Locale {
+        handscope_locale::Locale::from_tag(&self.locale).unwrap_or_default()
+    }
+
     /// The JSON header for `postMessage`.
     pub fn to_json(&self) -> String {
         serde_json::to_string(self).expect("protocol types always serialise")
@@ -154,10 +167,15 @@ mod tests {
             features: FeatureSet::All,
             quick: true,
             seed: 3,
+            locale: "fr".to_owned(),
         };
         let json = request.to_json();
         assert!(json.contains("\"features\":\"f\""), "{json}");
         assert_eq!(CalibrationRequest::from_json(&json).unwrap(), request);
+        assert_eq!(request.locale(), handscope_locale::Locale::Fr);
+        let old = json.replace(",\"locale\":\"fr\"", "");
+        let old = CalibrationRequest::from_json(&old).unwrap();
+        assert_eq!(old.locale(), handscope_locale::Locale::En);
         let score = Scores {
             r2: 0.9,
             rmse: 0.1,

@@ -2,6 +2,8 @@
 //! samples through a column mapping a therapist can change, sequence numbers into counts of
 //! dropped lines, and the commands' bytes. The protocol, with units, is in docs/exoskeleton.md.
 
+use crate::format::args;
+use handscope_locale::{Locale, Localize};
 use serde::{Deserialize, Serialize};
 
 /// A line longer than this is noise, not a sample: it is dropped and counted.
@@ -180,7 +182,6 @@ pub struct ExoLine {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum LineError {
     /// The line has fewer columns than the mapping reads.
-    #[error("the line {line:?} has no column {column}")]
     MissingColumn {
         /// The line.
         line: String,
@@ -188,7 +189,6 @@ pub enum LineError {
         column: usize,
     },
     /// A column that must hold a number does not.
-    #[error("column {column} of {line:?} is not a number")]
     NotANumber {
         /// The line.
         line: String,
@@ -196,12 +196,38 @@ pub enum LineError {
         column: usize,
     },
     /// The line was longer than [`MAX_LINE_BYTES`] or not text.
-    #[error("a line of {bytes} bytes that is not a sample line")]
     Garbled {
         /// How long it was.
         bytes: usize,
     },
 }
+
+impl Localize for LineError {
+    fn localize(&self, locale: Locale) -> String {
+        match self {
+            LineError::MissingColumn { line, column } => locale.t_args(
+                "error-exo-missing-column",
+                &[
+                    ("line", args::debug(line)),
+                    ("column", args::count(locale, *column)),
+                ],
+            ),
+            LineError::NotANumber { line, column } => locale.t_args(
+                "error-exo-not-a-number",
+                &[
+                    ("line", args::debug(line)),
+                    ("column", args::count(locale, *column)),
+                ],
+            ),
+            LineError::Garbled { bytes } => locale.t_args(
+                "error-exo-garbled",
+                &[("bytes", args::count(locale, *bytes))],
+            ),
+        }
+    }
+}
+
+crate::english_display!(LineError);
 
 /// What one line from the device says.
 #[derive(Clone, Copy, Debug, PartialEq)]

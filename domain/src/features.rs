@@ -1,6 +1,8 @@
 //! Features and targets from frames: f_exo, f_emg and their union f, with a normalisation that is
 //! fitted on training data only and stored in the model file.
 
+use crate::format::args;
+use handscope_locale::{Locale, Localize};
 use std::fmt;
 
 use crate::stream::StreamKind;
@@ -68,7 +70,6 @@ impl fmt::Display for FeatureSet {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum FeatureError {
     /// A stream the feature set needs is absent.
-    #[error("feature set {set} needs the {kind} stream, which the recording lacks")]
     MissingStream {
         /// The feature set.
         set: FeatureSet,
@@ -76,7 +77,6 @@ pub enum FeatureError {
         kind: StreamKind,
     },
     /// A feature has the same value in every training frame, so it cannot be normalised.
-    #[error("feature {name} is constant ({value}) over the training frames")]
     Constant {
         /// The feature's name.
         name: &'static str,
@@ -84,12 +84,34 @@ pub enum FeatureError {
         value: f64,
     },
     /// There is no training frame with every feature present.
-    #[error("no training frame has every feature of {set}")]
     NoFrames {
         /// The feature set.
         set: FeatureSet,
     },
 }
+
+impl Localize for FeatureError {
+    fn localize(&self, locale: Locale) -> String {
+        match self {
+            FeatureError::MissingStream { set, kind } => locale.t_args(
+                "error-features-missing-stream",
+                &[("set", args::text(set)), ("kind", args::text(kind))],
+            ),
+            FeatureError::Constant { name, value } => locale.t_args(
+                "error-features-constant",
+                &[
+                    ("name", args::text(name)),
+                    ("value", args::float(locale, *value)),
+                ],
+            ),
+            FeatureError::NoFrames { set } => {
+                locale.t_args("error-features-no-frames", &[("set", args::text(set))])
+            }
+        }
+    }
+}
+
+crate::english_display!(FeatureError);
 
 /// Feature rows, one per frame, NaN where a stream had a gap.
 #[derive(Clone, Debug, PartialEq)]

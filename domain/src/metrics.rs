@@ -2,16 +2,16 @@
 //! confidence interval. R² and RMSE follow scikit-learn's `r2_score` and the square root of its
 //! `mean_squared_error`, conventions included (tested against its output to 1e-9).
 
+use crate::format::args;
+use handscope_locale::{Locale, Localize};
 use statrs::distribution::{ContinuousCDF as _, StudentsT};
 
 /// Why a metric cannot be computed.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum MetricError {
     /// No values.
-    #[error("no values to score")]
     Empty,
     /// Truth and prediction differ in length.
-    #[error("{n_true} true values but {n_pred} predictions")]
     LengthMismatch {
         /// Number of true values.
         n_true: usize,
@@ -19,7 +19,6 @@ pub enum MetricError {
         n_pred: usize,
     },
     /// A value is NaN or infinite.
-    #[error("{which} value {idx} is {value}, not a finite number")]
     NotFinite {
         /// `true` or `predicted`.
         which: &'static str,
@@ -29,12 +28,43 @@ pub enum MetricError {
         value: f64,
     },
     /// A confidence interval needs at least two values.
-    #[error("a confidence interval needs at least 2 values, got {n}")]
     TooFew {
         /// Number of values.
         n: usize,
     },
 }
+
+impl Localize for MetricError {
+    fn localize(&self, locale: Locale) -> String {
+        match self {
+            MetricError::Empty => locale.t("error-metrics-empty"),
+            MetricError::LengthMismatch { n_true, n_pred } => locale.t_args(
+                "error-metrics-length-mismatch",
+                &[
+                    ("n_true", args::count(locale, *n_true)),
+                    ("n_pred", args::count(locale, *n_pred)),
+                ],
+            ),
+            MetricError::NotFinite { which, idx, value } => locale.t_args(
+                if *which == "true" {
+                    "error-metrics-true-not-finite"
+                } else {
+                    "error-metrics-not-finite"
+                },
+                &[
+                    ("which", args::text(which)),
+                    ("idx", args::count(locale, *idx)),
+                    ("value", args::float(locale, *value)),
+                ],
+            ),
+            MetricError::TooFew { n } => {
+                locale.t_args("error-metrics-too-few", &[("n", args::count(locale, *n))])
+            }
+        }
+    }
+}
+
+crate::english_display!(MetricError);
 
 /// R² and RMSE of one target.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]

@@ -2,6 +2,8 @@
 //! of each command, and the decoding of what the armband sends (docs/design.md, "Myo armband
 //! over Bluetooth LE"). The app's Bluetooth adapter only moves these bytes.
 
+use crate::format::args;
+use handscope_locale::{Locale, Localize};
 use std::fmt;
 
 /// A 128-bit UUID of the Myo's own services, from its 16-bit short id: the base is
@@ -90,7 +92,6 @@ impl fmt::Display for Firmware {
 
 /// A packet that is not what its characteristic sends.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
-#[error("a {what} packet has {got} bytes, expected {expected}")]
 pub struct PacketError {
     /// What the packet should have been.
     pub what: &'static str,
@@ -98,6 +99,34 @@ pub struct PacketError {
     pub got: usize,
     /// The length it should have.
     pub expected: usize,
+}
+
+impl Localize for PacketError {
+    fn localize(&self, locale: Locale) -> String {
+        locale.t_args(
+            "error-myo-packet",
+            &[
+                ("what", args::text(packet_name(locale, self.what))),
+                ("got", args::count(locale, self.got)),
+                ("expected", args::count(locale, self.expected)),
+            ],
+        )
+    }
+}
+
+crate::english_display!(PacketError);
+
+/// A packet's name (`PacketError::what`) in `locale`.
+fn packet_name(locale: Locale, what: &str) -> String {
+    let id = match what {
+        "firmware version" => "error-myo-packet-firmware",
+        "battery level" => "error-myo-packet-battery",
+        "battery level (0 to 100)" => "error-myo-packet-battery-range",
+        "filtered EMG" => "error-myo-packet-filtered-emg",
+        "raw EMG" => "error-myo-packet-raw-emg",
+        _ => return what.to_owned(),
+    };
+    locale.t(id)
 }
 
 fn check(bytes: &[u8], what: &'static str, expected: usize) -> Result<(), PacketError> {

@@ -1,5 +1,6 @@
 //! A recording: the streams of one session as they arrived, with what is known about the session.
 
+use handscope_locale::{Locale, Localize};
 use std::collections::BTreeMap;
 use std::fmt;
 
@@ -149,14 +150,24 @@ impl Metadata {
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum GivenFactsError {
     /// The pseudonym is empty.
-    #[error("give the patient's pseudonym")]
     NoPatient,
     /// The date is in no form dates are read in.
-    #[error(
-        "{0:?} is not a date: give it as YYYY-MM-DD, or as \"day N\" where the study numbers its days"
-    )]
     Date(String),
 }
+
+impl Localize for GivenFactsError {
+    fn localize(&self, locale: Locale) -> String {
+        match self {
+            GivenFactsError::NoPatient => locale.t("error-recording-no-patient"),
+            GivenFactsError::Date(typed) => locale.t_args(
+                "error-recording-date",
+                &[("typed", crate::format::args::debug(typed))],
+            ),
+        }
+    }
+}
+
+crate::english_display!(GivenFactsError);
 
 /// One session: its streams as they arrived, modality segments, markers and metadata.
 #[derive(Clone, Debug, PartialEq, Default)]

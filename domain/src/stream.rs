@@ -3,6 +3,8 @@
 //! Every timestamp in the domain is seconds on the recording's clock, an `f64`; every sample value
 //! is an `f32`, which holds the armband's 16-bit envelope and the exoskeleton's readings exactly.
 
+use crate::format::args;
+use handscope_locale::{Locale, Localize};
 use std::fmt;
 
 /// Seconds on the recording's clock (the host's clock at arrival, unless a format says otherwise).
@@ -89,7 +91,6 @@ pub struct Stream {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum SampleError {
     /// The sample has the wrong number of channels.
-    #[error("{kind} sample has {found} channels, expected {expected}")]
     ChannelCount {
         /// The stream.
         kind: StreamKind,
@@ -99,7 +100,6 @@ pub enum SampleError {
         found: usize,
     },
     /// The timestamp is earlier than the previous one.
-    #[error("{kind} timestamp {time} s goes back before the previous {previous} s")]
     Backwards {
         /// The stream.
         kind: StreamKind,
@@ -109,7 +109,6 @@ pub enum SampleError {
         time: Timestamp,
     },
     /// The timestamp or a value is NaN or infinite.
-    #[error("{kind} sample at {time} s has a non-finite {field}")]
     NotFinite {
         /// The stream.
         kind: StreamKind,
@@ -119,6 +118,47 @@ pub enum SampleError {
         field: &'static str,
     },
 }
+
+impl Localize for SampleError {
+    fn localize(&self, locale: Locale) -> String {
+        match self {
+            SampleError::ChannelCount {
+                kind,
+                expected,
+                found,
+            } => locale.t_args(
+                "error-stream-channel-count",
+                &[
+                    ("kind", args::text(kind)),
+                    ("expected", args::count(locale, *expected)),
+                    ("found", args::count(locale, *found)),
+                ],
+            ),
+            SampleError::Backwards {
+                kind,
+                previous,
+                time,
+            } => locale.t_args(
+                "error-stream-backwards",
+                &[
+                    ("kind", args::text(kind)),
+                    ("previous", args::float(locale, *previous)),
+                    ("time", args::float(locale, *time)),
+                ],
+            ),
+            SampleError::NotFinite { kind, time, field } => locale.t_args(
+                "error-stream-not-finite",
+                &[
+                    ("kind", args::text(kind)),
+                    ("time", args::float(locale, *time)),
+                    ("field", args::text(field)),
+                ],
+            ),
+        }
+    }
+}
+
+crate::english_display!(SampleError);
 
 impl Stream {
     /// An empty stream of `kind`.

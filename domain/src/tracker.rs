@@ -8,6 +8,8 @@
 //! OpenXR's joint spaces), `2·atan2(x, w)`. Its magnitude counts, so the result does not depend
 //! on the handedness of the tracker's axes; the mean is clamped to [0, π/2].
 
+use crate::format::args;
+use handscope_locale::{Locale, Localize};
 use std::io::Read;
 
 use crate::clock::{OffsetConfig, estimate_offset};
@@ -25,32 +27,22 @@ pub const COMPONENTS: [&str; 4] = ["qw", "qx", "qy", "qz"];
 #[derive(Debug, thiserror::Error, PartialEq)]
 pub enum TrackerError {
     /// The file is not CSV.
-    #[error("the tracker file could not be read as CSV: {0}")]
     Csv(String),
     /// There is no time column.
-    #[error("the tracker file has no `time_s` column (docs/tracker.md lists the columns)")]
     NoTime,
     /// Neither the opening degree nor every joint rotation is there.
-    #[error(
-        "the tracker file has neither an `opening_rad` column nor every finger joint's rotation (`{missing}` is missing; docs/tracker.md lists the columns)"
-    )]
     NoOpening {
         /// The first joint column missing.
         missing: String,
     },
     /// No row could be read.
-    #[error("the tracker file has no row with a time and an opening degree ({rows} rows skipped)")]
     NoRows {
         /// Rows skipped.
         rows: usize,
     },
     /// The recording has no motor position to align with.
-    #[error("the recording has no exoskeleton stream to align the tracker with")]
     NoExo,
     /// The tracker's samples cannot be matched with the motor's.
-    #[error(
-        "the tracker file ({tracker_secs:.0} s) does not overlap the recording's exoskeleton stream ({exo_secs:.0} s) enough to align them, even with their starts together"
-    )]
     NoOverlap {
         /// The tracker file's span.
         tracker_secs: f64,
@@ -58,6 +50,38 @@ pub enum TrackerError {
         exo_secs: f64,
     },
 }
+
+impl Localize for TrackerError {
+    fn localize(&self, locale: Locale) -> String {
+        match self {
+            TrackerError::Csv(reason) => {
+                locale.t_args("error-tracker-csv", &[("reason", args::text(reason))])
+            }
+            TrackerError::NoTime => locale.t("error-tracker-no-time"),
+            TrackerError::NoOpening { missing } => locale.t_args(
+                "error-tracker-no-opening",
+                &[("missing", args::text(missing))],
+            ),
+            TrackerError::NoRows { rows } => locale.t_args(
+                "error-tracker-no-rows",
+                &[("rows", args::count(locale, *rows))],
+            ),
+            TrackerError::NoExo => locale.t("error-tracker-no-exo"),
+            TrackerError::NoOverlap {
+                tracker_secs,
+                exo_secs,
+            } => locale.t_args(
+                "error-tracker-no-overlap",
+                &[
+                    ("tracker_secs", args::fixed(locale, *tracker_secs, 0)),
+                    ("exo_secs", args::fixed(locale, *exo_secs, 0)),
+                ],
+            ),
+        }
+    }
+}
+
+crate::english_display!(TrackerError);
 
 /// Where a tracker file's opening degree came from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

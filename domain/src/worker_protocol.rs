@@ -5,7 +5,8 @@
 //! frame times (`Float64Array`) and estimates (`Float32Array`, `y_o, y_c` per frame) on the way
 //! out. On the wire, between `postMessage` calls:
 //!
-//! - page → worker: `{id, request: <Request JSON>, bytes: ArrayBuffer}`, the bytes a file's, or
+//! - page → worker: `{id, request: <Envelope JSON>, bytes: ArrayBuffer}` (the request with the
+//!   page's language, which the worker's failures are written in), the bytes a file's, or
 //!   for [`Request::LiveFrames`] the frames' values as little-endian `f32`;
 //! - worker → page: `{id, reply: <Reply JSON>, times?, estimates?}`, any number of
 //!   [`Reply::Progress`] before the last reply of a request;
@@ -13,10 +14,44 @@
 //!   no longer run Rust: `{id, crashed: <message>}`, written by `worker.js` itself, after which
 //!   the worker closes and the page starts a fresh one.
 
+use handscope_locale::{Locale, Localize};
 use serde::{Deserialize, Serialize};
 
 use crate::metrics::Scores;
 use crate::stream::StreamKind;
+
+/// A request as it crosses to the worker, with the page's language: the request's fields and
+/// `"locale"` in one JSON object (`{"locale":"it","kind":"estimate","name":"a.csv"}`). The
+/// worker answers failures in that language.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Envelope {
+    /// The page's language, a BCP 47 tag (`en`, `it`, `fr`, `de`); `en` when the message has
+    /// none (a page from before the catalogues).
+    #[serde(default = "english")]
+    pub locale: String,
+    /// What is asked.
+    #[serde(flatten)]
+    pub request: Request,
+}
+
+fn english() -> String {
+    Locale::En.tag().to_owned()
+}
+
+impl Envelope {
+    /// `request` asked in `locale`.
+    pub fn new(locale: Locale, request: Request) -> Envelope {
+        Envelope {
+            locale: locale.tag().to_owned(),
+            request,
+        }
+    }
+
+    /// The language to answer in: the tag's, English for a tag we do not speak.
+    pub fn locale(&self) -> Locale {
+        Locale::from_tag(&self.locale).unwrap_or_default()
+    }
+}
 
 /// What the page asks of the worker. The file's bytes travel beside it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -159,8 +194,19 @@ impl ScoreTable {
 
 /// A header the other side could not read: a bug in one of the two, or mismatched versions.
 #[derive(Debug, thiserror::Error)]
-#[error("the model worker's message could not be read ({0}); reload the page")]
 pub struct ProtocolError(#[from] serde_json::Error);
+
+impl Localize for ProtocolError {
+    fn localize(&self, locale: Locale) -> String {
+        // serde's own message stays as it is (English): it is for whoever fixes the bug.
+        locale.t_args(
+            "error-protocol-unreadable",
+            &[("reason", crate::format::args::text(&self.0))],
+        )
+    }
+}
+
+crate::english_display!(ProtocolError);
 
 macro_rules! json_header {
     ($ty:ty) => {
@@ -179,6 +225,7 @@ macro_rules! json_header {
         }
     };
 }
+json_header!(Envelope);
 json_header!(Request);
 json_header!(Reply);
 
@@ -254,6 +301,35 @@ mod tests {
             assert_eq!(request.to_json(), json);
             assert_eq!(Request::from_json(json).unwrap(), request);
         }
+    }
+
+    #[test]
+    fn a_request_carries_the_pages_language_and_an_old_one_is_english() {
+        let asked = Envelope::new(
+            Locale::It,
+            Request::Estimate {
+                name: "a.csv".into(),
+            },
+        );
+        let json = asked.to_json();
+        assert_eq!(json, r#"{"locale":"it","kind":"estimate","name":"a.csv"}"#);
+        assert_eq!(Envelope::from_json(&json).unwrap(), asked);
+        let old = Envelope::from_json(r#"{"kind":"live_start"}"#).unwrap();
+        assert_eq!(
+            (old.locale(), old.request),
+            (Locale::En, Request::LiveStart)
+        );
+        let unknown = Envelope::from_json(r#"{"locale":"pt-BR","kind":"live_start"}"#).unwrap();
+        assert_eq!(unknown.locale(), Locale::En);
+    }
+
+    #[test]
+    fn a_protocol_error_is_said_in_each_language() {
+        let error = Reply::from_json("{").unwrap_err();
+        let english = error.to_string();
+        assert!(english.starts_with("the model worker's message could not be read ("));
+        assert_eq!(english, error.localize(Locale::En));
+        assert_ne!(error.localize(Locale::De), english);
     }
 
     #[test]

@@ -53,6 +53,7 @@ pub struct Imported {
     /// What could not, in file order.
     pub warnings: Vec<ImportWarning>,
 }
+pub mod args;
 pub mod csv;
 pub mod frames_csv;
 pub mod named;

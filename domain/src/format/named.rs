@@ -2,6 +2,7 @@
 //! app's page, its worker and the CLI, so all three accept the same files and say the same thing
 //! about the ones they refuse.
 
+use handscope_locale::{Locale, Localize};
 use std::io::Read;
 
 use super::Imported;
@@ -42,10 +43,7 @@ impl RecordingFormat {
 #[derive(Debug, thiserror::Error)]
 pub enum ReadError {
     /// The name's extension is not one of the recording formats.
-    #[error(
-        "not a recording: {}, expected .hsrec, .xdf, .csv or a folder of per-stream CSV files",
-        match .extension { Some(ext) => format!("the extension is .{ext}"), None => "the name has no extension".to_owned() }
-    )]
+    #[error("{}", self.localize(Locale::En))]
     UnknownFormat {
         /// The name's extension, lowercased, if it has one.
         extension: Option<String>,
@@ -60,8 +58,32 @@ pub enum ReadError {
     #[error(transparent)]
     Csv(#[from] CsvError),
     /// The bytes could not be read at all.
-    #[error("reading the file: {0}")]
+    #[error("{}", self.localize(Locale::En))]
     Io(#[from] std::io::Error),
+}
+
+impl Localize for ReadError {
+    fn localize(&self, locale: Locale) -> String {
+        match self {
+            ReadError::UnknownFormat { extension } => {
+                let why = match extension {
+                    Some(ext) => locale.t_args(
+                        "error-read-extension",
+                        &[("extension", super::args::text(ext))],
+                    ),
+                    None => locale.t("error-read-no-extension"),
+                };
+                locale.t_args("error-read-unknown-format", &[("why", why.into())])
+            }
+            ReadError::Native(error) => error.localize(locale),
+            ReadError::Xdf(error) => error.localize(locale),
+            ReadError::Csv(error) => error.localize(locale),
+            // The system's own message stays as it is.
+            ReadError::Io(error) => {
+                locale.t_args("error-read-io", &[("error", super::args::text(error))])
+            }
+        }
+    }
 }
 
 /// Reads the recording in `reader` in the format `name` names ([`RecordingFormat::of_name`]),

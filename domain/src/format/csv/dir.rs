@@ -6,6 +6,7 @@
 //! cannot be read does not stop the others: it comes back in [`CsvDir::failed`], and each caller
 //! decides whether that fails the directory (the CLI) or is shown beside what was read (the page).
 
+use handscope_locale::{Locale, Localize};
 use std::fmt;
 use std::io::Read;
 
@@ -63,7 +64,6 @@ impl fmt::Display for DirFile {
 
 /// A file of a directory that could not be read.
 #[derive(Debug, thiserror::Error)]
-#[error("{file}: {error}")]
 pub struct DirFileError {
     /// Which file.
     pub file: DirFile,
@@ -71,6 +71,20 @@ pub struct DirFileError {
     #[source]
     pub error: CsvError,
 }
+
+impl Localize for DirFileError {
+    fn localize(&self, locale: Locale) -> String {
+        locale.t_args(
+            "error-csv-dir-file",
+            &[
+                ("file", crate::format::args::text(self.file)),
+                ("error", self.error.localize(locale).into()),
+            ],
+        )
+    }
+}
+
+crate::english_display!(DirFileError);
 
 /// What reading a directory gave.
 #[derive(Debug, Default)]
@@ -86,12 +100,27 @@ pub struct CsvDir {
 #[derive(Debug, thiserror::Error)]
 pub enum CsvDirError {
     /// A file could not be read.
-    #[error("reading {}: {}", .0.file, .0.error)]
     File(DirFileError),
     /// No stream file was there, or none of them could be read.
-    #[error("no emg.csv, exo.csv or tracker.csv in the directory")]
     NoStream,
 }
+
+impl Localize for CsvDirError {
+    fn localize(&self, locale: Locale) -> String {
+        match self {
+            CsvDirError::File(failed) => locale.t_args(
+                "error-csv-dir-reading",
+                &[
+                    ("file", crate::format::args::text(failed.file)),
+                    ("error", failed.error.localize(locale).into()),
+                ],
+            ),
+            CsvDirError::NoStream => locale.t("error-csv-dir-no-stream"),
+        }
+    }
+}
+
+crate::english_display!(CsvDirError);
 
 impl CsvDir {
     /// The files of the stream kinds the recording lacks, e.g. `["exo.csv"]`.

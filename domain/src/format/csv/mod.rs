@@ -31,6 +31,8 @@ pub use session::{SESSION_HEADER, SESSION_KEYS, read_session_csv};
 pub use stream::{read_markers_csv, read_segments_csv, read_stream_csv, stream_header};
 
 use crate::format::ImportWarning;
+use crate::format::args;
+use handscope_locale::{Locale, Localize};
 
 /// The most data rows (lines after the header, comments and blank lines aside) an import reads.
 ///
@@ -64,13 +66,11 @@ pub const LONG_MARKER: &str = "marker";
 #[derive(Debug, thiserror::Error)]
 pub enum CsvError {
     /// The input holds no header row.
-    #[error("the CSV input is empty, expected the header {expected:?}")]
     Empty {
         /// The header the layout needs.
         expected: String,
     },
     /// The header ends before one of the layout's columns.
-    #[error("the header lacks column {column:?}; it must be {expected:?}")]
     MissingColumn {
         /// The first missing column.
         column: &'static str,
@@ -78,9 +78,6 @@ pub enum CsvError {
         expected: String,
     },
     /// A header column has another name than the layout's.
-    #[error(
-        "header column {position} is {found:?}, not {column:?}; the header must be {expected:?}"
-    )]
     WrongColumn {
         /// The column's position, counting from 1.
         position: usize,
@@ -92,7 +89,6 @@ pub enum CsvError {
         expected: String,
     },
     /// The header has more columns than the layout.
-    #[error("the header has an extra column {found:?}; it must be {expected:?}")]
     ExtraColumn {
         /// The first extra column's name in the file.
         found: String,
@@ -100,13 +96,11 @@ pub enum CsvError {
         expected: String,
     },
     /// The input has more rows than an import reads.
-    #[error("the CSV input has more than {max_rows} rows, the most an import reads")]
     TooManyRows {
         /// [`MAX_ROWS`].
         max_rows: u64,
     },
     /// Every row was skipped, or there were none.
-    #[error("no valid {what} in the CSV input ({n_warnings} problems){}", first_problem(.first))]
     NoValidRows {
         /// What the layout holds, e.g. `emg samples`.
         what: &'static str,
@@ -116,7 +110,6 @@ pub enum CsvError {
         first: Option<ImportWarning>,
     },
     /// The reader failed.
-    #[error("cannot read the CSV input at line {line}")]
     Read {
         /// The line being read.
         line: u64,
@@ -126,8 +119,79 @@ pub enum CsvError {
     },
 }
 
-fn first_problem(first: &Option<ImportWarning>) -> String {
-    first
-        .as_ref()
-        .map_or_else(String::new, |warning| format!("; the first at {warning}"))
+impl Localize for CsvError {
+    fn localize(&self, locale: Locale) -> String {
+        match self {
+            CsvError::Empty { expected } => {
+                locale.t_args("error-csv-empty", &[("expected", args::debug(expected))])
+            }
+            CsvError::MissingColumn { column, expected } => locale.t_args(
+                "error-csv-missing-column",
+                &[
+                    ("column", args::debug(column)),
+                    ("expected", args::debug(expected)),
+                ],
+            ),
+            CsvError::WrongColumn {
+                position,
+                found,
+                column,
+                expected,
+            } => locale.t_args(
+                "error-csv-wrong-column",
+                &[
+                    ("position", args::count(locale, *position)),
+                    ("found", args::debug(found)),
+                    ("column", args::debug(column)),
+                    ("expected", args::debug(expected)),
+                ],
+            ),
+            CsvError::ExtraColumn { found, expected } => locale.t_args(
+                "error-csv-extra-column",
+                &[
+                    ("found", args::debug(found)),
+                    ("expected", args::debug(expected)),
+                ],
+            ),
+            CsvError::TooManyRows { max_rows } => locale.t_args(
+                "error-csv-too-many-rows",
+                &[("max_rows", args::int(locale, *max_rows))],
+            ),
+            CsvError::NoValidRows {
+                what,
+                n_warnings,
+                first,
+            } => {
+                let what = match *what {
+                    "emg samples" => locale.t("error-csv-what-emg"),
+                    "exo samples" => locale.t("error-csv-what-exo"),
+                    "tracker samples" => locale.t("error-csv-what-tracker"),
+                    "segments" => locale.t("error-csv-what-segments"),
+                    "markers" => locale.t("error-csv-what-markers"),
+                    other => other.to_owned(),
+                };
+                let arguments = [
+                    ("what", args::text(what)),
+                    ("n_warnings", args::int(locale, *n_warnings)),
+                ];
+                match first {
+                    // The warning's own text stays as the importer wrote it (English).
+                    Some(first) => locale.t_args(
+                        "error-csv-no-valid-rows-first",
+                        &[
+                            arguments[0].clone(),
+                            arguments[1].clone(),
+                            ("first", args::text(first)),
+                        ],
+                    ),
+                    None => locale.t_args("error-csv-no-valid-rows", &arguments),
+                }
+            }
+            CsvError::Read { line, .. } => {
+                locale.t_args("error-csv-read", &[("line", args::int(locale, *line))])
+            }
+        }
+    }
 }
+
+crate::english_display!(CsvError);

@@ -5,6 +5,8 @@
 //! at least every second and a crash loses at most the chunk being written; the reader keeps
 //! everything before a torn chunk and says what it dropped.
 
+use crate::format::args;
+use handscope_locale::{Locale, Localize};
 use std::io;
 
 use serde::{Deserialize, Serialize};
@@ -55,19 +57,19 @@ impl Default for Limits {
 #[derive(Debug, thiserror::Error)]
 pub enum NativeError {
     /// The file does not start with the format's magic bytes.
-    #[error("not a Handscope recording: the first bytes are {found:02x?}, expected {MAGIC:02x?}")]
+    #[error("{}", self.localize(Locale::En))]
     NotARecording {
         /// The bytes found.
         found: Vec<u8>,
     },
     /// The file is of a version this code does not read.
-    #[error("recording format version {found}, this version of Handscope reads version {VERSION}")]
+    #[error("{}", self.localize(Locale::En))]
     Version {
         /// The version found.
         found: u16,
     },
     /// A chunk is malformed or fails its checksum, with more data after it.
-    #[error("byte {offset}: {problem}")]
+    #[error("{}", self.localize(Locale::En))]
     Corrupt {
         /// Offset of the chunk.
         offset: u64,
@@ -75,7 +77,7 @@ pub enum NativeError {
         problem: String,
     },
     /// The file holds more samples than [`Limits::max_samples`].
-    #[error("byte {offset}: more than {max_samples} samples, the limit for one recording")]
+    #[error("{}", self.localize(Locale::En))]
     TooLarge {
         /// Offset where the limit was passed.
         offset: u64,
@@ -87,6 +89,46 @@ pub enum NativeError {
     Io(#[from] io::Error),
 }
 
+impl Localize for NativeError {
+    fn localize(&self, locale: Locale) -> String {
+        match self {
+            NativeError::NotARecording { found } => locale.t_args(
+                "error-native-not-a-recording",
+                &[
+                    ("found", args::text(format!("{found:02x?}"))),
+                    ("expected", args::text(format!("{MAGIC:02x?}"))),
+                ],
+            ),
+            NativeError::Version { found } => locale.t_args(
+                "error-native-version",
+                &[
+                    ("found", args::int(locale, *found)),
+                    ("version", args::int(locale, VERSION)),
+                ],
+            ),
+            // What is wrong with the chunk stays as the reader wrote it (English).
+            NativeError::Corrupt { offset, problem } => locale.t_args(
+                "error-native-corrupt",
+                &[
+                    ("offset", args::int(locale, *offset)),
+                    ("problem", args::text(problem)),
+                ],
+            ),
+            NativeError::TooLarge {
+                offset,
+                max_samples,
+            } => locale.t_args(
+                "error-native-too-large",
+                &[
+                    ("offset", args::int(locale, *offset)),
+                    ("max_samples", args::count(locale, *max_samples)),
+                ],
+            ),
+            NativeError::Io(error) => error.to_string(),
+        }
+    }
+}
+
 /// Why a sample could not be recorded.
 #[derive(Debug, thiserror::Error)]
 pub enum WriteError {
@@ -96,6 +138,15 @@ pub enum WriteError {
     /// Writing failed.
     #[error(transparent)]
     Io(#[from] io::Error),
+}
+
+impl Localize for WriteError {
+    fn localize(&self, locale: Locale) -> String {
+        match self {
+            WriteError::Sample(error) => error.localize(locale),
+            WriteError::Io(error) => error.to_string(),
+        }
+    }
 }
 
 fn stream_index(kind: StreamKind) -> usize {

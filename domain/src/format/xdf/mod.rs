@@ -37,7 +37,9 @@ pub use mapping::{XdfMapping, XdfRule, XdfSelector, XdfTarget};
 pub use read::{describe_xdf, read_xdf};
 pub use write::write_xdf;
 
+use crate::format::args;
 use crate::stream::{StreamKind, Timestamp};
+use handscope_locale::{Locale, Localize};
 
 /// What a marker label starts with when it sets the modality, e.g. `modality:passive`.
 pub const MODALITY_PREFIX: &str = "modality:";
@@ -79,16 +81,13 @@ impl XdfStreamInfo {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum XdfError {
     /// The input does not start with XDF's magic bytes.
-    #[error("not an XDF file: it does not start with \"XDF:\"")]
     NotXdf,
     /// The `xdf` crate cannot parse the file.
-    #[error("cannot parse the XDF file: {reason}")]
     Parse {
         /// What the `xdf` crate reported.
         reason: String,
     },
     /// A mapped stream has another number of channels than its target.
-    #[error("XDF stream {stream:?} has {found} channels, expected {expected} for {target}")]
     ChannelCount {
         /// The stream's label.
         stream: String,
@@ -100,9 +99,6 @@ pub enum XdfError {
         target: XdfTarget,
     },
     /// A rule lists another number of channels than its target has.
-    #[error(
-        "the mapping lists {found} channels of XDF stream {stream:?}, {target} takes {expected}"
-    )]
     RuleChannelCount {
         /// The stream's label.
         stream: String,
@@ -114,7 +110,6 @@ pub enum XdfError {
         target: XdfTarget,
     },
     /// A rule takes a channel the stream does not have.
-    #[error("the mapping takes channel {channel} of XDF stream {stream:?}, which has {n_channels}")]
     ChannelIndex {
         /// The stream's label.
         stream: String,
@@ -124,7 +119,6 @@ pub enum XdfError {
         n_channels: usize,
     },
     /// A stream of strings is mapped onto a stream of numbers.
-    #[error("XDF stream {stream:?} holds strings, {kind} needs numbers")]
     NotNumeric {
         /// The stream's label.
         stream: String,
@@ -132,9 +126,6 @@ pub enum XdfError {
         kind: StreamKind,
     },
     /// Two streams with samples map onto the same stream.
-    #[error(
-        "XDF streams {first:?} and {second:?} both map onto {kind}; the mapping must choose one"
-    )]
     Ambiguous {
         /// The stream's kind.
         kind: StreamKind,
@@ -144,9 +135,81 @@ pub enum XdfError {
         second: String,
     },
     /// No rule of the mapping matches any stream.
-    #[error("none of the {n_streams} XDF streams matches the mapping")]
     NothingMapped {
         /// Streams in the file.
         n_streams: usize,
     },
 }
+
+impl Localize for XdfError {
+    fn localize(&self, locale: Locale) -> String {
+        match self {
+            XdfError::NotXdf => locale.t("error-xdf-not-xdf"),
+            XdfError::Parse { reason } => {
+                locale.t_args("error-xdf-parse", &[("reason", args::text(reason))])
+            }
+            XdfError::ChannelCount {
+                stream,
+                found,
+                expected,
+                target,
+            } => locale.t_args(
+                "error-xdf-channel-count",
+                &[
+                    ("stream", args::debug(stream)),
+                    ("found", args::count(locale, *found)),
+                    ("expected", args::count(locale, *expected)),
+                    ("target", args::text(target)),
+                ],
+            ),
+            XdfError::RuleChannelCount {
+                stream,
+                found,
+                expected,
+                target,
+            } => locale.t_args(
+                "error-xdf-rule-channel-count",
+                &[
+                    ("stream", args::debug(stream)),
+                    ("found", args::count(locale, *found)),
+                    ("expected", args::count(locale, *expected)),
+                    ("target", args::text(target)),
+                ],
+            ),
+            XdfError::ChannelIndex {
+                stream,
+                channel,
+                n_channels,
+            } => locale.t_args(
+                "error-xdf-channel-index",
+                &[
+                    ("stream", args::debug(stream)),
+                    ("channel", args::count(locale, *channel)),
+                    ("n_channels", args::count(locale, *n_channels)),
+                ],
+            ),
+            XdfError::NotNumeric { stream, kind } => locale.t_args(
+                "error-xdf-not-numeric",
+                &[("stream", args::debug(stream)), ("kind", args::text(kind))],
+            ),
+            XdfError::Ambiguous {
+                kind,
+                first,
+                second,
+            } => locale.t_args(
+                "error-xdf-ambiguous",
+                &[
+                    ("kind", args::text(kind)),
+                    ("first", args::debug(first)),
+                    ("second", args::debug(second)),
+                ],
+            ),
+            XdfError::NothingMapped { n_streams } => locale.t_args(
+                "error-xdf-nothing-mapped",
+                &[("n_streams", args::count(locale, *n_streams))],
+            ),
+        }
+    }
+}
+
+crate::english_display!(XdfError);

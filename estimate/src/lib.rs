@@ -21,23 +21,20 @@
 use std::io::{self, Write};
 
 use handscope_domain::features::targets;
+use handscope_domain::format::args;
 use handscope_domain::live::LIVE_INPUTS;
 use handscope_domain::metrics::{Scores, scores};
 use handscope_domain::recording::{Recording, Segment};
 use handscope_domain::stream::{Stream, StreamKind};
 use handscope_domain::sync::{SyncConfig, synchronise};
+use handscope_locale::{Locale, Localize};
 use handscope_model_runtime::{HandStateModel, ModelError, State};
 
 /// Why a model could not run over a recording.
 #[derive(Debug, thiserror::Error)]
 pub enum EstimateError {
     /// The model's metadata names a feature that is no stream's channel.
-    #[error(
-        "the model's feature {feature:?} is not a channel of any stream: the model expects {}, \
-         and recordings have {}",
-        expected.join(", "),
-        every_channel()
-    )]
+    #[error("{}", self.localize(Locale::En))]
     UnknownFeature {
         /// The feature's name.
         feature: String,
@@ -45,11 +42,7 @@ pub enum EstimateError {
         expected: Vec<String>,
     },
     /// The recording lacks the stream a feature comes from.
-    #[error(
-        "the model's feature {feature:?} comes from the {kind} stream, which the recording lacks \
-         (it has {})",
-        names_of(has)
-    )]
+    #[error("{}", self.localize(Locale::En))]
     MissingStream {
         /// The feature's name.
         feature: String,
@@ -59,11 +52,7 @@ pub enum EstimateError {
         has: Vec<StreamKind>,
     },
     /// A stream comes at another rate than the one the model was trained on.
-    #[error(
-        "the model was trained on the {kind} stream at {model_hz:.1} Hz, but this recording's \
-         comes at {recording_hz:.1} Hz, so its samples would not mean what the model learned: \
-         resample the stream to {model_hz:.1} Hz, or calibrate a model on such recordings"
-    )]
+    #[error("{}", self.localize(Locale::En))]
     StreamRate {
         /// The stream.
         kind: StreamKind,
@@ -73,7 +62,7 @@ pub enum EstimateError {
         recording_hz: f64,
     },
     /// A feature comes from a stream a live session does not have.
-    #[error("the model's feature {feature:?} comes from the {kind} stream, which is not live")]
+    #[error("{}", self.localize(Locale::En))]
     NotLive {
         /// The feature's name.
         feature: String,
@@ -81,7 +70,7 @@ pub enum EstimateError {
         kind: StreamKind,
     },
     /// The recording's input streams do not overlap.
-    #[error("no frames: the recording's streams do not overlap")]
+    #[error("{}", self.localize(Locale::En))]
     NoFrames,
     /// The model failed.
     #[error(transparent)]
@@ -380,14 +369,66 @@ fn every_channel() -> String {
     streams.join("; ")
 }
 
-/// `exo and tracker`, or `no stream`.
-fn names_of(kinds: &[StreamKind]) -> String {
+/// `the exo and tracker streams`, or `no stream`, in `locale`.
+fn names_of(locale: Locale, kinds: &[StreamKind]) -> String {
     match kinds {
-        [] => "no stream".to_owned(),
-        [one] => format!("only the {} stream", one.name()),
+        [] => locale.t("error-estimate-has-no-stream"),
+        [one] => locale.t_args(
+            "error-estimate-has-one-stream",
+            &[("stream", args::text(one.name()))],
+        ),
         many => {
             let names: Vec<&str> = many.iter().map(|kind| kind.name()).collect();
-            format!("the {} streams", names.join(" and "))
+            let and = format!(" {} ", locale.t("error-list-and"));
+            locale.t_args(
+                "error-estimate-has-streams",
+                &[("streams", args::text(names.join(&and)))],
+            )
+        }
+    }
+}
+
+impl Localize for EstimateError {
+    /// The text in `locale`; a model's error as `{:#}` writes it (tract's causes too).
+    fn localize(&self, locale: Locale) -> String {
+        match self {
+            EstimateError::UnknownFeature { feature, expected } => locale.t_args(
+                "error-estimate-unknown-feature",
+                &[
+                    ("feature", args::debug(feature)),
+                    ("expected", args::text(expected.join(", "))),
+                    ("channels", args::text(every_channel())),
+                ],
+            ),
+            EstimateError::MissingStream { feature, kind, has } => locale.t_args(
+                "error-estimate-missing-stream",
+                &[
+                    ("feature", args::debug(feature)),
+                    ("kind", args::text(kind)),
+                    ("has", args::text(names_of(locale, has))),
+                ],
+            ),
+            EstimateError::StreamRate {
+                kind,
+                model_hz,
+                recording_hz,
+            } => locale.t_args(
+                "error-estimate-stream-rate",
+                &[
+                    ("kind", args::text(kind)),
+                    ("model_hz", args::fixed(locale, *model_hz, 1)),
+                    ("recording_hz", args::fixed(locale, *recording_hz, 1)),
+                ],
+            ),
+            EstimateError::NotLive { feature, kind } => locale.t_args(
+                "error-estimate-not-live",
+                &[
+                    ("feature", args::debug(feature)),
+                    ("kind", args::text(kind)),
+                ],
+            ),
+            EstimateError::NoFrames => locale.t("error-estimate-no-frames"),
+            EstimateError::Model(error) => error.localize(locale),
         }
     }
 }

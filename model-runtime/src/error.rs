@@ -1,14 +1,14 @@
 //! What can go wrong with a model file or a run, each with the facts needed to fix it.
 
+use handscope_locale::{Locale, Localize};
+
 use crate::metadata::MetadataError;
 
 /// Why a model cannot be loaded or run.
 #[derive(Debug, thiserror::Error)]
 pub enum ModelError {
     /// The file is larger than any hand-state model.
-    #[error(
-        "the model file has {n_bytes} bytes, more than the {max_bytes} a hand-state model may have"
-    )]
+    #[error("{}", self.localize(Locale::En))]
     TooLarge {
         /// Size of the file.
         n_bytes: usize,
@@ -16,19 +16,19 @@ pub enum ModelError {
         max_bytes: usize,
     },
     /// The bytes are not an ONNX model (or are cut short).
-    #[error("not an ONNX model (or a truncated one): {reason}")]
+    #[error("{}", self.localize(Locale::En))]
     NotOnnx {
         /// What the protobuf decoder said.
         reason: String,
     },
     /// The model uses operators tract does not implement.
-    #[error("the model uses operators this runtime does not support: {op_types:?}")]
+    #[error("{}", self.localize(Locale::En))]
     Unsupported {
         /// The unsupported operator types, sorted.
         op_types: Vec<String>,
     },
     /// The graph's inputs or outputs are not those of a hand-state model.
-    #[error("not a hand-state model: {problem}")]
+    #[error("{}", self.localize(Locale::En))]
     Layout {
         /// What is wrong with the graph's signature.
         problem: String,
@@ -37,9 +37,7 @@ pub enum ModelError {
     #[error(transparent)]
     Metadata(#[from] MetadataError),
     /// The input width does not match the feature list.
-    #[error(
-        "the model's input has width {model_width}, but its feature list names {n_features} features"
-    )]
+    #[error("{}", self.localize(Locale::En))]
     WidthMismatch {
         /// The width of the model's input.
         model_width: usize,
@@ -47,7 +45,7 @@ pub enum ModelError {
         n_features: usize,
     },
     /// A frame handed to the model has the wrong number of features.
-    #[error("frame {frame_idx} has {found} features, the model takes {expected}")]
+    #[error("{}", self.localize(Locale::En))]
     FrameWidth {
         /// Index of the frame.
         frame_idx: usize,
@@ -57,7 +55,7 @@ pub enum ModelError {
         found: usize,
     },
     /// A frame has a NaN or infinite feature; nothing was run and the state is as before.
-    #[error("frame {frame_idx}: feature {feature:?} is {value}, not a finite number")]
+    #[error("{}", self.localize(Locale::En))]
     NonFiniteInput {
         /// Index of the frame.
         frame_idx: usize,
@@ -67,29 +65,16 @@ pub enum ModelError {
         value: f32,
     },
     /// Streaming needs the LSTM state as graph inputs and outputs, which this model lacks.
-    #[error(
-        "the model has no state inputs, so it cannot stream one frame at a time: run it in batch"
-    )]
+    #[error("{}", self.localize(Locale::En))]
     Stateless,
     /// The model keeps its weights in separate files, and not all of them were given.
-    #[error(
-        "the model keeps its weights in a separate file: {} was not given. Put it beside the \
-         model (the command line reads it from the model's folder; on the page, pick or drop both \
-         files together), or export with torch.onnx.export(..., external_data=False) to keep the \
-         weights inside the .onnx file",
-        missing_files(.files)
-    )]
+    #[error("{}", self.localize(Locale::En))]
     MissingWeights {
         /// Each missing file as the model names it, with how many tensors it holds.
         files: Vec<(String, usize)>,
     },
     /// The graph was traced at a fixed number of frames and fixes it where it cannot be lifted.
-    #[error(
-        "the model was exported for exactly {frames} frame(s) (PyTorch's dynamo exporter traces \
-         nn.LSTM at the example input's length) and its graph fixes that length where it cannot \
-         run any other ({reason}). {}",
-        traced_advice(*.frames)
-    )]
+    #[error("{}", self.localize(Locale::En))]
     TracedLength {
         /// The frame count the graph was traced with.
         frames: usize,
@@ -101,27 +86,165 @@ pub enum ModelError {
     Tract(#[from] tract_onnx::prelude::TractError),
     /// tract panicked on the file (a damaged file it does not check); natively the panic is caught
     /// and reported, in wasm32 it ends the worker that loads the model.
-    #[error("the runtime could not read this model file (it is probably damaged): {reason}")]
+    #[error("{}", self.localize(Locale::En))]
     Damaged {
         /// tract's panic message.
         reason: String,
     },
 }
 
-fn missing_files(files: &[(String, usize)]) -> String {
-    let named: Vec<String> = files
-        .iter()
-        .map(|(name, n_tensors)| format!("{name:?} (holding {n_tensors} of its tensors)"))
-        .collect();
-    named.join(" and ")
+impl Localize for ModelError {
+    /// The text in `locale`; for [`ModelError::Tract`] the whole chain of tract's causes, as
+    /// `{:#}` writes it (`Display` without `#` gives only the first, as before).
+    fn localize(&self, locale: Locale) -> String {
+        match self {
+            ModelError::TooLarge { n_bytes, max_bytes } => locale.t_args(
+                "error-model-too-large",
+                &[
+                    ("n_bytes", args::count(locale, *n_bytes)),
+                    ("max_bytes", args::count(locale, *max_bytes)),
+                ],
+            ),
+            // The decoder's, the graph's or tract's own words stay as they are (English).
+            ModelError::NotOnnx { reason } => {
+                locale.t_args("error-model-not-onnx", &[("reason", args::text(reason))])
+            }
+            ModelError::Unsupported { op_types } => locale.t_args(
+                "error-model-unsupported",
+                &[("op_types", args::debug(op_types))],
+            ),
+            ModelError::Layout { problem } => {
+                locale.t_args("error-model-layout", &[("problem", args::text(problem))])
+            }
+            ModelError::Metadata(error) => error.localize(locale),
+            ModelError::WidthMismatch {
+                model_width,
+                n_features,
+            } => locale.t_args(
+                "error-model-width-mismatch",
+                &[
+                    ("model_width", args::count(locale, *model_width)),
+                    ("n_features", args::count(locale, *n_features)),
+                ],
+            ),
+            ModelError::FrameWidth {
+                frame_idx,
+                expected,
+                found,
+            } => locale.t_args(
+                "error-model-frame-width",
+                &[
+                    ("frame_idx", args::count(locale, *frame_idx)),
+                    ("expected", args::count(locale, *expected)),
+                    ("found", args::count(locale, *found)),
+                ],
+            ),
+            ModelError::NonFiniteInput {
+                frame_idx,
+                feature,
+                value,
+            } => locale.t_args(
+                "error-model-non-finite-input",
+                &[
+                    ("frame_idx", args::count(locale, *frame_idx)),
+                    ("feature", args::debug(feature)),
+                    ("value", args::float32(locale, *value)),
+                ],
+            ),
+            ModelError::Stateless => locale.t("error-model-stateless"),
+            ModelError::MissingWeights { files } => {
+                let named: Vec<String> = files
+                    .iter()
+                    .map(|(name, n_tensors)| {
+                        locale.t_args(
+                            "error-model-missing-file",
+                            &[
+                                ("name", args::debug(name)),
+                                ("n_tensors", args::count(locale, *n_tensors)),
+                            ],
+                        )
+                    })
+                    .collect();
+                let and = format!(" {} ", locale.t("error-list-and"));
+                locale.t_args(
+                    "error-model-missing-weights",
+                    &[("files", args::text(named.join(&and)))],
+                )
+            }
+            ModelError::TracedLength { frames, reason } => {
+                let advice = if *frames == 1 {
+                    locale.t("error-model-traced-advice-one-frame")
+                } else {
+                    locale.t("error-model-traced-advice")
+                };
+                locale.t_args(
+                    "error-model-traced-length",
+                    &[
+                        ("frames", args::count(locale, *frames)),
+                        ("reason", args::text(reason)),
+                        ("advice", args::text(advice)),
+                    ],
+                )
+            }
+            ModelError::Tract(error) => tract_chain(locale, error),
+            ModelError::Damaged { reason } => {
+                locale.t_args("error-model-damaged", &[("reason", args::text(reason))])
+            }
+        }
+    }
 }
 
-fn traced_advice(frames: usize) -> &'static str {
-    if frames == 1 {
-        "Export it again with an example input of several frames (60, say), or with \
-         torch.onnx.export(..., dynamo=False, dynamic_axes={\"x\": {1: \"frames\"}})"
-    } else {
-        "Export it with torch.onnx.export(..., dynamo=False, dynamic_axes={\"x\": {1: \
-         \"frames\"}})"
+/// tract's error and its causes joined by `: ` as anyhow's `{:#}` does: a cause that is one of
+/// this crate's errors is said in `locale`, any other (tract's own, English) as it is.
+fn tract_chain(locale: Locale, error: &tract_onnx::prelude::TractError) -> String {
+    let causes: Vec<String> = error
+        .chain()
+        .map(|cause| {
+            if let Some(ours) = cause.downcast_ref::<ModelError>() {
+                ours.localize(locale)
+            } else if let Some(ours) = cause.downcast_ref::<MetadataError>() {
+                ours.localize(locale)
+            } else {
+                cause.to_string()
+            }
+        })
+        .collect();
+    causes.join(": ")
+}
+
+/// The arguments of this crate's error texts, as `handscope_domain::format::args` writes them
+/// (the runtime does not depend on the domain): English exactly as `format!` wrote it before
+/// the catalogues, the other languages' numbers their way.
+pub(crate) mod args {
+    use std::fmt;
+
+    use handscope_locale::{Locale, Value};
+
+    /// A count: its plain digits in English, the locale's number otherwise.
+    pub(crate) fn count(locale: Locale, n: usize) -> Value<'static> {
+        match locale {
+            Locale::En => Value::from(n.to_string()),
+            _ => Value::from(n),
+        }
+    }
+
+    /// An `f32`: as Rust's `{}` writes it in English (and where it is not finite), else the
+    /// locale's number.
+    pub(crate) fn float32(locale: Locale, x: f32) -> Value<'static> {
+        if locale == Locale::En || !x.is_finite() {
+            Value::from(format!("{x}"))
+        } else {
+            Value::from(f64::from(x))
+        }
+    }
+
+    /// Any text, as its `Display` writes it.
+    pub(crate) fn text(value: impl fmt::Display) -> Value<'static> {
+        Value::from(value.to_string())
+    }
+
+    /// A value as `{:?}` writes it: a quoted name, a list.
+    pub(crate) fn debug(value: impl fmt::Debug) -> Value<'static> {
+        Value::from(format!("{value:?}"))
     }
 }

@@ -2,6 +2,10 @@
 
 use std::collections::BTreeMap;
 
+use handscope_locale::{Locale, Localize};
+
+use crate::error::args;
+
 /// The `metadata_props` keys of a hand-state model file.
 pub mod keys {
     /// Comma-separated feature names, in the order of the model's input vector.
@@ -42,13 +46,11 @@ pub struct ModelMetadata {
 #[derive(Debug, thiserror::Error, PartialEq)]
 pub enum MetadataError {
     /// A required key is absent.
-    #[error("model metadata lacks the key {key:?}")]
     MissingKey {
         /// The absent key.
         key: &'static str,
     },
     /// A value does not parse.
-    #[error("model metadata {key:?}: {found:?} is not {expected}")]
     BadValue {
         /// The key whose value is wrong.
         key: &'static str,
@@ -58,7 +60,6 @@ pub enum MetadataError {
         found: String,
     },
     /// The normalisation lists do not match the feature list.
-    #[error("model metadata lists {n_features} features but {n_values} values in {key:?}")]
     LengthMismatch {
         /// The list whose length is wrong.
         key: &'static str,
@@ -67,6 +68,58 @@ pub enum MetadataError {
         /// Number of values in the list.
         n_values: usize,
     },
+}
+
+impl Localize for MetadataError {
+    fn localize(&self, locale: Locale) -> String {
+        match self {
+            MetadataError::MissingKey { key } => {
+                locale.t_args("error-metadata-missing-key", &[("key", args::debug(key))])
+            }
+            MetadataError::BadValue {
+                key,
+                expected,
+                found,
+            } => {
+                let expected = match *expected {
+                    "a positive number of hertz" => locale.t("error-metadata-expected-rate"),
+                    "stream=hertz pairs such as emg=50,exo=20" => {
+                        locale.t("error-metadata-expected-stream-rates")
+                    }
+                    "a comma-separated list of finite numbers (std > 0)" => {
+                        locale.t("error-metadata-expected-numbers")
+                    }
+                    other => other.to_owned(),
+                };
+                locale.t_args(
+                    "error-metadata-bad-value",
+                    &[
+                        ("key", args::debug(key)),
+                        ("found", args::debug(found)),
+                        ("expected", args::text(expected)),
+                    ],
+                )
+            }
+            MetadataError::LengthMismatch {
+                key,
+                n_features,
+                n_values,
+            } => locale.t_args(
+                "error-metadata-length-mismatch",
+                &[
+                    ("n_features", args::count(locale, *n_features)),
+                    ("n_values", args::count(locale, *n_values)),
+                    ("key", args::debug(key)),
+                ],
+            ),
+        }
+    }
+}
+
+impl std::fmt::Display for MetadataError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.localize(Locale::En))
+    }
 }
 
 impl ModelMetadata {

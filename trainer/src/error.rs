@@ -1,13 +1,14 @@
 //! The one error type at the trainer's boundary: why a model could not be trained or run.
 
+use handscope_domain::format::args;
+use handscope_locale::{Locale, Localize};
+
 /// Why a model could not be trained, or a sequence not be used.
 #[derive(Clone, Debug, thiserror::Error, PartialEq)]
 pub enum TrainError {
     /// There were no training frames (or no sequences).
-    #[error("no training frames")]
     Empty,
     /// A target value was NaN or infinite where every target must be a number.
-    #[error("target {target} of training frame {frame_idx} is {value}, not a finite number")]
     NotFinite {
         /// Index of the frame.
         frame_idx: usize,
@@ -17,7 +18,6 @@ pub enum TrainError {
         value: f64,
     },
     /// A feature or target was infinite; NaN marks a missing value, infinity is a bug upstream.
-    #[error("{what} {column} of frame {frame_idx} is {value}")]
     Infinite {
         /// `feature` or `target`.
         what: &'static str,
@@ -29,9 +29,6 @@ pub enum TrainError {
         value: f32,
     },
     /// A sequence's feature values do not fill whole rows, or its targets do not match its rows.
-    #[error(
-        "{n_values} feature values with {n_features} features per frame do not make {n_targets} frames"
-    )]
     Shape {
         /// Number of feature values.
         n_values: usize,
@@ -41,7 +38,6 @@ pub enum TrainError {
         n_targets: usize,
     },
     /// A sequence has another number of features than the model or the first sequence.
-    #[error("sequence {sequence_idx} has {found} features per frame, expected {expected}")]
     FeatureWidth {
         /// Index of the sequence (0 when predicting).
         sequence_idx: usize,
@@ -51,7 +47,6 @@ pub enum TrainError {
         found: usize,
     },
     /// Too few labelled frames to fit the model.
-    #[error("{model} needs at least {needed} labelled frames, got {found}")]
     TooFewFrames {
         /// The model kind.
         model: &'static str,
@@ -61,13 +56,11 @@ pub enum TrainError {
         found: usize,
     },
     /// A feature is constant, or a combination of the others, over the training frames.
-    #[error("feature {feature_idx} is constant or collinear over the training frames")]
     Collinear {
         /// Index of the feature.
         feature_idx: usize,
     },
     /// The SVR library failed.
-    #[error("SVR for target {target} failed: {message}")]
     Svr {
         /// Index of the target (0 opening, 1 compliance).
         target: usize,
@@ -75,3 +68,100 @@ pub enum TrainError {
         message: String,
     },
 }
+
+impl Localize for TrainError {
+    fn localize(&self, locale: Locale) -> String {
+        match self {
+            TrainError::Empty => locale.t("error-train-empty"),
+            TrainError::NotFinite {
+                frame_idx,
+                target,
+                value,
+            } => locale.t_args(
+                "error-train-not-finite",
+                &[
+                    ("target", args::count(locale, *target)),
+                    ("frame_idx", args::count(locale, *frame_idx)),
+                    ("value", args::float(locale, *value)),
+                ],
+            ),
+            TrainError::Infinite {
+                what,
+                column,
+                frame_idx,
+                value,
+            } => {
+                let id = match *what {
+                    "feature" => "error-train-infinite-feature",
+                    "target" => "error-train-infinite-target",
+                    _ => "error-train-infinite",
+                };
+                // An f32 as `{}` wrote it: inf or -inf.
+                locale.t_args(
+                    id,
+                    &[
+                        ("what", args::text(what)),
+                        ("column", args::count(locale, *column)),
+                        ("frame_idx", args::count(locale, *frame_idx)),
+                        ("value", args::text(value)),
+                    ],
+                )
+            }
+            TrainError::Shape {
+                n_values,
+                n_features,
+                n_targets,
+            } => locale.t_args(
+                "error-train-shape",
+                &[
+                    ("n_values", args::count(locale, *n_values)),
+                    ("n_features", args::count(locale, *n_features)),
+                    ("n_targets", args::count(locale, *n_targets)),
+                ],
+            ),
+            TrainError::FeatureWidth {
+                sequence_idx,
+                expected,
+                found,
+            } => locale.t_args(
+                "error-train-feature-width",
+                &[
+                    ("sequence_idx", args::count(locale, *sequence_idx)),
+                    ("found", args::count(locale, *found)),
+                    ("expected", args::count(locale, *expected)),
+                ],
+            ),
+            TrainError::TooFewFrames {
+                model,
+                needed,
+                found,
+            } => {
+                let model = match *model {
+                    "linear regression" => locale.t("error-train-linear-regression"),
+                    other => other.to_owned(),
+                };
+                locale.t_args(
+                    "error-train-too-few-frames",
+                    &[
+                        ("model", args::text(model)),
+                        ("needed", args::count(locale, *needed)),
+                        ("found", args::count(locale, *found)),
+                    ],
+                )
+            }
+            TrainError::Collinear { feature_idx } => locale.t_args(
+                "error-train-collinear",
+                &[("feature_idx", args::count(locale, *feature_idx))],
+            ),
+            TrainError::Svr { target, message } => locale.t_args(
+                "error-train-svr",
+                &[
+                    ("target", args::count(locale, *target)),
+                    ("message", args::text(message)),
+                ],
+            ),
+        }
+    }
+}
+
+handscope_domain::english_display!(TrainError);

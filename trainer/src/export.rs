@@ -9,17 +9,28 @@ use handscope_model_runtime::{Architecture, ExportError, ExportInfo, ModelMetada
 #[cfg(doc)]
 use handscope_model_runtime::{Dense, LstmLayer};
 
+use handscope_locale::{Locale, Localize};
+
 use crate::{Model, Trained};
 
 /// Why a trained model could not be written as ONNX.
 #[derive(Debug, thiserror::Error, PartialEq)]
 pub enum OnnxError {
     /// The model is an SVR, which the runtime cannot run.
-    #[error("SVR models cannot be exported to ONNX: use lstm, mlp, linear or dummy")]
+    #[error("{}", self.localize(Locale::En))]
     Svr,
     /// model-runtime refused the weights or the metadata.
     #[error(transparent)]
     Export(#[from] ExportError),
+}
+
+impl Localize for OnnxError {
+    fn localize(&self, locale: Locale) -> String {
+        match self {
+            OnnxError::Svr => locale.t("error-onnx-svr"),
+            OnnxError::Export(error) => error.localize(locale),
+        }
+    }
 }
 
 /// Writes `model` as an ONNX model file with `metadata` (feature order, normalisation, frame rate,

@@ -8,9 +8,11 @@
 use std::collections::{BTreeMap, BTreeSet};
 
 use handscope_domain::features::{FeatureError, FeatureMatrix, FeatureSet, Normaliser, targets};
+use handscope_domain::format::args;
 use handscope_domain::recording::Recording;
 use handscope_domain::stream::StreamKind;
 use handscope_domain::sync::{Frames, SyncConfig, synchronise};
+use handscope_locale::{Locale, Localize};
 use handscope_model_runtime::ModelMetadata;
 
 use crate::export::{OnnxError, to_onnx};
@@ -45,10 +47,10 @@ pub struct TrainConfig {
 #[derive(Debug, thiserror::Error, PartialEq)]
 pub enum PipelineError {
     /// There was no recording at all.
-    #[error("no recordings to train on")]
+    #[error("{}", self.localize(Locale::En))]
     NoRecordings,
     /// A selected patient has no recording.
-    #[error("no recording of patient {patient:?}: the recordings are of {}", list(.available))]
+    #[error("{}", self.localize(Locale::En))]
     UnknownPatient {
         /// The pseudonym asked for.
         patient: String,
@@ -56,21 +58,19 @@ pub enum PipelineError {
         available: Vec<String>,
     },
     /// None of the selected recordings has ground truth.
-    #[error(
-        "none of the {n_selected} selected recordings has ground truth (a tracker stream and modality segments)"
-    )]
+    #[error("{}", self.localize(Locale::En))]
     NoGroundTruth {
         /// Recordings of the selected patients.
         n_selected: usize,
     },
     /// A recording's input streams do not overlap, so it has no frames.
-    #[error("no frames: the streams do not overlap in {name}")]
+    #[error("{}", self.localize(Locale::En))]
     NoFrames {
         /// The recording's name.
         name: String,
     },
     /// A recording lacks a stream of the feature set.
-    #[error("{error} in {name}")]
+    #[error("{}", self.localize(Locale::En))]
     Features {
         /// What is missing.
         error: FeatureError,
@@ -78,7 +78,7 @@ pub enum PipelineError {
         name: String,
     },
     /// The normaliser could not be fitted.
-    #[error("normalising the training features: {0}")]
+    #[error("{}", self.localize(Locale::En))]
     Normaliser(FeatureError),
     /// The model could not be fitted.
     #[error(transparent)]
@@ -344,4 +344,38 @@ fn select<'a>(
 fn list(names: &[String]) -> String {
     let quoted: Vec<String> = names.iter().map(|name| format!("{name:?}")).collect();
     quoted.join(", ")
+}
+
+impl Localize for PipelineError {
+    fn localize(&self, locale: Locale) -> String {
+        match self {
+            PipelineError::NoRecordings => locale.t("error-pipeline-no-recordings"),
+            PipelineError::UnknownPatient { patient, available } => locale.t_args(
+                "error-pipeline-unknown-patient",
+                &[
+                    ("patient", args::debug(patient)),
+                    ("available", args::text(list(available))),
+                ],
+            ),
+            PipelineError::NoGroundTruth { n_selected } => locale.t_args(
+                "error-pipeline-no-ground-truth",
+                &[("n_selected", args::count(locale, *n_selected))],
+            ),
+            PipelineError::NoFrames { name } => {
+                locale.t_args("error-pipeline-no-frames", &[("name", args::text(name))])
+            }
+            PipelineError::Features { error, name } => locale.t_args(
+                "error-pipeline-features",
+                &[
+                    ("error", args::text(error.localize(locale))),
+                    ("name", args::text(name)),
+                ],
+            ),
+            PipelineError::Normaliser(error) => locale.t_args(
+                "error-pipeline-normaliser",
+                &[("error", args::text(error.localize(locale)))],
+            ),
+            PipelineError::Train(error) => error.localize(locale),
+        }
+    }
 }

@@ -120,3 +120,104 @@ error-xdf-nothing-mapped = none of the { $n_streams } XDF streams matches the ma
 
 # $reason: the JSON reader's message (English), for whoever fixes the bug.
 error-protocol-unreadable = the model worker's message could not be read ({ $reason }); reload the page
+
+## Loading and running a model file (ONNX)
+
+error-model-too-large = the model file has { $n_bytes } bytes, more than the { $max_bytes } a hand-state model may have
+# $reason: the decoder's message (English).
+error-model-not-onnx = not an ONNX model (or a truncated one): { $reason }
+# $op_types: a list of ONNX operator names.
+error-model-unsupported = the model uses operators this runtime does not support: { $op_types }
+# $problem: what is wrong with the model's graph (English, technical).
+error-model-layout = not a hand-state model: { $problem }
+error-model-width-mismatch = the model's input has width { $model_width }, but its feature list names { $n_features } features
+error-model-frame-width = frame { $frame_idx } has { $found } features, the model takes { $expected }
+# $feature: a feature's name, in quotes; $value: NaN or inf.
+error-model-non-finite-input = frame { $frame_idx }: feature { $feature } is { $value }, not a finite number
+error-model-stateless = the model has no state inputs, so it cannot stream one frame at a time: run it in batch
+# $files: one or more of error-model-missing-file, joined by error-list-and.
+error-model-missing-weights = the model keeps its weights in a separate file: { $files } was not given. Put it beside the model (the command line reads it from the model's folder; on the page, pick or drop both files together), or export with torch.onnx.export(..., external_data=False) to keep the weights inside the .onnx file
+# $name: the file's name, in quotes; $n_tensors: how many of the model's tensors it holds.
+error-model-missing-file = { $name } (holding { $n_tensors } of its tensors)
+# Joins the last two of a list ("a" and "b"): missing files, streams.
+error-list-and = and
+# $reason: tract's message (English); $advice: one of the two texts below. Code stays as it is.
+error-model-traced-length = the model was exported for exactly { $frames } frame(s) (PyTorch's dynamo exporter traces nn.LSTM at the example input's length) and its graph fixes that length where it cannot run any other ({ $reason }). { $advice }
+error-model-traced-advice-one-frame = Export it again with an example input of several frames (60, say), or with torch.onnx.export(..., dynamo=False, dynamic_axes={"{"}"x": {"{"}1: "frames"{"}"}{"}"})
+error-model-traced-advice = Export it with torch.onnx.export(..., dynamo=False, dynamic_axes={"{"}"x": {"{"}1: "frames"{"}"}{"}"})
+# $reason: tract's panic message (English).
+error-model-damaged = the runtime could not read this model file (it is probably damaged): { $reason }
+
+## A model file's metadata
+# $key: a metadata key (handscope.features…), in quotes; $found: the value found, in quotes.
+
+error-metadata-missing-key = model metadata lacks the key { $key }
+# $expected: one of the three texts below.
+error-metadata-bad-value = model metadata { $key }: { $found } is not { $expected }
+error-metadata-expected-rate = a positive number of hertz
+error-metadata-expected-stream-rates = stream=hertz pairs such as emg=50,exo=20
+error-metadata-expected-numbers = a comma-separated list of finite numbers (std > 0)
+error-metadata-length-mismatch = model metadata lists { $n_features } features but { $n_values } values in { $key }
+
+## Writing a trained model as ONNX
+# $layer: a layer as the graph names it (English: "dense layer 1", "the head"); $tensor, $size: a tensor's or size's name in code.
+
+error-export-weight-length = { $layer }: { $tensor } has { $found } values, but its shape { $shape } needs { $expected }
+error-export-non-finite-weight = { $layer }: { $tensor }[{ $idx }] is { $value }, not a finite number
+error-export-zero-size = { $layer }: { $size } is 0
+# $architecture: MLP or LSTM.
+error-export-no-layers = the { $architecture } has no layers
+error-export-feature-count = the metadata names { $n_features } features, but { $layer } takes { $n_in } inputs
+error-export-layer-input = { $layer } takes { $n_in } inputs, but { $previous } returns { $n_previous } values per frame
+error-export-output-count = { $layer } returns { $n_out } values per frame, but a hand-state model returns 2 (opening, compliance)
+error-export-no-features = the metadata names no features
+# $targets: a list of names.
+error-export-target-count = the metadata names the targets { $targets }, but a hand-state model returns 2 (opening, compliance)
+error-export-bad-name = model metadata { $key }: the name { $name } is empty, contains a comma or has surrounding spaces
+
+## Running a model over a recording
+# $feature: a feature's name, in quotes; $kind: a stream's name (emg, exo, tracker).
+
+# $expected: the model's features; $channels: every stream's channels, as "emg_1, … (emg); …".
+error-estimate-unknown-feature = the model's feature { $feature } is not a channel of any stream: the model expects { $expected }, and recordings have { $channels }
+# $has: one of the three texts below.
+error-estimate-missing-stream = the model's feature { $feature } comes from the { $kind } stream, which the recording lacks (it has { $has })
+error-estimate-has-no-stream = no stream
+error-estimate-has-one-stream = only the { $stream } stream
+# $streams: streams' names joined by error-list-and ("exo and tracker").
+error-estimate-has-streams = the { $streams } streams
+# $model_hz, $recording_hz: rates with one decimal.
+error-estimate-stream-rate = the model was trained on the { $kind } stream at { $model_hz } Hz, but this recording's comes at { $recording_hz } Hz, so its samples would not mean what the model learned: resample the stream to { $model_hz } Hz, or calibrate a model on such recordings
+error-estimate-not-live = the model's feature { $feature } comes from the { $kind } stream, which is not live
+error-estimate-no-frames = no frames: the recording's streams do not overlap
+
+## Training a model
+
+error-train-empty = no training frames
+# $target: 0 (opening) or 1 (compliance); $value: NaN or inf.
+error-train-not-finite = target { $target } of training frame { $frame_idx } is { $value }, not a finite number
+# $column: the feature's or target's index; $value: inf or -inf.
+error-train-infinite-feature = feature { $column } of frame { $frame_idx } is { $value }
+error-train-infinite-target = target { $column } of frame { $frame_idx } is { $value }
+# $what: what the value is (English, from the code).
+error-train-infinite = { $what } { $column } of frame { $frame_idx } is { $value }
+error-train-shape = { $n_values } feature values with { $n_features } features per frame do not make { $n_targets } frames
+error-train-feature-width = sequence { $sequence_idx } has { $found } features per frame, expected { $expected }
+# $model: error-train-linear-regression or a model's name (MLP, SVR, LSTM).
+error-train-too-few-frames = { $model } needs at least { $needed } labelled frames, got { $found }
+error-train-linear-regression = linear regression
+error-train-collinear = feature { $feature_idx } is constant or collinear over the training frames
+# $message: the SVR library's message (English).
+error-train-svr = SVR for target { $target } failed: { $message }
+error-onnx-svr = SVR models cannot be exported to ONNX: use lstm, mlp, linear or dummy
+
+## Choosing what to train on
+# $patient: a pseudonym, in quotes; $available: the recordings' pseudonyms, in quotes; $name: a recording's name.
+
+error-pipeline-no-recordings = no recordings to train on
+error-pipeline-unknown-patient = no recording of patient { $patient }: the recordings are of { $available }
+error-pipeline-no-ground-truth = none of the { $n_selected } selected recordings has ground truth (a tracker stream and modality segments)
+error-pipeline-no-frames = no frames: the streams do not overlap in { $name }
+# $error: why (error-features-…).
+error-pipeline-features = { $error } in { $name }
+error-pipeline-normaliser = normalising the training features: { $error }

@@ -1,5 +1,8 @@
 //! Why a model cannot be written, each with the layer, tensor or metadata key at fault.
 
+use handscope_locale::{Locale, Localize};
+
+use crate::error::args;
 use crate::metadata::MetadataError;
 
 /// Why [`export_onnx`](crate::export_onnx) refused to write a model.
@@ -9,7 +12,7 @@ use crate::metadata::MetadataError;
 #[derive(Debug, thiserror::Error, PartialEq)]
 pub enum ExportError {
     /// A weight or bias vector's length does not match the layer's declared shape.
-    #[error("{layer}: {tensor} has {found} values, but its shape {} needs {expected}", shape_of(.shape))]
+    #[error("{}", self.localize(Locale::En))]
     WeightLength {
         /// The layer.
         layer: String,
@@ -23,7 +26,7 @@ pub enum ExportError {
         found: usize,
     },
     /// A weight is NaN or infinite (training diverged), so the model would return NaN.
-    #[error("{layer}: {tensor}[{idx}] is {value}, not a finite number")]
+    #[error("{}", self.localize(Locale::En))]
     NonFiniteWeight {
         /// The layer.
         layer: String,
@@ -35,7 +38,7 @@ pub enum ExportError {
         value: f32,
     },
     /// A layer declares a size of 0.
-    #[error("{layer}: {size} is 0")]
+    #[error("{}", self.localize(Locale::En))]
     ZeroSize {
         /// The layer.
         layer: String,
@@ -43,13 +46,13 @@ pub enum ExportError {
         size: &'static str,
     },
     /// An MLP or LSTM without layers.
-    #[error("the {architecture} has no layers")]
+    #[error("{}", self.localize(Locale::En))]
     NoLayers {
         /// `"MLP"` or `"LSTM"`.
         architecture: &'static str,
     },
     /// The first layer does not take the features the metadata lists.
-    #[error("the metadata names {n_features} features, but {layer} takes {n_in} inputs")]
+    #[error("{}", self.localize(Locale::En))]
     FeatureCount {
         /// The first layer.
         layer: String,
@@ -59,7 +62,7 @@ pub enum ExportError {
         n_features: usize,
     },
     /// A layer does not take what the layer before it returns.
-    #[error("{layer} takes {n_in} inputs, but {previous} returns {n_previous} values per frame")]
+    #[error("{}", self.localize(Locale::En))]
     LayerInput {
         /// The layer.
         layer: String,
@@ -71,9 +74,7 @@ pub enum ExportError {
         n_previous: usize,
     },
     /// The last layer does not return the two targets.
-    #[error(
-        "{layer} returns {n_out} values per frame, but a hand-state model returns 2 (opening, compliance)"
-    )]
+    #[error("{}", self.localize(Locale::En))]
     OutputCount {
         /// The last layer.
         layer: String,
@@ -81,20 +82,16 @@ pub enum ExportError {
         n_out: usize,
     },
     /// The metadata names no features.
-    #[error("the metadata names no features")]
+    #[error("{}", self.localize(Locale::En))]
     NoFeatures,
     /// The metadata names other than two targets.
-    #[error(
-        "the metadata names the targets {targets:?}, but a hand-state model returns 2 (opening, compliance)"
-    )]
+    #[error("{}", self.localize(Locale::En))]
     TargetCount {
         /// The target names.
         targets: Vec<String>,
     },
     /// A feature or target name would not survive the comma-separated list it is written in.
-    #[error(
-        "model metadata {key:?}: the name {name:?} is empty, contains a comma or has surrounding spaces"
-    )]
+    #[error("{}", self.localize(Locale::En))]
     BadName {
         /// The key of the list.
         key: &'static str,
@@ -107,7 +104,94 @@ pub enum ExportError {
     Metadata(#[from] MetadataError),
 }
 
-fn shape_of(shape: &[usize]) -> String {
-    let dims: Vec<String> = shape.iter().map(usize::to_string).collect();
-    format!("[{}]", dims.join(" × "))
+impl Localize for ExportError {
+    fn localize(&self, locale: Locale) -> String {
+        // Layers, tensors and sizes are named as in the graph (English), as the docs name them.
+        match self {
+            ExportError::WeightLength {
+                layer,
+                tensor,
+                shape,
+                expected,
+                found,
+            } => {
+                let dims: Vec<String> = shape.iter().map(usize::to_string).collect();
+                locale.t_args(
+                    "error-export-weight-length",
+                    &[
+                        ("layer", args::text(layer)),
+                        ("tensor", args::text(tensor)),
+                        ("found", args::count(locale, *found)),
+                        ("shape", args::text(format!("[{}]", dims.join(" × ")))),
+                        ("expected", args::count(locale, *expected)),
+                    ],
+                )
+            }
+            ExportError::NonFiniteWeight {
+                layer,
+                tensor,
+                idx,
+                value,
+            } => locale.t_args(
+                "error-export-non-finite-weight",
+                &[
+                    ("layer", args::text(layer)),
+                    ("tensor", args::text(tensor)),
+                    ("idx", args::count(locale, *idx)),
+                    ("value", args::float32(locale, *value)),
+                ],
+            ),
+            ExportError::ZeroSize { layer, size } => locale.t_args(
+                "error-export-zero-size",
+                &[("layer", args::text(layer)), ("size", args::text(size))],
+            ),
+            ExportError::NoLayers { architecture } => locale.t_args(
+                "error-export-no-layers",
+                &[("architecture", args::text(architecture))],
+            ),
+            ExportError::FeatureCount {
+                layer,
+                n_in,
+                n_features,
+            } => locale.t_args(
+                "error-export-feature-count",
+                &[
+                    ("n_features", args::count(locale, *n_features)),
+                    ("layer", args::text(layer)),
+                    ("n_in", args::count(locale, *n_in)),
+                ],
+            ),
+            ExportError::LayerInput {
+                layer,
+                n_in,
+                previous,
+                n_previous,
+            } => locale.t_args(
+                "error-export-layer-input",
+                &[
+                    ("layer", args::text(layer)),
+                    ("n_in", args::count(locale, *n_in)),
+                    ("previous", args::text(previous)),
+                    ("n_previous", args::count(locale, *n_previous)),
+                ],
+            ),
+            ExportError::OutputCount { layer, n_out } => locale.t_args(
+                "error-export-output-count",
+                &[
+                    ("layer", args::text(layer)),
+                    ("n_out", args::count(locale, *n_out)),
+                ],
+            ),
+            ExportError::NoFeatures => locale.t("error-export-no-features"),
+            ExportError::TargetCount { targets } => locale.t_args(
+                "error-export-target-count",
+                &[("targets", args::debug(targets))],
+            ),
+            ExportError::BadName { key, name } => locale.t_args(
+                "error-export-bad-name",
+                &[("key", args::debug(key)), ("name", args::debug(name))],
+            ),
+            ExportError::Metadata(error) => error.localize(locale),
+        }
+    }
 }

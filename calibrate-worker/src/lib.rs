@@ -16,8 +16,10 @@ use handscope_domain::calibration_protocol::{
 };
 use handscope_domain::chart::decimate_min_max;
 use handscope_domain::features::targets;
+use handscope_domain::format::args;
 use handscope_domain::format::named::read_named;
 use handscope_domain::recording::Modality;
+use handscope_locale::{Locale, Localize};
 use handscope_trainer::evaluate::{
     EvalConfig, EvalDataset, Evaluation, JobOutput, Patient, Plan, Protocol, Role, Table, assemble,
     plan,
@@ -43,21 +45,25 @@ const HELD_OUT_COLUMNS: usize = 160;
 ///
 /// Errors, naming what is missing, before any training when the data cannot make a calibration
 /// (a file that does not read, no ground truth, a modality missing or too few sequences for the
-/// folds, ground truth missing for most of a sequence); and when a fit fails or diverges.
+/// folds, ground truth missing for most of a sequence); and when a fit fails or diverges. The
+/// message and the fits' labels are in the request's language ([`CalibrationRequest::locale`]);
+/// what the trainer's evaluation says of a recording it leaves out or a table it skips stays
+/// as it writes it (English).
 pub fn calibrate(
     request: &CalibrationRequest,
     files: &[(String, Vec<u8>)],
     report: &mut dyn FnMut(CalibrationReply),
 ) -> Result<(Calibration, Vec<u8>), String> {
+    let locale = request.locale();
     let kind = ModelKind::from_name(&request.model)
         .filter(|kind| matches!(kind, ModelKind::Lstm | ModelKind::Mlp | ModelKind::Linear))
         .ok_or_else(|| {
-            format!(
-                "{:?} cannot be calibrated here: choose lstm, mlp or linear",
-                request.model
+            locale.t_args(
+                "error-calibration-model",
+                &[("model", args::debug(&request.model))],
             )
         })?;
-    let (recordings, warnings) = read_all(files)?;
+    let (recordings, warnings) = read_all(locale, files)?;
     let base = if request.quick {
         EvalConfig::quick(request.seed)
     } else {
@@ -70,14 +76,22 @@ pub fn calibrate(
         .patients
         .iter()
         .position(|patient| patient.id == request.patient)
-        .ok_or_else(|| no_patient(&dataset, &request.patient))?;
+        .ok_or_else(|| no_patient(locale, &dataset, &request.patient))?;
     let patient = &dataset.patients[patient_idx];
-    check_calibration(&dataset, patient)?;
+    check_calibration(locale, &dataset, patient)?;
     let plan = folds_plan(&dataset, &config, patient_idx)?;
-    let mut fits: Vec<String> = (1..=plan.jobs.len())
-        .map(|fold| format!("fold {fold} of {}", plan.jobs.len()))
-        .collect();
-    fits.push("final model".to_owned());
+    let n_folds = plan.jobs.len();
+    let fold_of = |fold: usize| {
+        locale.t_args(
+            "error-calibration-fold",
+            &[
+                ("fold", args::count(locale, fold)),
+                ("n_folds", args::count(locale, n_folds)),
+            ],
+        )
+    };
+    let mut fits: Vec<String> = (1..=n_folds).map(fold_of).collect();
+    fits.push(locale.t("error-calibration-final-model"));
     let names = |indices: &[usize]| -> Vec<String> {
         indices
             .iter()
@@ -105,7 +119,7 @@ pub fn calibrate(
     for (fit, job) in plan.jobs.iter().enumerate() {
         let output = job.run_observed(&dataset, &config, &mut epochs_to(fit, report));
         if let Err(reason) = &output.result {
-            return Err(format!("fold {} of {}: {reason}", fit + 1, plan.jobs.len()));
+            return Err(format!("{}: {reason}", fold_of(fit + 1)));
         }
         report(CalibrationReply::FitDone {
             fit,
@@ -117,6 +131,7 @@ pub fn calibrate(
 
     let final_fit = plan.jobs.len();
     let training = final_model(
+        locale,
         &dataset,
         &config,
         patient,
@@ -126,11 +141,14 @@ pub fn calibrate(
         fit: final_fit,
         summary: training.report.summary(),
     });
-    let model = training
-        .to_onnx()
-        .map_err(|error| format!("the model could not be written as ONNX: {error}"))?;
+    let model = training.to_onnx().map_err(|error| {
+        locale.t_args(
+            "error-calibration-onnx",
+            &[("error", args::text(error.localize(locale)))],
+        )
+    })?;
     let calibration = Calibration {
-        rows: validation_rows(&evaluation, kind, request)?,
+        rows: validation_rows(locale, &evaluation, kind, request)?,
         held_out: held_out(&dataset, &outputs, &evaluation),
         summary: training.summary(),
         n_frames: training.n_frames,
@@ -139,17 +157,20 @@ pub fn calibrate(
 }
 
 /// Reads every file by its name's format; returns the recordings and what could be read only
-/// in part (e.g. `name: …cut short…`).
-fn read_all(files: &[(String, Vec<u8>)]) -> Result<(Vec<NamedRecording>, Vec<String>), String> {
+/// in part (e.g. `name: …cut short…`, the reader's words in English).
+fn read_all(
+    locale: Locale,
+    files: &[(String, Vec<u8>)],
+) -> Result<(Vec<NamedRecording>, Vec<String>), String> {
     if files.is_empty() {
-        return Err("no recordings: choose the patient's calibration recordings".to_owned());
+        return Err(locale.t("error-calibration-no-recordings"));
     }
     let mut warnings = Vec::new();
     let recordings = files
         .iter()
         .map(|(name, bytes)| {
-            let imported =
-                read_named(name, bytes.as_slice()).map_err(|error| format!("{name}: {error}"))?;
+            let imported = read_named(name, bytes.as_slice())
+                .map_err(|error| format!("{name}: {}", error.localize(locale)))?;
             warnings.extend(
                 imported
                     .warnings
@@ -166,8 +187,11 @@ fn read_all(files: &[(String, Vec<u8>)]) -> Result<(Vec<NamedRecording>, Vec<Str
 }
 
 /// Why `patient` is not among the dataset's patients.
-fn no_patient(dataset: &EvalDataset, patient: &str) -> String {
-    let mut message = format!("no recording of {patient:?} has ground truth to calibrate on");
+fn no_patient(locale: Locale, dataset: &EvalDataset, patient: &str) -> String {
+    let mut message = locale.t_args(
+        "error-calibration-no-patient",
+        &[("patient", args::debug(patient))],
+    );
     for left in &dataset.left_out {
         message.push_str(&format!("; {}: {}", left.name, left.reason));
     }
@@ -175,7 +199,11 @@ fn no_patient(dataset: &EvalDataset, patient: &str) -> String {
 }
 
 /// The paper's calibration: every modality, each with ground truth for most of its frames.
-fn check_calibration(dataset: &EvalDataset, patient: &Patient) -> Result<(), String> {
+fn check_calibration(
+    locale: Locale,
+    dataset: &EvalDataset,
+    patient: &Patient,
+) -> Result<(), String> {
     let have: Vec<Modality> = patient
         .calibration
         .iter()
@@ -187,10 +215,13 @@ fn check_calibration(dataset: &EvalDataset, patient: &Patient) -> Result<(), Str
         .map(|modality| modality.name())
         .collect();
     if !missing.is_empty() {
-        return Err(format!(
-            "the calibration of {} has no {} sequence: it needs sequences of helping, passive and opposing (the paper: 3 of each)",
-            patient.id,
-            missing.join(" or ")
+        let or = format!(" {} ", locale.t("error-calibration-or"));
+        return Err(locale.t_args(
+            "error-calibration-missing-modality",
+            &[
+                ("patient", args::text(&patient.id)),
+                ("missing", args::text(missing.join(&or))),
+            ],
         ));
     }
     for &idx in &patient.calibration {
@@ -199,11 +230,13 @@ fn check_calibration(dataset: &EvalDataset, patient: &Patient) -> Result<(), Str
         let with_truth = truth.iter().filter(|pair| pair[0].is_finite()).count();
         let share = with_truth as f64 / truth.len().max(1) as f64;
         if share < MIN_TRUTH_SHARE {
-            return Err(format!(
-                "{} has hand-tracker ground truth for only {:.0} % of its frames (at least {:.0} % needed): import the tracker's file or leave it out",
-                framed.name,
-                share * 100.0,
-                MIN_TRUTH_SHARE * 100.0
+            return Err(locale.t_args(
+                "error-calibration-little-truth",
+                &[
+                    ("name", args::text(&framed.name)),
+                    ("share", args::fixed(locale, share * 100.0, 0)),
+                    ("needed", args::fixed(locale, MIN_TRUTH_SHARE * 100.0, 0)),
+                ],
             ));
         }
     }
@@ -259,6 +292,7 @@ fn epochs_to<'a>(
 /// The model to use: trained on every calibration sequence, as `handscope train` does with the
 /// same settings and seed.
 fn final_model(
+    locale: Locale,
     dataset: &EvalDataset,
     config: &EvalConfig,
     patient: &Patient,
@@ -278,14 +312,24 @@ fn final_model(
         seed: config.seed,
         patients: vec![patient.id.clone()],
     };
-    let training = train_framed_observed(&framed, &train_config, on_epoch)
-        .map_err(|error| format!("the final model could not be trained: {error}"))?;
+    let training = train_framed_observed(&framed, &train_config, on_epoch).map_err(|error| {
+        locale.t_args(
+            "error-calibration-final-not-trained",
+            &[("error", args::text(error.localize(locale)))],
+        )
+    })?;
     for &recording in &framed {
         let estimates = training.predict(recording).map_err(|error| {
-            format!("the final model cannot run on {}: {error}", recording.name)
+            locale.t_args(
+                "error-calibration-final-cannot-run",
+                &[
+                    ("name", args::text(&recording.name)),
+                    ("error", args::text(error.localize(locale))),
+                ],
+            )
         })?;
         if estimates.iter().flatten().any(|value| !value.is_finite()) {
-            return Err("the final model's fit diverged (its estimates are not numbers): try again with another seed".to_owned());
+            return Err(locale.t("error-calibration-diverged"));
         }
     }
     Ok(training)
@@ -293,6 +337,7 @@ fn final_model(
 
 /// The cross-validation and later-day scores of the model kind and feature set asked for.
 fn validation_rows(
+    locale: Locale,
     evaluation: &Evaluation,
     kind: ModelKind,
     request: &CalibrationRequest,
@@ -320,7 +365,10 @@ fn validation_rows(
             .iter()
             .map(|skip| skip.reason.as_str())
             .collect();
-        return Err(format!("the folds could not be scored: {}", why.join("; ")));
+        return Err(locale.t_args(
+            "error-calibration-not-scored",
+            &[("why", args::text(why.join("; ")))],
+        ));
     }
     Ok(rows)
 }

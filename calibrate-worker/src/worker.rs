@@ -26,8 +26,15 @@ pub fn calibrate_in_worker(
     let mut report = |reply: CalibrationReply| {
         progress.call1(&JsValue::NULL, &reply.to_json().into()).ok();
     };
+    // A header that does not read is answered in the page's language if it names one.
+    let locale = handscope_domain::worker_protocol::Envelope::locale_of(request);
     let outcome = CalibrationRequest::from_json(request)
-        .map_err(|error| format!("the page's request could not be read ({error}); reload the page"))
+        .map_err(|error| {
+            locale.t_args(
+                "error-calibration-unreadable",
+                &[("reason", handscope_domain::format::args::text(error))],
+            )
+        })
         .and_then(|request| calibrate(&request, &files, &mut report));
     let message = js_sys::Object::new();
     let (reply, model) = match outcome {

@@ -51,6 +51,20 @@ impl Envelope {
     pub fn locale(&self) -> Locale {
         Locale::from_tag(&self.locale).unwrap_or_default()
     }
+
+    /// The language of a header that may not read as an [`Envelope`] (to say so in the page's
+    /// language): its `locale` if it has one, else English.
+    pub fn locale_of(json: &str) -> Locale {
+        #[derive(Deserialize)]
+        struct Only {
+            #[serde(default = "english")]
+            locale: String,
+        }
+        serde_json::from_str::<Only>(json)
+            .ok()
+            .and_then(|only| Locale::from_tag(&only.locale))
+            .unwrap_or_default()
+    }
 }
 
 /// What the page asks of the worker. The file's bytes travel beside it.
@@ -321,6 +335,11 @@ mod tests {
         );
         let unknown = Envelope::from_json(r#"{"locale":"pt-BR","kind":"live_start"}"#).unwrap();
         assert_eq!(unknown.locale(), Locale::En);
+        assert_eq!(
+            Envelope::locale_of(r#"{"locale":"de","kind":"fly"}"#),
+            Locale::De
+        );
+        assert_eq!(Envelope::locale_of("not json"), Locale::En);
     }
 
     #[test]

@@ -7,8 +7,10 @@ use std::cell::{Cell, RefCell};
 use std::collections::BTreeMap;
 use std::rc::Rc;
 
+use handscope_domain::format::args;
 use handscope_domain::stream::StreamKind;
-use handscope_domain::worker_protocol::{self as protocol, Request};
+use handscope_domain::worker_protocol::{self as protocol, Envelope, Request};
+use handscope_locale::{Locale, Localize};
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::*;
 
@@ -86,7 +88,31 @@ struct Inner {
     /// The bytes of the last model the worker loaded, given again to a restarted worker.
     last_model: RefCell<Option<Rc<Vec<u8>>>>,
     /// Why no worker runs, once a restart could not start one: every request then gets it.
-    dead: RefCell<Option<String>>,
+    dead: RefCell<Option<Dead>>,
+    /// The language of the last request, for what the page says later of its own accord (a
+    /// worker that never started, a restart).
+    locale: Cell<Locale>,
+}
+
+/// Why no model worker runs any more.
+#[derive(Clone, Debug)]
+enum Dead {
+    /// [`START_ATTEMPTS`] workers in a row never loaded `worker.js`.
+    NeverStarted,
+    /// The browser refused a new worker.
+    Refused(WorkerError),
+}
+
+impl Localize for Dead {
+    fn localize(&self, locale: Locale) -> String {
+        match self {
+            Dead::NeverStarted => locale.t_args(
+                "error-page-worker-never-started",
+                &[("attempts", args::int(locale, START_ATTEMPTS))],
+            ),
+            Dead::Refused(error) => error.localize(locale),
+        }
+    }
 }
 
 impl ModelWorker {
@@ -116,6 +142,7 @@ impl ModelWorker {
                 handlers: RefCell::default(),
                 last_model: RefCell::default(),
                 dead: RefCell::default(),
+                locale: Cell::new(Locale::En),
             }
         });
         inner
@@ -127,9 +154,11 @@ impl ModelWorker {
     }
 
     /// Loads a model in the worker, with the files that hold weights it keeps outside itself
-    /// (none for a self-contained file); `on_reply` gets `Model` or `Error`.
+    /// (none for a self-contained file); `on_reply` gets `Model` or `Error`, in `locale` (the
+    /// page's language, as every request's).
     pub fn load_model(
         &self,
+        locale: Locale,
         bytes: &[u8],
         weights: &[(String, Vec<u8>)],
         mut on_reply: impl FnMut(Reply) + 'static,
@@ -148,45 +177,66 @@ impl ModelWorker {
             on_reply(reply);
         };
         let request = Request::LoadModel { weights: files };
-        self.inner.post(&request, &sent, Box::new(remember));
+        self.inner.post(locale, request, &sent, Box::new(remember));
     }
 
     /// Runs the loaded model over the recording file `name`; `on_reply` gets any number of
-    /// `Progress`, then `Estimates` or `Error`.
-    pub fn estimate(&self, name: &str, bytes: &[u8], on_reply: impl FnMut(Reply) + 'static) {
+    /// `Progress`, then `Estimates` or `Error` (in `locale`).
+    pub fn estimate(
+        &self,
+        locale: Locale,
+        name: &str,
+        bytes: &[u8],
+        on_reply: impl FnMut(Reply) + 'static,
+    ) {
         let request = Request::Estimate {
             name: name.to_owned(),
         };
-        self.inner.post(&request, bytes, Box::new(on_reply));
+        self.inner.post(locale, request, bytes, Box::new(on_reply));
     }
 
-    /// Starts a live run of the loaded model; `on_reply` gets `LiveStarted` or `Error`.
-    pub fn live_start(&self, on_reply: impl FnMut(Reply) + 'static) {
+    /// Starts a live run of the loaded model; `on_reply` gets `LiveStarted` or `Error` (in
+    /// `locale`).
+    pub fn live_start(&self, locale: Locale, on_reply: impl FnMut(Reply) + 'static) {
         self.inner
-            .post(&Request::LiveStart, &[], Box::new(on_reply));
+            .post(locale, Request::LiveStart, &[], Box::new(on_reply));
     }
 
     /// Runs the live model over frames from `first_idx` (`FrameBuilder::WIDTH` values each);
-    /// `on_reply` gets `LiveEstimates` or `Error`.
+    /// `on_reply` gets `LiveEstimates` or `Error` (in `locale`).
     pub fn live_frames(
         &self,
+        locale: Locale,
         first_idx: usize,
         values: &[f32],
         on_reply: impl FnMut(Reply) + 'static,
     ) {
         let request = Request::LiveFrames { first_idx };
         self.inner.post(
-            &request,
+            locale,
+            request,
             &protocol::frames_to_bytes(values),
             Box::new(on_reply),
         );
     }
 }
 
-/// Why the model worker could not start: the browser refused the module worker.
+/// Why the model worker could not start: the browser refused the module worker. Its `Display`
+/// is English; [`Localize::localize`] says it in the page's language (the browser's own words
+/// stay as they are).
 #[derive(Clone, Debug, thiserror::Error)]
-#[error("the model worker did not start: {0}")]
 pub struct WorkerError(String);
+
+impl Localize for WorkerError {
+    fn localize(&self, locale: Locale) -> String {
+        locale.t_args(
+            "error-page-worker-refused",
+            &[("reason", args::text(&self.0))],
+        )
+    }
+}
+
+handscope_domain::english_display!(WorkerError);
 
 fn spawn() -> Result<web_sys::Worker, WorkerError> {
     let options = web_sys::WorkerOptions::new();
@@ -214,11 +264,9 @@ fn watch_start(inner: &Rc<Inner>) {
             return;
         }
         if inner.attempts.get() >= START_ATTEMPTS {
-            let message = format!(
-                "the model worker did not start: {START_ATTEMPTS} workers in a row never loaded \
-                 worker.js; reload the page"
-            );
-            *inner.dead.borrow_mut() = Some(message.clone());
+            let dead = Dead::NeverStarted;
+            let message = dead.localize(inner.locale.get());
+            *inner.dead.borrow_mut() = Some(dead);
             let open = std::mem::take(&mut *inner.handlers.borrow_mut());
             for mut handler in open.into_values() {
                 handler(Reply::Error(message.clone()));
@@ -257,12 +305,14 @@ impl Inner {
         };
         let id = id as u32;
         let crashed = get(data, "crashed").as_string();
+        let locale = self.locale.get();
         let reply = match &crashed {
-            Some(message) => Reply::Error(format!(
-                "the model runtime stopped on this file, which is probably damaged ({message}); \
-                 it was restarted with the previous model"
+            // worker.js's message (the trap's, English) stays as it is.
+            Some(message) => Reply::Error(locale.t_args(
+                "error-page-worker-crashed",
+                &[("reason", args::text(message))],
             )),
-            None => reply_of(data),
+            None => reply_of(locale, data),
         };
         let last = !matches!(reply, Reply::Progress { .. });
         let handler = self.handlers.borrow_mut().remove(&id);
@@ -282,10 +332,9 @@ impl Inner {
         let open: Vec<Handler> = std::mem::take(&mut *self.handlers.borrow_mut())
             .into_values()
             .collect();
+        let locale = self.locale.get();
         for mut handler in open {
-            handler(Reply::Error(
-                "the model worker stopped and was restarted: load the file again".to_owned(),
-            ));
+            handler(Reply::Error(locale.t("error-page-worker-restarted")));
         }
         if self.replace_worker().is_err() {
             return;
@@ -293,7 +342,7 @@ impl Inner {
         let last_model = self.last_model.borrow().clone();
         if let Some(bytes) = last_model {
             let request = Request::LoadModel { weights: vec![] };
-            self.post(&request, &bytes, Box::new(|_| {}));
+            self.post(locale, request, &bytes, Box::new(|_| {}));
         }
     }
 
@@ -305,7 +354,7 @@ impl Inner {
         let worker = match spawn() {
             Ok(worker) => worker,
             Err(error) => {
-                *self.dead.borrow_mut() = Some(error.to_string());
+                *self.dead.borrow_mut() = Some(Dead::Refused(error));
                 return Err(());
             }
         };
@@ -318,10 +367,13 @@ impl Inner {
         Ok(())
     }
 
-    fn post(&self, request: &Request, bytes: &[u8], mut handler: Handler) {
-        if let Some(message) = self.dead.borrow().clone() {
-            return handler(Reply::Error(message));
+    /// Sends `request` in `locale` (the worker answers failures in it), its bytes transferred.
+    fn post(&self, locale: Locale, request: Request, bytes: &[u8], mut handler: Handler) {
+        self.locale.set(locale);
+        if let Some(dead) = self.dead.borrow().clone() {
+            return handler(Reply::Error(dead.localize(locale)));
         }
+        let request = Envelope::new(locale, request);
         let id = self.next_id.get();
         self.next_id.set(id + 1);
         let buffer = js_sys::Uint8Array::from(bytes).buffer();
@@ -345,8 +397,9 @@ impl Inner {
             Ok(()) => {
                 self.handlers.borrow_mut().insert(id, handler);
             }
-            Err(error) => handler(Reply::Error(format!(
-                "could not reach the model worker: {error:?}"
+            Err(error) => handler(Reply::Error(locale.t_args(
+                "error-page-worker-unreachable",
+                &[("reason", args::debug(&error))],
             ))),
         }
     }
@@ -357,8 +410,8 @@ fn get(object: &JsValue, key: &str) -> JsValue {
 }
 
 /// The reply in a message from the worker (`{reply, times?, estimates?, model?}`, see
-/// [`handscope_domain::worker_protocol`]).
-fn reply_of(data: &JsValue) -> Reply {
+/// [`handscope_domain::worker_protocol`]); one that cannot be read is an error in `locale`.
+fn reply_of(locale: Locale, data: &JsValue) -> Reply {
     let header = get(data, "reply").as_string().unwrap_or_default();
     match protocol::Reply::from_json(&header) {
         Ok(protocol::Reply::Progress { done, total }) => Reply::Progress { done, total },
@@ -387,6 +440,6 @@ fn reply_of(data: &JsValue) -> Reply {
             ),
         },
         Ok(protocol::Reply::Failed { message }) => Reply::Error(message),
-        Err(error) => Reply::Error(error.to_string()),
+        Err(error) => Reply::Error(error.localize(locale)),
     }
 }

@@ -221,3 +221,52 @@ error-pipeline-no-frames = no frames: the streams do not overlap in { $name }
 # $error: why (error-features-…).
 error-pipeline-features = { $error } in { $name }
 error-pipeline-normaliser = normalising the training features: { $error }
+
+## The model worker (loads a model file and runs it, off the page)
+
+error-worker-files-not-whole = the model's files did not arrive whole; load them again
+error-worker-no-model = no model is loaded
+error-worker-not-live = this model runs over whole recordings only, not live
+error-worker-no-live-run = no live run: start one first
+# A folder of CSV files lacks a stream the model needs. $error: error-estimate-missing-stream; $folder: the folder's name ending in "/"; $file: emg.csv, exo.csv or tracker.csv.
+error-worker-folder-lacks-file = { $error }: { $folder } has no { $file }
+# Not errors: the one line that describes a loaded model, on the Live and Review pages. $count: how many features; $features: their names; $rate: frames per second.
+error-worker-summary-streaming = { $count } features ({ $features }), { $rate } Hz, streaming
+error-worker-summary-batch = { $count } features ({ $features }), { $rate } Hz, batch only
+
+## The calibration worker (trains a patient's model, on the Calibrate page)
+
+# $reason: the JSON reader's message (English), for whoever fixes the bug.
+error-calibration-unreadable = the page's request could not be read ({ $reason }); reload the page
+# $model: the model's name in code, in quotes.
+error-calibration-model = { $model } cannot be calibrated here: choose lstm, mlp or linear
+# Not errors: the labels of the fits in the progress list. $fold counts from 1 to $n_folds.
+error-calibration-fold = fold { $fold } of { $n_folds }
+error-calibration-final-model = final model
+error-calibration-no-recordings = no recordings: choose the patient's calibration recordings
+# $patient: a pseudonym, in quotes. Why each recording was left out follows, in English.
+error-calibration-no-patient = no recording of { $patient } has ground truth to calibrate on
+# $patient: a pseudonym; $missing: modalities' names (helping, passive, opposing) joined by error-calibration-or.
+error-calibration-missing-modality = the calibration of { $patient } has no { $missing } sequence: it needs sequences of helping, passive and opposing (the paper: 3 of each)
+error-calibration-or = or
+# $name: a recording's name; $share, $needed: whole percentages.
+error-calibration-little-truth = { $name } has hand-tracker ground truth for only { $share } % of its frames (at least { $needed } % needed): import the tracker's file or leave it out
+# $error: why (error-…).
+error-calibration-onnx = the model could not be written as ONNX: { $error }
+error-calibration-final-not-trained = the final model could not be trained: { $error }
+error-calibration-final-cannot-run = the final model cannot run on { $name }: { $error }
+error-calibration-diverged = the final model's fit diverged (its estimates are not numbers): try again with another seed
+# $why: the evaluation's reasons (English), joined by "; ".
+error-calibration-not-scored = the folds could not be scored: { $why }
+
+## The page's side of the model worker
+
+# $reason: the browser's message (English or the browser's language).
+error-page-worker-refused = the model worker did not start: { $reason }
+# $attempts: how many workers were started.
+error-page-worker-never-started = the model worker did not start: { $attempts } workers in a row never loaded worker.js; reload the page
+# $reason: the runtime's message when it stopped (English).
+error-page-worker-crashed = the model runtime stopped on this file, which is probably damaged ({ $reason }); it was restarted with the previous model
+error-page-worker-restarted = the model worker stopped and was restarted: load the file again
+# $reason: the browser's message.
+error-page-worker-unreachable = could not reach the model worker: { $reason }

@@ -589,6 +589,38 @@ mod tests {
 
     use super::*;
 
+    #[test]
+    fn errors_read_as_before_in_english_and_in_each_language_their_way() {
+        let missing = EstimateError::MissingStream {
+            feature: "emg_1".to_owned(),
+            kind: StreamKind::Emg,
+            has: vec![StreamKind::Exo, StreamKind::Tracker],
+        };
+        assert_eq!(
+            missing.to_string(),
+            "the model's feature \"emg_1\" comes from the emg stream, which the recording lacks \
+             (it has the exo and tracker streams)"
+        );
+        assert!(
+            missing
+                .localize(Locale::It)
+                .contains("i flussi exo e tracker")
+        );
+        let rate = EstimateError::StreamRate {
+            kind: StreamKind::Emg,
+            model_hz: 200.0,
+            recording_hz: 12345.25,
+        };
+        assert!(
+            rate.to_string()
+                .contains("at 200.0 Hz, but this recording's comes at 12345.2 Hz")
+        );
+        assert!(rate.localize(Locale::De).contains("mit 12.345,2 Hz"));
+        let model = EstimateError::Model(ModelError::Stateless);
+        assert_eq!(model.to_string(), ModelError::Stateless.to_string());
+        assert_eq!(format!("{model:#}"), model.localize(Locale::En));
+    }
+
     /// PyTorch's LSTM(10, 32, 2) with explicit states, fed the features of f.
     fn lstm() -> HandStateModel {
         let bytes = include_bytes!("../../model-runtime/tests/data/lstm_states.onnx");

@@ -248,3 +248,54 @@ pub(crate) mod args {
         Value::from(format!("{value:?}"))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_english_text_is_as_before_and_each_language_has_its_own() {
+        let traced = ModelError::TracedLength {
+            frames: 1,
+            reason: "shape".to_owned(),
+        };
+        assert_eq!(
+            traced.to_string(),
+            "the model was exported for exactly 1 frame(s) (PyTorch's dynamo exporter traces \
+             nn.LSTM at the example input's length) and its graph fixes that length where it \
+             cannot run any other (shape). Export it again with an example input of several \
+             frames (60, say), or with torch.onnx.export(..., dynamo=False, \
+             dynamic_axes={\"x\": {1: \"frames\"}})"
+        );
+        let missing = ModelError::MissingWeights {
+            files: vec![("a.data".to_owned(), 3), ("b.data".to_owned(), 12345)],
+        };
+        assert!(
+            missing.to_string().starts_with(
+                "the model keeps its weights in a separate file: \"a.data\" (holding 3 of its \
+                 tensors) and \"b.data\" (holding 12345 of its tensors) was not given. Put it"
+            ),
+            "{missing}"
+        );
+        assert!(
+            missing
+                .localize(Locale::De)
+                .contains("\"b.data\" (mit 12.345 seiner Tensoren)")
+        );
+        let input = ModelError::NonFiniteInput {
+            frame_idx: 12000,
+            feature: "emg_1".to_owned(),
+            value: f32::NAN,
+        };
+        assert_eq!(
+            input.to_string(),
+            "frame 12000: feature \"emg_1\" is NaN, not a finite number"
+        );
+        for error in [traced, missing, input] {
+            assert_eq!(format!("{error:#}"), error.localize(Locale::En));
+            for locale in &Locale::ALL[1..] {
+                assert_ne!(error.localize(*locale), error.to_string(), "{locale:?}");
+            }
+        }
+    }
+}

@@ -1,2 +1,272 @@
 # Handscope: errors texts (de). docs/translating.md says how to edit this file.
 
+## The exoskeleton's serial lines
+# $line is the line as received, in quotes; $column a column number counting from 0.
+
+error-exo-missing-column = die Zeile { $line } hat keine Spalte { $column }
+error-exo-not-a-number = Spalte { $column } von { $line } ist keine Zahl
+# $bytes: the line's length in bytes.
+error-exo-garbled = eine Zeile von { $bytes } Byte, die keine Messwertzeile ist
+
+## Features taken from a recording's frames
+# $set is a feature set's name (e.g. emg-exo), $kind a stream's (emg, exo, tracker), $name a feature's.
+
+error-features-missing-stream = der Merkmalssatz { $set } braucht den Datenstrom { $kind }, der in der Aufzeichnung fehlt
+error-features-constant = das Merkmal { $name } ist über die Trainingsframes konstant ({ $value })
+error-features-no-frames = kein Trainingsframe hat alle Merkmale von { $set }
+
+## Scores (R², RMSE)
+
+error-metrics-empty = keine Werte zu bewerten
+error-metrics-length-mismatch = { $n_true } wahre Werte, aber { $n_pred } Vorhersagen
+# $idx: the value's index; $value: NaN or inf.
+error-metrics-true-not-finite = der wahre Wert { $idx } ist { $value }, keine endliche Zahl
+# $which: "predicted" or another list's name.
+error-metrics-not-finite = der Wert { $which } { $idx } ist { $value }, keine endliche Zahl
+error-metrics-too-few = ein Konfidenzintervall braucht mindestens 2 Werte, erhalten: { $n }
+
+## The Myo armband's Bluetooth packets
+# $what is one of the packet names below.
+
+error-myo-packet = ein Paket { $what } hat { $got } Byte, erwartet: { $expected }
+error-myo-packet-firmware = Firmware-Version
+error-myo-packet-battery = Akkustand
+error-myo-packet-battery-range = Akkustand (0 bis 100)
+error-myo-packet-filtered-emg = gefiltertes EMG
+error-myo-packet-raw-emg = Roh-EMG
+
+## A recording's patient and date, as given
+
+error-recording-no-patient = Geben Sie das Pseudonym des Patienten an
+# $typed: what was typed, in quotes.
+error-recording-date = { $typed } ist kein Datum: Geben Sie es als JJJJ-MM-TT an, oder als „Tag N“, wenn die Studie ihre Tage nummeriert
+
+## Samples joining a stream
+# $kind: the stream's name (emg, exo, tracker); $time and $previous: seconds.
+
+error-stream-channel-count = der Messwert von { $kind } hat { $found } Kanäle, erwartet: { $expected }
+error-stream-backwards = der Zeitstempel { $time } s von { $kind } liegt vor dem vorherigen ({ $previous } s)
+# $field: "time" or a channel's name.
+error-stream-not-finite = der Messwert von { $kind } bei { $time } s hat einen nicht endlichen Wert in { $field }
+
+## The hand tracker's file (ground truth)
+
+# $reason: the CSV reader's message (English).
+error-tracker-csv = die Tracker-Datei konnte nicht als CSV gelesen werden: { $reason }
+error-tracker-no-time = die Tracker-Datei hat keine Spalte `time_s` (docs/tracker.md listet die Spalten auf)
+# $missing: a column's name.
+error-tracker-no-opening = die Tracker-Datei hat weder eine Spalte `opening_rad` noch die Drehung jedes Fingergelenks (`{ $missing }` fehlt; docs/tracker.md listet die Spalten auf)
+error-tracker-no-rows = die Tracker-Datei hat keine Zeile mit einer Zeit und einem Öffnungsgrad ({ $rows } Zeilen übersprungen)
+error-tracker-no-exo = die Aufzeichnung hat keinen Exoskelett-Datenstrom, an dem der Tracker ausgerichtet werden könnte
+# $tracker_secs, $exo_secs: durations in whole seconds.
+error-tracker-no-overlap = die Tracker-Datei ({ $tracker_secs } s) überlappt den Exoskelett-Datenstrom der Aufzeichnung ({ $exo_secs } s) nicht genug, um beide auszurichten, auch nicht mit gemeinsamem Anfang
+
+## Importing CSV files
+# $expected: the header the file must have, in quotes; $column, $found: column names, in quotes.
+
+error-csv-empty = die CSV-Datei ist leer, erwartet wurde die Kopfzeile { $expected }
+error-csv-missing-column = der Kopfzeile fehlt die Spalte { $column }; sie muss { $expected } lauten
+# $position: the column's position, counting from 1.
+error-csv-wrong-column = Spalte { $position } der Kopfzeile ist { $found }, nicht { $column }; die Kopfzeile muss { $expected } lauten
+error-csv-extra-column = die Kopfzeile hat eine zusätzliche Spalte { $found }; sie muss { $expected } lauten
+error-csv-too-many-rows = die CSV-Datei hat mehr als { $max_rows } Zeilen, das Höchste, was ein Import liest
+# $what: one of the five texts below; $n_warnings: how many rows were skipped.
+error-csv-no-valid-rows = keine gültigen Daten ({ $what }) in der CSV-Datei ({ $n_warnings } Probleme)
+# $first: where the first problem was and what it was ("line 3: …", in English).
+error-csv-no-valid-rows-first = keine gültigen Daten ({ $what }) in der CSV-Datei ({ $n_warnings } Probleme); das erste bei { $first }
+error-csv-what-emg = EMG-Messwerte
+error-csv-what-exo = Exo-Messwerte
+error-csv-what-tracker = Tracker-Messwerte
+error-csv-what-segments = Segmente
+error-csv-what-markers = Marker
+error-csv-read = die CSV-Datei kann in Zeile { $line } nicht gelesen werden
+# A folder of per-stream CSV files: $file is a file's name (emg.csv), $error why it could not be read.
+error-csv-dir-file = { $file }: { $error }
+error-csv-dir-reading = beim Lesen von { $file }: { $error }
+error-csv-dir-no-stream = kein emg.csv, exo.csv oder tracker.csv im Ordner
+
+## Reading a recording by its file's name
+
+# $why: one of the two texts below.
+error-read-unknown-format = keine Aufzeichnung: { $why }; erwartet: .hsrec, .xdf, .csv oder ein Ordner mit CSV-Dateien je Datenstrom
+error-read-extension = die Endung ist .{ $extension }
+error-read-no-extension = der Name hat keine Endung
+# $error: the system's message (English).
+error-read-io = beim Lesen der Datei: { $error }
+
+## Handscope's own recording files (.hsrec)
+
+# $found, $expected: bytes in hexadecimal, as a list.
+error-native-not-a-recording = keine Handscope-Aufzeichnung: die ersten Bytes sind { $found }, erwartet: { $expected }
+error-native-version = Aufzeichnungsformat Version { $found }, diese Version von Handscope liest Version { $version }
+# $offset: a byte's position in the file; $problem: what is wrong (English).
+error-native-corrupt = Byte { $offset }: { $problem }
+error-native-too-large = Byte { $offset }: mehr als { $max_samples } Messwerte, die Grenze für eine Aufzeichnung
+
+## Importing XDF files
+# $stream, $first, $second: XDF streams' labels, in quotes; $target, $kind: a stream's name (emg, exo, tracker, markers).
+
+error-xdf-not-xdf = keine XDF-Datei: sie beginnt nicht mit „XDF:“
+# $reason: the XDF library's message (English).
+error-xdf-parse = die XDF-Datei kann nicht gelesen werden: { $reason }
+error-xdf-channel-count = der XDF-Datenstrom { $stream } hat { $found } Kanäle, erwartet: { $expected } für { $target }
+error-xdf-rule-channel-count = die Zuordnung listet { $found } Kanäle des XDF-Datenstroms { $stream } auf, { $target } nimmt { $expected }
+error-xdf-channel-index = die Zuordnung nimmt Kanal { $channel } des XDF-Datenstroms { $stream }, der { $n_channels } hat
+error-xdf-not-numeric = der XDF-Datenstrom { $stream } enthält Zeichenketten, { $kind } braucht Zahlen
+error-xdf-ambiguous = die XDF-Datenströme { $first } und { $second } werden beide { $kind } zugeordnet; die Zuordnung muss einen wählen
+error-xdf-nothing-mapped = keiner der { $n_streams } XDF-Datenströme passt zur Zuordnung
+
+## The page and its model worker
+
+# $reason: the JSON reader's message (English), for whoever fixes the bug.
+error-protocol-unreadable = die Nachricht des Modell-Workers konnte nicht gelesen werden ({ $reason }); laden Sie die Seite neu
+
+## Loading and running a model file (ONNX)
+
+error-model-too-large = die Modelldatei hat { $n_bytes } Byte, mehr als die { $max_bytes }, die ein Handzustandsmodell haben darf
+# $reason: the decoder's message (English).
+error-model-not-onnx = kein ONNX-Modell (oder ein abgeschnittenes): { $reason }
+# $op_types: a list of ONNX operator names.
+error-model-unsupported = das Modell verwendet Operatoren, die diese Laufzeit nicht unterstützt: { $op_types }
+# $problem: what is wrong with the model's graph (English, technical).
+error-model-layout = kein Handzustandsmodell: { $problem }
+error-model-width-mismatch = die Eingabe des Modells hat die Breite { $model_width }, aber seine Merkmalsliste nennt { $n_features } Merkmale
+error-model-frame-width = Frame { $frame_idx } hat { $found } Merkmale, das Modell nimmt { $expected }
+# $feature: a feature's name, in quotes; $value: NaN or inf.
+error-model-non-finite-input = Frame { $frame_idx }: das Merkmal { $feature } ist { $value }, keine endliche Zahl
+error-model-stateless = das Modell hat keine Zustandseingänge und kann daher nicht Frame für Frame laufen: Führen Sie es über die ganze Aufzeichnung aus
+# $files: one or more of error-model-missing-file, joined by error-list-and.
+error-model-missing-weights = das Modell hält seine Gewichte in einer eigenen Datei: { $files } wurde nicht mitgegeben. Legen Sie sie neben das Modell (die Kommandozeile liest sie aus dem Ordner des Modells; auf der Seite beide Dateien zusammen wählen oder ablegen), oder exportieren Sie mit torch.onnx.export(..., external_data=False), damit die Gewichte in der .onnx-Datei bleiben
+# $name: the file's name, in quotes; $n_tensors: how many of the model's tensors it holds.
+error-model-missing-file = { $name } (mit { $n_tensors } seiner Tensoren)
+# Joins the last two of a list ("a" and "b"): missing files, streams.
+error-list-and = und
+# $reason: tract's message (English); $advice: one of the two texts below. Code stays as it is.
+error-model-traced-length = das Modell wurde für genau { $frames } Frame(s) exportiert (der Dynamo-Exporter von PyTorch verfolgt nn.LSTM bei der Länge der Beispieleingabe), und sein Graph legt diese Länge dort fest, wo er keine andere ausführen kann ({ $reason }). { $advice }
+error-model-traced-advice-one-frame = Exportieren Sie es erneut mit einer Beispieleingabe aus mehreren Frames (etwa 60) oder mit torch.onnx.export(..., dynamo=False, dynamic_axes={"{"}"x": {"{"}1: "frames"{"}"}{"}"})
+error-model-traced-advice = Exportieren Sie es mit torch.onnx.export(..., dynamo=False, dynamic_axes={"{"}"x": {"{"}1: "frames"{"}"}{"}"})
+# $reason: tract's panic message (English).
+error-model-damaged = die Laufzeit konnte diese Modelldatei nicht lesen (sie ist wahrscheinlich beschädigt): { $reason }
+
+## A model file's metadata
+# $key: a metadata key (handscope.features…), in quotes; $found: the value found, in quotes.
+
+error-metadata-missing-key = den Metadaten des Modells fehlt der Schlüssel { $key }
+# $expected: one of the three texts below.
+error-metadata-bad-value = Metadaten des Modells { $key }: { $found } ist nicht { $expected }
+error-metadata-expected-rate = eine positive Anzahl Hertz
+error-metadata-expected-stream-rates = Paare Datenstrom=Hertz wie emg=50,exo=20
+error-metadata-expected-numbers = eine kommagetrennte Liste endlicher Zahlen (std > 0)
+error-metadata-length-mismatch = die Metadaten des Modells listen { $n_features } Merkmale, aber { $n_values } Werte in { $key }
+
+## Writing a trained model as ONNX
+# $layer: a layer as the graph names it (English: "dense layer 1", "the head"); $tensor, $size: a tensor's or size's name in code.
+
+error-export-weight-length = { $layer }: { $tensor } hat { $found } Werte, aber seine Form { $shape } braucht { $expected }
+error-export-non-finite-weight = { $layer }: { $tensor }[{ $idx }] ist { $value }, keine endliche Zahl
+error-export-zero-size = { $layer }: { $size } ist 0
+# $architecture: MLP or LSTM.
+error-export-no-layers = das { $architecture } hat keine Schichten
+error-export-feature-count = die Metadaten nennen { $n_features } Merkmale, aber { $layer } nimmt { $n_in } Eingaben
+error-export-layer-input = { $layer } nimmt { $n_in } Eingaben, aber { $previous } gibt { $n_previous } Werte je Frame zurück
+error-export-output-count = { $layer } gibt { $n_out } Werte je Frame zurück, aber ein Handzustandsmodell gibt 2 zurück (Öffnung, Compliance)
+error-export-no-features = die Metadaten nennen keine Merkmale
+# $targets: a list of names.
+error-export-target-count = die Metadaten nennen die Zielgrößen { $targets }, aber ein Handzustandsmodell gibt 2 zurück (Öffnung, Compliance)
+error-export-bad-name = Metadaten des Modells { $key }: der Name { $name } ist leer, enthält ein Komma oder hat Leerzeichen am Rand
+
+## Running a model over a recording
+# $feature: a feature's name, in quotes; $kind: a stream's name (emg, exo, tracker).
+
+# $expected: the model's features; $channels: every stream's channels, as "emg_1, … (emg); …".
+error-estimate-unknown-feature = das Merkmal { $feature } des Modells ist kein Kanal eines Datenstroms: das Modell erwartet { $expected }, und Aufzeichnungen haben { $channels }
+# $has: one of the three texts below.
+error-estimate-missing-stream = das Merkmal { $feature } des Modells stammt aus dem Datenstrom { $kind }, der in der Aufzeichnung fehlt (sie hat { $has })
+error-estimate-has-no-stream = keinen Datenstrom
+error-estimate-has-one-stream = nur den Datenstrom { $stream }
+# $streams: streams' names joined by error-list-and ("exo and tracker").
+error-estimate-has-streams = die Datenströme { $streams }
+# $model_hz, $recording_hz: rates with one decimal.
+error-estimate-stream-rate = das Modell wurde am Datenstrom { $kind } mit { $model_hz } Hz trainiert, aber der dieser Aufzeichnung kommt mit { $recording_hz } Hz, sodass seine Messwerte nicht bedeuten würden, was das Modell gelernt hat: Tasten Sie den Datenstrom auf { $model_hz } Hz um, oder kalibrieren Sie ein Modell an solchen Aufzeichnungen
+error-estimate-not-live = das Merkmal { $feature } des Modells stammt aus dem Datenstrom { $kind }, der nicht live vorliegt
+error-estimate-no-frames = keine Frames: die Datenströme der Aufzeichnung überlappen sich nicht
+
+## Training a model
+
+error-train-empty = keine Trainingsframes
+# $target: 0 (opening) or 1 (compliance); $value: NaN or inf.
+error-train-not-finite = Zielgröße { $target } des Trainingsframes { $frame_idx } ist { $value }, keine endliche Zahl
+# $column: the feature's or target's index; $value: inf or -inf.
+error-train-infinite-feature = Merkmal { $column } von Frame { $frame_idx } ist { $value }
+error-train-infinite-target = Zielgröße { $column } von Frame { $frame_idx } ist { $value }
+# $what: what the value is (English, from the code).
+error-train-infinite = { $what } { $column } von Frame { $frame_idx } ist { $value }
+error-train-shape = { $n_values } Merkmalswerte mit { $n_features } Merkmalen je Frame ergeben nicht { $n_targets } Frames
+error-train-feature-width = Sequenz { $sequence_idx } hat { $found } Merkmale je Frame, erwartet: { $expected }
+# $model: error-train-linear-regression or a model's name (MLP, SVR, LSTM).
+error-train-too-few-frames = { $model } braucht mindestens { $needed } gelabelte Frames, erhalten: { $found }
+error-train-linear-regression = die lineare Regression
+error-train-collinear = Merkmal { $feature_idx } ist über die Trainingsframes konstant oder kollinear
+# $message: the SVR library's message (English).
+error-train-svr = die SVR für Zielgröße { $target } ist fehlgeschlagen: { $message }
+error-onnx-svr = SVR-Modelle können nicht nach ONNX exportiert werden: Verwenden Sie lstm, mlp, linear oder dummy
+
+## Choosing what to train on
+# $patient: a pseudonym, in quotes; $available: the recordings' pseudonyms, in quotes; $name: a recording's name.
+
+error-pipeline-no-recordings = keine Aufzeichnungen zum Trainieren
+error-pipeline-unknown-patient = keine Aufzeichnung von Patient { $patient }: die Aufzeichnungen sind von { $available }
+error-pipeline-no-ground-truth = keine der { $n_selected } gewählten Aufzeichnungen hat eine Referenz (einen Tracker-Datenstrom und Modalitätssegmente)
+error-pipeline-no-frames = keine Frames: die Datenströme überlappen sich in { $name } nicht
+# $error: why (error-features-…).
+error-pipeline-features = { $error } in { $name }
+error-pipeline-normaliser = beim Normalisieren der Trainingsmerkmale: { $error }
+
+## The model worker (loads a model file and runs it, off the page)
+
+error-worker-files-not-whole = die Dateien des Modells sind nicht vollständig angekommen; laden Sie sie erneut
+error-worker-no-model = kein Modell geladen
+error-worker-not-live = dieses Modell läuft nur über ganze Aufzeichnungen, nicht live
+error-worker-no-live-run = kein Live-Lauf: Starten Sie zuerst einen
+# A folder of CSV files lacks a stream the model needs. $error: error-estimate-missing-stream; $folder: the folder's name ending in "/"; $file: emg.csv, exo.csv or tracker.csv.
+error-worker-folder-lacks-file = { $error }: { $folder } hat kein { $file }
+# Not errors: the one line that describes a loaded model, on the Live and Review pages. $count: how many features; $features: their names; $rate: frames per second.
+error-worker-summary-streaming = { $count } Merkmale ({ $features }), { $rate } Hz, Frame für Frame
+error-worker-summary-batch = { $count } Merkmale ({ $features }), { $rate } Hz, nur ganze Aufzeichnungen
+
+## The calibration worker (trains a patient's model, on the Calibrate page)
+
+# $reason: the JSON reader's message (English), for whoever fixes the bug.
+error-calibration-unreadable = die Anfrage der Seite konnte nicht gelesen werden ({ $reason }); laden Sie die Seite neu
+# $model: the model's name in code, in quotes.
+error-calibration-model = { $model } kann hier nicht kalibriert werden: Wählen Sie lstm, mlp oder linear
+# Not errors: the labels of the fits in the progress list. $fold counts from 1 to $n_folds.
+error-calibration-fold = Durchgang { $fold } von { $n_folds }
+error-calibration-final-model = endgültiges Modell
+error-calibration-no-recordings = keine Aufzeichnungen: Wählen Sie die Kalibrierungsaufzeichnungen des Patienten
+# $patient: a pseudonym, in quotes. Why each recording was left out follows, in English.
+error-calibration-no-patient = keine Aufzeichnung von { $patient } hat eine Referenz zum Kalibrieren
+# $patient: a pseudonym; $missing: modalities' names (helping, passive, opposing) joined by error-calibration-or.
+error-calibration-missing-modality = die Kalibrierung von { $patient } hat keine Sequenz „{ $missing }“: sie braucht Sequenzen, in denen die Hand hilft, passive und solche, in denen sie sich widersetzt (die Studie: je 3)
+error-calibration-or = oder
+# $name: a recording's name; $share, $needed: whole percentages.
+error-calibration-little-truth = { $name } hat nur für { $share } % seiner Frames eine Referenz vom Hand-Tracker (mindestens { $needed } % nötig): Importieren Sie die Datei des Trackers oder lassen Sie die Aufzeichnung weg
+# $error: why (error-…).
+error-calibration-onnx = das Modell konnte nicht als ONNX geschrieben werden: { $error }
+error-calibration-final-not-trained = das endgültige Modell konnte nicht trainiert werden: { $error }
+error-calibration-final-cannot-run = das endgültige Modell kann nicht auf { $name } laufen: { $error }
+error-calibration-diverged = die Anpassung des endgültigen Modells ist divergiert (seine Schätzungen sind keine Zahlen): Versuchen Sie es mit einem anderen Seed erneut
+# $why: the evaluation's reasons (English), joined by "; ".
+error-calibration-not-scored = die Durchgänge konnten nicht bewertet werden: { $why }
+
+## The page's side of the model worker
+
+# $reason: the browser's message (English or the browser's language).
+error-page-worker-refused = der Modell-Worker ist nicht gestartet: { $reason }
+# $attempts: how many workers were started.
+error-page-worker-never-started = der Modell-Worker ist nicht gestartet: { $attempts } Worker nacheinander haben worker.js nie geladen; laden Sie die Seite neu
+# $reason: the runtime's message when it stopped (English).
+error-page-worker-crashed = die Modelllaufzeit ist bei dieser Datei stehen geblieben, die wahrscheinlich beschädigt ist ({ $reason }); sie wurde mit dem vorherigen Modell neu gestartet
+error-page-worker-restarted = der Modell-Worker ist stehen geblieben und wurde neu gestartet: Laden Sie die Datei erneut
+# $reason: the browser's message.
+error-page-worker-unreachable = der Modell-Worker ist nicht erreichbar: { $reason }

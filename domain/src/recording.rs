@@ -161,7 +161,10 @@ impl Localize for GivenFactsError {
             GivenFactsError::NoPatient => locale.t("error-recording-no-patient"),
             GivenFactsError::Date(typed) => locale.t_args(
                 "error-recording-date",
-                &[("typed", crate::format::args::debug(typed))],
+                &[
+                    ("typed", crate::format::args::debug(typed)),
+                    ("pattern", locale.date_pattern().into()),
+                ],
             ),
         }
     }

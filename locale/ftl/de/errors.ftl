@@ -38,8 +38,8 @@ error-myo-packet-raw-emg = Roh-EMG
 ## A recording's patient and date, as given
 
 error-recording-no-patient = Geben Sie das Pseudonym des Patienten an
-# $typed: what was typed, in quotes.
-error-recording-date = { $typed } ist kein Datum: Geben Sie es als JJJJ-MM-TT an, oder als „Tag N“, wenn die Studie ihre Tage nummeriert
+# $typed: what was typed, in quotes; $pattern: how a date is typed in this language (date-pattern).
+error-recording-date = { $typed } ist kein Datum: Geben Sie es als { $pattern } an, oder als „Tag N“, wenn die Studie ihre Tage nummeriert
 
 ## Samples joining a stream
 # $kind: the stream's name (emg, exo, tracker); $time and $previous: seconds.

@@ -38,8 +38,8 @@ error-myo-packet-raw-emg = raw EMG
 ## A recording's patient and date, as given
 
 error-recording-no-patient = give the patient's pseudonym
-# $typed: what was typed, in quotes.
-error-recording-date = { $typed } is not a date: give it as YYYY-MM-DD, or as "day N" where the study numbers its days
+# $typed: what was typed, in quotes; $pattern: how a date is typed in this language (date-pattern).
+error-recording-date = { $typed } is not a date: give it as { $pattern }, or as "day N" where the study numbers its days
 
 ## Samples joining a stream
 # $kind: the stream's name (emg, exo, tracker); $time and $previous: seconds.

@@ -38,8 +38,8 @@ error-myo-packet-raw-emg = EMG brut
 ## A recording's patient and date, as given
 
 error-recording-no-patient = indiquez le pseudonyme du patient
-# $typed: what was typed, in quotes.
-error-recording-date = { $typed } n'est pas une date : saisissez-la sous la forme AAAA-MM-JJ, ou « jour N » si l'étude numérote ses jours
+# $typed: what was typed, in quotes; $pattern: how a date is typed in this language (date-pattern).
+error-recording-date = { $typed } n'est pas une date : saisissez-la sous la forme { $pattern }, ou « jour N » si l'étude numérote ses jours
 
 ## Samples joining a stream
 # $kind: the stream's name (emg, exo, tracker); $time and $previous: seconds.

@@ -38,8 +38,8 @@ error-myo-packet-raw-emg = EMG grezzo
 ## A recording's patient and date, as given
 
 error-recording-no-patient = indica lo pseudonimo del paziente
-# $typed: what was typed, in quotes.
-error-recording-date = { $typed } non è una data: scrivila come AAAA-MM-GG, oppure come "giorno N" se lo studio numera i suoi giorni
+# $typed: what was typed, in quotes; $pattern: how a date is typed in this language (date-pattern).
+error-recording-date = { $typed } non è una data: scrivila come { $pattern }, oppure come "giorno N" se lo studio numera i suoi giorni
 
 ## Samples joining a stream
 # $kind: the stream's name (emg, exo, tracker); $time and $previous: seconds.

@@ -33,6 +33,13 @@ pub enum ModelError {
         /// What is wrong with the graph's signature.
         problem: String,
     },
+    /// The graph is not that of a hand-state model, or the model did not return what one
+    /// returns: its inputs, outputs or states, or a tensor no model file could hold.
+    #[error("{}", self.localize(Locale::En))]
+    Graph {
+        /// What is wrong.
+        problem: GraphProblem,
+    },
     /// The model's metadata is absent or unusable.
     #[error(transparent)]
     Metadata(#[from] MetadataError),
@@ -116,6 +123,10 @@ impl Localize for ModelError {
             ModelError::Layout { problem } => {
                 locale.t_args("error-model-layout", &[("problem", args::text(problem))])
             }
+            ModelError::Graph { problem } => locale.t_args(
+                "error-model-layout",
+                &[("problem", args::text(problem.localize(locale)))],
+            ),
             ModelError::Metadata(error) => error.localize(locale),
             ModelError::WidthMismatch {
                 model_width,
@@ -190,6 +201,179 @@ impl Localize for ModelError {
             ModelError::Damaged { reason } => {
                 locale.t_args("error-model-damaged", &[("reason", args::text(reason))])
             }
+        }
+    }
+}
+
+/// What is wrong with a model's graph or its output ([`ModelError::Graph`]). Names, shapes and
+/// dimensions are the file's own.
+#[derive(Clone, Debug, PartialEq)]
+pub enum GraphProblem {
+    /// The graph has no inputs.
+    NoInputs,
+    /// The data input is not `[batch, frames, features]` with a fixed feature count.
+    DataInput {
+        /// The input's name.
+        name: String,
+        /// Its shape, as `[?, ?, 10]`.
+        shape: String,
+    },
+    /// The graph has no outputs.
+    NoOutputs,
+    /// The first output is not `[batch, frames, 2]`.
+    Output {
+        /// The output's name.
+        name: String,
+        /// Its shape.
+        shape: String,
+    },
+    /// The state inputs and outputs do not pair up.
+    StateOutputs {
+        /// State inputs.
+        n_inputs: usize,
+        /// State outputs.
+        n_outputs: usize,
+    },
+    /// A state input has no fixed shape.
+    StateShape {
+        /// The input's name.
+        name: String,
+    },
+    /// A state input and its output differ in shape.
+    StateMismatch {
+        /// The input's name.
+        name: String,
+        /// Its shape.
+        shape: String,
+        /// The output's name.
+        output: String,
+        /// The output's shape.
+        output_shape: String,
+    },
+    /// An output that nothing produces.
+    DanglingOutput {
+        /// The output's name.
+        name: String,
+    },
+    /// An input or output declares a dimension larger than any hand-state model's.
+    LargeDimension {
+        /// The input's or output's name.
+        name: String,
+        /// The dimension.
+        n: i64,
+        /// The most a hand-state model declares.
+        max: i64,
+    },
+    /// A tensor declares more values than a model file can hold.
+    LargeTensor {
+        /// The tensor's name.
+        name: String,
+        /// Its dimensions.
+        dims: Vec<i64>,
+        /// The largest model file, in bytes.
+        max_bytes: usize,
+    },
+    /// The graph uses values nothing defines.
+    Undefined {
+        /// Their names.
+        names: Vec<String>,
+    },
+    /// Not as many state values as state inputs.
+    StateValues {
+        /// Values given.
+        given: usize,
+        /// State inputs.
+        expected: usize,
+    },
+    /// The model returned another number of values than 2 per frame.
+    Returned {
+        /// Values returned.
+        n_values: usize,
+        /// Frames run.
+        n_frames: usize,
+    },
+}
+
+impl Localize for GraphProblem {
+    fn localize(&self, locale: Locale) -> String {
+        let count = |n: usize| args::count(locale, n);
+        match self {
+            GraphProblem::NoInputs => locale.t("error-graph-no-inputs"),
+            GraphProblem::DataInput { name, shape } => locale.t_args(
+                "error-graph-data-input",
+                &[("name", args::debug(name)), ("shape", args::text(shape))],
+            ),
+            GraphProblem::NoOutputs => locale.t("error-graph-no-outputs"),
+            GraphProblem::Output { name, shape } => locale.t_args(
+                "error-graph-output",
+                &[("name", args::debug(name)), ("shape", args::text(shape))],
+            ),
+            GraphProblem::StateOutputs {
+                n_inputs,
+                n_outputs,
+            } => locale.t_args(
+                "error-graph-state-outputs",
+                &[
+                    ("n_inputs", count(*n_inputs)),
+                    ("n_outputs", count(*n_outputs)),
+                ],
+            ),
+            GraphProblem::StateShape { name } => {
+                locale.t_args("error-graph-state-shape", &[("name", args::debug(name))])
+            }
+            GraphProblem::StateMismatch {
+                name,
+                shape,
+                output,
+                output_shape,
+            } => locale.t_args(
+                "error-graph-state-mismatch",
+                &[
+                    ("name", args::debug(name)),
+                    ("shape", args::text(shape)),
+                    ("output", args::debug(output)),
+                    ("output_shape", args::text(output_shape)),
+                ],
+            ),
+            GraphProblem::DanglingOutput { name } => locale.t_args(
+                "error-graph-dangling-output",
+                &[("name", args::debug(name))],
+            ),
+            GraphProblem::LargeDimension { name, n, max } => locale.t_args(
+                "error-graph-large-dimension",
+                &[
+                    ("name", args::debug(name)),
+                    ("n", args::text(n)),
+                    ("max", args::text(max)),
+                ],
+            ),
+            GraphProblem::LargeTensor {
+                name,
+                dims,
+                max_bytes,
+            } => locale.t_args(
+                "error-graph-large-tensor",
+                &[
+                    ("name", args::debug(name)),
+                    ("dims", args::debug(dims)),
+                    ("max_bytes", count(*max_bytes)),
+                ],
+            ),
+            GraphProblem::Undefined { names } => {
+                locale.t_args("error-graph-undefined", &[("names", args::debug(names))])
+            }
+            GraphProblem::StateValues { given, expected } => locale.t_args(
+                "error-graph-state-values",
+                &[("given", count(*given)), ("expected", count(*expected))],
+            ),
+            GraphProblem::Returned { n_values, n_frames } => locale.t_args(
+                "error-graph-returned",
+                &[
+                    ("n_values", count(*n_values)),
+                    ("n_frames", count(*n_frames)),
+                    ("expected", count(2 * n_frames)),
+                ],
+            ),
         }
     }
 }

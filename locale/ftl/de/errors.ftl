@@ -148,6 +148,26 @@ error-model-traced-advice = Exportieren Sie es mit torch.onnx.export(..., dynamo
 # $reason: tract's panic message (English).
 error-model-damaged = die Laufzeit konnte diese Modelldatei nicht lesen (sie ist wahrscheinlich beschädigt): { $reason }
 
+## What is wrong with a model's graph (after "not a hand-state model:")
+# $name, $output: an input's, output's or tensor's name in the file, in quotes; $shape, $output_shape: shapes as [?, ?, 10].
+
+error-graph-no-inputs = der Graph hat keine Eingänge
+error-graph-data-input = der Eingang { $name } sollte [batch, frames, features] mit fester Merkmalsanzahl sein, gefunden: { $shape }
+error-graph-no-outputs = der Graph hat keine Ausgänge
+error-graph-output = der Ausgang { $name } sollte [batch, frames, 2] (Öffnung, Compliance) sein, gefunden: { $shape }
+error-graph-state-outputs = { $n_inputs } Zustandseingänge, aber { $n_outputs } Zustandsausgänge: jeder Zustandseingang braucht seinen aktualisierten Ausgang
+error-graph-state-shape = der Zustandseingang { $name } hat keine feste Form
+error-graph-state-mismatch = der Zustandseingang { $name } ist { $shape }, aber sein Ausgang { $output } ist { $output_shape }
+error-graph-dangling-output = der Graph-Ausgang { $name } wird von keinem Knoten, Eingang oder Initialisierer erzeugt
+# $n: the dimension declared; $max: the most a hand-state model declares.
+error-graph-large-dimension = { $name } deklariert eine Dimension von { $n }, mehr als jedes Handzustandsmodell (höchstens { $max })
+# $dims: a list of dimensions; $max_bytes: the largest model file, in bytes.
+error-graph-large-tensor = der Tensor { $name } deklariert die Dimensionen { $dims }, mehr Werte, als eine Modelldatei von höchstens { $max_bytes } Byte enthält
+# $names: a list of names.
+error-graph-undefined = der Graph verwendet Werte, die nichts definiert: { $names }
+error-graph-state-values = { $given } Zustandswerte gegeben, das Modell hat { $expected } Zustandseingänge
+error-graph-returned = das Modell gab { $n_values } Werte für { $n_frames } Frames zurück, erwartet: { $expected }
+
 ## A model file's metadata
 # $key: a metadata key (handscope.features…), in quotes; $found: the value found, in quotes.
 

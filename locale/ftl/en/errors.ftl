@@ -148,6 +148,26 @@ error-model-traced-advice = Export it with torch.onnx.export(..., dynamo=False, 
 # $reason: tract's panic message (English).
 error-model-damaged = the runtime could not read this model file (it is probably damaged): { $reason }
 
+## What is wrong with a model's graph (after "not a hand-state model:")
+# $name, $output: an input's, output's or tensor's name in the file, in quotes; $shape, $output_shape: shapes as [?, ?, 10].
+
+error-graph-no-inputs = the graph has no inputs
+error-graph-data-input = input { $name } should be [batch, frames, features] with a fixed feature count, found { $shape }
+error-graph-no-outputs = the graph has no outputs
+error-graph-output = output { $name } should be [batch, frames, 2] (opening, compliance), found { $shape }
+error-graph-state-outputs = { $n_inputs } state inputs but { $n_outputs } state outputs: each state input needs its updated output
+error-graph-state-shape = state input { $name } has no fixed shape
+error-graph-state-mismatch = state input { $name } is { $shape } but its output { $output } is { $output_shape }
+error-graph-dangling-output = graph output { $name } is produced by no node, input or initializer
+# $n: the dimension declared; $max: the most a hand-state model declares.
+error-graph-large-dimension = { $name } declares a dimension of { $n }, more than any hand-state model's (at most { $max })
+# $dims: a list of dimensions; $max_bytes: the largest model file, in bytes.
+error-graph-large-tensor = tensor { $name } declares dimensions { $dims }, more values than a model file of at most { $max_bytes } bytes holds
+# $names: a list of names.
+error-graph-undefined = the graph uses values nothing defines: { $names }
+error-graph-state-values = { $given } state values given, the model has { $expected } state inputs
+error-graph-returned = the model returned { $n_values } values for { $n_frames } frames, expected { $expected }
+
 ## A model file's metadata
 # $key: a metadata key (handscope.features…), in quotes; $found: the value found, in quotes.
 

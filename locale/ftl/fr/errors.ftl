@@ -148,6 +148,26 @@ error-model-traced-advice = Exportez-le avec torch.onnx.export(..., dynamo=False
 # $reason: tract's panic message (English).
 error-model-damaged = le moteur n'a pas pu lire ce fichier de modèle (il est probablement endommagé) : { $reason }
 
+## What is wrong with a model's graph (after "not a hand-state model:")
+# $name, $output: an input's, output's or tensor's name in the file, in quotes; $shape, $output_shape: shapes as [?, ?, 10].
+
+error-graph-no-inputs = le graphe n'a pas d'entrées
+error-graph-data-input = l'entrée { $name } devrait être [batch, frames, features] avec un nombre fixe de caractéristiques, trouvé { $shape }
+error-graph-no-outputs = le graphe n'a pas de sorties
+error-graph-output = la sortie { $name } devrait être [batch, frames, 2] (ouverture, compliance), trouvé { $shape }
+error-graph-state-outputs = { $n_inputs } entrées d'état mais { $n_outputs } sorties d'état : chaque entrée d'état a besoin de sa sortie mise à jour
+error-graph-state-shape = l'entrée d'état { $name } n'a pas de forme fixe
+error-graph-state-mismatch = l'entrée d'état { $name } est { $shape } mais sa sortie { $output } est { $output_shape }
+error-graph-dangling-output = la sortie du graphe { $name } n'est produite par aucun nœud, aucune entrée ni aucun initialiseur
+# $n: the dimension declared; $max: the most a hand-state model declares.
+error-graph-large-dimension = { $name } déclare une dimension de { $n }, plus que celle de tout modèle de l'état de la main (au plus { $max })
+# $dims: a list of dimensions; $max_bytes: the largest model file, in bytes.
+error-graph-large-tensor = le tenseur { $name } déclare les dimensions { $dims }, plus de valeurs qu'un fichier de modèle d'au plus { $max_bytes } octets n'en contient
+# $names: a list of names.
+error-graph-undefined = le graphe utilise des valeurs que rien ne définit : { $names }
+error-graph-state-values = { $given } valeurs d'état fournies, le modèle a { $expected } entrées d'état
+error-graph-returned = le modèle a renvoyé { $n_values } valeurs pour { $n_frames } trames, { $expected } attendues
+
 ## A model file's metadata
 # $key: a metadata key (handscope.features…), in quotes; $found: the value found, in quotes.
 

@@ -148,6 +148,26 @@ error-model-traced-advice = Esportalo con torch.onnx.export(..., dynamo=False, d
 # $reason: tract's panic message (English).
 error-model-damaged = il runtime non è riuscito a leggere questo file del modello (probabilmente è danneggiato): { $reason }
 
+## What is wrong with a model's graph (after "not a hand-state model:")
+# $name, $output: an input's, output's or tensor's name in the file, in quotes; $shape, $output_shape: shapes as [?, ?, 10].
+
+error-graph-no-inputs = il grafo non ha ingressi
+error-graph-data-input = l'ingresso { $name } dovrebbe essere [batch, frames, features] con un numero fisso di feature, trovato { $shape }
+error-graph-no-outputs = il grafo non ha uscite
+error-graph-output = l'uscita { $name } dovrebbe essere [batch, frames, 2] (apertura, compliance), trovato { $shape }
+error-graph-state-outputs = { $n_inputs } ingressi di stato ma { $n_outputs } uscite di stato: ogni ingresso di stato richiede la sua uscita aggiornata
+error-graph-state-shape = l'ingresso di stato { $name } non ha una forma fissa
+error-graph-state-mismatch = l'ingresso di stato { $name } è { $shape } ma la sua uscita { $output } è { $output_shape }
+error-graph-dangling-output = l'uscita del grafo { $name } non è prodotta da alcun nodo, ingresso o inizializzatore
+# $n: the dimension declared; $max: the most a hand-state model declares.
+error-graph-large-dimension = { $name } dichiara una dimensione di { $n }, più di quella di qualunque modello dello stato della mano (al massimo { $max })
+# $dims: a list of dimensions; $max_bytes: the largest model file, in bytes.
+error-graph-large-tensor = il tensore { $name } dichiara le dimensioni { $dims }, più valori di quanti ne contenga un file di modello di al massimo { $max_bytes } byte
+# $names: a list of names.
+error-graph-undefined = il grafo usa valori che nulla definisce: { $names }
+error-graph-state-values = { $given } valori di stato forniti, il modello ha { $expected } ingressi di stato
+error-graph-returned = il modello ha restituito { $n_values } valori per { $n_frames } frame, attesi { $expected }
+
 ## A model file's metadata
 # $key: a metadata key (handscope.features…), in quotes; $found: the value found, in quotes.
 

@@ -5,7 +5,7 @@
 use tract_onnx::pb;
 
 use super::MAX_MODEL_BYTES;
-use crate::error::ModelError;
+use crate::error::{GraphProblem, ModelError};
 
 /// The graph's signature as far as a hand-state model needs it.
 pub(super) struct Signature {
@@ -17,45 +17,41 @@ pub(super) struct Signature {
 
 impl Signature {
     pub(super) fn of(graph: &pb::GraphProto) -> Result<Signature, ModelError> {
-        let layout = |problem: String| ModelError::Layout { problem };
+        let layout = |problem: GraphProblem| ModelError::Graph { problem };
         let inputs = fed_inputs(graph);
         let Some((data, states)) = inputs.split_first() else {
-            return Err(layout("the graph has no inputs".to_owned()));
+            return Err(layout(GraphProblem::NoInputs));
         };
         let data_shape = dims(data);
         let [_, _, Some(width)] = data_shape[..] else {
-            return Err(layout(format!(
-                "input {:?} should be [batch, frames, features] with a fixed feature count, found {}",
-                data.name,
-                describe(&data_shape)
-            )));
+            return Err(layout(GraphProblem::DataInput {
+                name: data.name.clone(),
+                shape: describe(&data_shape),
+            }));
         };
         let Some(first_output) = graph.output.first() else {
-            return Err(layout("the graph has no outputs".to_owned()));
+            return Err(layout(GraphProblem::NoOutputs));
         };
         let output_shape = dims(first_output);
         if output_shape.len() != 3 || output_shape[2].is_some_and(|targets| targets != 2) {
-            return Err(layout(format!(
-                "output {:?} should be [batch, frames, 2] (opening, compliance), found {}",
-                first_output.name,
-                describe(&output_shape)
-            )));
+            return Err(layout(GraphProblem::Output {
+                name: first_output.name.clone(),
+                shape: describe(&output_shape),
+            }));
         }
         if graph.output.len() != 1 + states.len() {
-            return Err(layout(format!(
-                "{} state inputs but {} state outputs: each state input needs its updated output",
-                states.len(),
-                graph.output.len() - 1
-            )));
+            return Err(layout(GraphProblem::StateOutputs {
+                n_inputs: states.len(),
+                n_outputs: graph.output.len() - 1,
+            }));
         }
         let mut state_shapes = Vec::new();
         for (input, output) in states.iter().zip(&graph.output[1..]) {
             let shape: Option<Vec<usize>> = dims(input).into_iter().collect();
             let Some(shape) = shape else {
-                return Err(layout(format!(
-                    "state input {:?} has no fixed shape",
-                    input.name
-                )));
+                return Err(layout(GraphProblem::StateShape {
+                    name: input.name.clone(),
+                }));
             };
             let out_shape = dims(output);
             if out_shape
@@ -64,13 +60,12 @@ impl Signature {
                 .any(|(out, dim)| out.is_some_and(|out| out != *dim))
                 || out_shape.len() != shape.len()
             {
-                return Err(layout(format!(
-                    "state input {:?} is {} but its output {:?} is {}",
-                    input.name,
-                    describe(&shape.iter().map(|&d| Some(d)).collect::<Vec<_>>()),
-                    output.name,
-                    describe(&out_shape)
-                )));
+                return Err(layout(GraphProblem::StateMismatch {
+                    name: input.name.clone(),
+                    shape: describe(&shape.iter().map(|&d| Some(d)).collect::<Vec<_>>()),
+                    output: output.name.clone(),
+                    output_shape: describe(&out_shape),
+                }));
             }
             state_shapes.push(shape);
         }
@@ -128,7 +123,7 @@ pub(super) fn describe(shape: &[Option<usize>]) -> String {
 
 /// A graph output (in the graph or any subgraph) that no input, initializer or node produces:
 /// tract indexes its names without checking, so such a file would panic instead of failing.
-pub(super) fn dangling_output(graph: &pb::GraphProto) -> Option<String> {
+pub(super) fn dangling_output(graph: &pb::GraphProto) -> Option<GraphProblem> {
     let produced: std::collections::HashSet<&str> = graph
         .input
         .iter()
@@ -146,10 +141,9 @@ pub(super) fn dangling_output(graph: &pb::GraphProto) -> Option<String> {
         .iter()
         .find(|output| !produced.contains(output.name.as_str()))
     {
-        return Some(format!(
-            "graph output {:?} is produced by no node, input or initializer",
-            output.name
-        ));
+        return Some(GraphProblem::DanglingOutput {
+            name: output.name.clone(),
+        });
     }
     graph
         .node
@@ -166,7 +160,7 @@ const MAX_DIM: i64 = 1 << 16;
 
 /// A tensor or shape that declares more values than a model file can hold: a damaged file would
 /// otherwise make the runtime try to allocate it (and the tab run out of memory).
-pub(super) fn oversized(graph: &pb::GraphProto) -> Option<String> {
+pub(super) fn oversized(graph: &pb::GraphProto) -> Option<GraphProblem> {
     use pb::type_proto::Value;
     let declared = graph.input.iter().chain(&graph.output).find_map(|info| {
         let Some(pb::TypeProto {
@@ -185,9 +179,11 @@ pub(super) fn oversized(graph: &pb::GraphProto) -> Option<String> {
         .map(|n| (info.name.clone(), n))
     });
     if let Some((name, n)) = declared {
-        return Some(format!(
-            "{name:?} declares a dimension of {n}, more than any hand-state model's (at most {MAX_DIM})"
-        ));
+        return Some(GraphProblem::LargeDimension {
+            name,
+            n,
+            max: MAX_DIM,
+        });
     }
     let attribute_tensors = graph
         .node
@@ -206,10 +202,11 @@ pub(super) fn oversized(graph: &pb::GraphProto) -> Option<String> {
             n.is_none_or(|n| n > MAX_MODEL_BYTES as u64)
         });
     if let Some(tensor) = too_big {
-        return Some(format!(
-            "tensor {:?} declares dimensions {:?}, more values than a model file of at most {MAX_MODEL_BYTES} bytes holds",
-            tensor.name, tensor.dims
-        ));
+        return Some(GraphProblem::LargeTensor {
+            name: tensor.name.clone(),
+            dims: tensor.dims.clone(),
+            max_bytes: MAX_MODEL_BYTES,
+        });
     }
     graph
         .node

@@ -2,7 +2,7 @@
 
 use tract_onnx::prelude::*;
 
-use crate::error::ModelError;
+use crate::error::{GraphProblem, ModelError};
 use crate::metadata::ModelMetadata;
 
 mod check;
@@ -120,7 +120,7 @@ impl HandStateModel {
             });
         };
         if let Some(problem) = dangling_output(graph).or_else(|| oversized(graph)) {
-            return Err(ModelError::Layout { problem });
+            return Err(ModelError::Graph { problem });
         }
         let unsupported = unsupported_ops(&onnx, graph);
         if !unsupported.is_empty() {
@@ -157,11 +157,10 @@ impl HandStateModel {
         let build = std::panic::AssertUnwindSafe(|| -> Result<_, ModelError> {
             let parsed = onnx.parse(&proto, Some("."))?;
             if !parsed.unresolved_inputs.is_empty() {
-                return Err(ModelError::Layout {
-                    problem: format!(
-                        "the graph uses values nothing defines: {:?}",
-                        parsed.unresolved_inputs
-                    ),
+                return Err(ModelError::Graph {
+                    problem: GraphProblem::Undefined {
+                        names: parsed.unresolved_inputs,
+                    },
                 });
             }
             let model = parsed.model;
@@ -327,12 +326,11 @@ impl HandStateModel {
     /// `h0` then `c0`); errors if their number or sizes do not match the model's state inputs.
     pub fn state_from(&self, values: &[Vec<f32>]) -> Result<State, ModelError> {
         if values.len() != self.state_shapes.len() {
-            return Err(ModelError::Layout {
-                problem: format!(
-                    "{} state values given, the model has {} state inputs",
-                    values.len(),
-                    self.state_shapes.len()
-                ),
+            return Err(ModelError::Graph {
+                problem: GraphProblem::StateValues {
+                    given: values.len(),
+                    expected: self.state_shapes.len(),
+                },
             });
         }
         let tensors = values
@@ -408,12 +406,11 @@ fn estimates(output: &TValue, n_frames: usize) -> Result<Vec<[f32; 2]>, ModelErr
         .copied()
         .collect();
     if values.len() != 2 * n_frames {
-        return Err(ModelError::Layout {
-            problem: format!(
-                "the model returned {} values for {n_frames} frames, expected {}",
-                values.len(),
-                2 * n_frames
-            ),
+        return Err(ModelError::Graph {
+            problem: GraphProblem::Returned {
+                n_values: values.len(),
+                n_frames,
+            },
         });
     }
     Ok(values

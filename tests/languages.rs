@@ -10,6 +10,7 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
+use handscope_domain::units::AngleUnit;
 use handscope_e2e::axe;
 use handscope_e2e::browser::Browser;
 use handscope_locale::Locale;
@@ -28,7 +29,7 @@ const TEXTS: &str = "(() => { \
     const walk = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT); \
     while (walk.nextNode()) { \
       const node = walk.currentNode; \
-      if (node.parentElement && node.parentElement.closest('script, style')) continue; \
+      if (node.parentElement && node.parentElement.closest('script, style, noscript')) continue; \
       const text = node.textContent.trim(); \
       if (text) out.add(text); \
     } \
@@ -51,22 +52,33 @@ fn texts(browser: &mut Browser) -> BTreeSet<String> {
         .collect()
 }
 
-/// Whether `text` reads as words (not a number, a unit, a file or a device's name).
+/// Texts of the demo recording, not of the app: its patient's pseudonym and its session's name.
+const DATA: [&str; 2] = ["sim-user-1", "online"];
+
+/// Units every language writes alike.
+const UNITS: [&str; 1] = ["baud"];
+
+/// Whether `text` reads as words (not a number, a unit, a file, a device's name or data).
 fn is_words(text: &str) -> bool {
     let file_name = !text.contains(' ') && text.contains('.');
     !file_name
+        && !DATA.contains(&text)
+        && !UNITS.contains(&text)
         && text
             .split(|c: char| !c.is_alphabetic())
             .any(|word| word.chars().count() >= 3 && word.chars().all(char::is_lowercase))
 }
 
 /// The texts that `locale`'s catalogue writes as English does ("compliance", "Live", "EMG"):
-/// the same on both pages without anything being left untranslated.
+/// the same on both pages without anything being left untranslated. Messages with arguments
+/// are compared as the page fills them in where the test knows how (the angle units' names).
 fn same_in_both(locale: Locale) -> BTreeSet<String> {
+    let units = AngleUnit::ALL.map(|unit| (unit.label(Locale::En), unit.label(locale)));
     handscope_locale::ids()
         .into_iter()
         .flat_map(|(_, ids)| ids)
         .map(|id| (Locale::En.t(id), locale.t(id)))
+        .chain(units)
         .filter(|(english, other)| english == other)
         .map(|(english, _)| english)
         .collect()
@@ -116,7 +128,7 @@ fn choose(browser: &mut Browser, locale: Locale) {
 fn every_page_speaks_the_chosen_language_remembers_it_and_prints_in_it() {
     let (server, mut browser) = open_app("languages");
     browser
-        .wait_for("document.documentElement.lang === 'en'")
+        .wait_for("document.documentElement.lang === 'en' && document.querySelector('.app-nav a')")
         .unwrap();
     // A session's states: the demo recording estimated on Review, so that Review has its chart,
     // scores and table, and Progress the recording's session.

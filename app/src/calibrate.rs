@@ -160,6 +160,7 @@ impl CalibrateState {
             features: self.settings.features.get_untracked(),
             quick: self.settings.quick.get_untracked(),
             seed: 0,
+            locale: app.locale().tag().to_owned(),
         };
         self.plan.set(Plan::default());
         self.losses.set(Vec::new());

@@ -93,7 +93,7 @@ impl AppState {
         };
         if let Err(error) = worker {
             let name = state.locale().t("review-problem-model-worker");
-            state.problem(&name, error.to_string());
+            state.problem(&name, error.localize(state.locale()));
         }
         spawn_local(async move {
             state.restore().await;
@@ -103,7 +103,7 @@ impl AppState {
     }
 
     /// The page's language now, for a message made once.
-    fn locale(self) -> handscope_locale::Locale {
+    pub fn locale(self) -> handscope_locale::Locale {
         self.language.now()
     }
 
@@ -225,12 +225,12 @@ impl AppState {
         let empty = dir.imported.recording.streams.is_empty();
         for failed in &dir.failed {
             let message = if empty {
-                failed.error.to_string()
+                failed.error.localize(self.locale())
             } else {
                 self.locale().t_args(
                     "review-problem-rest-read-without",
                     &[
-                        ("error", Value::from(failed.error.to_string())),
+                        ("error", Value::from(failed.error.localize(self.locale()))),
                         ("folder", Value::from(folder.as_str())),
                     ],
                 )
@@ -282,7 +282,7 @@ impl AppState {
                 "review-truth-not-written",
                 &[
                     ("name", Value::from(name)),
-                    ("error", Value::from(error.to_string())),
+                    ("error", Value::from(error.localize(self.locale()))),
                 ],
             )
         })?;
@@ -535,7 +535,7 @@ impl AppState {
             Err(error) => {
                 let message = self.locale().t_args(
                     "review-problem-not-recovered",
-                    &[("error", Value::from(error.to_string()))],
+                    &[("error", Value::from(error.localize(self.locale())))],
                 );
                 self.problem(name, message);
             }
@@ -598,7 +598,7 @@ impl AppState {
             }
             Ok(imported) => Some(imported),
             Err(error) => {
-                self.problem(name, error.to_string());
+                self.problem(name, error.localize(self.locale()));
                 None
             }
         }
@@ -692,7 +692,7 @@ impl AppState {
         };
         let bytes = Rc::new(bytes);
         let kept = Rc::clone(&bytes);
-        worker.load_model(&bytes, weights, move |reply| match reply {
+        worker.load_model(self.locale(), &bytes, weights, move |reply| match reply {
             Reply::Model {
                 summary,
                 self_contained,
@@ -723,7 +723,7 @@ impl AppState {
         };
         self.set_status(&name, Status::Running { done: 0, total: 0 });
         let key = name.clone();
-        worker.estimate(&name, bytes, move |reply| match reply {
+        worker.estimate(self.locale(), &name, bytes, move |reply| match reply {
             Reply::Progress { done, total } => {
                 self.set_status(&key, Status::Running { done, total })
             }

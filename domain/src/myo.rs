@@ -2,11 +2,11 @@
 //! of each command, and the decoding of what the armband sends (docs/design.md, "Myo armband
 //! over Bluetooth LE"). The app's Bluetooth adapter only moves these bytes.
 
-use crate::format::args;
-use handscope_locale::{Locale, Localize};
 use std::fmt;
 
-use handscope_locale::{Locale, Value};
+use handscope_locale::{Locale, Localize, Value};
+
+use crate::format::args;
 
 /// A 128-bit UUID of the Myo's own services, from its 16-bit short id: the base is
 /// `d506XXXX-a904-deb9-4748-2c7f4a124842`.

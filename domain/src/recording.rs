@@ -1,10 +1,9 @@
 //! A recording: the streams of one session as they arrived, with what is known about the session.
 
-use handscope_locale::{Locale, Localize};
 use std::collections::BTreeMap;
 use std::fmt;
 
-use handscope_locale::Locale;
+use handscope_locale::{Locale, Localize};
 
 use crate::session_date::SessionDate;
 use crate::stream::{Stream, StreamKind, Timestamp};

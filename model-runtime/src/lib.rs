@@ -32,7 +32,7 @@ mod metadata;
 mod model;
 mod stream;
 
-pub use error::ModelError;
+pub use error::{GraphProblem, ModelError};
 pub use export::{Architecture, Dense, ExportError, ExportInfo, LstmLayer, export_onnx};
 pub use metadata::{MetadataError, ModelMetadata, keys};
 pub use model::{HandStateModel, LstmKernel, MAX_MODEL_BYTES, State};

@@ -2,7 +2,7 @@
 //! recording's patient and date can be given (or corrected) here.
 
 use handscope_domain::recording::Metadata;
-use handscope_locale::{Locale, Value};
+use handscope_locale::{Locale, Localize as _, Value};
 use leptos::prelude::*;
 
 use crate::i18n::{language, tr};
@@ -151,7 +151,7 @@ fn FactsEditor(id: u64, name: String) -> impl IntoView {
             let date = language.now().stored_date(&date.get_untracked());
             match state.give_facts(&name, &patient.get_untracked(), &date) {
                 Ok(()) => open.set(false),
-                Err(error) => problem.set(Some(error.to_string())),
+                Err(error) => problem.set(Some(error.localize(language.now()))),
             }
         }
     };

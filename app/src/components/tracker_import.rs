@@ -8,7 +8,7 @@ use handscope_domain::chart::{self, ReviewView};
 use handscope_domain::recording::Recording;
 use handscope_domain::stream::{Stream, StreamKind};
 use handscope_domain::tracker::{OpeningSource, align, read_tracker_csv, shifted};
-use handscope_locale::{Locale, Value, decimal};
+use handscope_locale::{Locale, Localize as _, Value, decimal};
 use leptos::html::Canvas;
 use leptos::prelude::*;
 use leptos::task::spawn_local;
@@ -129,11 +129,21 @@ pub fn TrackerImport(#[prop(into)] patient: Signal<Option<String>>) -> impl Into
             };
             let bytes = match bytes {
                 Ok(bytes) => bytes,
-                Err(error) => return set_problem.set(Some(fixed(format!("{file}: {error}")))),
+                Err(error) => {
+                    return set_problem.set(Some(fixed(format!(
+                        "{file}: {}",
+                        error.localize(language.now())
+                    ))));
+                }
             };
             let read = match read_tracker_csv(bytes.as_slice()) {
                 Ok(read) => read,
-                Err(error) => return set_problem.set(Some(fixed(format!("{file}: {error}")))),
+                Err(error) => {
+                    return set_problem.set(Some(fixed(format!(
+                        "{file}: {}",
+                        error.localize(language.now())
+                    ))));
+                }
             };
             let target = app.entries.with_untracked(|entries| {
                 entries
@@ -186,7 +196,10 @@ pub fn TrackerImport(#[prop(into)] patient: Signal<Option<String>>) -> impl Into
                     }));
                     set_previewed.update(|n| *n += 1);
                 }
-                Err(error) => set_problem.set(Some(fixed(format!("{file}: {error}")))),
+                Err(error) => set_problem.set(Some(fixed(format!(
+                    "{file}: {}",
+                    error.localize(language.now())
+                )))),
             }
         });
     };

@@ -16,6 +16,7 @@ use handscope_locale::{Locale, Value};
 use leptos::prelude::*;
 
 use crate::adapters::worker::{ModelWorker, Reply};
+use crate::i18n::Language;
 
 /// Where the live run stands.
 #[derive(Clone, Debug, PartialEq)]
@@ -102,6 +103,8 @@ pub struct Estimator {
     /// The counts and latest values, refreshed by [`Estimator::refresh`].
     pub snapshot: RwSignal<EstimateSnapshot>,
     inner: StoredValue<Rc<RefCell<Inner>>, LocalStorage>,
+    /// The page's language, which the worker answers in.
+    language: Language,
 }
 
 #[derive(Default)]
@@ -124,12 +127,13 @@ impl Inner {
 }
 
 impl Estimator {
-    /// No run yet.
-    pub fn new() -> Estimator {
+    /// No run yet; the worker will answer in `language`.
+    pub fn new(language: Language) -> Estimator {
         Estimator {
             state: RwSignal::new(RunState::NoModel),
             snapshot: RwSignal::new(EstimateSnapshot::default()),
             inner: StoredValue::new_local(Rc::default()),
+            language,
         }
     }
 
@@ -147,7 +151,7 @@ impl Estimator {
         };
         self.state.set(RunState::Starting);
         let state = self.state;
-        worker.live_start(move |reply| {
+        worker.live_start(self.language.now(), move |reply| {
             if inner.borrow().generation != generation {
                 return;
             }
@@ -196,35 +200,40 @@ impl Estimator {
         let first_idx = frames.first_idx;
         let times = frames.times;
         let newest_inputs = frames.newest_inputs;
-        worker.live_frames(first_idx, &frames.values, move |reply| {
-            let mut guard = inner.borrow_mut();
-            if guard.generation != generation {
-                return;
-            }
-            guard.in_flight = false;
-            match reply {
-                Reply::LiveEstimates {
-                    first_idx: answered,
-                    values,
-                } if answered == first_idx && values.len() == times.len() => {
-                    let first = guard.estimates.estimated() == 0;
-                    guard.estimates.push(&times, &newest_inputs, &values);
-                    // The readouts show a run's first estimate at once, not at the next refresh.
-                    if first {
-                        snapshot.try_set(guard.snapshot());
+        worker.live_frames(
+            self.language.now(),
+            first_idx,
+            &frames.values,
+            move |reply| {
+                let mut guard = inner.borrow_mut();
+                if guard.generation != generation {
+                    return;
+                }
+                guard.in_flight = false;
+                match reply {
+                    Reply::LiveEstimates {
+                        first_idx: answered,
+                        values,
+                    } if answered == first_idx && values.len() == times.len() => {
+                        let first = guard.estimates.estimated() == 0;
+                        guard.estimates.push(&times, &newest_inputs, &values);
+                        // The readouts show a run's first estimate at once, not at the next refresh.
+                        if first {
+                            snapshot.try_set(guard.snapshot());
+                        }
                     }
+                    Reply::LiveEstimates { .. } => {
+                        guard.builder = None;
+                        state.set(RunState::Mismatched);
+                    }
+                    Reply::Error(message) => {
+                        guard.builder = None;
+                        state.set(RunState::Failed(message));
+                    }
+                    _ => {}
                 }
-                Reply::LiveEstimates { .. } => {
-                    guard.builder = None;
-                    state.set(RunState::Mismatched);
-                }
-                Reply::Error(message) => {
-                    guard.builder = None;
-                    state.set(RunState::Failed(message));
-                }
-                _ => {}
-            }
-        });
+            },
+        );
     }
 
     /// Adds ground truth (a simulated patient's) to draw beside the estimates.

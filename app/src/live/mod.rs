@@ -266,7 +266,7 @@ impl LiveState {
         let live = LiveState {
             armband: ArmbandLive::new(Rc::clone(&gaps), language),
             exo: ExoLive::new(Rc::clone(&gaps), language),
-            estimator: Estimator::new(),
+            estimator: Estimator::new(language),
             recorder: RecorderLive::new(language),
             export_error: RwSignal::new(None),
             demo_problem: RwSignal::new(None),
@@ -341,13 +341,18 @@ impl LiveState {
         spawn_local(async move {
             let bytes = match files::fetch_bundled(DEMO_RECORDING).await {
                 Ok(bytes) => bytes,
-                Err(error) => return self.demo_problem.set(Some(error.to_string())),
+                Err(error) => {
+                    return self
+                        .demo_problem
+                        .set(Some(error.localize(self.language.now())));
+                }
             };
             match read_recording(bytes.as_slice(), &Limits::default()) {
                 Ok(imported) => self.replay(imported.recording),
-                Err(error) => self
-                    .demo_problem
-                    .set(Some(format!("{DEMO_RECORDING}: {error}"))),
+                Err(error) => self.demo_problem.set(Some(format!(
+                    "{DEMO_RECORDING}: {}",
+                    error.localize(self.language.now())
+                ))),
             }
         });
     }
@@ -560,7 +565,7 @@ impl LiveState {
             }
             Err(error) => self.export_error.set(Some(self.language.now().t_args(
                 "live-export-recording-failed",
-                &[("error", Value::from(error.to_string()))],
+                &[("error", Value::from(error.localize(self.language.now())))],
             ))),
         }
     }

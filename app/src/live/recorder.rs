@@ -14,7 +14,7 @@ use handscope_domain::format::native::end_chunk;
 use handscope_domain::live::{LiveRecorder, Part, RecorderSummary};
 use handscope_domain::recording::{Device, Marker, Metadata, Modality};
 use handscope_domain::stream::{Stream, StreamKind};
-use handscope_locale::{Locale, Value};
+use handscope_locale::{Locale, Localize as _, Value};
 use leptos::prelude::*;
 use leptos::task::spawn_local;
 
@@ -270,7 +270,7 @@ fn keep(
             in_memory.borrow_mut().push(part);
             storage_problem.try_set(Some(language.now().t_args(
                 "live-record-in-memory",
-                &[("error", Value::from(error.to_string()))],
+                &[("error", Value::from(error.localize(language.now())))],
             )));
         },
     );

@@ -318,7 +318,7 @@ pub fn validation_note(calibration: &Calibration, locale: Locale) -> String {
             locale.t_args(
                 "calibrate-note-row",
                 &[
-                    ("table", Value::from(row.table.as_str())),
+                    ("table", Value::from(table_label(&row.table, locale))),
                     ("opening", handscope_locale::decimal(row.scores[0].r2, 2)),
                     ("compliance", handscope_locale::decimal(row.scores[1].r2, 2)),
                 ],
@@ -326,4 +326,17 @@ pub fn validation_note(calibration: &Calibration, locale: Locale) -> String {
         })
         .collect();
     format!("{}; {}", rows.join(", "), calibration.summary)
+}
+
+/// A way of validating as a reader is told it, from the name the calibration worker gives it
+/// (`cross-validation`, `across users`, `online`: the trainer's table names, also the rows'
+/// `data-table`); a name it does not know is shown as it is.
+pub fn table_label(table: &str, locale: Locale) -> String {
+    let id = match table {
+        "cross-validation" => "calibrate-table-cross-validation",
+        "across users" => "calibrate-table-across-users",
+        "online" => "calibrate-table-online",
+        _ => return table.to_owned(),
+    };
+    locale.t(id)
 }

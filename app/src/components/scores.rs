@@ -11,6 +11,10 @@ use crate::i18n::{language, tr};
 use crate::library::Estimated;
 use crate::state::AppState;
 
+/// A row of the scores table: its segment (start, end, modality; none for the whole
+/// recording), its scope's name in `data-scope`, and the scores of both targets.
+type ScoreRow = (Option<(f64, f64, Modality)>, String, [Option<Scores>; 2]);
+
 /// The scores table; each figure also carries its full-precision value in `data-value`.
 #[component]
 pub fn ScoresTable(
@@ -62,37 +66,31 @@ pub fn ScoresTable(
     };
     let body = rows
         .into_iter()
-        .map(
-            |(segment, scope, [opening, compliance]): (
-                Option<(f64, f64, Modality)>,
-                String,
-                [Option<Scores>; 2],
-            )| {
-                let label = move || {
-                    let locale = language.get();
-                    match &segment {
-                        None => locale.t("review-scores-whole"),
-                        Some((start, end, modality)) => locale.t_args(
-                            "review-scores-segment",
-                            &[
-                                ("start", decimal(*start, 1)),
-                                ("end", decimal(*end, 1)),
-                                ("modality", Value::from(modality.label(locale))),
-                            ],
-                        ),
-                    }
-                };
-                view! {
-                    <tr>
-                        <th scope="row">{label}</th>
-                        {cell(&scope, "y_o", "r2", opening)}
-                        {cell(&scope, "y_o", "rmse", opening)}
-                        {cell(&scope, "y_c", "r2", compliance)}
-                        {cell(&scope, "y_c", "rmse", compliance)}
-                    </tr>
+        .map(|(segment, scope, [opening, compliance]): ScoreRow| {
+            let label = move || {
+                let locale = language.get();
+                match &segment {
+                    None => locale.t("review-scores-whole"),
+                    Some((start, end, modality)) => locale.t_args(
+                        "review-scores-segment",
+                        &[
+                            ("start", decimal(*start, 1)),
+                            ("end", decimal(*end, 1)),
+                            ("modality", Value::from(modality.label(locale))),
+                        ],
+                    ),
                 }
-            },
-        )
+            };
+            view! {
+                <tr>
+                    <th scope="row">{label}</th>
+                    {cell(&scope, "y_o", "r2", opening)}
+                    {cell(&scope, "y_o", "rmse", opening)}
+                    {cell(&scope, "y_c", "r2", compliance)}
+                    {cell(&scope, "y_c", "rmse", compliance)}
+                </tr>
+            }
+        })
         .collect_view();
     let unit = move || angles.get().symbol();
     view! {

@@ -14,7 +14,7 @@ use plotters::prelude::IntoDrawingArea as _;
 use plotters_canvas::CanvasBackend;
 
 use crate::adapters::canvas_fit::fitted_canvas;
-use crate::calibrate::{CalibrateState, CalibrationState};
+use crate::calibrate::{CalibrateState, CalibrationState, table_label};
 use crate::components::calibrated_models::PatientModels;
 use crate::components::tracker_import::TrackerImport;
 use crate::i18n::{language, tr};
@@ -270,10 +270,11 @@ fn Results(calibration: Arc<Calibration>) -> impl IntoView {
         .map(|row| score_row(row, angles))
         .collect_view();
     let held_out = StoredValue::new(Arc::clone(&calibration));
+    let locale = language.now();
     let names: Vec<String> = calibration
         .held_out
         .iter()
-        .map(|held| format!("{} ({})", held.recording, held.table))
+        .map(|held| format!("{} ({})", held.recording, table_label(&held.table, locale)))
         .collect();
     let (shown, set_shown) = signal(0usize);
     let canvas = NodeRef::<Canvas>::new();
@@ -356,11 +357,12 @@ fn Results(calibration: Arc<Calibration>) -> impl IntoView {
 /// One validation's scores; the opening's typical error (RMSE) in `angles`.
 fn score_row(row: &ValidationRow, angles: AngleUnit) -> impl IntoView + use<> {
     let [opening, compliance] = row.scores;
+    let table = row.table.clone();
     let language = language();
     let number = move |x: f64| move || language.get().number(x, 3);
     view! {
         <tr data-table=row.table.clone()>
-            <td>{row.table.clone()}</td>
+            <td>{move || table_label(&table, language.get())}</td>
             <td class="r2-opening">{number(opening.r2)}</td>
             <td>{move || angles.format(language.get(), opening.rmse)}</td>
             <td class="r2-compliance">{number(compliance.r2)}</td>

@@ -99,3 +99,9 @@ calibrate-tracker-aligned-low = { $file }: { $samples ->
     }. Versatz { $offset } s aus der Kreuzkorrelation mit der Motorposition (Korrelation { $correlation }: niedrig, prüfen Sie den Versatz).
 calibrate-tracker-offset-not-number = der Versatz muss eine Zahl in Sekunden sein
 calibrate-tracker-applied = { $name } hat jetzt eine Referenz, Versatz { $offset } s
+
+## Ways of validating a model (the paper's protocols)
+
+calibrate-table-cross-validation = Kreuzvalidierung
+calibrate-table-across-users = über Nutzer hinweg
+calibrate-table-online = Online-Lauf

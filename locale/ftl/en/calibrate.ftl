@@ -111,3 +111,12 @@ calibrate-tracker-aligned-low = { $file }: { $samples } samples of { $source }, 
 calibrate-tracker-offset-not-number = the offset must be a number of seconds
 # $name is the recording's file name, $offset seconds with a sign.
 calibrate-tracker-applied = { $name } has its ground truth, offset { $offset } s
+
+## Ways of validating a model (the paper's protocols)
+
+# Each user's sessions held out in turn.
+calibrate-table-cross-validation = cross-validation
+# Trained on the other users, tested on this one.
+calibrate-table-across-users = across users
+# The sequence recorded after calibration.
+calibrate-table-online = online

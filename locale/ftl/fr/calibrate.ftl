@@ -99,3 +99,9 @@ calibrate-tracker-aligned-low = { $file } : { $samples ->
     }. Décalage de { $offset } s d'après la corrélation croisée avec la position du moteur (corrélation { $correlation } : faible, vérifiez le décalage).
 calibrate-tracker-offset-not-number = le décalage doit être un nombre de secondes
 calibrate-tracker-applied = { $name } a sa référence, décalage { $offset } s
+
+## Ways of validating a model (the paper's protocols)
+
+calibrate-table-cross-validation = validation croisée
+calibrate-table-across-users = entre utilisateurs
+calibrate-table-online = séance en ligne

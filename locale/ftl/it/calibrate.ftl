@@ -99,3 +99,9 @@ calibrate-tracker-aligned-low = { $file }: { $samples ->
     }. Sfasamento di { $offset } s dalla correlazione incrociata con la posizione del motore (correlazione { $correlation }: bassa, controlla lo sfasamento).
 calibrate-tracker-offset-not-number = lo sfasamento deve essere un numero di secondi
 calibrate-tracker-applied = { $name } ha il suo riferimento, sfasamento { $offset } s
+
+## Ways of validating a model (the paper's protocols)
+
+calibrate-table-cross-validation = validazione incrociata
+calibrate-table-across-users = tra utenti
+calibrate-table-online = sessione online

@@ -210,7 +210,7 @@ fn check_progress_csv(browser: &mut Browser, downloads: &Path, secs: &[f64]) {
             "{total} s estimated of a {secs} s session: {row:?}"
         );
         for (time, shown) in times.iter().zip(&shown[7..]) {
-            let percent = number(shown.trim_end_matches(" %"));
+            let percent = number(shown.trim_end_matches('%'));
             assert!(
                 (100.0 * time / total - percent).abs() <= 0.51,
                 "CSV {row:?}, page {shown:?}"

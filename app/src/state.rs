@@ -514,7 +514,7 @@ impl AppState {
                 if let Some(first) = recovered.warnings.first() {
                     let message = self.locale().t_args(
                         "review-problem-recovered-in-part",
-                        &[("warning", Value::from(first.to_string()))],
+                        &[("warning", Value::from(first.localize(self.locale())))],
                     );
                     self.problem(name, message);
                 }
@@ -614,7 +614,7 @@ impl AppState {
                 "review-problem-read-in-part",
                 &[
                     ("count", imported.warnings.len().into()),
-                    ("first", Value::from(first.to_string())),
+                    ("first", Value::from(first.localize(self.locale()))),
                 ],
             );
             self.problem(&name, message);
@@ -624,7 +624,11 @@ impl AppState {
             name: name.clone(),
             bytes: Rc::new(bytes),
             recording: Rc::new(imported.recording),
-            warnings: imported.warnings.iter().map(ToString::to_string).collect(),
+            warnings: imported
+                .warnings
+                .iter()
+                .map(|warning| warning.localize(self.locale()))
+                .collect(),
             // Owned by the root, not by the page whose click added it: the entry outlives it.
             status: self
                 .root

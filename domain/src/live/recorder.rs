@@ -12,10 +12,10 @@
 use std::collections::BTreeMap;
 use std::io;
 
-use crate::format::ImportWarning;
 use crate::format::native::{
-    Limits, NativeError, RecordingWriter, WriteError, read_recording, write_recording,
+    Limits, NO_END, NativeError, RecordingWriter, WriteError, read_recording, write_recording,
 };
+use crate::format::{ImportMessage, ImportWarning};
 use crate::recording::{Marker, Metadata, Modality, Recording};
 use crate::stream::{Stream, StreamKind, Timestamp};
 
@@ -182,13 +182,15 @@ pub fn recover(parts: &[Vec<u8>]) -> Result<Recovered, NativeError> {
     let warnings = imported
         .warnings
         .into_iter()
-        .filter(|warning| !warning.message.starts_with("no end chunk"))
+        .filter(|warning| warning.message.id() != Some(NO_END))
         .collect();
-    let bytes =
-        write_recording(&imported.recording, Vec::new()).map_err(|error| NativeError::Corrupt {
+    let bytes = write_recording(&imported.recording, Vec::new()).map_err(|error| match error {
+        WriteError::Sample(error) => NativeError::Corrupt {
             offset: 0,
-            problem: error.to_string(),
-        })?;
+            problem: ImportMessage::Sample(error),
+        },
+        WriteError::Io(error) => NativeError::Io(error),
+    })?;
     Ok(Recovered {
         bytes,
         recording: imported.recording,

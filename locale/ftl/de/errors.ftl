@@ -290,3 +290,83 @@ error-page-worker-crashed = die Modelllaufzeit ist bei dieser Datei stehen gebli
 error-page-worker-restarted = der Modell-Worker ist stehen geblieben und wurde neu gestartet: Laden Sie die Datei erneut
 # $reason: the browser's message.
 error-page-worker-unreachable = der Modell-Worker ist nicht erreichbar: { $reason }
+
+## What an importer skipped in a file, or why a file cannot be read on (after "byte 120: " and the like)
+# Where in the file: a text line, a byte offset, a stream by its quoted name.
+error-import-line = Zeile { $line }
+error-import-byte = Byte { $offset }
+error-import-stream = Datenstrom { $stream }
+# A warning: where ("line 3"), then what was wrong and what was done about it.
+error-import-warning = { $location }: { $message }
+# A problem in one file of a directory; $file is the file's name (emg.csv).
+error-import-in-file = { $message } (in { $file })
+# Handscope's own recordings (.hsrec): the file is a header and "chunks" of data.
+error-import-no-end = kein Endblock: das Aufnahmeprogramm hat die Datei nicht geschlossen
+# $problem is one of the next three messages.
+error-import-torn = { $problem }; die Aufzeichnung endet davor
+error-import-header-cut = Blockkopf nach { $n } von 5 Bytes abgeschnitten
+error-import-chunk-cut = Block nach { $n } von { $len } Bytes abgeschnitten
+error-import-last-checksum = der letzte Block besteht die Prüfsumme nicht
+error-import-checksum = der Block besteht die Prüfsumme nicht
+error-import-chunk-too-long = der Block gibt { $len } Bytes an, mehr als die Grenze von { $limit }
+# $reason is the JSON reader's own message (English).
+error-import-metadata-skipped = Metadaten übersprungen: { $reason }
+error-import-modality-short = Modalitätsblock kürzer als 9 Bytes
+error-import-unknown-modality = unbekannter Modalitätscode { $code }: Segment ohne Vorgabe
+error-import-marker-short = Markerblock kürzer als 8 Bytes
+error-import-unknown-tag = unbekannter Blocktyp { $tag } übersprungen
+error-import-samples-short = Messwertblock kürzer als sein 6-Byte-Kopf
+error-import-unknown-stream = Messwerte des unbekannten Datenstroms { $code } übersprungen
+# $kind is a stream's name in the file: emg, exo or tracker.
+error-import-channel-count = { $kind }-Messwerte haben { $found } Kanäle, erwartet: { $expected }
+error-import-samples-size = { $kind }-Block mit { $n_samples } Messwerten hat { $bytes } Bytes
+# $error says why the sample cannot join its stream.
+error-import-sample-skipped = Messwert übersprungen: { $error }
+# CSV files: $problem is what is wrong with the row.
+error-import-row-skipped = { $problem }; Zeile übersprungen
+error-import-not-listed = { $count } weitere Probleme ab hier sind nicht aufgeführt
+# $header is the header the file must have (time_s,start_s,…).
+error-import-field-count = { $found } Felder, erwartet: { $expected } ({ $header })
+# $counts is the previous message.
+error-import-cut-short = die letzte Zeile ist abgeschnitten (kein Zeilenende): { $counts }
+# $column is a column's name in the file (time_s, modality…).
+error-import-not-utf8 = { $column } ist kein UTF-8-Text
+error-import-field-not-utf8 = ein Feld ist kein UTF-8-Text
+error-import-row-empty = die Zeile ist leer
+error-import-empty = { $column } ist leer
+# $text is the field's text, in quotes.
+error-import-not-finite = { $column } ist { $text }, keine endliche Zahl
+# helping, passive, opposing: the modalities' names as the file writes them.
+error-import-modality = { $column } ist { $text }, erwartet: helping, passive oder opposing
+error-import-segment-backwards = das Segment endet bei { $end } s, nicht nach seinem Beginn bei { $start } s
+error-import-segment-overlap = das Segment beginnt bei { $start } s, bevor das vorige bei { $previous } s endet
+error-import-label-empty = die Beschriftung ist leer
+error-import-marker-backwards = der Marker bei { $time } s liegt vor dem vorigen bei { $previous } s
+# The long table (one value per row): $segment and $marker are the words "segment" and "marker" as the file writes them.
+error-import-marker-value = Marker-Zeilen lassen value leer, gefunden: { $value }
+error-import-long-stream = stream ist { $name }, nicht emg, exo, tracker, { $segment } oder { $marker }
+# $channels lists the stream's channel names.
+error-import-long-channel = channel ist { $channel }, erwartet einer der Kanäle von { $kind }: { $channels }
+error-import-sample-lacks = dem { $kind }-Messwert bei { $time } s fehlt { $channels }
+# $problem says why the sample cannot be kept.
+error-import-sample-dropped = { $problem }; Messwert übersprungen
+# session.csv: $key and $value are quoted from the file; YYYY-MM-DD, "day N", left and right are how the file must write them.
+error-import-key-twice = { $key } ist ein zweites Mal angegeben
+error-import-session-date = date ist { $value }, erwartet: YYYY-MM-DD (ein existierendes Datum) oder "day N"
+error-import-session-hand = hand ist { $value }, erwartet: left oder right
+error-import-session-key = unbekannter Schlüssel { $key }; die Schlüssel sind { $keys }
+# XDF files: $type is the stream's type in quotes, $format its value type (float32, string…).
+error-import-xdf-no-rule = keine Regel der Zuordnung passt auf den Typ { $type }; übersprungen ({ $n_channels } Kanäle vom Typ { $format })
+error-import-xdf-untimed = { $count } Messwerte haben keinen Zeitstempel; übersprungen
+# $target is emg, exo, tracker or markers.
+error-import-xdf-no-samples = hat keine Messwerte; keine Daten für { $target }
+error-import-xdf-lacks-channel = dem Messwert bei { $time } s fehlt ein Kanal
+# $first is the first skipped sample's problem.
+error-import-xdf-samples-skipped = { $n_skipped } von { $n_samples } Messwerten übersprungen; der erste: { $first }
+error-import-xdf-markers-skipped = { $n_skipped } von { $n_samples } Markern übersprungen: keine endliche Zeit oder keine Beschriftung
+# $modality is helping, passive or opposing.
+error-import-xdf-no-duration = das Segment { $modality } bei { $start } s hat keine Dauer; verworfen
+# (helping, passive, opposing, none): the names a modality marker may give.
+error-import-xdf-no-modality = der Marker { $label } bei { $time } s nennt keine Modalität (helping, passive, opposing, none)
+error-import-xdf-cut = der Block hier ist abgeschnitten oder seine Länge ist fehlerhaft; { $bytes } Bytes ignoriert
+error-import-xdf-clock-short = der Block mit dem Uhrenabgleich hier ist zu kurz; ignoriert

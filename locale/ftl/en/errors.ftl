@@ -290,3 +290,83 @@ error-page-worker-crashed = the model runtime stopped on this file, which is pro
 error-page-worker-restarted = the model worker stopped and was restarted: load the file again
 # $reason: the browser's message.
 error-page-worker-unreachable = could not reach the model worker: { $reason }
+
+## What an importer skipped in a file, or why a file cannot be read on (after "byte 120: " and the like)
+# Where in the file: a text line, a byte offset, a stream by its quoted name.
+error-import-line = line { $line }
+error-import-byte = byte { $offset }
+error-import-stream = stream { $stream }
+# A warning: where ("line 3"), then what was wrong and what was done about it.
+error-import-warning = { $location }: { $message }
+# A problem in one file of a directory; $file is the file's name (emg.csv).
+error-import-in-file = { $message } (in { $file })
+# Handscope's own recordings (.hsrec): the file is a header and "chunks" of data.
+error-import-no-end = no end chunk: the recorder did not close the file
+# $problem is one of the next three messages.
+error-import-torn = { $problem }; the recording ends before it
+error-import-header-cut = chunk header cut after { $n } of 5 bytes
+error-import-chunk-cut = chunk cut after { $n } of { $len } bytes
+error-import-last-checksum = last chunk fails its checksum
+error-import-checksum = chunk fails its checksum
+error-import-chunk-too-long = chunk claims { $len } bytes, more than the { $limit } limit
+# $reason is the JSON reader's own message (English).
+error-import-metadata-skipped = metadata skipped: { $reason }
+error-import-modality-short = modality chunk shorter than 9 bytes
+error-import-unknown-modality = unknown modality code { $code }: segment unlabelled
+error-import-marker-short = marker chunk shorter than 8 bytes
+error-import-unknown-tag = unknown chunk tag { $tag } skipped
+error-import-samples-short = samples chunk shorter than its 6-byte head
+error-import-unknown-stream = samples of unknown stream { $code } skipped
+# $kind is a stream's name in the file: emg, exo or tracker.
+error-import-channel-count = { $kind } samples have { $found } channels, expected { $expected }
+error-import-samples-size = { $kind } chunk of { $n_samples } samples has { $bytes } bytes
+# $error says why the sample cannot join its stream.
+error-import-sample-skipped = sample skipped: { $error }
+# CSV files: $problem is what is wrong with the row.
+error-import-row-skipped = { $problem }; row skipped
+error-import-not-listed = { $count } more problems from here on are not listed
+# $header is the header the file must have (time_s,start_s,…).
+error-import-field-count = { $found } fields, expected { $expected } ({ $header })
+# $counts is the previous message.
+error-import-cut-short = the last line is cut short (no line end): { $counts }
+# $column is a column's name in the file (time_s, modality…).
+error-import-not-utf8 = { $column } is not UTF-8 text
+error-import-field-not-utf8 = a field is not UTF-8 text
+error-import-row-empty = the row is empty
+error-import-empty = { $column } is empty
+# $text is the field's text, in quotes.
+error-import-not-finite = { $column } is { $text }, not a finite number
+# helping, passive, opposing: the modalities' names as the file writes them.
+error-import-modality = { $column } is { $text }, expected helping, passive or opposing
+error-import-segment-backwards = the segment ends at { $end } s, not after its start at { $start } s
+error-import-segment-overlap = the segment starts at { $start } s, before the previous one ends at { $previous } s
+error-import-label-empty = the label is empty
+error-import-marker-backwards = the marker at { $time } s goes back before the previous one at { $previous } s
+# The long table (one value per row): $segment and $marker are the words "segment" and "marker" as the file writes them.
+error-import-marker-value = marker rows leave value empty, found { $value }
+error-import-long-stream = stream is { $name }, not emg, exo, tracker, { $segment } or { $marker }
+# $channels lists the stream's channel names.
+error-import-long-channel = channel is { $channel }, expected one of { $kind }'s: { $channels }
+error-import-sample-lacks = { $kind } sample at { $time } s lacks { $channels }
+# $problem says why the sample cannot be kept.
+error-import-sample-dropped = { $problem }; sample skipped
+# session.csv: $key and $value are quoted from the file; YYYY-MM-DD, "day N", left and right are how the file must write them.
+error-import-key-twice = { $key } is given a second time
+error-import-session-date = date is { $value }, expected YYYY-MM-DD (a date that exists) or "day N"
+error-import-session-hand = hand is { $value }, expected left or right
+error-import-session-key = unknown key { $key }; the keys are { $keys }
+# XDF files: $type is the stream's type in quotes, $format its value type (float32, string…).
+error-import-xdf-no-rule = no rule of the mapping matches type { $type }; skipped ({ $n_channels } channels of { $format })
+error-import-xdf-untimed = { $count } samples have no timestamp; skipped
+# $target is emg, exo, tracker or markers.
+error-import-xdf-no-samples = has no samples; no { $target }
+error-import-xdf-lacks-channel = sample at { $time } s lacks a channel
+# $first is the first skipped sample's problem.
+error-import-xdf-samples-skipped = { $n_skipped } of { $n_samples } samples skipped; the first: { $first }
+error-import-xdf-markers-skipped = { $n_skipped } of { $n_samples } markers skipped: no finite time or no label
+# $modality is helping, passive or opposing.
+error-import-xdf-no-duration = the { $modality } segment at { $start } s has no duration; dropped
+# (helping, passive, opposing, none): the names a modality marker may give.
+error-import-xdf-no-modality = marker { $label } at { $time } s names no modality (helping, passive, opposing, none)
+error-import-xdf-cut = the chunk here is cut short or its length is malformed; { $bytes } bytes ignored
+error-import-xdf-clock-short = the clock offset chunk here is too short; ignored

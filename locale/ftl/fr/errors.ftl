@@ -290,3 +290,83 @@ error-page-worker-crashed = le moteur du modèle s'est arrêté sur ce fichier, 
 error-page-worker-restarted = le worker du modèle s'est arrêté et a été redémarré : chargez à nouveau le fichier
 # $reason: the browser's message.
 error-page-worker-unreachable = impossible de joindre le worker du modèle : { $reason }
+
+## What an importer skipped in a file, or why a file cannot be read on (after "byte 120: " and the like)
+# Where in the file: a text line, a byte offset, a stream by its quoted name.
+error-import-line = ligne { $line }
+error-import-byte = octet { $offset }
+error-import-stream = flux { $stream }
+# A warning: where ("line 3"), then what was wrong and what was done about it.
+error-import-warning = { $location } : { $message }
+# A problem in one file of a directory; $file is the file's name (emg.csv).
+error-import-in-file = { $message } (dans { $file })
+# Handscope's own recordings (.hsrec): the file is a header and "chunks" of data.
+error-import-no-end = pas de bloc de fin : l'enregistreur n'a pas fermé le fichier
+# $problem is one of the next three messages.
+error-import-torn = { $problem } ; l'enregistrement s'arrête avant
+error-import-header-cut = en-tête de bloc coupé après { $n } octets sur 5
+error-import-chunk-cut = bloc coupé après { $n } octets sur { $len }
+error-import-last-checksum = le dernier bloc échoue au contrôle d'intégrité
+error-import-checksum = le bloc échoue au contrôle d'intégrité
+error-import-chunk-too-long = le bloc annonce { $len } octets, au-delà de la limite de { $limit }
+# $reason is the JSON reader's own message (English).
+error-import-metadata-skipped = métadonnées ignorées : { $reason }
+error-import-modality-short = bloc de modalité de moins de 9 octets
+error-import-unknown-modality = code de modalité inconnu { $code } : segment sans étiquette
+error-import-marker-short = bloc de marqueur de moins de 8 octets
+error-import-unknown-tag = type de bloc inconnu { $tag } ignoré
+error-import-samples-short = bloc d'échantillons plus court que son en-tête de 6 octets
+error-import-unknown-stream = échantillons du flux inconnu { $code } ignorés
+# $kind is a stream's name in the file: emg, exo or tracker.
+error-import-channel-count = les échantillons { $kind } ont { $found } canaux, { $expected } attendus
+error-import-samples-size = le bloc { $kind } de { $n_samples } échantillons a { $bytes } octets
+# $error says why the sample cannot join its stream.
+error-import-sample-skipped = échantillon ignoré : { $error }
+# CSV files: $problem is what is wrong with the row.
+error-import-row-skipped = { $problem } ; ligne ignorée
+error-import-not-listed = { $count } autres problèmes à partir d'ici ne sont pas listés
+# $header is the header the file must have (time_s,start_s,…).
+error-import-field-count = { $found } champs, { $expected } attendus ({ $header })
+# $counts is the previous message.
+error-import-cut-short = la dernière ligne est coupée (pas de fin de ligne) : { $counts }
+# $column is a column's name in the file (time_s, modality…).
+error-import-not-utf8 = { $column } n'est pas du texte UTF-8
+error-import-field-not-utf8 = un champ n'est pas du texte UTF-8
+error-import-row-empty = la ligne est vide
+error-import-empty = { $column } est vide
+# $text is the field's text, in quotes.
+error-import-not-finite = { $column } vaut { $text }, pas un nombre fini
+# helping, passive, opposing: the modalities' names as the file writes them.
+error-import-modality = { $column } vaut { $text }, attendu helping, passive ou opposing
+error-import-segment-backwards = le segment finit à { $end } s, pas après son début à { $start } s
+error-import-segment-overlap = le segment commence à { $start } s, avant la fin du précédent à { $previous } s
+error-import-label-empty = l'étiquette est vide
+error-import-marker-backwards = le marqueur à { $time } s est antérieur au précédent à { $previous } s
+# The long table (one value per row): $segment and $marker are the words "segment" and "marker" as the file writes them.
+error-import-marker-value = les lignes de marqueur laissent value vide, trouvé { $value }
+error-import-long-stream = stream vaut { $name }, pas emg, exo, tracker, { $segment } ou { $marker }
+# $channels lists the stream's channel names.
+error-import-long-channel = channel vaut { $channel }, attendu un des canaux de { $kind } : { $channels }
+error-import-sample-lacks = il manque { $channels } à l'échantillon { $kind } à { $time } s
+# $problem says why the sample cannot be kept.
+error-import-sample-dropped = { $problem } ; échantillon ignoré
+# session.csv: $key and $value are quoted from the file; YYYY-MM-DD, "day N", left and right are how the file must write them.
+error-import-key-twice = { $key } est donné une seconde fois
+error-import-session-date = date vaut { $value }, attendu YYYY-MM-DD (une date qui existe) ou "day N"
+error-import-session-hand = hand vaut { $value }, attendu left ou right
+error-import-session-key = clé inconnue { $key } ; les clés sont { $keys }
+# XDF files: $type is the stream's type in quotes, $format its value type (float32, string…).
+error-import-xdf-no-rule = aucune règle de la correspondance ne s'applique au type { $type } ; ignoré ({ $n_channels } canaux de { $format })
+error-import-xdf-untimed = { $count } échantillons n'ont pas d'horodatage ; ignorés
+# $target is emg, exo, tracker or markers.
+error-import-xdf-no-samples = n'a pas d'échantillons ; pas de données { $target }
+error-import-xdf-lacks-channel = il manque un canal à l'échantillon à { $time } s
+# $first is the first skipped sample's problem.
+error-import-xdf-samples-skipped = { $n_skipped } échantillons sur { $n_samples } ignorés ; le premier : { $first }
+error-import-xdf-markers-skipped = { $n_skipped } marqueurs sur { $n_samples } ignorés : pas de temps fini ou pas d'étiquette
+# $modality is helping, passive or opposing.
+error-import-xdf-no-duration = le segment { $modality } à { $start } s n'a pas de durée ; écarté
+# (helping, passive, opposing, none): the names a modality marker may give.
+error-import-xdf-no-modality = le marqueur { $label } à { $time } s ne nomme aucune modalité (helping, passive, opposing, none)
+error-import-xdf-cut = le bloc ici est coupé ou sa longueur est mal formée ; { $bytes } octets ignorés
+error-import-xdf-clock-short = le bloc de correction d'horloge ici est trop court ; ignoré

@@ -290,3 +290,83 @@ error-page-worker-crashed = il runtime del modello si è fermato su questo file,
 error-page-worker-restarted = il worker del modello si è fermato ed è stato riavviato: carica di nuovo il file
 # $reason: the browser's message.
 error-page-worker-unreachable = impossibile raggiungere il worker del modello: { $reason }
+
+## What an importer skipped in a file, or why a file cannot be read on (after "byte 120: " and the like)
+# Where in the file: a text line, a byte offset, a stream by its quoted name.
+error-import-line = riga { $line }
+error-import-byte = byte { $offset }
+error-import-stream = flusso { $stream }
+# A warning: where ("line 3"), then what was wrong and what was done about it.
+error-import-warning = { $location }: { $message }
+# A problem in one file of a directory; $file is the file's name (emg.csv).
+error-import-in-file = { $message } (in { $file })
+# Handscope's own recordings (.hsrec): the file is a header and "chunks" of data.
+error-import-no-end = manca il blocco finale: il registratore non ha chiuso il file
+# $problem is one of the next three messages.
+error-import-torn = { $problem }; la registrazione finisce prima di questo punto
+error-import-header-cut = intestazione del blocco interrotta dopo { $n } di 5 byte
+error-import-chunk-cut = blocco interrotto dopo { $n } di { $len } byte
+error-import-last-checksum = l'ultimo blocco non supera il controllo di integrità
+error-import-checksum = il blocco non supera il controllo di integrità
+error-import-chunk-too-long = il blocco dichiara { $len } byte, oltre il limite di { $limit }
+# $reason is the JSON reader's own message (English).
+error-import-metadata-skipped = metadati ignorati: { $reason }
+error-import-modality-short = blocco della modalità più corto di 9 byte
+error-import-unknown-modality = codice di modalità sconosciuto { $code }: segmento senza etichetta
+error-import-marker-short = blocco del marcatore più corto di 8 byte
+error-import-unknown-tag = tipo di blocco sconosciuto { $tag } ignorato
+error-import-samples-short = blocco di campioni più corto della sua intestazione di 6 byte
+error-import-unknown-stream = campioni del flusso sconosciuto { $code } ignorati
+# $kind is a stream's name in the file: emg, exo or tracker.
+error-import-channel-count = i campioni { $kind } hanno { $found } canali, attesi { $expected }
+error-import-samples-size = il blocco { $kind } di { $n_samples } campioni ha { $bytes } byte
+# $error says why the sample cannot join its stream.
+error-import-sample-skipped = campione ignorato: { $error }
+# CSV files: $problem is what is wrong with the row.
+error-import-row-skipped = { $problem }; riga ignorata
+error-import-not-listed = altri { $count } problemi da qui in poi non sono elencati
+# $header is the header the file must have (time_s,start_s,…).
+error-import-field-count = { $found } campi, attesi { $expected } ({ $header })
+# $counts is the previous message.
+error-import-cut-short = l'ultima riga è interrotta (senza fine riga): { $counts }
+# $column is a column's name in the file (time_s, modality…).
+error-import-not-utf8 = { $column } non è testo UTF-8
+error-import-field-not-utf8 = un campo non è testo UTF-8
+error-import-row-empty = la riga è vuota
+error-import-empty = { $column } è vuoto
+# $text is the field's text, in quotes.
+error-import-not-finite = { $column } è { $text }, non un numero finito
+# helping, passive, opposing: the modalities' names as the file writes them.
+error-import-modality = { $column } è { $text }, atteso helping, passive o opposing
+error-import-segment-backwards = il segmento finisce a { $end } s, non dopo il suo inizio a { $start } s
+error-import-segment-overlap = il segmento inizia a { $start } s, prima che il precedente finisca a { $previous } s
+error-import-label-empty = l'etichetta è vuota
+error-import-marker-backwards = il marcatore a { $time } s torna indietro rispetto al precedente a { $previous } s
+# The long table (one value per row): $segment and $marker are the words "segment" and "marker" as the file writes them.
+error-import-marker-value = le righe dei marcatori lasciano vuoto value, trovato { $value }
+error-import-long-stream = stream è { $name }, non emg, exo, tracker, { $segment } o { $marker }
+# $channels lists the stream's channel names.
+error-import-long-channel = channel è { $channel }, atteso uno dei canali di { $kind }: { $channels }
+error-import-sample-lacks = al campione { $kind } a { $time } s manca { $channels }
+# $problem says why the sample cannot be kept.
+error-import-sample-dropped = { $problem }; campione ignorato
+# session.csv: $key and $value are quoted from the file; YYYY-MM-DD, "day N", left and right are how the file must write them.
+error-import-key-twice = { $key } è indicato una seconda volta
+error-import-session-date = date è { $value }, atteso YYYY-MM-DD (una data esistente) o "day N"
+error-import-session-hand = hand è { $value }, atteso left o right
+error-import-session-key = chiave sconosciuta { $key }; le chiavi sono { $keys }
+# XDF files: $type is the stream's type in quotes, $format its value type (float32, string…).
+error-import-xdf-no-rule = nessuna regola della mappatura corrisponde al tipo { $type }; ignorato ({ $n_channels } canali di { $format })
+error-import-xdf-untimed = { $count } campioni senza marca temporale; ignorati
+# $target is emg, exo, tracker or markers.
+error-import-xdf-no-samples = non ha campioni; nessun dato { $target }
+error-import-xdf-lacks-channel = al campione a { $time } s manca un canale
+# $first is the first skipped sample's problem.
+error-import-xdf-samples-skipped = { $n_skipped } di { $n_samples } campioni ignorati; il primo: { $first }
+error-import-xdf-markers-skipped = { $n_skipped } di { $n_samples } marcatori ignorati: senza tempo finito o senza etichetta
+# $modality is helping, passive or opposing.
+error-import-xdf-no-duration = il segmento { $modality } a { $start } s non ha durata; scartato
+# (helping, passive, opposing, none): the names a modality marker may give.
+error-import-xdf-no-modality = il marcatore { $label } a { $time } s non indica una modalità (helping, passive, opposing, none)
+error-import-xdf-cut = il blocco qui è interrotto o la sua lunghezza è malformata; { $bytes } byte ignorati
+error-import-xdf-clock-short = il blocco di correzione dell'orologio qui è troppo corto; ignorato

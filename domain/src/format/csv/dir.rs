@@ -11,7 +11,7 @@ use std::fmt;
 use std::io::Read;
 
 use super::{CsvError, read_markers_csv, read_segments_csv, read_session_csv, read_stream_csv};
-use crate::format::{ImportWarning, Imported};
+use crate::format::{Arg, ImportMessage, ImportWarning, Imported};
 use crate::stream::StreamKind;
 
 /// The role of one file in a directory, which its name gives.
@@ -165,9 +165,13 @@ pub fn read_csv_dir<R: Read>(files: impl IntoIterator<Item = (DirFile, R)>) -> C
             Ok(warnings) => {
                 dir.imported
                     .warnings
-                    .extend(warnings.into_iter().map(|warning| ImportWarning {
-                        message: format!("{} (in {file})", warning.message),
-                        ..warning
+                    .extend(warnings.into_iter().map(|warning| {
+                        ImportWarning {
+                            message: ImportMessage::new("error-import-in-file")
+                                .with("message", warning.message)
+                                .with("file", Arg::text(file)),
+                            ..warning
+                        }
                     }));
             }
             Err(error) => dir.failed.push(DirFileError { file, error }),

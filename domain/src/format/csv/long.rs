@@ -7,7 +7,7 @@ use super::rows::{
     Warnings, field_count, for_each_row, parse_finite, parse_modality, push_marker, push_segment,
 };
 use super::{CsvError, LONG_HEADER, LONG_MARKER, LONG_SEGMENT, MAX_ROWS};
-use crate::format::Imported;
+use crate::format::{Arg, ImportMessage, Imported};
 use crate::recording::{Marker, Recording, Segment};
 use crate::stream::{Stream, StreamKind, Timestamp};
 
@@ -50,7 +50,12 @@ struct LongTable {
 }
 
 impl LongTable {
-    fn row(&mut self, line: u64, fields: &[&str], warnings: &mut Warnings) -> Result<(), String> {
+    fn row(
+        &mut self,
+        line: u64,
+        fields: &[&str],
+        warnings: &mut Warnings,
+    ) -> Result<(), ImportMessage> {
         let &[time, stream, channel, value] = fields else {
             return Err(field_count(fields.len(), &LONG_HEADER, false));
         };
@@ -67,18 +72,23 @@ impl LongTable {
                 push_segment(&mut self.segments, segment)
             }
             LONG_MARKER if value.is_empty() => push_marker(&mut self.markers, time, channel),
-            LONG_MARKER => Err(format!("marker rows leave value empty, found {value:?}")),
+            LONG_MARKER => {
+                Err(ImportMessage::new("error-import-marker-value")
+                    .with("value", Arg::debug(value)))
+            }
             name => {
                 let Some(kind) = StreamKind::from_name(name) else {
-                    return Err(format!(
-                        "stream is {name:?}, not emg, exo, tracker, {LONG_SEGMENT} or {LONG_MARKER}"
-                    ));
+                    return Err(ImportMessage::new("error-import-long-stream")
+                        .with("name", Arg::debug(name))
+                        .with("segment", Arg::text(LONG_SEGMENT))
+                        .with("marker", Arg::text(LONG_MARKER)));
                 };
                 let Some(channel_idx) = kind.channels().iter().position(|&c| c == channel) else {
                     let channels = kind.channels().join(", ");
-                    return Err(format!(
-                        "channel is {channel:?}, expected one of {kind}'s: {channels}"
-                    ));
+                    return Err(ImportMessage::new("error-import-long-channel")
+                        .with("channel", Arg::debug(channel))
+                        .with("kind", Arg::text(kind))
+                        .with("channels", Arg::Text(channels)));
                 };
                 let value = parse_finite::<f32>(LONG_HEADER[3], value)?;
                 let assembler = self
@@ -172,7 +182,7 @@ impl Assembler {
             Some(values) => self
                 .stream
                 .push(pending.time, &values)
-                .map_err(|error| error.to_string()),
+                .map_err(ImportMessage::Sample),
             None => {
                 let missing: Vec<&str> = kind
                     .channels()
@@ -181,15 +191,16 @@ impl Assembler {
                     .filter(|(_, value)| value.is_none())
                     .map(|(&channel, _)| channel)
                     .collect();
-                Err(format!(
-                    "{kind} sample at {} s lacks {}",
-                    pending.time,
-                    missing.join(", ")
-                ))
+                Err(ImportMessage::new("error-import-sample-lacks")
+                    .with("kind", Arg::text(kind))
+                    .with("time", Arg::Float(pending.time))
+                    .with("channels", Arg::Text(missing.join(", "))))
             }
         };
         if let Err(message) = result {
-            warnings.push(pending.line, format!("{message}; sample skipped"));
+            let message =
+                ImportMessage::new("error-import-sample-dropped").with("problem", message);
+            warnings.push(pending.line, message);
         }
     }
 }

@@ -175,13 +175,12 @@ impl Localize for CsvError {
                     ("n_warnings", args::int(locale, *n_warnings)),
                 ];
                 match first {
-                    // The warning's own text stays as the importer wrote it (English).
                     Some(first) => locale.t_args(
                         "error-csv-no-valid-rows-first",
                         &[
                             arguments[0].clone(),
                             arguments[1].clone(),
-                            ("first", args::text(first)),
+                            ("first", args::text(first.localize(locale))),
                         ],
                     ),
                     None => locale.t_args("error-csv-no-valid-rows", &arguments),

@@ -4,7 +4,7 @@ use std::io::{self, Read};
 use std::str::FromStr;
 
 use super::{CsvError, MAX_WARNINGS};
-use crate::format::{ImportWarning, Location};
+use crate::format::{Arg, ImportMessage, ImportWarning, Location};
 use crate::recording::{Marker, Modality, Segment};
 use crate::stream::Timestamp;
 
@@ -17,7 +17,7 @@ pub(super) struct Warnings {
 }
 
 impl Warnings {
-    pub(super) fn push(&mut self, line: u64, message: String) {
+    pub(super) fn push(&mut self, line: u64, message: ImportMessage) {
         self.n_total += 1;
         if self.listed.len() < MAX_WARNINGS {
             self.listed.push(ImportWarning {
@@ -39,7 +39,8 @@ impl Warnings {
         if let Some(line) = self.first_unlisted_line {
             self.listed.push(ImportWarning {
                 location: Location::Line(line),
-                message: format!("{n_unlisted} more problems from here on are not listed"),
+                message: ImportMessage::new("error-import-not-listed")
+                    .with("count", Arg::Int(n_unlisted)),
             });
         }
         self.listed
@@ -77,7 +78,7 @@ pub(super) fn for_each_row<R: Read>(
     reader: R,
     header: &[&'static str],
     max_rows: u64,
-    mut on_row: impl FnMut(u64, &[&str], &mut Warnings) -> Result<(), String>,
+    mut on_row: impl FnMut(u64, &[&str], &mut Warnings) -> Result<(), ImportMessage>,
 ) -> Result<Warnings, CsvError> {
     let mut csv = csv::ReaderBuilder::new()
         .has_headers(false)
@@ -118,7 +119,7 @@ pub(super) fn for_each_row<R: Read>(
             Err(_) => Err(not_utf8(&record, header)),
         };
         if let Err(message) = result {
-            warnings.push(line, format!("{message}; row skipped"));
+            warnings.push(line, row_skipped(message));
         }
     }
     if let Some((line, n_fields)) = short_row {
@@ -170,60 +171,77 @@ fn check_header(record: &csv::ByteRecord, header: &[&'static str]) -> Result<(),
     }
 }
 
-pub(super) fn field_count(n_fields: usize, header: &[&str], cut_short: bool) -> String {
-    let counts = format!(
-        "{n_fields} fields, expected {} ({})",
-        header.len(),
-        header.join(",")
-    );
+/// `problem`, and that its row was skipped.
+fn row_skipped(problem: ImportMessage) -> ImportMessage {
+    ImportMessage::new("error-import-row-skipped").with("problem", problem)
+}
+
+pub(super) fn field_count(n_fields: usize, header: &[&str], cut_short: bool) -> ImportMessage {
+    let counts = ImportMessage::new("error-import-field-count")
+        .with("found", Arg::count(n_fields))
+        .with("expected", Arg::count(header.len()))
+        .with("header", Arg::text(header.join(",")));
     if cut_short {
-        format!("the last line is cut short (no line end): {counts}; row skipped")
+        row_skipped(ImportMessage::new("error-import-cut-short").with("counts", counts))
     } else {
-        format!("{counts}; row skipped")
+        row_skipped(counts)
     }
 }
 
-fn not_utf8(record: &csv::ByteRecord, header: &[&str]) -> String {
+fn not_utf8(record: &csv::ByteRecord, header: &[&str]) -> ImportMessage {
     let column = record
         .iter()
         .zip(header)
         .find(|(field, _)| std::str::from_utf8(field).is_err())
-        .map_or("a field", |(_, column)| column);
-    format!("{column} is not UTF-8 text")
+        .map(|(_, column)| column);
+    match column {
+        Some(column) => {
+            ImportMessage::new("error-import-not-utf8").with("column", Arg::text(column))
+        }
+        None => ImportMessage::new("error-import-field-not-utf8"),
+    }
 }
 
 pub(super) fn parse_finite<T: FromStr + Into<f64> + Copy>(
     column: &str,
     text: &str,
-) -> Result<T, String> {
+) -> Result<T, ImportMessage> {
     if text.is_empty() {
-        return Err(format!("{column} is empty"));
+        return Err(ImportMessage::new("error-import-empty").with("column", Arg::text(column)));
     }
     match text.parse::<T>() {
         Ok(value) if value.into().is_finite() => Ok(value),
-        _ => Err(format!("{column} is {text:?}, not a finite number")),
+        _ => Err(ImportMessage::new("error-import-not-finite")
+            .with("column", Arg::text(column))
+            .with("text", Arg::debug(text))),
     }
 }
 
-pub(super) fn parse_modality(column: &str, text: &str) -> Result<Modality, String> {
-    Modality::from_name(text)
-        .ok_or_else(|| format!("{column} is {text:?}, expected helping, passive or opposing"))
+pub(super) fn parse_modality(column: &str, text: &str) -> Result<Modality, ImportMessage> {
+    Modality::from_name(text).ok_or_else(|| {
+        ImportMessage::new("error-import-modality")
+            .with("column", Arg::text(column))
+            .with("text", Arg::debug(text))
+    })
 }
 
-pub(super) fn push_segment(segments: &mut Vec<Segment>, segment: Segment) -> Result<(), String> {
+pub(super) fn push_segment(
+    segments: &mut Vec<Segment>,
+    segment: Segment,
+) -> Result<(), ImportMessage> {
     let Segment { start, end, .. } = segment;
     if end <= start {
-        return Err(format!(
-            "the segment ends at {end} s, not after its start at {start} s"
-        ));
+        return Err(ImportMessage::new("error-import-segment-backwards")
+            .with("end", Arg::Float(end))
+            .with("start", Arg::Float(start)));
     }
     if let Some(previous) = segments.last()
         && start < previous.end
     {
         let previous_end = previous.end;
-        return Err(format!(
-            "the segment starts at {start} s, before the previous one ends at {previous_end} s"
-        ));
+        return Err(ImportMessage::new("error-import-segment-overlap")
+            .with("start", Arg::Float(start))
+            .with("previous", Arg::Float(previous_end)));
     }
     segments.push(segment);
     Ok(())
@@ -233,17 +251,17 @@ pub(super) fn push_marker(
     markers: &mut Vec<Marker>,
     time: Timestamp,
     label: &str,
-) -> Result<(), String> {
+) -> Result<(), ImportMessage> {
     if label.is_empty() {
-        return Err("the label is empty".to_owned());
+        return Err(ImportMessage::new("error-import-label-empty"));
     }
     if let Some(previous) = markers.last()
         && time < previous.time
     {
         let previous_time = previous.time;
-        return Err(format!(
-            "the marker at {time} s goes back before the previous one at {previous_time} s"
-        ));
+        return Err(ImportMessage::new("error-import-marker-backwards")
+            .with("time", Arg::Float(time))
+            .with("previous", Arg::Float(previous_time)));
     }
     markers.push(Marker {
         time,

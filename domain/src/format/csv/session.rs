@@ -9,7 +9,7 @@ use std::io::Read;
 
 use super::rows::{Warnings, field_count, for_each_row};
 use super::{CsvError, MAX_ROWS};
-use crate::format::ImportWarning;
+use crate::format::{Arg, ImportMessage, ImportWarning};
 use crate::recording::{Hand, Metadata};
 use crate::session_date::SessionDate;
 use crate::stream::StreamKind;
@@ -47,7 +47,9 @@ pub fn read_session_csv(reader: impl Read) -> Result<(Metadata, Vec<ImportWarnin
                 return Err(field_count(fields.len(), &SESSION_HEADER, false));
             };
             if seen.iter().any(|k| k == key) {
-                return Err(format!("{key:?} is given a second time"));
+                return Err(
+                    ImportMessage::new("error-import-key-twice").with("key", Arg::debug(key))
+                );
             }
             set(&mut metadata, key, value)?;
             seen.push(key.to_owned());
@@ -60,7 +62,7 @@ pub fn read_session_csv(reader: impl Read) -> Result<(Metadata, Vec<ImportWarnin
     Ok((metadata, warnings.finish()))
 }
 
-fn set(metadata: &mut Metadata, key: &str, value: &str) -> Result<(), String> {
+fn set(metadata: &mut Metadata, key: &str, value: &str) -> Result<(), ImportMessage> {
     match key {
         "patient" => metadata.patient = value.to_owned(),
         "session" => metadata.session = value.to_owned(),
@@ -68,17 +70,15 @@ fn set(metadata: &mut Metadata, key: &str, value: &str) -> Result<(), String> {
         "date" => {
             let date = SessionDate::parse(value);
             if !date.is_known() {
-                return Err(format!(
-                    "date is {value:?}, expected YYYY-MM-DD (a date that exists) or \"day N\""
-                ));
+                return Err(ImportMessage::new("error-import-session-date")
+                    .with("value", Arg::debug(value)));
             }
             metadata.date = date.canonical();
         }
         "hand" => {
-            metadata.hand = Some(
-                Hand::from_name(value)
-                    .ok_or_else(|| format!("hand is {value:?}, expected left or right"))?,
-            );
+            metadata.hand = Some(Hand::from_name(value).ok_or_else(|| {
+                ImportMessage::new("error-import-session-hand").with("value", Arg::debug(value))
+            })?);
         }
         _ => {
             let device = key.split_once('_').and_then(|(stream, field)| {
@@ -95,10 +95,9 @@ fn set(metadata: &mut Metadata, key: &str, value: &str) -> Result<(), String> {
                     metadata.devices.entry(kind).or_default().firmware = value.to_owned();
                 }
                 _ => {
-                    return Err(format!(
-                        "unknown key {key:?}; the keys are {}",
-                        SESSION_KEYS.join(", ")
-                    ));
+                    return Err(ImportMessage::new("error-import-session-key")
+                        .with("key", Arg::debug(key))
+                        .with("keys", Arg::Text(SESSION_KEYS.join(", "))));
                 }
             }
         }

@@ -6,7 +6,7 @@ use super::rows::{
     field_count, for_each_row, parse_finite, parse_modality, push_marker, push_segment,
 };
 use super::{CsvError, MARKERS_HEADER, MAX_ROWS, SEGMENTS_HEADER, TIME_COLUMN};
-use crate::format::ImportWarning;
+use crate::format::{ImportMessage, ImportWarning};
 use crate::recording::{Marker, Segment};
 use crate::stream::{Stream, StreamKind};
 
@@ -24,15 +24,15 @@ pub fn read_stream_csv(
     let mut stream = Stream::new(kind);
     let mut values = Vec::with_capacity(kind.n_channels());
     let warnings = for_each_row(reader, &header, MAX_ROWS, |_, fields, _| {
-        let (time, channels) = fields.split_first().ok_or("the row is empty")?;
+        let (time, channels) = fields
+            .split_first()
+            .ok_or_else(|| ImportMessage::new("error-import-row-empty"))?;
         let time = parse_finite::<f64>(TIME_COLUMN, time)?;
         values.clear();
         for (text, column) in channels.iter().zip(kind.channels()) {
             values.push(parse_finite::<f32>(column, text)?);
         }
-        stream
-            .push(time, &values)
-            .map_err(|error| error.to_string())
+        stream.push(time, &values).map_err(ImportMessage::Sample)
     })?;
     if stream.is_empty() {
         return Err(warnings.nothing_valid(match kind {

@@ -5,7 +5,7 @@
 //! at least every second and a crash loses at most the chunk being written; the reader keeps
 //! everything before a torn chunk and says what it dropped.
 
-use crate::format::args;
+use crate::format::{ImportMessage, args};
 use handscope_locale::{Locale, Localize};
 use std::io;
 
@@ -17,7 +17,7 @@ use crate::stream::{SampleError, StreamKind};
 mod read;
 mod write;
 
-pub use read::read_recording;
+pub use read::{NO_END, read_recording};
 pub use write::{RecordingWriter, end_chunk, write_recording};
 
 /// The first 8 bytes of every file; the CR LF and Ctrl-Z catch text-mode mangling, as PNG's do.
@@ -74,7 +74,7 @@ pub enum NativeError {
         /// Offset of the chunk.
         offset: u64,
         /// What is wrong.
-        problem: String,
+        problem: ImportMessage,
     },
     /// The file holds more samples than [`Limits::max_samples`].
     #[error("{}", self.localize(Locale::En))]
@@ -106,12 +106,11 @@ impl Localize for NativeError {
                     ("version", args::int(locale, VERSION)),
                 ],
             ),
-            // What is wrong with the chunk stays as the reader wrote it (English).
             NativeError::Corrupt { offset, problem } => locale.t_args(
                 "error-native-corrupt",
                 &[
                     ("offset", args::int(locale, *offset)),
-                    ("problem", args::text(problem)),
+                    ("problem", args::text(problem.localize(locale))),
                 ],
             ),
             NativeError::TooLarge {

@@ -6,9 +6,12 @@ use super::{
     HEADER_BYTES, Limits, MAGIC, MAX_CHUNK_BYTES, MetadataJson, NO_MODALITY, NativeError, TAG_END,
     TAG_MARKER, TAG_METADATA, TAG_MODALITY, TAG_SAMPLES, VERSION, modality_from_code,
 };
-use crate::format::{ImportWarning, Imported, Location};
+use crate::format::{Arg, ImportMessage, ImportWarning, Imported, Location};
 use crate::recording::{Marker, Modality, Segment};
 use crate::stream::{Stream, StreamKind, Timestamp};
+
+/// The id of the warning that a file has no end chunk (a recording still being written, or cut).
+pub const NO_END: &str = "error-import-no-end";
 
 /// Reads a recording, chunk by chunk, from `reader`.
 ///
@@ -33,16 +36,13 @@ pub fn read_recording(reader: impl Read, limits: &Limits) -> Result<Imported, Na
         let offset = reader.offset;
         match reader.next_chunk()? {
             Chunk::Eof => {
-                state.warn(
-                    Location::Byte(offset),
-                    "no end chunk: the recorder did not close the file",
-                );
+                state.warn(Location::Byte(offset), ImportMessage::new(NO_END));
                 break;
             }
             Chunk::Torn(problem) => {
                 state.warn(
                     Location::Byte(offset),
-                    &format!("{problem}; the recording ends before it"),
+                    ImportMessage::new("error-import-torn").with("problem", problem),
                 );
                 break;
             }
@@ -55,7 +55,7 @@ pub fn read_recording(reader: impl Read, limits: &Limits) -> Result<Imported, Na
 
 enum Chunk {
     Whole { tag: u8, payload: Vec<u8> },
-    Torn(String),
+    Torn(ImportMessage),
     Eof,
 }
 
@@ -87,16 +87,18 @@ impl<R: Read> ChunkReader<R> {
             0 => return Ok(Chunk::Eof),
             5 => {}
             n => {
-                return Ok(Chunk::Torn(format!(
-                    "chunk header cut after {n} of 5 bytes"
-                )));
+                return Ok(Chunk::Torn(
+                    ImportMessage::new("error-import-header-cut").with("n", Arg::count(n)),
+                ));
             }
         }
         let len = u32::from_le_bytes([head[1], head[2], head[3], head[4]]);
         if len > MAX_CHUNK_BYTES {
             return Err(NativeError::Corrupt {
                 offset: start,
-                problem: format!("chunk claims {len} bytes, more than the {MAX_CHUNK_BYTES} limit"),
+                problem: ImportMessage::new("error-import-chunk-too-long")
+                    .with("len", Arg::Int(len.into()))
+                    .with("limit", Arg::Int(MAX_CHUNK_BYTES.into())),
             });
         }
         // Read through `take` so a lying length allocates only what the input really has.
@@ -106,11 +108,11 @@ impl<R: Read> ChunkReader<R> {
             .read_to_end(&mut payload)?;
         self.offset += payload.len() as u64;
         if payload.len() < len as usize + 4 {
-            return Ok(Chunk::Torn(format!(
-                "chunk cut after {} of {} bytes",
-                payload.len(),
-                len + 4
-            )));
+            return Ok(Chunk::Torn(
+                ImportMessage::new("error-import-chunk-cut")
+                    .with("n", Arg::count(payload.len()))
+                    .with("len", Arg::Int(u64::from(len) + 4)),
+            ));
         }
         let crc_bytes = payload.split_off(len as usize);
         let stored = u32::from_le_bytes([crc_bytes[0], crc_bytes[1], crc_bytes[2], crc_bytes[3]]);
@@ -121,10 +123,12 @@ impl<R: Read> ChunkReader<R> {
             // A torn write at the very end is expected after a crash; in the middle it is damage.
             let mut probe = [0u8; 1];
             return match self.reader.read(&mut probe)? {
-                0 => Ok(Chunk::Torn("last chunk fails its checksum".to_owned())),
+                0 => Ok(Chunk::Torn(ImportMessage::new(
+                    "error-import-last-checksum",
+                ))),
                 _ => Err(NativeError::Corrupt {
                     offset: start,
-                    problem: "chunk fails its checksum".to_owned(),
+                    problem: ImportMessage::new("error-import-checksum"),
                 }),
             };
         }
@@ -152,84 +156,89 @@ impl ReadState {
         }
     }
 
-    fn warn(&mut self, location: Location, message: &str) {
-        self.imported.warnings.push(ImportWarning {
-            location,
-            message: message.to_owned(),
-        });
+    fn warn(&mut self, location: Location, message: ImportMessage) {
+        self.imported
+            .warnings
+            .push(ImportWarning { location, message });
     }
 
     fn apply(&mut self, offset: u64, tag: u8, payload: &[u8]) -> Result<(), NativeError> {
-        let corrupt = |problem: &str| NativeError::Corrupt {
+        let corrupt = |id: &'static str| NativeError::Corrupt {
             offset,
-            problem: problem.to_owned(),
+            problem: ImportMessage::new(id),
         };
         match tag {
             TAG_METADATA => match serde_json::from_slice::<MetadataJson>(payload) {
                 Ok(json) => self.imported.recording.metadata = json.into_metadata(),
                 Err(error) => self.warn(
                     Location::Byte(offset),
-                    &format!("metadata skipped: {error}"),
+                    ImportMessage::new("error-import-metadata-skipped")
+                        .with("reason", Arg::text(error)),
                 ),
             },
             TAG_SAMPLES => self.apply_samples(offset, payload)?,
             TAG_MODALITY => {
                 let (Some(time), Some(&code)) = (read_f64(payload, 0), payload.get(8)) else {
-                    return Err(corrupt("modality chunk shorter than 9 bytes"));
+                    return Err(corrupt("error-import-modality-short"));
                 };
                 let modality = modality_from_code(code);
                 if modality.is_none() && code != NO_MODALITY {
                     self.warn(
                         Location::Byte(offset),
-                        &format!("unknown modality code {code}: segment unlabelled"),
+                        ImportMessage::new("error-import-unknown-modality")
+                            .with("code", Arg::Int(code.into())),
                     );
                 }
                 self.modality_changes.push((time, modality));
             }
             TAG_MARKER => {
                 let Some(time) = read_f64(payload, 0) else {
-                    return Err(corrupt("marker chunk shorter than 8 bytes"));
+                    return Err(corrupt("error-import-marker-short"));
                 };
                 let label = String::from_utf8_lossy(&payload[8..]).into_owned();
                 self.imported.recording.markers.push(Marker { time, label });
             }
             unknown => self.warn(
                 Location::Byte(offset),
-                &format!("unknown chunk tag {unknown} skipped"),
+                ImportMessage::new("error-import-unknown-tag")
+                    .with("tag", Arg::Int(unknown.into())),
             ),
         }
         Ok(())
     }
 
     fn apply_samples(&mut self, offset: u64, payload: &[u8]) -> Result<(), NativeError> {
-        let corrupt = |problem: String| NativeError::Corrupt { offset, problem };
+        let corrupt = |problem: ImportMessage| NativeError::Corrupt { offset, problem };
         let (Some(&stream_code), Some(&n_channels), Some(count)) =
             (payload.first(), payload.get(1), payload.get(2..6))
         else {
-            return Err(corrupt(
-                "samples chunk shorter than its 6-byte head".to_owned(),
-            ));
+            return Err(corrupt(ImportMessage::new("error-import-samples-short")));
         };
         let Some(kind) = StreamKind::ALL.get(usize::from(stream_code)).copied() else {
             self.warn(
                 Location::Byte(offset),
-                &format!("samples of unknown stream {stream_code} skipped"),
+                ImportMessage::new("error-import-unknown-stream")
+                    .with("code", Arg::Int(stream_code.into())),
             );
             return Ok(());
         };
         if usize::from(n_channels) != kind.n_channels() {
-            return Err(corrupt(format!(
-                "{kind} samples have {n_channels} channels, expected {}",
-                kind.n_channels()
-            )));
+            return Err(corrupt(
+                ImportMessage::new("error-import-channel-count")
+                    .with("kind", Arg::text(kind))
+                    .with("found", Arg::Int(n_channels.into()))
+                    .with("expected", Arg::count(kind.n_channels())),
+            ));
         }
         let n_samples = u32::from_le_bytes([count[0], count[1], count[2], count[3]]) as usize;
         let row_bytes = 8 + 4 * kind.n_channels();
         if payload.len() != 6 + n_samples * row_bytes {
-            return Err(corrupt(format!(
-                "{kind} chunk of {n_samples} samples has {} bytes",
-                payload.len()
-            )));
+            return Err(corrupt(
+                ImportMessage::new("error-import-samples-size")
+                    .with("kind", Arg::text(kind))
+                    .with("n_samples", Arg::count(n_samples))
+                    .with("bytes", Arg::count(payload.len())),
+            ));
         }
         self.n_samples += n_samples;
         if self.n_samples > self.limits.max_samples {
@@ -256,7 +265,11 @@ impl ReadState {
             }
         }
         for error in rejected {
-            self.warn(Location::Byte(offset), &format!("sample skipped: {error}"));
+            self.warn(
+                Location::Byte(offset),
+                ImportMessage::new("error-import-sample-skipped")
+                    .with("error", ImportMessage::Sample(error)),
+            );
         }
         Ok(())
     }

@@ -1,5 +1,5 @@
 use super::*;
-use crate::format::Imported;
+use crate::format::{Imported, Location};
 use crate::recording::Device;
 use crate::recording::{Marker, Modality, Recording, Segment};
 use crate::stream::Stream;
@@ -125,8 +125,48 @@ fn a_crash_loses_at_most_the_last_second() {
         .1;
     assert!(kept >= 9.98 - FLUSH_INTERVAL_SECS, "kept until {kept} s");
     assert_eq!(
-        imported.warnings[0].message,
+        imported.warnings[0].message.to_string(),
         "no end chunk: the recorder did not close the file"
+    );
+}
+
+#[test]
+fn a_truncated_recordings_reason_reads_in_each_language() {
+    use handscope_locale::{Locale, Localize};
+
+    let file = bytes(&recording());
+    // Without its end chunk (9 bytes) and the last 10 bytes of the chunk before it.
+    let imported = read(&file[..file.len() - 19]).unwrap();
+    let torn = imported.warnings.last().unwrap();
+    let Location::Byte(offset) = torn.location else {
+        panic!("{torn}")
+    };
+    let english = torn.to_string();
+    assert_eq!(english, torn.localize(Locale::En));
+    assert!(
+        english.starts_with(&format!("byte {offset}: chunk cut after ")),
+        "{english}"
+    );
+    assert!(
+        english.ends_with(" bytes; the recording ends before it"),
+        "{english}"
+    );
+    let german = torn.localize(Locale::De);
+    assert!(
+        german.starts_with(&format!(
+            "Byte {}: Block nach ",
+            Locale::De.number(offset as f64, 0)
+        )),
+        "{german}"
+    );
+    assert!(
+        german.ends_with(" Bytes abgeschnitten; die Aufzeichnung endet davor"),
+        "{german}"
+    );
+    let no_end = read(&file[..file.len() - 9]).unwrap().warnings[0].localize(Locale::De);
+    assert!(
+        no_end.ends_with(": kein Endblock: das Aufnahmeprogramm hat die Datei nicht geschlossen"),
+        "{no_end}"
     );
 }
 

@@ -4,7 +4,7 @@
 use std::collections::BTreeMap;
 
 use super::XdfError;
-use crate::format::{ImportWarning, Location};
+use crate::format::{Arg, ImportMessage, ImportWarning, Location};
 
 /// The file without its clock offset chunks, the offsets of each stream in file order, and
 /// warnings about a broken end.
@@ -34,10 +34,8 @@ pub(super) fn split_clock_offsets(bytes: &[u8]) -> Result<SplitFile, XdfError> {
         let Some((chunk, content, after)) = next_chunk(rest) else {
             split.warnings.push(ImportWarning {
                 location: Location::Byte(offset),
-                message: format!(
-                    "the chunk here is cut short or its length is malformed; {} bytes ignored",
-                    rest.len()
-                ),
+                message: ImportMessage::new("error-import-xdf-cut")
+                    .with("bytes", Arg::count(rest.len())),
             });
             break;
         };
@@ -51,7 +49,7 @@ pub(super) fn split_clock_offsets(bytes: &[u8]) -> Result<SplitFile, XdfError> {
                 }
                 None => split.warnings.push(ImportWarning {
                     location: Location::Byte(offset),
-                    message: "the clock offset chunk here is too short; ignored".to_owned(),
+                    message: ImportMessage::new("error-import-xdf-clock-short"),
                 }),
             }
         } else {

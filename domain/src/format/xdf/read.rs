@@ -8,7 +8,7 @@ use xdf::Values;
 use super::XdfMapping;
 use super::clock::{Clock, split_clock_offsets};
 use super::{MODALITY_NONE, MODALITY_PREFIX, XdfError, XdfRule, XdfStreamInfo, XdfTarget};
-use crate::format::{ImportWarning, Imported, Location};
+use crate::format::{Arg, ImportMessage, ImportWarning, Imported, Location};
 use crate::recording::{Marker, Modality, Recording, Segment};
 use crate::stream::{Stream, StreamKind, Timestamp};
 
@@ -37,12 +37,13 @@ pub fn read_xdf(bytes: &[u8], mapping: &XdfMapping) -> Result<Imported, XdfError
         let label = stream.info.label();
         let Some(rule) = mapping.rule_for(&stream.info) else {
             let info = &stream.info;
-            let message = format!(
-                "no rule of the mapping matches type {:?}; skipped ({} channels of {})",
-                info.stream_type.as_deref().unwrap_or(""),
-                info.n_channels,
-                info.format
-            );
+            let message = ImportMessage::new("error-import-xdf-no-rule")
+                .with(
+                    "type",
+                    Arg::debug(info.stream_type.as_deref().unwrap_or("")),
+                )
+                .with("n_channels", Arg::count(info.n_channels))
+                .with("format", Arg::text(&info.format));
             warnings.push(warning(&label, message));
             continue;
         };
@@ -57,13 +58,15 @@ pub fn read_xdf(bytes: &[u8], mapping: &XdfMapping) -> Result<Imported, XdfError
             });
         }
         if stream.n_untimed > 0 {
-            let message = format!("{} samples have no timestamp; skipped", stream.n_untimed);
+            let message = ImportMessage::new("error-import-xdf-untimed")
+                .with("count", Arg::count(stream.n_untimed));
             warnings.push(warning(&label, message));
         }
         if stream.samples.is_empty() {
             warnings.push(warning(
                 &label,
-                format!("has no samples; no {}", rule.target),
+                ImportMessage::new("error-import-xdf-no-samples")
+                    .with("target", Arg::text(rule.target)),
             ));
             continue;
         }
@@ -117,7 +120,7 @@ struct SyncedStream {
     n_untimed: usize,
 }
 
-fn warning(stream: &str, message: String) -> ImportWarning {
+fn warning(stream: &str, message: ImportMessage) -> ImportWarning {
     ImportWarning {
         location: Location::Stream(stream.to_owned()),
         message,
@@ -238,7 +241,7 @@ fn to_stream(
     kind: StreamKind,
     stream: &SyncedStream,
     channels: &[usize],
-) -> (Stream, Option<String>) {
+) -> (Stream, Option<ImportMessage>) {
     let mut converted = Stream::with_capacity(kind, stream.samples.len());
     let mut n_skipped = 0;
     let mut first_problem = None;
@@ -247,8 +250,9 @@ fn to_stream(
         let result = match picked.collect::<Option<Vec<f32>>>() {
             Some(values) => converted
                 .push(*time, &values)
-                .map_err(|error| error.to_string()),
-            None => Err(format!("sample at {time} s lacks a channel")),
+                .map_err(ImportMessage::Sample),
+            None => Err(ImportMessage::new("error-import-xdf-lacks-channel")
+                .with("time", Arg::Float(*time))),
         };
         if let Err(problem) = result {
             n_skipped += 1;
@@ -257,7 +261,10 @@ fn to_stream(
     }
     let skipped = first_problem.map(|first| {
         let n_samples = stream.samples.len();
-        format!("{n_skipped} of {n_samples} samples skipped; the first: {first}")
+        ImportMessage::new("error-import-xdf-samples-skipped")
+            .with("n_skipped", Arg::count(n_skipped))
+            .with("n_samples", Arg::count(n_samples))
+            .with("first", first)
     });
     (converted, skipped)
 }
@@ -268,7 +275,7 @@ fn to_markers(
     channels: &[usize],
     label: &str,
     markers: &mut Vec<(Marker, String)>,
-) -> Option<String> {
+) -> Option<ImportMessage> {
     let channel = channels.first().copied().unwrap_or(0);
     let mut n_skipped = 0;
     for (time, sample) in &stream.samples {
@@ -285,7 +292,9 @@ fn to_markers(
     }
     (n_skipped > 0).then(|| {
         let n_samples = stream.samples.len();
-        format!("{n_skipped} of {n_samples} markers skipped: no finite time or no label")
+        ImportMessage::new("error-import-xdf-markers-skipped")
+            .with("n_skipped", Arg::count(n_skipped))
+            .with("n_samples", Arg::count(n_samples))
     })
 }
 
@@ -328,23 +337,24 @@ pub(super) fn split_modalities(
     let mut segments = Vec::new();
     let mut plain = Vec::new();
     let mut open: Option<(Timestamp, Modality, String)> = None;
-    let mut close = |open: Option<(Timestamp, Modality, String)>,
-                     end: Timestamp,
-                     warnings: &mut Vec<_>| {
-        let Some((start, modality, source)) = open else {
-            return;
+    let mut close =
+        |open: Option<(Timestamp, Modality, String)>, end: Timestamp, warnings: &mut Vec<_>| {
+            let Some((start, modality, source)) = open else {
+                return;
+            };
+            if end > start {
+                segments.push(Segment {
+                    start,
+                    end,
+                    modality,
+                });
+            } else {
+                let message = ImportMessage::new("error-import-xdf-no-duration")
+                    .with("modality", Arg::text(modality))
+                    .with("start", Arg::Float(start));
+                warnings.push(warning(&source, message));
+            }
         };
-        if end > start {
-            segments.push(Segment {
-                start,
-                end,
-                modality,
-            });
-        } else {
-            let message = format!("the {modality} segment at {start} s has no duration; dropped");
-            warnings.push(warning(&source, message));
-        }
-    };
     for (marker, source) in markers {
         let Some(name) = marker.label.strip_prefix(MODALITY_PREFIX) else {
             plain.push(marker);
@@ -355,10 +365,9 @@ pub(super) fn split_modalities(
             Some(modality) => Some(modality),
             None if name == MODALITY_NONE => None,
             None => {
-                let message = format!(
-                    "marker {:?} at {} s names no modality (helping, passive, opposing, none)",
-                    marker.label, marker.time
-                );
+                let message = ImportMessage::new("error-import-xdf-no-modality")
+                    .with("label", Arg::debug(&marker.label))
+                    .with("time", Arg::Float(marker.time));
                 warnings.push(warning(&source, message));
                 plain.push(marker);
                 continue;

@@ -294,7 +294,10 @@ fn a_cut_short_file_loads_what_it_has() {
         .collect();
     assert_eq!(cut.len(), 1, "{:?}", imported.warnings);
     assert!(
-        cut[0].message.starts_with("the chunk here is cut short"),
+        cut[0]
+            .message
+            .to_string()
+            .starts_with("the chunk here is cut short"),
         "{}",
         cut[0]
     );

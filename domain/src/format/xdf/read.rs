@@ -43,7 +43,7 @@ pub fn read_xdf(bytes: &[u8], mapping: &XdfMapping) -> Result<Imported, XdfError
                     Arg::debug(info.stream_type.as_deref().unwrap_or("")),
                 )
                 .with("n_channels", Arg::count(info.n_channels))
-                .with("format", Arg::text(&info.format));
+                .with("format", Arg::text(info.format));
             warnings.push(warning(&label, message));
             continue;
         };

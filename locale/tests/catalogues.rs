@@ -7,15 +7,13 @@ use std::path::{Path, PathBuf};
 use fluent_syntax::ast::{Entry, Expression, InlineExpression, Pattern, PatternElement};
 use handscope_locale::Locale;
 
-const AREAS: [&str; 7] = [
-    "app",
-    "live",
-    "review",
-    "progress",
-    "calibrate",
-    "charts",
-    "errors",
-];
+/// The catalogue's areas, as the crate compiles them in.
+fn areas() -> Vec<&'static str> {
+    handscope_locale::ids()
+        .into_iter()
+        .map(|(area, _)| area)
+        .collect()
+}
 
 fn ftl(language: Locale, area: &str) -> String {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -91,7 +89,7 @@ fn inline_variables(inline: &InlineExpression<&str>, out: &mut BTreeSet<String>)
 #[test]
 fn every_language_has_every_message_with_the_same_arguments() {
     let mut problems = Vec::new();
-    for area in AREAS {
+    for area in areas() {
         let english = messages(&ftl(Locale::En, area), &format!("en/{area}.ftl"));
         for language in &Locale::ALL[1..] {
             let what = format!("{}/{area}.ftl", language.tag());
@@ -116,7 +114,7 @@ fn every_language_has_every_message_with_the_same_arguments() {
 #[test]
 fn a_message_id_is_defined_once_across_areas() {
     let mut seen = BTreeMap::new();
-    for area in AREAS {
+    for area in areas() {
         for id in messages(&ftl(Locale::En, area), area).into_keys() {
             if let Some(other) = seen.insert(id.clone(), area) {
                 panic!("{id} is in both {other}.ftl and {area}.ftl");
@@ -158,7 +156,7 @@ fn literals() -> Vec<(String, PathBuf)> {
 
 #[test]
 fn the_code_asks_only_for_messages_english_has_and_uses_them_all() {
-    let english: BTreeSet<String> = AREAS
+    let english: BTreeSet<String> = areas()
         .iter()
         .flat_map(|area| messages(&ftl(Locale::En, area), area).into_keys())
         .collect();

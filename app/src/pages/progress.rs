@@ -24,34 +24,9 @@ pub fn ProgressPage() -> impl IntoView {
     let language = language();
     let patients = Memo::new(move |_| state.entries.with(|entries| library::patients(entries)));
     let (patient, set_patient) = signal(None::<String>);
-    // The dates the filter compares, in the stored form (`2026-03-04`): typed the page
-    // language's way into text fields (a date input would speak the browser's language).
-    let (from, set_from) = signal(String::new());
-    let (to, set_to) = signal(String::new());
-    let (from_typed, set_from_typed) = signal(String::new());
-    let (to_typed, set_to_typed) = signal(String::new());
-    let read_date =
-        move |typed: String, set: WriteSignal<String>, set_typed: WriteSignal<String>| {
-            let stored = language.now().stored_date(&typed);
-            set.set(if is_iso_date(&stored) {
-                stored
-            } else {
-                String::new()
-            });
-            set_typed.set(typed);
-        };
-    // What a field shows: the date it holds in the page's language, else what was typed.
-    let shown = move |stored: ReadSignal<String>, typed: ReadSignal<String>| {
-        let stored = stored.get();
-        if stored.is_empty() {
-            typed.get()
-        } else {
-            language.get().date(&stored)
-        }
-    };
-    let invalid = move |stored: ReadSignal<String>, typed: ReadSignal<String>| {
-        (stored.get().is_empty() && !typed.get().trim().is_empty()).then_some("true")
-    };
+    // The dates the filter compares, in the stored form (`2026-03-04`), empty for none.
+    let from = RwSignal::new(String::new());
+    let to = RwSignal::new(String::new());
     // Until one is picked: the first patient with an estimated session.
     let chosen = move || {
         patient.get().or_else(|| {
@@ -181,22 +156,8 @@ pub fn ProgressPage() -> impl IntoView {
                         }}
                     </select>
                 </label>
-                <label>
-                    " " {tr("progress-from")} " "
-                    <input type="text" id="progress-from" autocomplete="off"
-                        placeholder=move || language.get().date_pattern()
-                        aria-invalid=move || invalid(from, from_typed)
-                        prop:value=move || shown(from, from_typed)
-                        on:change=move |ev| read_date(event_target_value(&ev), set_from, set_from_typed) />
-                </label>
-                <label>
-                    " " {tr("progress-to")} " "
-                    <input type="text" id="progress-to" autocomplete="off"
-                        placeholder=move || language.get().date_pattern()
-                        aria-invalid=move || invalid(to, to_typed)
-                        prop:value=move || shown(to, to_typed)
-                        on:change=move |ev| read_date(event_target_value(&ev), set_to, set_to_typed) />
-                </label>
+                <DateFilterField id="progress-from" label="progress-from" stored=from />
+                <DateFilterField id="progress-to" label="progress-to" stored=to />
                 " "
                 <AngleUnitChoice />
                 " "
@@ -292,4 +253,51 @@ fn session_of(entry: &Entry) -> Option<SessionProgress> {
         &estimated.values,
         &ProgressConfig::default(),
     ))
+}
+
+/// One end of the date filter: a text field where a date is typed the page language's way (a
+/// date input would speak the browser's language), its language's pattern as its hint; `stored`
+/// gets the date in the stored form (`2026-03-04`), or nothing while what is typed is no date,
+/// which the field marks as invalid.
+#[component]
+fn DateFilterField(
+    /// The field's element id.
+    id: &'static str,
+    /// The message id of its label.
+    label: &'static str,
+    /// The date the filter compares.
+    stored: RwSignal<String>,
+) -> impl IntoView {
+    let language = language();
+    let typed = RwSignal::new(String::new());
+    let read = move |text: String| {
+        let date = language.now().stored_date(&text);
+        stored.set(if is_iso_date(&date) {
+            date
+        } else {
+            String::new()
+        });
+        typed.set(text);
+    };
+    // The date it holds in the page's language (following a switch), else what was typed.
+    let shown = move || {
+        let date = stored.get();
+        if date.is_empty() {
+            typed.get()
+        } else {
+            language.get().date(&date)
+        }
+    };
+    let invalid =
+        move || (stored.get().is_empty() && !typed.get().trim().is_empty()).then_some("true");
+    view! {
+        <label>
+            " " {tr(label)} " "
+            <input type="text" id=id autocomplete="off"
+                placeholder=move || language.get().date_pattern()
+                aria-invalid=invalid
+                prop:value=shown
+                on:change=move |ev| read(event_target_value(&ev)) />
+        </label>
+    }
 }

@@ -235,7 +235,7 @@ impl Localize for LineError {
     }
 }
 
-crate::english_display!(LineError);
+handscope_locale::english_display!(LineError);
 
 /// What one line from the device says.
 #[derive(Clone, Copy, Debug, PartialEq)]

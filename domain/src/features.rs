@@ -111,7 +111,7 @@ impl Localize for FeatureError {
     }
 }
 
-crate::english_display!(FeatureError);
+handscope_locale::english_display!(FeatureError);
 
 /// Feature rows, one per frame, NaN where a stream had a gap.
 #[derive(Clone, Debug, PartialEq)]

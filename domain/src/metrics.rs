@@ -65,7 +65,7 @@ impl Localize for MetricError {
     }
 }
 
-crate::english_display!(MetricError);
+handscope_locale::english_display!(MetricError);
 
 /// R² and RMSE of one target.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]

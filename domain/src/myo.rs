@@ -126,7 +126,7 @@ impl Localize for PacketError {
     }
 }
 
-crate::english_display!(PacketError);
+handscope_locale::english_display!(PacketError);
 
 /// A packet's name (`PacketError::what`) in `locale`.
 fn packet_name(locale: Locale, what: &str) -> String {

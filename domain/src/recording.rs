@@ -180,7 +180,7 @@ impl Localize for GivenFactsError {
     }
 }
 
-crate::english_display!(GivenFactsError);
+handscope_locale::english_display!(GivenFactsError);
 
 /// One session: its streams as they arrived, modality segments, markers and metadata.
 #[derive(Clone, Debug, PartialEq, Default)]

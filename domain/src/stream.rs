@@ -158,7 +158,7 @@ impl Localize for SampleError {
     }
 }
 
-crate::english_display!(SampleError);
+handscope_locale::english_display!(SampleError);
 
 impl Stream {
     /// An empty stream of `kind`.

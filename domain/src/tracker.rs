@@ -81,7 +81,7 @@ impl Localize for TrackerError {
     }
 }
 
-crate::english_display!(TrackerError);
+handscope_locale::english_display!(TrackerError);
 
 /// Where a tracker file's opening degree came from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -220,7 +220,7 @@ impl Localize for ProtocolError {
     }
 }
 
-crate::english_display!(ProtocolError);
+handscope_locale::english_display!(ProtocolError);
 
 macro_rules! json_header {
     ($ty:ty) => {

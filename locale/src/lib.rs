@@ -9,6 +9,7 @@
 //! assert_eq!(Locale::negotiate(["fr-CH", "en"]), Locale::Fr);
 //! ```
 
+pub mod args;
 mod catalogue;
 mod date;
 mod number;

@@ -1,6 +1,6 @@
 //! What can go wrong with a model file or a run, each with the facts needed to fix it.
 
-use handscope_locale::{Locale, Localize};
+use handscope_locale::{Locale, Localize, args};
 
 use crate::metadata::MetadataError;
 
@@ -394,43 +394,6 @@ fn tract_chain(locale: Locale, error: &tract_onnx::prelude::TractError) -> Strin
         })
         .collect();
     causes.join(": ")
-}
-
-/// The arguments of this crate's error texts, as `handscope_domain::format::args` writes them
-/// (the runtime does not depend on the domain): English exactly as `format!` wrote it before
-/// the catalogues, the other languages' numbers their way.
-pub(crate) mod args {
-    use std::fmt;
-
-    use handscope_locale::{Locale, Value};
-
-    /// A count: its plain digits in English, the locale's number otherwise.
-    pub(crate) fn count(locale: Locale, n: usize) -> Value<'static> {
-        match locale {
-            Locale::En => Value::from(n.to_string()),
-            _ => Value::from(n),
-        }
-    }
-
-    /// An `f32`: as Rust's `{}` writes it in English (and where it is not finite), else the
-    /// locale's number.
-    pub(crate) fn float32(locale: Locale, x: f32) -> Value<'static> {
-        if locale == Locale::En || !x.is_finite() {
-            Value::from(format!("{x}"))
-        } else {
-            Value::from(f64::from(x))
-        }
-    }
-
-    /// Any text, as its `Display` writes it.
-    pub(crate) fn text(value: impl fmt::Display) -> Value<'static> {
-        Value::from(value.to_string())
-    }
-
-    /// A value as `{:?}` writes it: a quoted name, a list.
-    pub(crate) fn debug(value: impl fmt::Debug) -> Value<'static> {
-        Value::from(format!("{value:?}"))
-    }
 }
 
 #[cfg(test)]

@@ -4,7 +4,7 @@ use std::collections::BTreeMap;
 
 use handscope_locale::{Locale, Localize};
 
-use crate::error::args;
+use handscope_locale::args;
 
 /// The `metadata_props` keys of a hand-state model file.
 pub mod keys {

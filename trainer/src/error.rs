@@ -164,4 +164,4 @@ impl Localize for TrainError {
     }
 }
 
-handscope_domain::english_display!(TrainError);
+handscope_locale::english_display!(TrainError);

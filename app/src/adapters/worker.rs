@@ -236,7 +236,7 @@ impl Localize for WorkerError {
     }
 }
 
-handscope_domain::english_display!(WorkerError);
+handscope_locale::english_display!(WorkerError);
 
 fn spawn() -> Result<web_sys::Worker, WorkerError> {
     let options = web_sys::WorkerOptions::new();

@@ -2,8 +2,8 @@
 
 use handscope_locale::{Locale, Localize};
 
-use crate::error::args;
 use crate::metadata::MetadataError;
+use handscope_locale::args;
 
 /// Why [`export_onnx`](crate::export_onnx) refused to write a model.
 ///

@@ -84,7 +84,7 @@ impl Localize for DirFileError {
     }
 }
 
-crate::english_display!(DirFileError);
+handscope_locale::english_display!(DirFileError);
 
 /// What reading a directory gave.
 #[derive(Debug, Default)]
@@ -120,7 +120,7 @@ impl Localize for CsvDirError {
     }
 }
 
-crate::english_display!(CsvDirError);
+handscope_locale::english_display!(CsvDirError);
 
 impl CsvDir {
     /// The files of the stream kinds the recording lacks, e.g. `["exo.csv"]`.

@@ -193,4 +193,4 @@ impl Localize for CsvError {
     }
 }
 
-crate::english_display!(CsvError);
+handscope_locale::english_display!(CsvError);

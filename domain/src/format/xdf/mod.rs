@@ -212,4 +212,4 @@ impl Localize for XdfError {
     }
 }
 
-crate::english_display!(XdfError);
+handscope_locale::english_display!(XdfError);

@@ -114,6 +114,13 @@ fn the_exoskeleton_streams_over_serial_and_its_recording_holds_exactly_the_lines
         .unwrap();
     assert_eq!(name, "USB serial 2341:0043, 230400 baud");
 
+    // The Live page with a device connected, its diagnostics and controls shown.
+    let violations = handscope_e2e::axe::violations(&mut browser).unwrap();
+    assert!(
+        violations.is_empty(),
+        "axe-core, the exoskeleton connected: {violations:#?}"
+    );
+
     // 30 s of a simulated session's motor, as the firmware's lines.
     let config = SimConfig::default();
     let plan = [Segment {

@@ -2,7 +2,9 @@
 //! session reaches (the demo recording estimated by the demo model on Review, its session on
 //! Progress), shows no English text once another language is chosen; the page's `lang` follows;
 //! the choice survives a reload; the printed Progress report is in the chosen language; a browser
-//! that prefers French gets French; axe-core finds nothing in any language.
+//! that prefers French gets French; axe-core finds nothing in any language; what the model worker
+//! answers is worded by the page, in the language of the moment, and its module holds no
+//! catalogue.
 #![expect(
     clippy::unwrap_used,
     reason = "the helpers fail the test by panicking, as the tests do"
@@ -230,4 +232,55 @@ fn a_browser_that_prefers_french_gets_french() {
             Locale::Fr.t("language-label")
         ))
         .unwrap();
+}
+
+#[test]
+fn the_model_workers_answer_is_worded_by_the_page_in_the_language_of_the_moment() {
+    // The catalogues are the page's: the model worker's module holds none (nor Fluent).
+    let line = b"error-model-not-onnx =";
+    let holds = |module: &str| {
+        let bytes = std::fs::read(dist_dir().join(module)).unwrap();
+        bytes.windows(line.len()).any(|window| window == line)
+    };
+    assert!(
+        holds("handscope_app_bg.wasm"),
+        "the page holds the catalogues"
+    );
+    assert!(
+        !holds("handscope_worker_bg.wasm"),
+        "the model worker holds a catalogue"
+    );
+
+    // A file that is no model, given in Italian: the worker's refusal reads in Italian, and in
+    // German once German is chosen, without loading the file again.
+    let (_server, mut browser) = open_app("languages-worker");
+    open_page(&mut browser, "review");
+    choose(&mut browser, Locale::It);
+    let file = std::env::temp_dir().join(format!("not-a-model-{}.onnx", std::process::id()));
+    std::fs::write(&file, b"these bytes are no ONNX model").unwrap();
+    browser.set_files("#file-input", &[&file]).unwrap();
+    let said = |locale: Locale| {
+        let text = locale.t_args("error-model-not-onnx", &[("reason", "".into())]);
+        text.trim_end().trim_end_matches(':').to_owned()
+    };
+    for locale in [Locale::It, Locale::De] {
+        choose(&mut browser, locale);
+        browser
+            .wait_for(&format!(
+                "[...document.querySelectorAll('.problem')].some((p) => p.textContent.includes({:?}))",
+                said(locale)
+            ))
+            .unwrap();
+    }
+    let problems = browser
+        .eval("[...document.querySelectorAll('.problem')].map((p) => p.textContent).join('\\n')")
+        .unwrap();
+    assert!(
+        !problems
+            .as_str()
+            .unwrap_or_default()
+            .contains(&said(Locale::It)),
+        "the Italian text stayed: {problems}"
+    );
+    std::fs::remove_file(&file).ok();
 }

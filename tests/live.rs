@@ -327,6 +327,13 @@ fn the_armband_connects_streams_and_its_recording_holds_exactly_the_samples_sent
         .wait_for("document.querySelector('#armband-diagnostics').dataset.battery === '87'")
         .unwrap();
 
+    // The Live page with a device connected, its diagnostics and controls shown.
+    let violations = handscope_e2e::axe::violations(&mut browser).unwrap();
+    assert!(
+        violations.is_empty(),
+        "axe-core, the armband connected: {violations:#?}"
+    );
+
     // 30 s of EMG, one read answered at a time; a few packets of the wrong length among them.
     let mut sent = Vec::new();
     let mut packets = Vec::new();

@@ -18,10 +18,10 @@ use handscope_domain::format::csv::DirFile;
 use handscope_domain::format::named::read_named;
 use handscope_domain::live::FrameBuilder;
 use handscope_domain::worker_protocol::{
-    Envelope, Reply, Request, ScoreTable, WeightsFile, frames_from_bytes, split_weights,
+    Reply, Request, ScoreTable, WeightsFile, frames_from_bytes, split_weights,
 };
 use handscope_estimate::{EstimateError, StreamingRun, estimate_with_progress, live_columns};
-use handscope_locale::{Locale, Localize};
+use handscope_locale::{Localize, Message};
 use handscope_model_runtime::HandStateModel;
 use wasm_bindgen::prelude::*;
 
@@ -38,27 +38,22 @@ struct LiveRun {
     run: StreamingRun,
 }
 
-/// Answers one request from the page (`request`: an [`Envelope`] header, the [`Request`] with
-/// the page's language; `bytes`: its file), posting [`Reply::Progress`] headers through
-/// `progress` as it goes. A failure's message is in the page's language (English for a header
-/// without one, or one that cannot be read).
+/// Answers one request from the page (`request`: a [`Request`] header; `bytes`: its file),
+/// posting [`Reply::Progress`] headers through `progress` as it goes. A failure's message is a
+/// [`Message`] the page words: this module holds no catalogue (and no Fluent), which keeps it
+/// small.
 ///
 /// Returns `{reply: <Reply JSON>}`, with `times` (`Float64Array`) and `estimates`
 /// (`Float32Array`, `y_o, y_c` per frame) beside an [`Reply::Estimated`]. A failure is a
 /// [`Reply::Failed`], never a thrown error; only a trap (a panic) throws, and `worker.js` reports it.
 #[wasm_bindgen]
 pub fn handle(request: &str, bytes: &[u8], progress: &js_sys::Function) -> js_sys::Object {
-    let answer = match Envelope::from_json(request) {
-        Ok(envelope) => {
-            let locale = envelope.locale();
-            match envelope.request {
-                Request::LoadModel { weights } => load_model(locale, bytes, &weights),
-                Request::Estimate { name } => estimate(locale, &name, bytes, progress),
-                Request::LiveStart => live_start(locale).map(Answer::of),
-                Request::LiveFrames { first_idx } => live_frames(locale, first_idx, bytes),
-            }
-        }
-        Err(error) => Err(error.localize(Envelope::locale_of(request))),
+    let answer = match Request::from_json(request) {
+        Ok(Request::LoadModel { weights }) => load_model(bytes, &weights),
+        Ok(Request::Estimate { name }) => estimate(&name, bytes, progress),
+        Ok(Request::LiveStart) => live_start().map(Answer::of),
+        Ok(Request::LiveFrames { first_idx }) => live_frames(first_idx, bytes),
+        Err(error) => Err(error.message()),
     };
     let answer = answer.unwrap_or_else(|message| Answer::of(Reply::Failed { message }));
     let message = js_sys::Object::new();
@@ -97,36 +92,33 @@ impl Answer {
 }
 
 /// Loads the ONNX model in `bytes` (followed by its `weights` files, if any) for the next
-/// estimates and describes it in one line, in `locale`; a model given with weights files comes
+/// estimates and describes it in one line; a model given with weights files comes
 /// back as one self-contained file beside the reply.
 ///
-/// Errors with the model runtime's message (in `locale`, tract's causes as `{:#}` chains them)
+/// Errors with the model runtime's message (tract's causes as `{:#}` chains them)
 /// when the file is not a usable hand-state model, or a weights file it needs was not given
 /// (named).
-fn load_model(locale: Locale, bytes: &[u8], weights: &[WeightsFile]) -> Result<Answer, String> {
-    let (model_bytes, files) =
-        split_weights(bytes, weights).ok_or_else(|| locale.t("error-worker-files-not-whole"))?;
+fn load_model(bytes: &[u8], weights: &[WeightsFile]) -> Result<Answer, Message> {
+    let (model_bytes, files) = split_weights(bytes, weights)
+        .ok_or_else(|| Message::new("error-worker-files-not-whole"))?;
     let self_contained = if files.is_empty() {
         None
     } else {
-        Some(
-            HandStateModel::self_contained(model_bytes, &files)
-                .map_err(|error| error.localize(locale))?,
-        )
+        Some(HandStateModel::self_contained(model_bytes, &files).map_err(|error| error.message())?)
     };
     let bytes = self_contained.as_deref().unwrap_or(model_bytes);
-    let model = HandStateModel::from_bytes(bytes).map_err(|error| error.localize(locale))?;
+    let model = HandStateModel::from_bytes(bytes).map_err(|error| error.message())?;
     let metadata = model.metadata();
-    let summary = locale.t_args(
+    let summary = Message::with(
         if model.can_stream() {
             "error-worker-summary-streaming"
         } else {
             "error-worker-summary-batch"
         },
         &[
-            ("count", args::count(locale, metadata.features.len())),
+            ("count", args::count(metadata.features.len())),
             ("features", args::text(metadata.features.join(", "))),
-            ("rate", args::float(locale, metadata.frame_rate_hz)),
+            ("rate", args::float(metadata.frame_rate_hz)),
         ],
     );
     MODEL.with_borrow_mut(|slot| *slot = Some(model));
@@ -140,15 +132,15 @@ fn load_model(locale: Locale, bytes: &[u8], weights: &[WeightsFile]) -> Result<A
 /// page should build its frames.
 ///
 /// Errors when no model is loaded, it cannot run one frame at a time, or a feature is not live.
-fn live_start(locale: Locale) -> Result<Reply, String> {
+fn live_start() -> Result<Reply, Message> {
     MODEL.with_borrow(|model| {
         let Some(model) = model else {
-            return Err(locale.t("error-worker-no-model"));
+            return Err(Message::new("error-worker-no-model"));
         };
         if !model.can_stream() {
-            return Err(locale.t("error-worker-not-live"));
+            return Err(Message::new("error-worker-not-live"));
         }
-        let (needed, columns) = live_columns(model).map_err(|error| error.localize(locale))?;
+        let (needed, columns) = live_columns(model).map_err(|error| error.message())?;
         let run = StreamingRun::new(model);
         LIVE.with_borrow_mut(|live| *live = Some(LiveRun { columns, run }));
         Ok(Reply::LiveStarted {
@@ -161,12 +153,12 @@ fn live_start(locale: Locale) -> Result<Reply, String> {
 /// Runs the live model over the frames in `bytes` (see [`Request::LiveFrames`]).
 ///
 /// Errors when no live run was started (or a new model replaced it) or the model fails.
-fn live_frames(locale: Locale, first_idx: usize, bytes: &[u8]) -> Result<Answer, String> {
+fn live_frames(first_idx: usize, bytes: &[u8]) -> Result<Answer, Message> {
     let values = frames_from_bytes(bytes);
     MODEL.with_borrow(|model| {
         LIVE.with_borrow_mut(|live| {
             let (Some(model), Some(live)) = (model, live) else {
-                return Err(locale.t("error-worker-no-live-run"));
+                return Err(Message::new("error-worker-no-live-run"));
             };
             let raw: Vec<f32> = values
                 .chunks_exact(FrameBuilder::WIDTH)
@@ -175,7 +167,7 @@ fn live_frames(locale: Locale, first_idx: usize, bytes: &[u8]) -> Result<Answer,
             let estimates = live
                 .run
                 .push(model, &raw, &mut |_| {})
-                .map_err(|error| error.localize(locale))?;
+                .map_err(|error| error.message())?;
             Ok(Answer {
                 reply: Reply::LiveEstimated { first_idx },
                 times: None,
@@ -190,23 +182,18 @@ fn live_frames(locale: Locale, first_idx: usize, bytes: &[u8]) -> Result<Answer,
 /// progress headers through `progress`, and scores it with the CLI's function.
 ///
 /// Errors when no model is loaded, the file is no recording, or the model cannot run on it.
-fn estimate(
-    locale: Locale,
-    name: &str,
-    bytes: &[u8],
-    progress: &js_sys::Function,
-) -> Result<Answer, String> {
-    let imported = read_named(name, bytes).map_err(|error| error.localize(locale))?;
+fn estimate(name: &str, bytes: &[u8], progress: &js_sys::Function) -> Result<Answer, Message> {
+    let imported = read_named(name, bytes).map_err(|error| error.message())?;
     MODEL.with_borrow(|model| {
         let Some(model) = model else {
-            return Err(locale.t("error-worker-no-model"));
+            return Err(Message::new("error-worker-no-model"));
         };
         let mut report = |done: usize, total: usize| {
             let header = Reply::Progress { done, total }.to_json();
             progress.call1(&JsValue::NULL, &header.into()).ok();
         };
         let estimates = estimate_with_progress(model, &imported.recording, &mut report)
-            .map_err(|error| estimate_message(locale, name, &error))?;
+            .map_err(|error| estimate_message(name, &error))?;
         let segments = estimates
             .segment_scores(&imported.recording.segments)
             .into_iter()
@@ -229,15 +216,14 @@ fn set(object: &js_sys::Object, key: &str, value: &JsValue) {
     js_sys::Reflect::set(object, &key.into(), value).ok();
 }
 
-/// Why the model could not run, in `locale`; for a folder of CSV files, a missing stream names
-/// its file.
-fn estimate_message(locale: Locale, name: &str, error: &EstimateError) -> String {
-    let why = error.localize(locale);
+/// Why the model could not run; for a folder of CSV files, a missing stream names its file.
+fn estimate_message(name: &str, error: &EstimateError) -> Message {
+    let why = error.message();
     match error {
-        EstimateError::MissingStream { kind, .. } if name.ends_with('/') => locale.t_args(
+        EstimateError::MissingStream { kind, .. } if name.ends_with('/') => Message::with(
             "error-worker-folder-lacks-file",
             &[
-                ("error", args::text(why)),
+                ("error", why.into()),
                 ("folder", args::text(name)),
                 ("file", args::text(DirFile::Stream(*kind))),
             ],

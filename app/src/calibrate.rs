@@ -9,7 +9,7 @@ use std::sync::Arc;
 use handscope_domain::calibration_protocol::{Calibration, CalibrationReply, CalibrationRequest};
 use handscope_domain::chart::FitLosses;
 use handscope_domain::features::FeatureSet;
-use handscope_locale::{Locale, Localize, Value};
+use handscope_locale::{Localize, Message, args};
 use leptos::prelude::*;
 
 use crate::adapters::calibration::{CalibrationRun, Received, RunError};
@@ -45,15 +45,15 @@ pub enum Failure {
     Run(RunError),
     /// The worker finished without sending the model.
     NoModel,
-    /// The trainer's own message (in English, from the domain).
-    Trainer(String),
+    /// The trainer's own message.
+    Trainer(Message),
 }
 
 impl Localize for Failure {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         match self {
-            Failure::Run(error) => error.localize(locale),
-            Failure::NoModel => locale.t("calibrate-error-no-model"),
+            Failure::Run(error) => error.message(),
+            Failure::NoModel => Message::new("calibrate-error-no-model"),
             Failure::Trainer(message) => message.clone(),
         }
     }
@@ -76,11 +76,11 @@ impl CalibrationState {
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Plan {
     /// A label per fit.
-    pub fits: Vec<String>,
+    pub fits: Vec<Message>,
     /// Most epochs per fit.
     pub max_epochs: usize,
     /// What the worker said about the recordings (left out, read in part).
-    pub notes: Vec<String>,
+    pub notes: Vec<Message>,
 }
 
 /// A finished calibration's model: the patient's and its ONNX file.
@@ -160,7 +160,6 @@ impl CalibrateState {
             features: self.settings.features.get_untracked(),
             quick: self.settings.quick.get_untracked(),
             seed: 0,
-            locale: app.locale().tag().to_owned(),
         };
         self.plan.set(Plan::default());
         self.losses.set(Vec::new());
@@ -207,14 +206,8 @@ impl CalibrateState {
                 warnings,
                 ..
             } => {
-                self.losses.set(
-                    fits.iter()
-                        .map(|label| FitLosses {
-                            label: label.clone(),
-                            ..FitLosses::default()
-                        })
-                        .collect(),
-                );
+                // Labelled when drawn, in the page's language then.
+                self.losses.set(vec![FitLosses::default(); fits.len()]);
                 self.plan.set(Plan {
                     fits,
                     max_epochs,
@@ -283,8 +276,8 @@ impl CalibrateState {
     }
 
     /// Uses the calibrated model: it is kept among the patient's models and becomes the model
-    /// in use (Live and Review), both stored; its validation noted in `locale`.
-    pub fn accept(self, app: AppState, locale: Locale) {
+    /// in use (Live and Review), both stored, its validation noted beside it.
+    pub fn accept(self, app: AppState) {
         let (Some(calibrated), CalibrationState::Done(calibration)) =
             (self.result.get_value(), self.state.get_untracked())
         else {
@@ -293,7 +286,7 @@ impl CalibrateState {
         app.keep_calibrated(CalibratedModel {
             name: calibrated.name.clone(),
             patient: calibrated.patient.clone(),
-            note: validation_note(&calibration, locale),
+            note: validation_note(&calibration),
             bytes: Rc::clone(&calibrated.model),
         });
         app.use_model(calibrated.name.clone(), calibrated.model.to_vec());
@@ -310,33 +303,33 @@ impl CalibrateState {
 
 /// A calibration's validation in one line, kept beside its model: R² of opening and compliance
 /// per way of validating, and what the model was trained on.
-pub fn validation_note(calibration: &Calibration, locale: Locale) -> String {
-    let rows: Vec<String> = calibration
-        .rows
-        .iter()
-        .map(|row| {
-            locale.t_args(
-                "calibrate-note-row",
-                &[
-                    ("table", Value::from(table_label(&row.table, locale))),
-                    ("opening", handscope_locale::decimal(row.scores[0].r2, 2)),
-                    ("compliance", handscope_locale::decimal(row.scores[1].r2, 2)),
-                ],
-            )
-        })
-        .collect();
-    format!("{}; {}", rows.join(", "), calibration.summary)
+pub fn validation_note(calibration: &Calibration) -> Message {
+    let rows = calibration.rows.iter().map(|row| {
+        Message::with(
+            "calibrate-note-row",
+            &[
+                ("table", table_label(&row.table).into()),
+                ("opening", args::decimal(row.scores[0].r2, 2)),
+                ("compliance", args::decimal(row.scores[1].r2, 2)),
+            ],
+        )
+        .into()
+    });
+    Message::joined(
+        [args::joined(rows, ", "), calibration.summary.clone().into()],
+        "; ",
+    )
 }
 
 /// A way of validating as a reader is told it, from the name the calibration worker gives it
 /// (`cross-validation`, `across users`, `online`: the trainer's table names, also the rows'
 /// `data-table`); a name it does not know is shown as it is.
-pub fn table_label(table: &str, locale: Locale) -> String {
+pub fn table_label(table: &str) -> Message {
     let id = match table {
         "cross-validation" => "calibrate-table-cross-validation",
         "across users" => "calibrate-table-across-users",
         "online" => "calibrate-table-online",
-        _ => return table.to_owned(),
+        _ => return Message::plain(table),
     };
-    locale.t(id)
+    Message::new(id)
 }

@@ -4,7 +4,7 @@
 //! Provided above the session (`App`), so that deleting everything can end the session (its
 //! devices, workers, recording and database connection) and still say what it did.
 
-use handscope_locale::{Locale, Value};
+use handscope_locale::{Arg, Locale};
 use leptos::prelude::*;
 use leptos::task::spawn_local;
 
@@ -85,14 +85,14 @@ pub fn what_goes(app: AppState, recording_now: Option<String>, locale: Locale) -
         .model
         .with(|model| model.as_ref().map(|m| m.name.clone()))
     {
-        lines.push(locale.t_args("app-goes-model-in-use", &[("model", Value::from(model))]));
+        lines.push(locale.t_args("app-goes-model-in-use", &[("model", Arg::from(model))]));
     }
     let unfinished = app.unfinished.with(Vec::len);
     if unfinished > 0 {
         lines.push(count(locale, "app-goes-unfinished", unfinished));
     }
     if let Some(name) = recording_now {
-        lines.push(locale.t_args("app-goes-recording-now", &[("name", Value::from(name))]));
+        lines.push(locale.t_args("app-goes-recording-now", &[("name", Arg::from(name))]));
     }
     lines.push(locale.t("app-goes-settings"));
     lines.push(locale.t("app-goes-offline-copy"));
@@ -113,12 +113,12 @@ fn recordings_line(entries: &[Entry], locale: Locale) -> String {
         _ => locale.t_args(
             "app-goes-recordings-of-patients",
             &[
-                ("recordings", Value::from(recordings)),
+                ("recordings", Arg::from(recordings)),
                 (
                     "patients",
-                    Value::from(count(locale, "app-goes-patients", patients.len())),
+                    Arg::from(count(locale, "app-goes-patients", patients.len())),
                 ),
-                ("names", Value::from(patients.join(", "))),
+                ("names", Arg::from(patients.join(", "))),
             ],
         ),
     }

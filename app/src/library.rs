@@ -8,7 +8,7 @@
 use std::cell::Cell;
 use std::rc::Rc;
 
-use handscope_locale::{Locale, Value, decimal};
+use handscope_locale::{Arg, Locale, Message, decimal};
 use leptos::prelude::*;
 
 use handscope_domain::recording::Recording;
@@ -26,8 +26,8 @@ pub struct Entry {
     pub bytes: Rc<Vec<u8>>,
     /// The recording read from them.
     pub recording: Rc<Recording>,
-    /// What the reader skipped, one line each.
-    pub warnings: Vec<String>,
+    /// What the reader skipped, one line each (worded where they are shown).
+    pub warnings: Vec<Message>,
     /// Where its estimates are; disposed when the entry is removed.
     pub status: RwSignal<Status, LocalStorage>,
 }
@@ -39,10 +39,21 @@ pub struct CalibratedModel {
     pub name: String,
     /// The patient it was calibrated for.
     pub patient: String,
-    /// Its validation in one line, as the Calibrate page showed it.
-    pub note: String,
+    /// Its validation in one line, as the Calibrate page showed it (worded where it is shown).
+    pub note: Message,
     /// The ONNX file.
     pub bytes: Rc<Vec<u8>>,
+}
+
+/// A calibrated model's note as storage keeps it: the message as JSON, worded when it is shown.
+pub fn note_to_stored(note: &Message) -> String {
+    serde_json::to_string(note).unwrap_or_default()
+}
+
+/// A stored note read back; a note stored as text (before notes were kept as messages) is
+/// shown as it is.
+pub fn note_from_stored(stored: &str) -> Message {
+    serde_json::from_str(stored).unwrap_or_else(|_| Message::plain(stored))
 }
 
 /// A recording that was being made when the page closed: its stored parts, in order, which
@@ -72,7 +83,7 @@ pub enum Status {
     /// The model's estimates and scores.
     Done(Rc<Estimated>),
     /// The model could not run on it; the message says why.
-    Failed(String),
+    Failed(Message),
 }
 
 impl Status {
@@ -86,7 +97,7 @@ impl Status {
         }
     }
 
-    /// The status as the recording's row says it in `locale` (a failure's message as it is).
+    /// The status as the recording's row says it in `locale`.
     pub fn text(&self, locale: Locale) -> String {
         match self {
             Status::Waiting => locale.t("review-status-waiting"),
@@ -96,7 +107,7 @@ impl Status {
             ),
             Status::Running { .. } => locale.t("review-status-estimating"),
             Status::Done(_) => locale.t("review-status-estimated"),
-            Status::Failed(message) => message.clone(),
+            Status::Failed(message) => locale.word(message),
         }
     }
 
@@ -136,7 +147,7 @@ pub struct FileProblem {
     /// The file's name.
     pub name: String,
     /// What is wrong with it.
-    pub message: String,
+    pub message: Message,
 }
 
 /// The model the page uses.
@@ -145,7 +156,7 @@ pub struct LoadedModel {
     /// The file's name (`model.onnx` for the bundled demo).
     pub name: String,
     /// What the worker said about it.
-    pub summary: String,
+    pub summary: Message,
 }
 
 /// A new id for an [`Entry`] or a [`FileProblem`].
@@ -221,16 +232,16 @@ pub fn patient_data(
         (Some(first), Some(last)) if first != last => locale.t_args(
             "progress-data-recordings-between",
             &[
-                ("recordings", Value::from(recordings)),
-                ("first", Value::from(locale.date(first))),
-                ("last", Value::from(locale.date(last))),
+                ("recordings", Arg::from(recordings)),
+                ("first", Arg::from(locale.date(first))),
+                ("last", Arg::from(locale.date(last))),
             ],
         ),
         (Some(date), _) => locale.t_args(
             "progress-data-recordings-on",
             &[
-                ("recordings", Value::from(recordings)),
-                ("date", Value::from(locale.date(date))),
+                ("recordings", Arg::from(recordings)),
+                ("date", Arg::from(locale.date(date))),
             ],
         ),
         _ => recordings,
@@ -246,8 +257,8 @@ pub fn patient_data(
     locale.t_args(
         "progress-data-and-models",
         &[
-            ("recordings", Value::from(text)),
-            ("models", Value::from(models)),
+            ("recordings", Arg::from(text)),
+            ("models", Arg::from(models)),
         ],
     )
 }

@@ -17,7 +17,7 @@ use handscope_domain::live::{Part, recover};
 use handscope_domain::recording::GivenFactsError;
 use handscope_domain::stream::Stream;
 use handscope_domain::units::AngleUnit;
-use handscope_locale::{Localize as _, Value};
+use handscope_locale::{Arg, Localize as _, Message, args};
 
 use crate::adapters::clock;
 use crate::adapters::files::{self, FileKind, PickedFile};
@@ -49,7 +49,7 @@ pub struct AppState {
     /// The recording shown on the Review page, by name.
     pub selected: RwSignal<Option<String>>,
     /// Whether files are kept in IndexedDB, or why not.
-    pub storage_note: RwSignal<Option<String>>,
+    pub storage_note: RwSignal<Option<Message>>,
     /// Recordings that were being made when the page last closed, offered for recovery.
     pub unfinished: RwSignal<Vec<Unfinished>, LocalStorage>,
     /// Whether what storage holds has been read back (or could not be).
@@ -93,7 +93,7 @@ impl AppState {
         };
         if let Err(error) = worker {
             let name = state.locale().t("review-problem-model-worker");
-            state.problem(&name, error.localize(state.locale()));
+            state.problem(&name, error.message());
         }
         spawn_local(async move {
             state.restore().await;
@@ -169,14 +169,14 @@ impl AppState {
         let name = file.name();
         let bytes = match file.bytes().await {
             Ok(bytes) => bytes,
-            Err(error) => return self.problem(&name, error.localize(self.locale())),
+            Err(error) => return self.problem(&name, error.message()),
         };
         let mut read = Vec::with_capacity(weights.len());
         for weights_file in weights {
             match weights_file.bytes().await {
                 Ok(data) => read.push((weights_file.name(), data)),
                 Err(error) => {
-                    return self.problem(&weights_file.name(), error.localize(self.locale()));
+                    return self.problem(&weights_file.name(), error.message());
                 }
             }
         }
@@ -188,7 +188,7 @@ impl AppState {
         clock::mark("handscope:load-start");
         match file.bytes().await {
             Ok(bytes) => self.add_picked(name, bytes),
-            Err(error) => self.problem(&name, error.localize(self.locale())),
+            Err(error) => self.problem(&name, error.message()),
         }
     }
 
@@ -206,7 +206,7 @@ impl AppState {
             match file.bytes().await {
                 Ok(bytes) => read.push((role, bytes)),
                 Err(error) => {
-                    self.problem(&format!("{label}{role}"), error.localize(self.locale()));
+                    self.problem(&format!("{label}{role}"), error.message());
                 }
             }
         }
@@ -220,18 +220,18 @@ impl AppState {
         };
         let (dir, bytes) = match files::read_folder(path, &read) {
             Ok(read) => read,
-            Err(error) => return self.problem(&folder, error.localize(self.locale())),
+            Err(error) => return self.problem(&folder, error.message()),
         };
         let empty = dir.imported.recording.streams.is_empty();
         for failed in &dir.failed {
             let message = if empty {
-                failed.error.localize(self.locale())
+                failed.error.message()
             } else {
-                self.locale().t_args(
+                Message::with(
                     "review-problem-rest-read-without",
                     &[
-                        ("error", Value::from(failed.error.localize(self.locale()))),
-                        ("folder", Value::from(folder.as_str())),
+                        ("error", args::message(&failed.error)),
+                        ("folder", Arg::from(folder.as_str())),
                     ],
                 )
             };
@@ -243,9 +243,9 @@ impl AppState {
                 .iter()
                 .map(|f| f.name())
                 .collect::<Vec<_>>();
-            let message = self.locale().t_args(
+            let message = Message::with(
                 "review-problem-no-stream",
-                &[("files", Value::from(missing.join(", ")))],
+                &[("files", Arg::from(missing.join(", ")))],
             );
             return self.problem(&folder, message);
         }
@@ -263,7 +263,7 @@ impl AppState {
         name: &str,
         tracker: &Stream,
         offset_secs: f64,
-    ) -> Result<String, String> {
+    ) -> Result<String, Message> {
         let recording = self
             .entries
             .with_untracked(|entries| {
@@ -273,17 +273,13 @@ impl AppState {
                     .map(|entry| Rc::clone(&entry.recording))
             })
             .ok_or_else(|| {
-                self.locale()
-                    .t_args("review-truth-not-loaded", &[("name", Value::from(name))])
+                Message::with("review-truth-not-loaded", &[("name", Arg::from(name))])
             })?;
         let aligned = handscope_domain::tracker::with_tracker(&recording, tracker, offset_secs);
         let bytes = write_recording(&aligned, Vec::new()).map_err(|error| {
-            self.locale().t_args(
+            Message::with(
                 "review-truth-not-written",
-                &[
-                    ("name", Value::from(name)),
-                    ("error", Value::from(error.localize(self.locale()))),
-                ],
+                &[("name", Arg::from(name)), ("error", args::message(&error))],
             )
         })?;
         let new_name = if name.ends_with(".hsrec") {
@@ -292,9 +288,9 @@ impl AppState {
             format!("{name}.hsrec")
         };
         let entry = self.add_recording(new_name.clone(), bytes).ok_or_else(|| {
-            self.locale().t_args(
+            Message::with(
                 "review-truth-not-read-back",
-                &[("name", Value::from(new_name.as_str()))],
+                &[("name", Arg::from(new_name.as_str()))],
             )
         })?;
         self.store_recording(&entry);
@@ -310,7 +306,7 @@ impl AppState {
             patient: model.patient.clone(),
             date: String::new(),
             part: None,
-            note: model.note.clone(),
+            note: library::note_to_stored(&model.note),
             bytes: model.bytes.to_vec(),
         };
         self.calibrated.update(|models| {
@@ -332,7 +328,7 @@ impl AppState {
         spawn_local(async move {
             match files::fetch_bundled(DEMO_MODEL).await {
                 Ok(bytes) => self.load_model("model.onnx".to_owned(), bytes, Self::store_model),
-                Err(error) => self.problem("model.onnx", error.localize(self.locale())),
+                Err(error) => self.problem("model.onnx", error.message()),
             }
         });
     }
@@ -434,7 +430,8 @@ impl AppState {
             let why = self.storage_note.get_untracked();
             failed(
                 StorageError::Unavailable(
-                    why.unwrap_or_else(|| self.locale().t("review-storage-not-open")),
+                    why.unwrap_or_else(|| Message::new("review-storage-not-open"))
+                        .into(),
                 ),
                 part,
             );
@@ -512,9 +509,9 @@ impl AppState {
         match recover(&unfinished.parts) {
             Ok(recovered) => {
                 if let Some(first) = recovered.warnings.first() {
-                    let message = self.locale().t_args(
+                    let message = Message::with(
                         "review-problem-recovered-in-part",
-                        &[("warning", Value::from(first.localize(self.locale())))],
+                        &[("warning", args::message(first))],
                     );
                     self.problem(name, message);
                 }
@@ -533,9 +530,9 @@ impl AppState {
                 });
             }
             Err(error) => {
-                let message = self.locale().t_args(
+                let message = Message::with(
                     "review-problem-not-recovered",
-                    &[("error", Value::from(error.localize(self.locale())))],
+                    &[("error", args::message(&error))],
                 );
                 self.problem(name, message);
             }
@@ -546,10 +543,10 @@ impl AppState {
     /// A file the user picked or dropped: read, and kept in storage if it is usable.
     fn add_picked(self, name: String, bytes: Vec<u8>) {
         match files::kind_of(&name) {
-            None => self.problem(&name, self.locale().t("review-problem-unknown-kind")),
+            None => self.problem(&name, Message::new("review-problem-unknown-kind")),
             Some(FileKind::Model) => self.load_model(name, bytes, Self::store_model),
             Some(FileKind::Weights) => {
-                self.problem(&name, self.locale().t("review-problem-weights-alone"));
+                self.problem(&name, Message::new("review-problem-weights-alone"));
             }
             Some(FileKind::Recording) => {
                 if let Some(entry) = self.add_recording(name, bytes) {
@@ -578,7 +575,7 @@ impl AppState {
                 }
             }
             Some(FileKind::Weights) | None => {
-                self.problem(&file.name, self.locale().t("review-problem-stored-unknown"));
+                self.problem(&file.name, Message::new("review-problem-stored-unknown"));
             }
         }
     }
@@ -593,12 +590,12 @@ impl AppState {
     fn read_recording(self, name: &str, bytes: &[u8]) -> Option<Imported> {
         match read_named(name, bytes) {
             Ok(imported) if imported.recording.streams.values().all(|s| s.is_empty()) => {
-                self.problem(name, self.locale().t("review-problem-no-samples"));
+                self.problem(name, Message::new("review-problem-no-samples"));
                 None
             }
             Ok(imported) => Some(imported),
             Err(error) => {
-                self.problem(name, error.localize(self.locale()));
+                self.problem(name, error.message());
                 None
             }
         }
@@ -610,11 +607,11 @@ impl AppState {
         clock::mark("handscope:loaded");
         if let Some(first) = imported.warnings.first() {
             // A torn or damaged file loads in part: say so next to the files that failed.
-            let message = self.locale().t_args(
+            let message = Message::with(
                 "review-problem-read-in-part",
                 &[
                     ("count", imported.warnings.len().into()),
-                    ("first", Value::from(first.localize(self.locale()))),
+                    ("first", args::message(first)),
                 ],
             );
             self.problem(&name, message);
@@ -627,7 +624,7 @@ impl AppState {
             warnings: imported
                 .warnings
                 .iter()
-                .map(|warning| warning.localize(self.locale()))
+                .map(handscope_locale::Localize::message)
                 .collect(),
             // Owned by the root, not by the page whose click added it: the entry outlives it.
             status: self
@@ -696,7 +693,7 @@ impl AppState {
         };
         let bytes = Rc::new(bytes);
         let kept = Rc::clone(&bytes);
-        worker.load_model(self.locale(), &bytes, weights, move |reply| match reply {
+        worker.load_model(&bytes, weights, move |reply| match reply {
             Reply::Model {
                 summary,
                 self_contained,
@@ -727,7 +724,7 @@ impl AppState {
         };
         self.set_status(&name, Status::Running { done: 0, total: 0 });
         let key = name.clone();
-        worker.estimate(self.locale(), &name, bytes, move |reply| match reply {
+        worker.estimate(&name, bytes, move |reply| match reply {
             Reply::Progress { done, total } => {
                 self.set_status(&key, Status::Running { done, total })
             }
@@ -753,7 +750,7 @@ impl AppState {
         }
     }
 
-    fn problem(self, name: &str, message: String) {
+    fn problem(self, name: &str, message: Message) {
         self.problems.update(|problems| {
             problems.push(FileProblem {
                 id: library::next_id(),
@@ -795,7 +792,7 @@ impl AppState {
                 .map(|file| CalibratedModel {
                     name: file.name,
                     patient: file.patient,
-                    note: file.note,
+                    note: library::note_from_stored(&file.note),
                     bytes: Rc::new(file.bytes),
                 })
                 .collect(),
@@ -809,11 +806,10 @@ impl AppState {
     }
 
     /// The note that files stay in memory because of storage's `error`.
-    fn memory_only(self, error: &StorageError) -> String {
-        let locale = self.locale();
-        locale.t_args(
+    fn memory_only(self, error: &StorageError) -> Message {
+        Message::with(
             "review-storage-memory-only",
-            &[("error", Value::from(error.localize(locale)))],
+            &[("error", args::message(error))],
         )
     }
 

@@ -19,10 +19,10 @@ use handscope_domain::features::targets;
 use handscope_domain::format::args;
 use handscope_domain::format::named::read_named;
 use handscope_domain::recording::Modality;
-use handscope_locale::{Locale, Localize};
+use handscope_locale::Message;
 use handscope_trainer::evaluate::{
-    EvalConfig, EvalDataset, Evaluation, JobOutput, Patient, Plan, Protocol, Role, Table, assemble,
-    plan,
+    EvalConfig, EvalDataset, Evaluation, JobOutput, LeftOut, Patient, Plan, Protocol, Role, Table,
+    assemble, plan,
 };
 use handscope_trainer::lstm::LstmReport;
 use handscope_trainer::{
@@ -45,25 +45,22 @@ const HELD_OUT_COLUMNS: usize = 160;
 ///
 /// Errors, naming what is missing, before any training when the data cannot make a calibration
 /// (a file that does not read, no ground truth, a modality missing or too few sequences for the
-/// folds, ground truth missing for most of a sequence); and when a fit fails or diverges. The
-/// message and the fits' labels are in the request's language ([`CalibrationRequest::locale`]);
-/// what the trainer's evaluation says of a recording it leaves out or a table it skips stays
-/// as it writes it (English).
+/// folds, ground truth missing for most of a sequence); and when a fit fails or diverges. Every
+/// text is a [`Message`] the page words in its language.
 pub fn calibrate(
     request: &CalibrationRequest,
     files: &[(String, Vec<u8>)],
     report: &mut dyn FnMut(CalibrationReply),
-) -> Result<(Calibration, Vec<u8>), String> {
-    let locale = request.locale();
+) -> Result<(Calibration, Vec<u8>), Message> {
     let kind = ModelKind::from_name(&request.model)
         .filter(|kind| matches!(kind, ModelKind::Lstm | ModelKind::Mlp | ModelKind::Linear))
         .ok_or_else(|| {
-            locale.t_args(
+            Message::with(
                 "error-calibration-model",
                 &[("model", args::debug(&request.model))],
             )
         })?;
-    let (recordings, warnings) = read_all(locale, files)?;
+    let (recordings, warnings) = read_all(files)?;
     let base = if request.quick {
         EvalConfig::quick(request.seed)
     } else {
@@ -76,22 +73,22 @@ pub fn calibrate(
         .patients
         .iter()
         .position(|patient| patient.id == request.patient)
-        .ok_or_else(|| no_patient(locale, &dataset, &request.patient))?;
+        .ok_or_else(|| no_patient(&dataset, &request.patient))?;
     let patient = &dataset.patients[patient_idx];
-    check_calibration(locale, &dataset, patient)?;
+    check_calibration(&dataset, patient)?;
     let plan = folds_plan(&dataset, &config, patient_idx)?;
     let n_folds = plan.jobs.len();
     let fold_of = |fold: usize| {
-        locale.t_args(
+        Message::with(
             "error-calibration-fold",
             &[
-                ("fold", args::count(locale, fold)),
-                ("n_folds", args::count(locale, n_folds)),
+                ("fold", args::count(fold)),
+                ("n_folds", args::count(n_folds)),
             ],
         )
     };
-    let mut fits: Vec<String> = (1..=n_folds).map(fold_of).collect();
-    fits.push(locale.t("error-calibration-final-model"));
+    let mut fits: Vec<Message> = (1..=n_folds).map(fold_of).collect();
+    fits.push(Message::new("error-calibration-final-model"));
     let names = |indices: &[usize]| -> Vec<String> {
         indices
             .iter()
@@ -107,11 +104,7 @@ pub fn calibrate(
         },
         calibration: names(&patient.calibration),
         later_day: names(&patient.later_day),
-        left_out: dataset
-            .left_out
-            .iter()
-            .map(|left| format!("{}: {}", left.name, left.reason))
-            .collect(),
+        left_out: dataset.left_out.iter().map(left_out).collect(),
         warnings,
     });
 
@@ -119,19 +112,23 @@ pub fn calibrate(
     for (fit, job) in plan.jobs.iter().enumerate() {
         let output = job.run_observed(&dataset, &config, &mut epochs_to(fit, report));
         if let Err(reason) = &output.result {
-            return Err(format!("{}: {reason}", fold_of(fit + 1)));
+            return Err(Message::joined(
+                [fold_of(fit + 1).into(), reason.clone().into()],
+                ": ",
+            ));
         }
-        report(CalibrationReply::FitDone {
-            fit,
-            summary: output.fit_summary.clone(),
-        });
+        if let Some(summary) = &output.fit_summary {
+            report(CalibrationReply::FitDone {
+                fit,
+                summary: summary.clone(),
+            });
+        }
         outputs.push(output);
     }
     let evaluation = assemble(&dataset, &config, &plan, &outputs);
 
     let final_fit = plan.jobs.len();
     let training = final_model(
-        locale,
         &dataset,
         &config,
         patient,
@@ -142,13 +139,13 @@ pub fn calibrate(
         summary: training.report.summary(),
     });
     let model = training.to_onnx().map_err(|error| {
-        locale.t_args(
+        Message::with(
             "error-calibration-onnx",
-            &[("error", args::text(error.localize(locale)))],
+            &[("error", args::message(&error))],
         )
     })?;
     let calibration = Calibration {
-        rows: validation_rows(locale, &evaluation, kind, request)?,
+        rows: validation_rows(&evaluation, kind, request)?,
         held_out: held_out(&dataset, &outputs, &evaluation),
         summary: training.summary(),
         n_frames: training.n_frames,
@@ -157,70 +154,66 @@ pub fn calibrate(
 }
 
 /// Reads every file by its name's format; returns the recordings and what could be read only
-/// in part (e.g. `name: …cut short…`, the reader's words in English).
-fn read_all(
-    locale: Locale,
-    files: &[(String, Vec<u8>)],
-) -> Result<(Vec<NamedRecording>, Vec<String>), String> {
+/// in part (e.g. `name: …cut short…`).
+fn read_all(files: &[(String, Vec<u8>)]) -> Result<(Vec<NamedRecording>, Vec<Message>), Message> {
     if files.is_empty() {
-        return Err(locale.t("error-calibration-no-recordings"));
+        return Err(Message::new("error-calibration-no-recordings"));
     }
     let mut warnings = Vec::new();
     let recordings = files
         .iter()
         .map(|(name, bytes)| {
-            let imported = read_named(name, bytes.as_slice())
-                .map_err(|error| format!("{name}: {}", error.localize(locale)))?;
-            warnings.extend(
-                imported
-                    .warnings
-                    .iter()
-                    .map(|warning| format!("{name}: {}", warning.message)),
-            );
+            let imported = read_named(name, bytes.as_slice()).map_err(|error| {
+                Message::joined([args::text(name), args::message(&error)], ": ")
+            })?;
+            warnings.extend(imported.warnings.iter().map(|warning| {
+                Message::joined([args::text(name), args::message(&warning.message)], ": ")
+            }));
             Ok(NamedRecording {
                 name: name.clone(),
                 recording: imported.recording,
             })
         })
-        .collect::<Result<Vec<_>, String>>()?;
+        .collect::<Result<Vec<_>, Message>>()?;
     Ok((recordings, warnings))
 }
 
-/// Why `patient` is not among the dataset's patients.
-fn no_patient(locale: Locale, dataset: &EvalDataset, patient: &str) -> String {
-    let mut message = locale.t_args(
+/// A recording left out, and why: `name: reason`.
+fn left_out(left: &LeftOut) -> Message {
+    Message::joined([args::text(&left.name), left.reason.clone().into()], ": ")
+}
+
+/// Why `patient` is not among the dataset's patients, and the recordings left out.
+fn no_patient(dataset: &EvalDataset, patient: &str) -> Message {
+    let why = Message::with(
         "error-calibration-no-patient",
         &[("patient", args::debug(patient))],
     );
-    for left in &dataset.left_out {
-        message.push_str(&format!("; {}: {}", left.name, left.reason));
-    }
-    message
+    let left = dataset.left_out.iter().map(|left| left_out(left).into());
+    Message::joined(std::iter::once(why.into()).chain(left), "; ")
 }
 
 /// The paper's calibration: every modality, each with ground truth for most of its frames.
-fn check_calibration(
-    locale: Locale,
-    dataset: &EvalDataset,
-    patient: &Patient,
-) -> Result<(), String> {
+fn check_calibration(dataset: &EvalDataset, patient: &Patient) -> Result<(), Message> {
     let have: Vec<Modality> = patient
         .calibration
         .iter()
         .filter_map(|&idx| dataset.modality(idx))
         .collect();
-    let missing: Vec<&str> = Modality::ALL
+    let missing: Vec<_> = Modality::ALL
         .iter()
         .filter(|modality| !have.contains(modality))
-        .map(|modality| modality.name())
+        .map(|modality| args::text(modality.name()))
         .collect();
     if !missing.is_empty() {
-        let or = format!(" {} ", locale.t("error-calibration-or"));
-        return Err(locale.t_args(
+        return Err(Message::with(
             "error-calibration-missing-modality",
             &[
                 ("patient", args::text(&patient.id)),
-                ("missing", args::text(missing.join(&or))),
+                (
+                    "missing",
+                    args::joined_by_word(missing, "error-calibration-or"),
+                ),
             ],
         ));
     }
@@ -230,12 +223,12 @@ fn check_calibration(
         let with_truth = truth.iter().filter(|pair| pair[0].is_finite()).count();
         let share = with_truth as f64 / truth.len().max(1) as f64;
         if share < MIN_TRUTH_SHARE {
-            return Err(locale.t_args(
+            return Err(Message::with(
                 "error-calibration-little-truth",
                 &[
                     ("name", args::text(&framed.name)),
-                    ("share", args::fixed(locale, share * 100.0, 0)),
-                    ("needed", args::fixed(locale, MIN_TRUTH_SHARE * 100.0, 0)),
+                    ("share", args::fixed(share * 100.0, 0)),
+                    ("needed", args::fixed(MIN_TRUTH_SHARE * 100.0, 0)),
                 ],
             ));
         }
@@ -248,7 +241,7 @@ fn folds_plan(
     dataset: &EvalDataset,
     config: &EvalConfig,
     patient_idx: usize,
-) -> Result<Plan, String> {
+) -> Result<Plan, Message> {
     let mut whole = plan(dataset, config);
     if let Some(skip) = whole
         .skips
@@ -292,12 +285,11 @@ fn epochs_to<'a>(
 /// The model to use: trained on every calibration sequence, as `handscope train` does with the
 /// same settings and seed.
 fn final_model(
-    locale: Locale,
     dataset: &EvalDataset,
     config: &EvalConfig,
     patient: &Patient,
     on_epoch: &mut dyn FnMut(&LstmReport),
-) -> Result<Training, String> {
+) -> Result<Training, Message> {
     let framed: Vec<&Framed> = patient
         .calibration
         .iter()
@@ -313,23 +305,23 @@ fn final_model(
         patients: vec![patient.id.clone()],
     };
     let training = train_framed_observed(&framed, &train_config, on_epoch).map_err(|error| {
-        locale.t_args(
+        Message::with(
             "error-calibration-final-not-trained",
-            &[("error", args::text(error.localize(locale)))],
+            &[("error", args::message(&error))],
         )
     })?;
     for &recording in &framed {
         let estimates = training.predict(recording).map_err(|error| {
-            locale.t_args(
+            Message::with(
                 "error-calibration-final-cannot-run",
                 &[
                     ("name", args::text(&recording.name)),
-                    ("error", args::text(error.localize(locale))),
+                    ("error", args::message(&error)),
                 ],
             )
         })?;
         if estimates.iter().flatten().any(|value| !value.is_finite()) {
-            return Err(locale.t("error-calibration-diverged"));
+            return Err(Message::new("error-calibration-diverged"));
         }
     }
     Ok(training)
@@ -337,11 +329,10 @@ fn final_model(
 
 /// The cross-validation and later-day scores of the model kind and feature set asked for.
 fn validation_rows(
-    locale: Locale,
     evaluation: &Evaluation,
     kind: ModelKind,
     request: &CalibrationRequest,
-) -> Result<Vec<ValidationRow>, String> {
+) -> Result<Vec<ValidationRow>, Message> {
     let rows: Vec<ValidationRow> = [Table::CrossValidation, Table::LaterDay]
         .into_iter()
         .filter_map(|table| {
@@ -360,14 +351,13 @@ fn validation_rows(
         })
         .collect();
     if rows.is_empty() {
-        let why: Vec<&str> = evaluation
+        let why = evaluation
             .skips
             .iter()
-            .map(|skip| skip.reason.as_str())
-            .collect();
-        return Err(locale.t_args(
+            .map(|skip| skip.reason.clone().into());
+        return Err(Message::with(
             "error-calibration-not-scored",
-            &[("why", args::text(why.join("; ")))],
+            &[("why", args::joined(why, "; "))],
         ));
     }
     Ok(rows)

@@ -2,6 +2,7 @@
 //! replies out.
 
 use handscope_domain::calibration_protocol::{CalibrationReply, CalibrationRequest};
+use handscope_locale::Message;
 use wasm_bindgen::prelude::*;
 
 use crate::calibrate;
@@ -26,11 +27,9 @@ pub fn calibrate_in_worker(
     let mut report = |reply: CalibrationReply| {
         progress.call1(&JsValue::NULL, &reply.to_json().into()).ok();
     };
-    // A header that does not read is answered in the page's language if it names one.
-    let locale = handscope_domain::worker_protocol::Envelope::locale_of(request);
     let outcome = CalibrationRequest::from_json(request)
         .map_err(|error| {
-            locale.t_args(
+            Message::with(
                 "error-calibration-unreadable",
                 &[("reason", handscope_domain::format::args::text(error))],
             )

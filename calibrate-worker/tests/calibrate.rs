@@ -10,6 +10,7 @@ use handscope_domain::calibration_protocol::{CalibrationReply, CalibrationReques
 use handscope_domain::features::FeatureSet;
 use handscope_domain::format::native::write_recording;
 use handscope_domain::sim::{SimConfig, simulate_dataset};
+use handscope_locale::{Locale, Localize as _};
 use handscope_model_runtime::HandStateModel;
 use handscope_trainer::evaluate::{EvalConfig, EvalDataset, Table, assemble, plan};
 use handscope_trainer::{ModelKind, NamedRecording};
@@ -42,7 +43,6 @@ fn request(patient: &str) -> CalibrationRequest {
         features: FeatureSet::All,
         quick: true,
         seed: 11,
-        locale: "en".to_owned(),
     }
 }
 
@@ -145,9 +145,12 @@ fn calibrates_with_the_evaluations_folds_and_reports_every_epoch() {
     let loaded = HandStateModel::from_bytes(&model).unwrap();
     assert_eq!(loaded.metadata().features.len(), 10);
     assert!(
-        calibration.summary.contains("9 recordings"),
+        calibration
+            .summary
+            .localize(Locale::En)
+            .contains("9 recordings"),
         "{}",
-        calibration.summary
+        calibration.summary.localize(Locale::En)
     );
 }
 
@@ -163,6 +166,7 @@ fn bad_calibration_data_is_refused_before_training_saying_what_is_missing() {
         outcome
             .err()
             .unwrap_or_else(|| panic!("calibrated on bad data"))
+            .localize(Locale::En)
     };
 
     let no_opposing: Vec<_> = files
@@ -207,9 +211,9 @@ fn a_file_cut_short_is_named_and_the_rest_calibrates() {
     });
     assert!(outcome.is_ok(), "{:?}", outcome.err());
     assert!(
-        notes
-            .iter()
-            .any(|note| note.starts_with("user1/day1-helping-4.hsrec")),
+        notes.iter().any(|note| note
+            .localize(Locale::En)
+            .starts_with("user1/day1-helping-4.hsrec")),
         "{notes:?}"
     );
 }

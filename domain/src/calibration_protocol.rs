@@ -12,6 +12,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use handscope_locale::Message;
+
 use crate::features::FeatureSet;
 use crate::metrics::Scores;
 
@@ -28,24 +30,17 @@ pub struct CalibrationRequest {
     pub quick: bool,
     /// The seed every fit's seed derives from, as `handscope evaluate --seed`.
     pub seed: u64,
-    /// The page's language, a BCP 47 tag (`en`, `it`, `fr`, `de`), which the worker's failures
-    /// are written in; `en` when the header has none (a page from before the catalogues).
-    #[serde(default = "english")]
-    pub locale: String,
 }
 
-fn english() -> String {
-    handscope_locale::Locale::En.tag().to_owned()
-}
-
-/// What the training worker reports.
+/// What the training worker reports. Its texts are [`Message`]s, which the page words in the
+/// language it has when it shows them.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum CalibrationReply {
     /// The work ahead: the fits in order (the validation folds, then the final model).
     Planned {
         /// A label per fit, e.g. `fold 1 of 3` and `final model`.
-        fits: Vec<String>,
+        fits: Vec<Message>,
         /// Most epochs of each fit (early stopping may end one sooner); 1 for a closed form.
         max_epochs: usize,
         /// The calibration sequences the folds come from.
@@ -53,9 +48,9 @@ pub enum CalibrationReply {
         /// Recordings of a later day the fold models are scored on too.
         later_day: Vec<String>,
         /// Recordings that take no part, with the reason.
-        left_out: Vec<String>,
+        left_out: Vec<Message>,
         /// Recordings read only in part, with what was lost.
-        warnings: Vec<String>,
+        warnings: Vec<Message>,
     },
     /// An epoch of fit `fit` ended.
     Epoch {
@@ -73,14 +68,14 @@ pub enum CalibrationReply {
         /// The fit's index.
         fit: usize,
         /// One line on it, e.g. `lstm trained on 8946 of 8946 frames`.
-        summary: String,
+        summary: Message,
     },
     /// Done: the validation, and the final model beside the header as `model`.
     Done(Box<Calibration>),
     /// The calibration cannot run, or failed; the message says why.
     Failed {
         /// What is missing or went wrong, for the page to show.
-        message: String,
+        message: Message,
     },
 }
 
@@ -93,7 +88,7 @@ pub struct Calibration {
     /// The held-out sequences with their estimates, to draw against the ground truth.
     pub held_out: Vec<HeldOut>,
     /// The final model in one line.
-    pub summary: String,
+    pub summary: Message,
     /// Frames the final model was trained on.
     pub n_frames: usize,
 }
@@ -122,11 +117,6 @@ pub struct HeldOut {
 }
 
 impl CalibrationRequest {
-    /// The language to answer in: the tag's, English for a tag we do not speak.
-    pub fn locale(&self) -> handscope_locale::Locale {
-        handscope_locale::Locale::from_tag(&self.locale).unwrap_or_default()
-    }
-
     /// The JSON header for `postMessage`.
     pub fn to_json(&self) -> String {
         serde_json::to_string(self).expect("protocol types always serialise")
@@ -167,15 +157,10 @@ mod tests {
             features: FeatureSet::All,
             quick: true,
             seed: 3,
-            locale: "fr".to_owned(),
         };
         let json = request.to_json();
         assert!(json.contains("\"features\":\"f\""), "{json}");
         assert_eq!(CalibrationRequest::from_json(&json).unwrap(), request);
-        assert_eq!(request.locale(), handscope_locale::Locale::Fr);
-        let old = json.replace(",\"locale\":\"fr\"", "");
-        let old = CalibrationRequest::from_json(&old).unwrap();
-        assert_eq!(old.locale(), handscope_locale::Locale::En);
         let score = Scores {
             r2: 0.9,
             rmse: 0.1,
@@ -199,9 +184,15 @@ mod tests {
                     opening: [vec![(0.0, 0.5)], vec![(0.0, 0.25)]],
                     compliance: [vec![], vec![(0.02, -1.0)]],
                 }],
-                summary: "lstm".to_owned(),
+                summary: Message::with(
+                    "train-fit-summary",
+                    &[("kind", "lstm".into()), ("used", 9000_usize.into())],
+                ),
                 n_frames: 9000,
             })),
+            CalibrationReply::Failed {
+                message: Message::new("error-calibration-diverged"),
+            },
         ];
         for reply in replies {
             assert_eq!(

@@ -2,7 +2,7 @@
 //! samples through a column mapping a therapist can change, sequence numbers into counts of
 //! dropped lines, and the commands' bytes. The protocol, with units, is in docs/exoskeleton.md.
 
-use handscope_locale::{Locale, Localize, Value};
+use handscope_locale::{Arg, Locale, Localize, Message};
 use serde::{Deserialize, Serialize};
 
 use crate::format::args;
@@ -140,7 +140,7 @@ impl MappingField {
         let raw = text;
         let text = text.trim();
         let refused =
-            |id, text: &str| locale.t_args(id, &[("text", Value::from(format!("{text:?}")))]);
+            |id, text: &str| locale.t_args(id, &[("text", Arg::from(format!("{text:?}")))]);
         let column = |text: &str| {
             text.parse::<usize>()
                 .map_err(|_| refused("live-mapping-not-column", text))
@@ -211,26 +211,25 @@ pub enum LineError {
 }
 
 impl Localize for LineError {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         match self {
-            LineError::MissingColumn { line, column } => locale.t_args(
+            LineError::MissingColumn { line, column } => Message::with(
                 "error-exo-missing-column",
                 &[
                     ("line", args::debug(line)),
-                    ("column", args::count(locale, *column)),
+                    ("column", args::count(*column)),
                 ],
             ),
-            LineError::NotANumber { line, column } => locale.t_args(
+            LineError::NotANumber { line, column } => Message::with(
                 "error-exo-not-a-number",
                 &[
                     ("line", args::debug(line)),
-                    ("column", args::count(locale, *column)),
+                    ("column", args::count(*column)),
                 ],
             ),
-            LineError::Garbled { bytes } => locale.t_args(
-                "error-exo-garbled",
-                &[("bytes", args::count(locale, *bytes))],
-            ),
+            LineError::Garbled { bytes } => {
+                Message::with("error-exo-garbled", &[("bytes", args::count(*bytes))])
+            }
         }
     }
 }

@@ -2,7 +2,7 @@
 //! fitted on training data only and stored in the model file.
 
 use crate::format::args;
-use handscope_locale::{Locale, Localize};
+use handscope_locale::{Localize, Message};
 use std::fmt;
 
 use crate::stream::StreamKind;
@@ -91,21 +91,18 @@ pub enum FeatureError {
 }
 
 impl Localize for FeatureError {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         match self {
-            FeatureError::MissingStream { set, kind } => locale.t_args(
+            FeatureError::MissingStream { set, kind } => Message::with(
                 "error-features-missing-stream",
                 &[("set", args::text(set)), ("kind", args::text(kind))],
             ),
-            FeatureError::Constant { name, value } => locale.t_args(
+            FeatureError::Constant { name, value } => Message::with(
                 "error-features-constant",
-                &[
-                    ("name", args::text(name)),
-                    ("value", args::float(locale, *value)),
-                ],
+                &[("name", args::text(name)), ("value", args::float(*value))],
             ),
             FeatureError::NoFrames { set } => {
-                locale.t_args("error-features-no-frames", &[("set", args::text(set))])
+                Message::with("error-features-no-frames", &[("set", args::text(set))])
             }
         }
     }

@@ -2,7 +2,7 @@
 //! confidence interval. R² and RMSE follow scikit-learn's `r2_score` and the square root of its
 //! `mean_squared_error`, conventions included (tested against its output to 1e-9).
 
-use handscope_locale::{Locale, Localize};
+use handscope_locale::{Locale, Localize, Message};
 use statrs::distribution::{ContinuousCDF as _, StudentsT};
 
 use crate::format::args;
@@ -36,17 +36,17 @@ pub enum MetricError {
 }
 
 impl Localize for MetricError {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         match self {
-            MetricError::Empty => locale.t("error-metrics-empty"),
-            MetricError::LengthMismatch { n_true, n_pred } => locale.t_args(
+            MetricError::Empty => Message::new("error-metrics-empty"),
+            MetricError::LengthMismatch { n_true, n_pred } => Message::with(
                 "error-metrics-length-mismatch",
                 &[
-                    ("n_true", args::count(locale, *n_true)),
-                    ("n_pred", args::count(locale, *n_pred)),
+                    ("n_true", args::count(*n_true)),
+                    ("n_pred", args::count(*n_pred)),
                 ],
             ),
-            MetricError::NotFinite { which, idx, value } => locale.t_args(
+            MetricError::NotFinite { which, idx, value } => Message::with(
                 if *which == "true" {
                     "error-metrics-true-not-finite"
                 } else {
@@ -54,12 +54,12 @@ impl Localize for MetricError {
                 },
                 &[
                     ("which", args::text(which)),
-                    ("idx", args::count(locale, *idx)),
-                    ("value", args::float(locale, *value)),
+                    ("idx", args::count(*idx)),
+                    ("value", args::float(*value)),
                 ],
             ),
             MetricError::TooFew { n } => {
-                locale.t_args("error-metrics-too-few", &[("n", args::count(locale, *n))])
+                Message::with("error-metrics-too-few", &[("n", args::count(*n))])
             }
         }
     }

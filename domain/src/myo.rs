@@ -4,7 +4,7 @@
 
 use std::fmt;
 
-use handscope_locale::{Locale, Localize, Value};
+use handscope_locale::{Arg, Locale, Localize, Message};
 
 use crate::format::args;
 
@@ -89,7 +89,7 @@ impl Firmware {
         locale.t_args(
             "live-firmware",
             &[
-                ("version", Value::from(version)),
+                ("version", Arg::from(version)),
                 ("revision", self.hardware_rev.into()),
             ],
         )
@@ -114,13 +114,13 @@ pub struct PacketError {
 }
 
 impl Localize for PacketError {
-    fn localize(&self, locale: Locale) -> String {
-        locale.t_args(
+    fn message(&self) -> Message {
+        Message::with(
             "error-myo-packet",
             &[
-                ("what", args::text(packet_name(locale, self.what))),
-                ("got", args::count(locale, self.got)),
-                ("expected", args::count(locale, self.expected)),
+                ("what", packet_name(self.what)),
+                ("got", args::count(self.got)),
+                ("expected", args::count(self.expected)),
             ],
         )
     }
@@ -129,16 +129,16 @@ impl Localize for PacketError {
 handscope_locale::english_display!(PacketError);
 
 /// A packet's name (`PacketError::what`) in `locale`.
-fn packet_name(locale: Locale, what: &str) -> String {
+fn packet_name(what: &str) -> Arg {
     let id = match what {
         "firmware version" => "error-myo-packet-firmware",
         "battery level" => "error-myo-packet-battery",
         "battery level (0 to 100)" => "error-myo-packet-battery-range",
         "filtered EMG" => "error-myo-packet-filtered-emg",
         "raw EMG" => "error-myo-packet-raw-emg",
-        _ => return what.to_owned(),
+        _ => return args::text(what),
     };
-    locale.t(id)
+    Message::new(id).into()
 }
 
 fn check(bytes: &[u8], what: &'static str, expected: usize) -> Result<(), PacketError> {

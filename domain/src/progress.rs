@@ -9,7 +9,7 @@
 
 use std::fmt::Write as _;
 
-use handscope_locale::{Locale, Value};
+use handscope_locale::{Arg, Locale};
 
 use crate::recording::Recording;
 use crate::session_date::is_calendar_date;
@@ -236,13 +236,10 @@ impl SessionProgress {
                     let far = gap.abs() > ROM_DISAGREEMENT_RAD;
                     let side = if gap > 0.0 { "above" } else { "below" };
                     let words = if far {
-                        let args = [
-                            ("gap", Value::from(format(gap.abs()))),
-                            ("side", side.into()),
-                        ];
+                        let args = [("gap", Arg::from(format(gap.abs()))), ("side", side.into())];
                         locale.t_args("chart-rom-far", &args)
                     } else {
-                        let limit = Value::from(format(ROM_DISAGREEMENT_RAD));
+                        let limit = Arg::from(format(ROM_DISAGREEMENT_RAD));
                         locale.t_args("chart-rom-within", &[("limit", limit)])
                     };
                     (words, far)

@@ -3,7 +3,7 @@
 use std::collections::BTreeMap;
 use std::fmt;
 
-use handscope_locale::{Locale, Localize};
+use handscope_locale::{Locale, Localize, Message};
 
 use crate::session_date::SessionDate;
 use crate::stream::{Stream, StreamKind, Timestamp};
@@ -166,14 +166,14 @@ pub enum GivenFactsError {
 }
 
 impl Localize for GivenFactsError {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         match self {
-            GivenFactsError::NoPatient => locale.t("error-recording-no-patient"),
-            GivenFactsError::Date(typed) => locale.t_args(
+            GivenFactsError::NoPatient => Message::new("error-recording-no-patient"),
+            GivenFactsError::Date(typed) => Message::with(
                 "error-recording-date",
                 &[
                     ("typed", crate::format::args::debug(typed)),
-                    ("pattern", locale.date_pattern().into()),
+                    ("pattern", Message::new("date-pattern").into()),
                 ],
             ),
         }

@@ -4,7 +4,7 @@
 //! is an `f32`, which holds the armband's 16-bit envelope and the exoskeleton's readings exactly.
 
 use crate::format::args;
-use handscope_locale::{Locale, Localize};
+use handscope_locale::{Localize, Message};
 use std::fmt;
 
 /// Seconds on the recording's clock (the host's clock at arrival, unless a format says otherwise).
@@ -120,37 +120,37 @@ pub enum SampleError {
 }
 
 impl Localize for SampleError {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         match self {
             SampleError::ChannelCount {
                 kind,
                 expected,
                 found,
-            } => locale.t_args(
+            } => Message::with(
                 "error-stream-channel-count",
                 &[
                     ("kind", args::text(kind)),
-                    ("expected", args::count(locale, *expected)),
-                    ("found", args::count(locale, *found)),
+                    ("expected", args::count(*expected)),
+                    ("found", args::count(*found)),
                 ],
             ),
             SampleError::Backwards {
                 kind,
                 previous,
                 time,
-            } => locale.t_args(
+            } => Message::with(
                 "error-stream-backwards",
                 &[
                     ("kind", args::text(kind)),
-                    ("previous", args::float(locale, *previous)),
-                    ("time", args::float(locale, *time)),
+                    ("previous", args::float(*previous)),
+                    ("time", args::float(*time)),
                 ],
             ),
-            SampleError::NotFinite { kind, time, field } => locale.t_args(
+            SampleError::NotFinite { kind, time, field } => Message::with(
                 "error-stream-not-finite",
                 &[
                     ("kind", args::text(kind)),
-                    ("time", args::float(locale, *time)),
+                    ("time", args::float(*time)),
                     ("field", args::text(field)),
                 ],
             ),

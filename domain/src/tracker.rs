@@ -9,7 +9,7 @@
 //! on the handedness of the tracker's axes; the mean is clamped to [0, π/2].
 
 use crate::format::args;
-use handscope_locale::{Locale, Localize};
+use handscope_locale::{Localize, Message};
 use std::io::Read;
 
 use crate::clock::{OffsetConfig, estimate_offset};
@@ -52,29 +52,28 @@ pub enum TrackerError {
 }
 
 impl Localize for TrackerError {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         match self {
             TrackerError::Csv(reason) => {
-                locale.t_args("error-tracker-csv", &[("reason", args::text(reason))])
+                Message::with("error-tracker-csv", &[("reason", args::text(reason))])
             }
-            TrackerError::NoTime => locale.t("error-tracker-no-time"),
-            TrackerError::NoOpening { missing } => locale.t_args(
+            TrackerError::NoTime => Message::new("error-tracker-no-time"),
+            TrackerError::NoOpening { missing } => Message::with(
                 "error-tracker-no-opening",
                 &[("missing", args::text(missing))],
             ),
-            TrackerError::NoRows { rows } => locale.t_args(
-                "error-tracker-no-rows",
-                &[("rows", args::count(locale, *rows))],
-            ),
-            TrackerError::NoExo => locale.t("error-tracker-no-exo"),
+            TrackerError::NoRows { rows } => {
+                Message::with("error-tracker-no-rows", &[("rows", args::count(*rows))])
+            }
+            TrackerError::NoExo => Message::new("error-tracker-no-exo"),
             TrackerError::NoOverlap {
                 tracker_secs,
                 exo_secs,
-            } => locale.t_args(
+            } => Message::with(
                 "error-tracker-no-overlap",
                 &[
-                    ("tracker_secs", args::fixed(locale, *tracker_secs, 0)),
-                    ("exo_secs", args::fixed(locale, *exo_secs, 0)),
+                    ("tracker_secs", args::fixed(*tracker_secs, 0)),
+                    ("exo_secs", args::fixed(*exo_secs, 0)),
                 ],
             ),
         }

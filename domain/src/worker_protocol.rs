@@ -5,67 +5,20 @@
 //! frame times (`Float64Array`) and estimates (`Float32Array`, `y_o, y_c` per frame) on the way
 //! out. On the wire, between `postMessage` calls:
 //!
-//! - page → worker: `{id, request: <Envelope JSON>, bytes: ArrayBuffer}` (the request with the
-//!   page's language, which the worker's failures are written in), the bytes a file's, or
+//! - page → worker: `{id, request: <Request JSON>, bytes: ArrayBuffer}`, the bytes a file's, or
 //!   for [`Request::LiveFrames`] the frames' values as little-endian `f32`;
 //! - worker → page: `{id, reply: <Reply JSON>, times?, estimates?}`, any number of
-//!   [`Reply::Progress`] before the last reply of a request;
+//!   [`Reply::Progress`] before the last reply of a request. Its texts are [`Message`]s, which
+//!   the page words in its language of the moment: the worker holds no catalogue;
 //! - or, when the worker's wasm instance trapped (a Rust panic, which wasm32 cannot unwind) and can
 //!   no longer run Rust: `{id, crashed: <message>}`, written by `worker.js` itself, after which
 //!   the worker closes and the page starts a fresh one.
 
-use handscope_locale::{Locale, Localize};
+use handscope_locale::{Localize, Message};
 use serde::{Deserialize, Serialize};
 
 use crate::metrics::Scores;
 use crate::stream::StreamKind;
-
-/// A request as it crosses to the worker, with the page's language: the request's fields and
-/// `"locale"` in one JSON object (`{"locale":"it","kind":"estimate","name":"a.csv"}`). The
-/// worker answers failures in that language.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Envelope {
-    /// The page's language, a BCP 47 tag (`en`, `it`, `fr`, `de`); `en` when the message has
-    /// none (a page from before the catalogues).
-    #[serde(default = "english")]
-    pub locale: String,
-    /// What is asked.
-    #[serde(flatten)]
-    pub request: Request,
-}
-
-fn english() -> String {
-    Locale::En.tag().to_owned()
-}
-
-impl Envelope {
-    /// `request` asked in `locale`.
-    pub fn new(locale: Locale, request: Request) -> Envelope {
-        Envelope {
-            locale: locale.tag().to_owned(),
-            request,
-        }
-    }
-
-    /// The language to answer in: the tag's, English for a tag we do not speak.
-    pub fn locale(&self) -> Locale {
-        Locale::from_tag(&self.locale).unwrap_or_default()
-    }
-
-    /// The language of a header that may not read as an [`Envelope`] (to say so in the page's
-    /// language): its `locale` if it has one, else English.
-    pub fn locale_of(json: &str) -> Locale {
-        #[derive(Deserialize)]
-        struct Only {
-            #[serde(default = "english")]
-            locale: String,
-        }
-        serde_json::from_str::<Only>(json)
-            .ok()
-            .and_then(|only| Locale::from_tag(&only.locale))
-            .unwrap_or_default()
-    }
-}
 
 /// What the page asks of the worker. The file's bytes travel beside it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -157,7 +110,7 @@ pub enum Reply {
     /// The model loaded.
     ModelLoaded {
         /// The model in one line: features, frame rate, streaming or batch only.
-        summary: String,
+        summary: Message,
     },
     /// The estimates are in the message's `times` and `estimates` arrays; these are their scores.
     Estimated {
@@ -180,7 +133,7 @@ pub enum Reply {
     /// The request failed; the message says why.
     Failed {
         /// What went wrong, for the page to show.
-        message: String,
+        message: Message,
     },
 }
 
@@ -211,9 +164,9 @@ impl ScoreTable {
 pub struct ProtocolError(#[from] serde_json::Error);
 
 impl Localize for ProtocolError {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         // serde's own message stays as it is (English): it is for whoever fixes the bug.
-        locale.t_args(
+        Message::with(
             "error-protocol-unreadable",
             &[("reason", crate::format::args::text(&self.0))],
         )
@@ -239,7 +192,6 @@ macro_rules! json_header {
         }
     };
 }
-json_header!(Envelope);
 json_header!(Request);
 json_header!(Reply);
 
@@ -268,6 +220,8 @@ pub fn estimate_pairs(flat: &[f32]) -> Vec<[f32; 2]> {
 
 #[cfg(test)]
 mod tests {
+    use handscope_locale::Locale;
+
     use super::*;
 
     #[test]
@@ -318,28 +272,28 @@ mod tests {
     }
 
     #[test]
-    fn a_request_carries_the_pages_language_and_an_old_one_is_english() {
-        let asked = Envelope::new(
-            Locale::It,
-            Request::Estimate {
-                name: "a.csv".into(),
-            },
+    fn a_reply_carries_its_text_unworded_and_the_page_words_it() {
+        let failed = Reply::Failed {
+            message: Message::with(
+                "error-worker-folder-lacks-file",
+                &[
+                    ("error", Message::new("error-worker-no-model").into()),
+                    ("folder", "session-b/".into()),
+                    ("file", "emg.csv".into()),
+                ],
+            ),
+        };
+        let read = Reply::from_json(&failed.to_json()).unwrap();
+        assert_eq!(read, failed);
+        let Reply::Failed { message } = read else {
+            unreachable!("a failure reads back as one")
+        };
+        let english = message.localize(Locale::En);
+        assert!(
+            english.contains("session-b/") && english.contains("emg.csv"),
+            "{english}"
         );
-        let json = asked.to_json();
-        assert_eq!(json, r#"{"locale":"it","kind":"estimate","name":"a.csv"}"#);
-        assert_eq!(Envelope::from_json(&json).unwrap(), asked);
-        let old = Envelope::from_json(r#"{"kind":"live_start"}"#).unwrap();
-        assert_eq!(
-            (old.locale(), old.request),
-            (Locale::En, Request::LiveStart)
-        );
-        let unknown = Envelope::from_json(r#"{"locale":"pt-BR","kind":"live_start"}"#).unwrap();
-        assert_eq!(unknown.locale(), Locale::En);
-        assert_eq!(
-            Envelope::locale_of(r#"{"locale":"de","kind":"fly"}"#),
-            Locale::De
-        );
-        assert_eq!(Envelope::locale_of("not json"), Locale::En);
+        assert_ne!(message.localize(Locale::It), english);
     }
 
     #[test]
@@ -391,10 +345,10 @@ mod tests {
         for reply in [
             Reply::Progress { done: 3, total: 9 },
             Reply::ModelLoaded {
-                summary: "10 features, 50 Hz, streaming".into(),
+                summary: Message::plain("10 features, 50 Hz, streaming"),
             },
             Reply::Failed {
-                message: "no model is loaded".into(),
+                message: Message::new("error-worker-no-model"),
             },
             Reply::LiveStarted {
                 rate_hz: 50.0,

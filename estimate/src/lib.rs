@@ -27,7 +27,7 @@ use handscope_domain::metrics::{Scores, scores};
 use handscope_domain::recording::{Recording, Segment};
 use handscope_domain::stream::{Stream, StreamKind};
 use handscope_domain::sync::{SyncConfig, synchronise};
-use handscope_locale::{Locale, Localize};
+use handscope_locale::{Arg, Locale, Localize, Message};
 use handscope_model_runtime::{HandStateModel, ModelError, State};
 
 /// Why a model could not run over a recording.
@@ -370,29 +370,29 @@ fn every_channel() -> String {
 }
 
 /// `the exo and tracker streams`, or `no stream`, in `locale`.
-fn names_of(locale: Locale, kinds: &[StreamKind]) -> String {
-    match kinds {
-        [] => locale.t("error-estimate-has-no-stream"),
-        [one] => locale.t_args(
+fn names_of(kinds: &[StreamKind]) -> Arg {
+    let message = match kinds {
+        [] => Message::new("error-estimate-has-no-stream"),
+        [one] => Message::with(
             "error-estimate-has-one-stream",
             &[("stream", args::text(one.name()))],
         ),
         many => {
-            let names: Vec<&str> = many.iter().map(|kind| kind.name()).collect();
-            let and = format!(" {} ", locale.t("error-list-and"));
-            locale.t_args(
+            let names = many.iter().map(|kind| args::text(kind.name()));
+            Message::with(
                 "error-estimate-has-streams",
-                &[("streams", args::text(names.join(&and)))],
+                &[("streams", args::joined_by_word(names, "error-list-and"))],
             )
         }
-    }
+    };
+    message.into()
 }
 
 impl Localize for EstimateError {
-    /// The text in `locale`; a model's error as `{:#}` writes it (tract's causes too).
-    fn localize(&self, locale: Locale) -> String {
+    /// A model's error as `{:#}` writes it (tract's causes too).
+    fn message(&self) -> Message {
         match self {
-            EstimateError::UnknownFeature { feature, expected } => locale.t_args(
+            EstimateError::UnknownFeature { feature, expected } => Message::with(
                 "error-estimate-unknown-feature",
                 &[
                     ("feature", args::debug(feature)),
@@ -400,35 +400,35 @@ impl Localize for EstimateError {
                     ("channels", args::text(every_channel())),
                 ],
             ),
-            EstimateError::MissingStream { feature, kind, has } => locale.t_args(
+            EstimateError::MissingStream { feature, kind, has } => Message::with(
                 "error-estimate-missing-stream",
                 &[
                     ("feature", args::debug(feature)),
                     ("kind", args::text(kind)),
-                    ("has", args::text(names_of(locale, has))),
+                    ("has", names_of(has)),
                 ],
             ),
             EstimateError::StreamRate {
                 kind,
                 model_hz,
                 recording_hz,
-            } => locale.t_args(
+            } => Message::with(
                 "error-estimate-stream-rate",
                 &[
                     ("kind", args::text(kind)),
-                    ("model_hz", args::fixed(locale, *model_hz, 1)),
-                    ("recording_hz", args::fixed(locale, *recording_hz, 1)),
+                    ("model_hz", args::fixed(*model_hz, 1)),
+                    ("recording_hz", args::fixed(*recording_hz, 1)),
                 ],
             ),
-            EstimateError::NotLive { feature, kind } => locale.t_args(
+            EstimateError::NotLive { feature, kind } => Message::with(
                 "error-estimate-not-live",
                 &[
                     ("feature", args::debug(feature)),
                     ("kind", args::text(kind)),
                 ],
             ),
-            EstimateError::NoFrames => locale.t("error-estimate-no-frames"),
-            EstimateError::Model(error) => error.localize(locale),
+            EstimateError::NoFrames => Message::new("error-estimate-no-frames"),
+            EstimateError::Model(error) => error.message(),
         }
     }
 }

@@ -8,10 +8,11 @@ use fluent_bundle::types::{FluentNumber, FluentNumberOptions};
 use fluent_bundle::{FluentArgs, FluentResource};
 use unic_langid::LanguageIdentifier;
 
-use crate::Locale;
+use crate::message::LIST;
+use crate::{Arg, Locale, Message, Separator};
 
-/// An argument of a message: a number (which also picks a plural form) or a string.
-pub use fluent_bundle::FluentValue as Value;
+/// An argument as Fluent takes it: a number (which also picks a plural form) or a string.
+type Value<'a> = fluent_bundle::FluentValue<'a>;
 
 /// The catalogue's areas, each a file `locale/ftl/<language>/<area>.ftl`; a new file is named here.
 macro_rules! areas {
@@ -90,10 +91,26 @@ impl Locale {
     }
 
     /// The text of message `id` with its arguments, by name.
-    pub fn t_args(self, id: &str, args: &[(&str, Value)]) -> String {
+    pub fn t_args(self, id: &str, args: &[(&str, Arg)]) -> String {
+        self.format(id, args.iter().map(|(name, arg)| (*name, arg)))
+    }
+
+    /// The text of `message` in this language.
+    pub fn word(self, message: &Message) -> String {
+        self.format(
+            &message.id,
+            message.args.iter().map(|(name, arg)| (name.as_str(), arg)),
+        )
+    }
+
+    fn format<'a>(self, id: &str, args: impl Iterator<Item = (&'a str, &'a Arg)>) -> String {
         let mut fluent_args = FluentArgs::new();
-        for (name, value) in args {
-            fluent_args.set(*name, value.clone());
+        for (name, arg) in args {
+            if id == LIST {
+                // A joined message is its list alone (`Message::joined`).
+                return self.arg_text(arg);
+            }
+            fluent_args.set(name.to_owned(), self.value(arg));
         }
         for locale in [self, Locale::En] {
             let bundle = bundle(locale);
@@ -113,16 +130,55 @@ impl Locale {
     }
 }
 
-/// A number argument written with exactly `decimals` decimals, in the message's locale.
-pub fn decimal(value: f64, decimals: usize) -> Value<'static> {
-    Value::Number(FluentNumber::new(
-        value,
-        FluentNumberOptions {
-            minimum_fraction_digits: Some(decimals),
-            maximum_fraction_digits: Some(decimals),
-            ..FluentNumberOptions::default()
-        },
-    ))
+impl Locale {
+    /// What Fluent gets for `arg` in this language ([`Arg`] says how each is written).
+    fn value(self, arg: &Arg) -> Value<'static> {
+        match (arg, self) {
+            (Arg::Int(n), Locale::En) => Value::from(n.to_string()),
+            (Arg::Int(n), _) => Value::from(*n),
+            (Arg::Float(x), Locale::En) => Value::from(format!("{x}")),
+            (Arg::Float(x), _) => Value::from(*x),
+            (Arg::Float32(x), Locale::En) => Value::from(format!("{x}")),
+            (Arg::Float32(x), _) => Value::from(f64::from(*x)),
+            (Arg::Fixed { value, decimals }, Locale::En) => {
+                Value::from(format!("{value:.*}", usize::from(*decimals)))
+            }
+            (Arg::Fixed { value, decimals } | Arg::Decimal { value, decimals }, _) => {
+                Value::Number(FluentNumber::new(
+                    *value,
+                    FluentNumberOptions {
+                        minimum_fraction_digits: Some(usize::from(*decimals)),
+                        maximum_fraction_digits: Some(usize::from(*decimals)),
+                        ..FluentNumberOptions::default()
+                    },
+                ))
+            }
+            (Arg::Text(_) | Arg::Message(_) | Arg::List { .. }, _) => {
+                Value::from(self.arg_text(arg))
+            }
+        }
+    }
+
+    /// `arg` as text in this language: a text as it is, a message worded, a list joined, a
+    /// number as it is written in a message.
+    fn arg_text(self, arg: &Arg) -> String {
+        match arg {
+            Arg::Text(text) => text.clone(),
+            Arg::Message(message) => self.word(message),
+            Arg::List { items, separator } => {
+                let separator = match separator {
+                    Separator::Word(id) => format!(" {} ", self.t(id)),
+                    Separator::Text(text) => text.clone(),
+                };
+                let items: Vec<String> = items.iter().map(|item| self.arg_text(item)).collect();
+                items.join(&separator)
+            }
+            number => match self.value(number) {
+                Value::String(text) => text.into_owned(),
+                value => number_text(self, &value).unwrap_or_default(),
+            },
+        }
+    }
 }
 
 /// Every message id of English's catalogue, area by area, for tests that look for ids left on a

@@ -4,7 +4,7 @@
 //! writes them day first in Italian, French and German (`04/03/2026`, `04.03.2026`), ISO in
 //! English (unambiguous across English-speaking clinics), and reads a date typed that way back.
 
-use crate::{Locale, Value};
+use crate::{Locale, args};
 
 impl Locale {
     /// How a date is written in this locale, for a field's hint: `YYYY-MM-DD`, `GG/MM/AAAA`, …
@@ -18,7 +18,7 @@ impl Locale {
             .strip_prefix("day ")
             .and_then(|n| n.parse::<u32>().ok())
         {
-            return self.t_args("date-study-day", &[("day", Value::from(n))]);
+            return self.t_args("date-study-day", &[("day", args::int(n))]);
         }
         let Some((year, month, day)) = iso_parts(stored) else {
             return stored.to_owned();

@@ -12,15 +12,33 @@
 pub mod args;
 mod catalogue;
 mod date;
+mod message;
 mod number;
 
-pub use catalogue::{Value, decimal, ids};
+pub use args::decimal;
+pub use catalogue::ids;
+pub use message::{Arg, Message, Separator};
 
 /// A text for people, such as an error, that can be said in each language. An error type's
 /// `Display` is its English text (`localize(Locale::En)`), which the CLI and logs print.
 pub trait Localize {
+    /// The text as a [`Message`], in no language yet (what a worker sends, what is stored).
+    fn message(&self) -> Message;
+
     /// The text in `locale`.
-    fn localize(&self, locale: Locale) -> String;
+    fn localize(&self, locale: Locale) -> String {
+        locale.word(&self.message())
+    }
+}
+
+impl Localize for Message {
+    fn message(&self) -> Message {
+        self.clone()
+    }
+
+    fn localize(&self, locale: Locale) -> String {
+        locale.word(self)
+    }
 }
 
 /// A language the catalogues hold, and the conventions for writing numbers and dates in it.

@@ -163,7 +163,8 @@ fn the_code_asks_only_for_messages_english_has_and_uses_them_all() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     let mut files = Vec::new();
     rust_sources(&root, &mut files);
-    // A message asked for by a literal id: `t("id")`, `t_args("id", …)`, `tr("id")`, `tr_args(…)`.
+    // A message asked for by a literal id: `t("id")`, `t_args("id", …)`, `tr("id")`, `tr_args(…)`,
+    // `Message::new("id")`, `Message::with("id", …)`.
     let mut unknown = Vec::new();
     // This file's own examples (`t("id")` in comments, a missing id on purpose) are not asks.
     for file in files
@@ -171,7 +172,14 @@ fn the_code_asks_only_for_messages_english_has_and_uses_them_all() {
         .filter(|f| !f.ends_with("locale/tests/catalogues.rs"))
     {
         let source = std::fs::read_to_string(file).unwrap_or_default();
-        for call in ["t(\"", "t_args(\"", "tr(\"", "tr_args(\""] {
+        for call in [
+            "t(\"",
+            "t_args(\"",
+            "tr(\"",
+            "tr_args(\"",
+            "Message::new(\"",
+            "Message::with(\"",
+        ] {
             for (at, _) in source.match_indices(call) {
                 // `t(` itself, not the end of another name (`split(`).
                 let before = source[..at].chars().next_back();
@@ -203,9 +211,9 @@ fn the_code_asks_only_for_messages_english_has_and_uses_them_all() {
 
 #[test]
 fn messages_format_with_their_arguments_in_each_language() {
-    use handscope_locale::Value;
+    use handscope_locale::args;
     assert_eq!(
-        Locale::En.t_args("date-study-day", &[("day", Value::from(3))]),
+        Locale::En.t_args("date-study-day", &[("day", args::int(3u32))]),
         "day 3"
     );
     assert_eq!(Locale::De.date("day 3"), "Tag 3");
@@ -217,4 +225,43 @@ fn messages_format_with_their_arguments_in_each_language() {
     assert_eq!(Locale::It.stored_date("marzo"), "marzo");
     assert_eq!(Locale::En.t("no-such-message"), "no-such-message");
     assert!(Locale::ALL.iter().all(|l| l.has("language-label")));
+}
+
+#[test]
+fn a_message_is_worded_when_it_is_shown_in_the_language_of_that_moment() {
+    use handscope_locale::{Message, args};
+    let inner = Message::with("date-study-day", &[("day", args::int(12345u32))]);
+    let outer = Message::joined(
+        [args::text("a.csv"), args::message(&inner), args::float(0.5)],
+        ": ",
+    );
+    // What a worker sends and the app stores reads back the same.
+    let json = serde_json::to_string(&outer).unwrap();
+    let back: Message = serde_json::from_str(&json).unwrap();
+    assert_eq!(back, outer);
+    assert_eq!(Locale::En.word(&back), "a.csv: day 12345: 0.5");
+    assert_eq!(Locale::De.word(&back), "a.csv: Tag 12.345: 0,5");
+    // A number JSON cannot carry is text in every language.
+    let nan = Message::with("date-study-day", &[("day", args::float(f64::NAN))]);
+    let json = serde_json::to_string(&nan).unwrap();
+    assert_eq!(
+        Locale::It.word(&serde_json::from_str(&json).unwrap()),
+        "giorno NaN"
+    );
+    // Fixed decimals are English's `{:.N}`, the others' own marks; a decimal is grouped in all.
+    let fixed = Message::with("date-study-day", &[("day", args::fixed(12345.25, 1))]);
+    assert_eq!(Locale::En.word(&fixed), "day 12345.2");
+    assert_eq!(Locale::Fr.word(&fixed), "jour 12\u{202F}345,2");
+    let grouped = Message::with("date-study-day", &[("day", args::decimal(12345.25, 1))]);
+    assert_eq!(Locale::En.word(&grouped), "day 12,345.2");
+    // A list joined by a catalogue word.
+    let list = Message::with(
+        "date-study-day",
+        &[(
+            "day",
+            args::joined_by_word([args::int(1u32), args::int(2u32)], "error-list-and"),
+        )],
+    );
+    assert_eq!(Locale::En.word(&list), "day 1 and 2");
+    assert_eq!(Locale::It.word(&list), "giorno 1 e 2");
 }

@@ -1,6 +1,6 @@
 //! What can go wrong with a model file or a run, each with the facts needed to fix it.
 
-use handscope_locale::{Locale, Localize, args};
+use handscope_locale::{Locale, Localize, Message, args};
 
 use crate::metadata::MetadataError;
 
@@ -86,7 +86,7 @@ pub enum ModelError {
         /// The frame count the graph was traced with.
         frames: usize,
         /// What failed when planning another length.
-        reason: String,
+        reason: Message,
     },
     /// tract failed.
     #[error(transparent)]
@@ -103,103 +103,99 @@ pub enum ModelError {
 impl Localize for ModelError {
     /// The text in `locale`; for [`ModelError::Tract`] the whole chain of tract's causes, as
     /// `{:#}` writes it (`Display` without `#` gives only the first, as before).
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         match self {
-            ModelError::TooLarge { n_bytes, max_bytes } => locale.t_args(
+            ModelError::TooLarge { n_bytes, max_bytes } => Message::with(
                 "error-model-too-large",
                 &[
-                    ("n_bytes", args::count(locale, *n_bytes)),
-                    ("max_bytes", args::count(locale, *max_bytes)),
+                    ("n_bytes", args::count(*n_bytes)),
+                    ("max_bytes", args::count(*max_bytes)),
                 ],
             ),
             // The decoder's, the graph's or tract's own words stay as they are (English).
             ModelError::NotOnnx { reason } => {
-                locale.t_args("error-model-not-onnx", &[("reason", args::text(reason))])
+                Message::with("error-model-not-onnx", &[("reason", args::text(reason))])
             }
-            ModelError::Unsupported { op_types } => locale.t_args(
+            ModelError::Unsupported { op_types } => Message::with(
                 "error-model-unsupported",
                 &[("op_types", args::debug(op_types))],
             ),
             ModelError::Layout { problem } => {
-                locale.t_args("error-model-layout", &[("problem", args::text(problem))])
+                Message::with("error-model-layout", &[("problem", args::text(problem))])
             }
-            ModelError::Graph { problem } => locale.t_args(
-                "error-model-layout",
-                &[("problem", args::text(problem.localize(locale)))],
-            ),
-            ModelError::Metadata(error) => error.localize(locale),
+            ModelError::Graph { problem } => {
+                Message::with("error-model-layout", &[("problem", args::message(problem))])
+            }
+            ModelError::Metadata(error) => error.message(),
             ModelError::WidthMismatch {
                 model_width,
                 n_features,
-            } => locale.t_args(
+            } => Message::with(
                 "error-model-width-mismatch",
                 &[
-                    ("model_width", args::count(locale, *model_width)),
-                    ("n_features", args::count(locale, *n_features)),
+                    ("model_width", args::count(*model_width)),
+                    ("n_features", args::count(*n_features)),
                 ],
             ),
             ModelError::FrameWidth {
                 frame_idx,
                 expected,
                 found,
-            } => locale.t_args(
+            } => Message::with(
                 "error-model-frame-width",
                 &[
-                    ("frame_idx", args::count(locale, *frame_idx)),
-                    ("expected", args::count(locale, *expected)),
-                    ("found", args::count(locale, *found)),
+                    ("frame_idx", args::count(*frame_idx)),
+                    ("expected", args::count(*expected)),
+                    ("found", args::count(*found)),
                 ],
             ),
             ModelError::NonFiniteInput {
                 frame_idx,
                 feature,
                 value,
-            } => locale.t_args(
+            } => Message::with(
                 "error-model-non-finite-input",
                 &[
-                    ("frame_idx", args::count(locale, *frame_idx)),
+                    ("frame_idx", args::count(*frame_idx)),
                     ("feature", args::debug(feature)),
-                    ("value", args::float32(locale, *value)),
+                    ("value", args::float32(*value)),
                 ],
             ),
-            ModelError::Stateless => locale.t("error-model-stateless"),
+            ModelError::Stateless => Message::new("error-model-stateless"),
             ModelError::MissingWeights { files } => {
-                let named: Vec<String> = files
-                    .iter()
-                    .map(|(name, n_tensors)| {
-                        locale.t_args(
-                            "error-model-missing-file",
-                            &[
-                                ("name", args::debug(name)),
-                                ("n_tensors", args::count(locale, *n_tensors)),
-                            ],
-                        )
-                    })
-                    .collect();
-                let and = format!(" {} ", locale.t("error-list-and"));
-                locale.t_args(
+                let named = files.iter().map(|(name, n_tensors)| {
+                    Message::with(
+                        "error-model-missing-file",
+                        &[
+                            ("name", args::debug(name)),
+                            ("n_tensors", args::count(*n_tensors)),
+                        ],
+                    )
+                    .into()
+                });
+                Message::with(
                     "error-model-missing-weights",
-                    &[("files", args::text(named.join(&and)))],
+                    &[("files", args::joined_by_word(named, "error-list-and"))],
                 )
             }
             ModelError::TracedLength { frames, reason } => {
                 let advice = if *frames == 1 {
-                    locale.t("error-model-traced-advice-one-frame")
+                    Message::new("error-model-traced-advice-one-frame")
                 } else {
-                    locale.t("error-model-traced-advice")
+                    Message::new("error-model-traced-advice")
                 };
-                locale.t_args(
+                Message::with(
                     "error-model-traced-length",
                     &[
-                        ("frames", args::count(locale, *frames)),
-                        ("reason", args::text(reason)),
-                        ("advice", args::text(advice)),
+                        ("frames", args::count(*frames)),
+                        ("reason", reason.clone().into()),
+                        ("advice", advice.into()),
                     ],
                 )
             }
-            ModelError::Tract(error) => tract_chain(locale, error),
+            ModelError::Tract(error) => tract_chain(error),
             ModelError::Damaged { reason } => {
-                locale.t_args("error-model-damaged", &[("reason", args::text(reason))])
+                Message::with("error-model-damaged", &[("reason", args::text(reason))])
             }
         }
     }
@@ -295,23 +291,23 @@ pub enum GraphProblem {
 }
 
 impl Localize for GraphProblem {
-    fn localize(&self, locale: Locale) -> String {
-        let count = |n: usize| args::count(locale, n);
+    fn message(&self) -> Message {
+        let count = |n: usize| args::count(n);
         match self {
-            GraphProblem::NoInputs => locale.t("error-graph-no-inputs"),
-            GraphProblem::DataInput { name, shape } => locale.t_args(
+            GraphProblem::NoInputs => Message::new("error-graph-no-inputs"),
+            GraphProblem::DataInput { name, shape } => Message::with(
                 "error-graph-data-input",
                 &[("name", args::debug(name)), ("shape", args::text(shape))],
             ),
-            GraphProblem::NoOutputs => locale.t("error-graph-no-outputs"),
-            GraphProblem::Output { name, shape } => locale.t_args(
+            GraphProblem::NoOutputs => Message::new("error-graph-no-outputs"),
+            GraphProblem::Output { name, shape } => Message::with(
                 "error-graph-output",
                 &[("name", args::debug(name)), ("shape", args::text(shape))],
             ),
             GraphProblem::StateOutputs {
                 n_inputs,
                 n_outputs,
-            } => locale.t_args(
+            } => Message::with(
                 "error-graph-state-outputs",
                 &[
                     ("n_inputs", count(*n_inputs)),
@@ -319,14 +315,14 @@ impl Localize for GraphProblem {
                 ],
             ),
             GraphProblem::StateShape { name } => {
-                locale.t_args("error-graph-state-shape", &[("name", args::debug(name))])
+                Message::with("error-graph-state-shape", &[("name", args::debug(name))])
             }
             GraphProblem::StateMismatch {
                 name,
                 shape,
                 output,
                 output_shape,
-            } => locale.t_args(
+            } => Message::with(
                 "error-graph-state-mismatch",
                 &[
                     ("name", args::debug(name)),
@@ -335,11 +331,11 @@ impl Localize for GraphProblem {
                     ("output_shape", args::text(output_shape)),
                 ],
             ),
-            GraphProblem::DanglingOutput { name } => locale.t_args(
+            GraphProblem::DanglingOutput { name } => Message::with(
                 "error-graph-dangling-output",
                 &[("name", args::debug(name))],
             ),
-            GraphProblem::LargeDimension { name, n, max } => locale.t_args(
+            GraphProblem::LargeDimension { name, n, max } => Message::with(
                 "error-graph-large-dimension",
                 &[
                     ("name", args::debug(name)),
@@ -351,7 +347,7 @@ impl Localize for GraphProblem {
                 name,
                 dims,
                 max_bytes,
-            } => locale.t_args(
+            } => Message::with(
                 "error-graph-large-tensor",
                 &[
                     ("name", args::debug(name)),
@@ -360,13 +356,13 @@ impl Localize for GraphProblem {
                 ],
             ),
             GraphProblem::Undefined { names } => {
-                locale.t_args("error-graph-undefined", &[("names", args::debug(names))])
+                Message::with("error-graph-undefined", &[("names", args::debug(names))])
             }
-            GraphProblem::StateValues { given, expected } => locale.t_args(
+            GraphProblem::StateValues { given, expected } => Message::with(
                 "error-graph-state-values",
                 &[("given", count(*given)), ("expected", count(*expected))],
             ),
-            GraphProblem::Returned { n_values, n_frames } => locale.t_args(
+            GraphProblem::Returned { n_values, n_frames } => Message::with(
                 "error-graph-returned",
                 &[
                     ("n_values", count(*n_values)),
@@ -379,21 +375,18 @@ impl Localize for GraphProblem {
 }
 
 /// tract's error and its causes joined by `: ` as anyhow's `{:#}` does: a cause that is one of
-/// this crate's errors is said in `locale`, any other (tract's own, English) as it is.
-fn tract_chain(locale: Locale, error: &tract_onnx::prelude::TractError) -> String {
-    let causes: Vec<String> = error
-        .chain()
-        .map(|cause| {
-            if let Some(ours) = cause.downcast_ref::<ModelError>() {
-                ours.localize(locale)
-            } else if let Some(ours) = cause.downcast_ref::<MetadataError>() {
-                ours.localize(locale)
-            } else {
-                cause.to_string()
-            }
-        })
-        .collect();
-    causes.join(": ")
+/// this crate's errors is worded with the rest, any other (tract's own, English) as it is.
+fn tract_chain(error: &tract_onnx::prelude::TractError) -> Message {
+    let causes = error.chain().map(|cause| {
+        if let Some(ours) = cause.downcast_ref::<ModelError>() {
+            args::message(ours)
+        } else if let Some(ours) = cause.downcast_ref::<MetadataError>() {
+            args::message(ours)
+        } else {
+            args::text(cause)
+        }
+    });
+    Message::joined(causes, ": ")
 }
 
 #[cfg(test)]
@@ -404,7 +397,7 @@ mod tests {
     fn the_english_text_is_as_before_and_each_language_has_its_own() {
         let traced = ModelError::TracedLength {
             frames: 1,
-            reason: "shape".to_owned(),
+            reason: Message::plain("shape"),
         };
         assert_eq!(
             traced.to_string(),

@@ -2,7 +2,7 @@
 
 use std::collections::BTreeMap;
 
-use handscope_locale::{Locale, Localize};
+use handscope_locale::{Locale, Localize, Message};
 
 use handscope_locale::args;
 
@@ -71,10 +71,10 @@ pub enum MetadataError {
 }
 
 impl Localize for MetadataError {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         match self {
             MetadataError::MissingKey { key } => {
-                locale.t_args("error-metadata-missing-key", &[("key", args::debug(key))])
+                Message::with("error-metadata-missing-key", &[("key", args::debug(key))])
             }
             MetadataError::BadValue {
                 key,
@@ -82,21 +82,21 @@ impl Localize for MetadataError {
                 found,
             } => {
                 let expected = match *expected {
-                    "a positive number of hertz" => locale.t("error-metadata-expected-rate"),
+                    "a positive number of hertz" => Message::new("error-metadata-expected-rate"),
                     "stream=hertz pairs such as emg=50,exo=20" => {
-                        locale.t("error-metadata-expected-stream-rates")
+                        Message::new("error-metadata-expected-stream-rates")
                     }
                     "a comma-separated list of finite numbers (std > 0)" => {
-                        locale.t("error-metadata-expected-numbers")
+                        Message::new("error-metadata-expected-numbers")
                     }
-                    other => other.to_owned(),
+                    other => Message::plain(other),
                 };
-                locale.t_args(
+                Message::with(
                     "error-metadata-bad-value",
                     &[
                         ("key", args::debug(key)),
                         ("found", args::debug(found)),
-                        ("expected", args::text(expected)),
+                        ("expected", expected.into()),
                     ],
                 )
             }
@@ -104,11 +104,11 @@ impl Localize for MetadataError {
                 key,
                 n_features,
                 n_values,
-            } => locale.t_args(
+            } => Message::with(
                 "error-metadata-length-mismatch",
                 &[
-                    ("n_features", args::count(locale, *n_features)),
-                    ("n_values", args::count(locale, *n_values)),
+                    ("n_features", args::count(*n_features)),
+                    ("n_values", args::count(*n_values)),
                     ("key", args::debug(key)),
                 ],
             ),

@@ -1,7 +1,7 @@
 //! The one error type at the trainer's boundary: why a model could not be trained or run.
 
 use handscope_domain::format::args;
-use handscope_locale::{Locale, Localize};
+use handscope_locale::{Localize, Message};
 
 /// Why a model could not be trained, or a sequence not be used.
 #[derive(Clone, Debug, thiserror::Error, PartialEq)]
@@ -70,19 +70,19 @@ pub enum TrainError {
 }
 
 impl Localize for TrainError {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         match self {
-            TrainError::Empty => locale.t("error-train-empty"),
+            TrainError::Empty => Message::new("error-train-empty"),
             TrainError::NotFinite {
                 frame_idx,
                 target,
                 value,
-            } => locale.t_args(
+            } => Message::with(
                 "error-train-not-finite",
                 &[
-                    ("target", args::count(locale, *target)),
-                    ("frame_idx", args::count(locale, *frame_idx)),
-                    ("value", args::float(locale, *value)),
+                    ("target", args::count(*target)),
+                    ("frame_idx", args::count(*frame_idx)),
+                    ("value", args::float(*value)),
                 ],
             ),
             TrainError::Infinite {
@@ -97,12 +97,12 @@ impl Localize for TrainError {
                     _ => "error-train-infinite",
                 };
                 // An f32 as `{}` wrote it: inf or -inf.
-                locale.t_args(
+                Message::with(
                     id,
                     &[
                         ("what", args::text(what)),
-                        ("column", args::count(locale, *column)),
-                        ("frame_idx", args::count(locale, *frame_idx)),
+                        ("column", args::count(*column)),
+                        ("frame_idx", args::count(*frame_idx)),
                         ("value", args::text(value)),
                     ],
                 )
@@ -111,24 +111,24 @@ impl Localize for TrainError {
                 n_values,
                 n_features,
                 n_targets,
-            } => locale.t_args(
+            } => Message::with(
                 "error-train-shape",
                 &[
-                    ("n_values", args::count(locale, *n_values)),
-                    ("n_features", args::count(locale, *n_features)),
-                    ("n_targets", args::count(locale, *n_targets)),
+                    ("n_values", args::count(*n_values)),
+                    ("n_features", args::count(*n_features)),
+                    ("n_targets", args::count(*n_targets)),
                 ],
             ),
             TrainError::FeatureWidth {
                 sequence_idx,
                 expected,
                 found,
-            } => locale.t_args(
+            } => Message::with(
                 "error-train-feature-width",
                 &[
-                    ("sequence_idx", args::count(locale, *sequence_idx)),
-                    ("found", args::count(locale, *found)),
-                    ("expected", args::count(locale, *expected)),
+                    ("sequence_idx", args::count(*sequence_idx)),
+                    ("found", args::count(*found)),
+                    ("expected", args::count(*expected)),
                 ],
             ),
             TrainError::TooFewFrames {
@@ -137,26 +137,26 @@ impl Localize for TrainError {
                 found,
             } => {
                 let model = match *model {
-                    "linear regression" => locale.t("error-train-linear-regression"),
-                    other => other.to_owned(),
+                    "linear regression" => Message::new("error-train-linear-regression"),
+                    other => Message::plain(other),
                 };
-                locale.t_args(
+                Message::with(
                     "error-train-too-few-frames",
                     &[
-                        ("model", args::text(model)),
-                        ("needed", args::count(locale, *needed)),
-                        ("found", args::count(locale, *found)),
+                        ("model", model.into()),
+                        ("needed", args::count(*needed)),
+                        ("found", args::count(*found)),
                     ],
                 )
             }
-            TrainError::Collinear { feature_idx } => locale.t_args(
+            TrainError::Collinear { feature_idx } => Message::with(
                 "error-train-collinear",
-                &[("feature_idx", args::count(locale, *feature_idx))],
+                &[("feature_idx", args::count(*feature_idx))],
             ),
-            TrainError::Svr { target, message } => locale.t_args(
+            TrainError::Svr { target, message } => Message::with(
                 "error-train-svr",
                 &[
-                    ("target", args::count(locale, *target)),
+                    ("target", args::count(*target)),
                     ("message", args::text(message)),
                 ],
             ),

@@ -9,7 +9,7 @@ use handscope_model_runtime::{Architecture, ExportError, ExportInfo, ModelMetada
 #[cfg(doc)]
 use handscope_model_runtime::{Dense, LstmLayer};
 
-use handscope_locale::{Locale, Localize};
+use handscope_locale::{Locale, Localize, Message};
 
 use crate::{Model, Trained};
 
@@ -25,10 +25,10 @@ pub enum OnnxError {
 }
 
 impl Localize for OnnxError {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         match self {
-            OnnxError::Svr => locale.t("error-onnx-svr"),
-            OnnxError::Export(error) => error.localize(locale),
+            OnnxError::Svr => Message::new("error-onnx-svr"),
+            OnnxError::Export(error) => error.message(),
         }
     }
 }

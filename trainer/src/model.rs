@@ -1,5 +1,7 @@
 //! One entry point over the paper's five models: fit on training sequences, predict a sequence.
 
+use handscope_locale::{Message, args};
+
 use crate::dataset::{Sequence, common_width, labelled_rows};
 use crate::linear::Linear;
 use crate::lstm::{Lstm, LstmConfig, LstmReport};
@@ -124,12 +126,14 @@ pub enum FitDetail {
 
 impl FitReport {
     /// One line for a report, e.g. `svr trained on 3000 of 18000 frames`.
-    pub fn summary(&self) -> String {
-        format!(
-            "{} trained on {} of {} frames",
-            self.kind.name(),
-            self.n_frames_used,
-            self.n_frames_total
+    pub fn summary(&self) -> Message {
+        Message::with(
+            "train-fit-summary",
+            &[
+                ("kind", args::text(self.kind.name())),
+                ("used", args::count(self.n_frames_used)),
+                ("total", args::count(self.n_frames_total)),
+            ],
         )
     }
 }

@@ -12,7 +12,7 @@ use handscope_domain::format::args;
 use handscope_domain::recording::Recording;
 use handscope_domain::stream::StreamKind;
 use handscope_domain::sync::{Frames, SyncConfig, synchronise};
-use handscope_locale::{Locale, Localize};
+use handscope_locale::{Locale, Localize, Message};
 use handscope_model_runtime::ModelMetadata;
 
 use crate::export::{OnnxError, to_onnx};
@@ -295,25 +295,33 @@ impl Training {
         }
     }
 
-    /// One line on what the model was trained on and how, for the file and for people.
-    pub fn summary(&self) -> String {
-        format!(
-            "{} (seed {}) on features {} at {} Hz: {} recordings, {} frames of patients {}",
-            self.report.kind.name(),
-            self.seed,
-            self.features,
-            self.rate_hz,
-            self.n_recordings,
-            self.n_frames,
-            self.patients.join(", ")
+    /// One line on what the model was trained on and how, for people.
+    pub fn summary(&self) -> Message {
+        Message::with(
+            "train-summary",
+            &[
+                ("kind", args::text(self.report.kind.name())),
+                ("seed", args::text(self.seed)),
+                ("features", args::text(self.features)),
+                ("rate", args::float(self.rate_hz)),
+                ("n_recordings", args::count(self.n_recordings)),
+                ("n_frames", args::count(self.n_frames)),
+                ("patients", args::text(self.patients.join(", "))),
+            ],
         )
     }
 
-    /// The model as the bytes of an ONNX file with its metadata and summary.
+    /// The model as the bytes of an ONNX file with its metadata and summary. The summary in
+    /// the file is English's: the file goes from one clinic's machine to another's, and
+    /// `handscope` prints it as it is.
     ///
     /// Errors for an SVR, or when model-runtime refuses the weights (see [`to_onnx`]).
     pub fn to_onnx(&self) -> Result<Vec<u8>, OnnxError> {
-        to_onnx(&self.model, &self.metadata(), &self.summary())
+        to_onnx(
+            &self.model,
+            &self.metadata(),
+            &self.summary().localize(Locale::En),
+        )
     }
 }
 
@@ -347,35 +355,32 @@ fn list(names: &[String]) -> String {
 }
 
 impl Localize for PipelineError {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         match self {
-            PipelineError::NoRecordings => locale.t("error-pipeline-no-recordings"),
-            PipelineError::UnknownPatient { patient, available } => locale.t_args(
+            PipelineError::NoRecordings => Message::new("error-pipeline-no-recordings"),
+            PipelineError::UnknownPatient { patient, available } => Message::with(
                 "error-pipeline-unknown-patient",
                 &[
                     ("patient", args::debug(patient)),
                     ("available", args::text(list(available))),
                 ],
             ),
-            PipelineError::NoGroundTruth { n_selected } => locale.t_args(
+            PipelineError::NoGroundTruth { n_selected } => Message::with(
                 "error-pipeline-no-ground-truth",
-                &[("n_selected", args::count(locale, *n_selected))],
+                &[("n_selected", args::count(*n_selected))],
             ),
             PipelineError::NoFrames { name } => {
-                locale.t_args("error-pipeline-no-frames", &[("name", args::text(name))])
+                Message::with("error-pipeline-no-frames", &[("name", args::text(name))])
             }
-            PipelineError::Features { error, name } => locale.t_args(
+            PipelineError::Features { error, name } => Message::with(
                 "error-pipeline-features",
-                &[
-                    ("error", args::text(error.localize(locale))),
-                    ("name", args::text(name)),
-                ],
+                &[("error", args::message(error)), ("name", args::text(name))],
             ),
-            PipelineError::Normaliser(error) => locale.t_args(
+            PipelineError::Normaliser(error) => Message::with(
                 "error-pipeline-normaliser",
-                &[("error", args::text(error.localize(locale)))],
+                &[("error", args::message(error))],
             ),
-            PipelineError::Train(error) => error.localize(locale),
+            PipelineError::Train(error) => error.message(),
         }
     }
 }

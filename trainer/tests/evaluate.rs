@@ -5,6 +5,7 @@ use handscope_domain::features::{FeatureSet, targets};
 use handscope_domain::metrics::scores;
 use handscope_domain::recording::Modality;
 use handscope_domain::sim::{SimConfig, simulate_dataset};
+use handscope_locale::{Locale, Localize as _};
 use handscope_trainer::evaluate::{
     EvalConfig, EvalDataset, Evaluation, Role, Table, assemble, plan,
 };
@@ -182,8 +183,10 @@ fn a_patient_without_enough_sequences_is_skipped_with_the_reason() {
         .unwrap();
     assert_eq!(skip.patient, "sim-user-2");
     assert!(
-        skip.reason.contains("1 opposing calibration sequence"),
-        "{}",
+        skip.reason
+            .localize(Locale::En)
+            .contains("1 opposing calibration sequence"),
+        "{:?}",
         skip.reason
     );
     let row = evaluation
@@ -216,9 +219,15 @@ fn a_feature_set_absent_from_the_recordings_is_a_skip_not_a_nan() {
     let skip = evaluation
         .skips
         .iter()
-        .find(|s| s.table == Table::CrossValidation && s.reason.contains("f_emg"))
+        .find(|s| {
+            s.table == Table::CrossValidation && s.reason.localize(Locale::En).contains("f_emg")
+        })
         .unwrap();
-    assert!(skip.reason.contains("emg"), "{}", skip.reason);
+    assert!(
+        skip.reason.localize(Locale::En).contains("emg"),
+        "{:?}",
+        skip.reason
+    );
 }
 
 #[test]

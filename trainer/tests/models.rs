@@ -1,5 +1,6 @@
 //! Every model kind fits a (short) simulated user through [`Model`] and predicts every frame.
 
+use handscope_locale::{Locale, Localize as _};
 use handscope_trainer::{FitConfig, FitDetail, Model, ModelKind, Sequence, TrainError};
 
 use crate::util::{quick, simulated_user};
@@ -19,7 +20,12 @@ fn every_kind_fits_predicts_and_is_deterministic() {
         assert_eq!(Model::fit(&config, &train, 7).unwrap().0, model, "{kind:?}");
         if let FitDetail::Svr(svr) = &report.detail {
             assert_eq!(svr.n_rows_used, 300);
-            assert!(report.summary().starts_with("svr trained on 300 of "));
+            assert!(
+                report
+                    .summary()
+                    .localize(Locale::En)
+                    .starts_with("svr trained on 300 of ")
+            );
         }
     }
 }

@@ -4,6 +4,7 @@ use handscope_domain::features::FeatureSet;
 use handscope_domain::sim::{SessionKind, SimConfig, simulate_dataset};
 use handscope_domain::sync::SyncConfig;
 use handscope_estimate::estimate;
+use handscope_locale::{Locale, Localize as _};
 use handscope_model_runtime::HandStateModel;
 use handscope_trainer::{ModelKind, NamedRecording, PipelineError, TrainConfig, train};
 
@@ -48,6 +49,7 @@ fn trains_on_the_selected_patient_and_estimates_a_held_out_recording() {
     assert!(
         training
             .summary()
+            .localize(Locale::En)
             .starts_with("linear (seed 1) on features f at 50 Hz: 8 recordings")
     );
     let model = HandStateModel::from_bytes(&training.to_onnx().unwrap()).unwrap();

@@ -10,7 +10,7 @@ use std::fmt;
 use std::rc::Rc;
 
 use handscope_domain::myo::{self, EmgMode, Firmware};
-use handscope_locale::{Locale, Localize, Value};
+use handscope_locale::{Arg, Locale, Localize, Message};
 use js_sys::{JsString, Uint8Array};
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::*;
@@ -43,16 +43,16 @@ pub enum BluetoothError {
 }
 
 impl Localize for BluetoothError {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         match self {
-            BluetoothError::Unsupported => locale.t("live-bluetooth-unsupported"),
-            BluetoothError::NotChosen(detail) => locale.t_args(
+            BluetoothError::Unsupported => Message::new("live-bluetooth-unsupported"),
+            BluetoothError::NotChosen(detail) => Message::with(
                 "live-bluetooth-not-chosen",
-                &[("detail", Value::from(detail.as_str()))],
+                &[("detail", Arg::from(detail.as_str()))],
             ),
-            BluetoothError::NoGattServer => locale.t("live-bluetooth-no-gatt-server"),
+            BluetoothError::NoGattServer => Message::new("live-bluetooth-no-gatt-server"),
             BluetoothError::Failed { step, detail } => {
-                locale.t_args(step, &[("detail", Value::from(detail.as_str()))])
+                Message::with(step, &[("detail", Arg::from(detail.as_str()))])
             }
         }
     }

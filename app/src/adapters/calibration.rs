@@ -5,7 +5,7 @@
 use std::fmt;
 
 use handscope_domain::calibration_protocol::{CalibrationReply, CalibrationRequest};
-use handscope_locale::{Locale, Localize, Value};
+use handscope_locale::{Arg, Locale, Localize, Message};
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::*;
 
@@ -28,18 +28,19 @@ pub enum RunError {
 }
 
 impl Localize for RunError {
-    fn localize(&self, locale: Locale) -> String {
-        let detail = |id: &str, detail: &str| locale.t_args(id, &[("detail", Value::from(detail))]);
+    fn message(&self) -> Message {
+        let detail = |id: &str, detail: Arg| Message::with(id, &[("detail", detail)]);
+        let text = |message: &String| Arg::from(message.as_str());
         match self {
-            RunError::NotStarted(message) => detail("calibrate-error-not-started", message),
-            RunError::RequestNotBuilt => locale.t("calibrate-error-request"),
-            RunError::NotSent(message) => detail("calibrate-error-not-sent", message),
-            RunError::Crashed(message) => detail("calibrate-error-crashed", message),
+            RunError::NotStarted(message) => detail("calibrate-error-not-started", text(message)),
+            RunError::RequestNotBuilt => Message::new("calibrate-error-request"),
+            RunError::NotSent(message) => detail("calibrate-error-not-sent", text(message)),
+            RunError::Crashed(message) => detail("calibrate-error-crashed", text(message)),
             RunError::NoReply => detail(
                 "calibrate-error-unreadable",
-                &locale.t("calibrate-error-no-reply"),
+                Message::new("calibrate-error-no-reply").into(),
             ),
-            RunError::Unreadable(message) => detail("calibrate-error-unreadable", message),
+            RunError::Unreadable(message) => detail("calibrate-error-unreadable", text(message)),
         }
     }
 }

@@ -4,7 +4,7 @@
 use handscope_domain::format::csv::{CsvDir, DirFile, PathFacts, read_csv_dir};
 use handscope_domain::format::named::RecordingFormat;
 use handscope_domain::format::native::write_recording;
-use handscope_locale::{Locale, Localize, Value};
+use handscope_locale::{Arg, Locale, Localize, Message};
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen_futures::JsFuture;
 
@@ -33,32 +33,35 @@ pub enum FileError {
 }
 
 impl Localize for FileError {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         match self {
-            FileError::Unreadable(detail) => locale.t_args(
+            FileError::Unreadable(detail) => Message::with(
                 "review-file-unreadable",
                 &[
-                    ("detail", Value::from(detail.as_str())),
-                    ("folder", Value::from(locale.t("review-drop-choose-folder"))),
+                    ("detail", Arg::from(detail.as_str())),
+                    (
+                        "folder",
+                        Arg::from(Message::new("review-drop-choose-folder")),
+                    ),
                 ],
             ),
-            FileError::FetchFailed { path, detail } => locale.t_args(
+            FileError::FetchFailed { path, detail } => Message::with(
                 "review-file-fetch-failed",
                 &[
-                    ("path", Value::from(path.as_str())),
-                    ("detail", Value::from(detail.as_str())),
+                    ("path", Arg::from(path.as_str())),
+                    ("detail", Arg::from(detail.as_str())),
                 ],
             ),
-            FileError::FetchRefused { path, status } => locale.t_args(
+            FileError::FetchRefused { path, status } => Message::with(
                 "review-file-fetch-refused",
                 &[
-                    ("path", Value::from(path.as_str())),
-                    ("status", Value::from(status.to_string())),
+                    ("path", Arg::from(path.as_str())),
+                    ("status", Arg::from(status.to_string())),
                 ],
             ),
-            FileError::NotKept(detail) => locale.t_args(
+            FileError::NotKept(detail) => Message::with(
                 "review-file-not-kept",
-                &[("detail", Value::from(detail.as_str()))],
+                &[("detail", Arg::from(detail.as_str()))],
             ),
         }
     }

@@ -4,7 +4,7 @@
 
 use std::fmt;
 
-use handscope_locale::{Locale, Localize, Value};
+use handscope_locale::{Arg, Locale, Localize, Message};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen_futures::JsFuture;
 
@@ -36,14 +36,14 @@ pub enum Unavailable {
 }
 
 impl Localize for Unavailable {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         match self {
-            Unavailable::NoServiceWorkers => locale.t("app-offline-no-service-workers"),
-            Unavailable::NotRegistered(detail) => locale.t_args(
+            Unavailable::NoServiceWorkers => Message::new("app-offline-no-service-workers"),
+            Unavailable::NotRegistered(detail) => Message::with(
                 "app-offline-not-registered",
-                &[("detail", Value::from(detail.as_str()))],
+                &[("detail", Arg::from(detail.as_str()))],
             ),
-            Unavailable::NotSaved => locale.t("app-offline-not-saved"),
+            Unavailable::NotSaved => Message::new("app-offline-not-saved"),
         }
     }
 }
@@ -138,15 +138,15 @@ pub enum EraseError {
 }
 
 impl Localize for EraseError {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         let (id, detail) = match self {
-            EraseError::NoWindow => return locale.t("app-erase-no-window"),
+            EraseError::NoWindow => return Message::new("app-erase-no-window"),
             EraseError::Database(detail) => ("app-erase-database", detail),
             EraseError::Caches(detail) => ("app-erase-caches", detail),
             EraseError::ServiceWorker(detail) => ("app-erase-service-worker", detail),
             EraseError::Settings(detail) => ("app-erase-settings", detail),
         };
-        locale.t_args(id, &[("detail", Value::from(detail.as_str()))])
+        Message::with(id, &[("detail", Arg::from(detail.as_str()))])
     }
 }
 

@@ -6,7 +6,7 @@ use std::cell::Cell;
 use std::fmt;
 use std::rc::Rc;
 
-use handscope_locale::{Locale, Localize, Value};
+use handscope_locale::{Arg, Locale, Localize, Message};
 use js_sys::Uint8Array;
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::*;
@@ -36,15 +36,15 @@ pub enum SerialError {
 }
 
 impl Localize for SerialError {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         match self {
-            SerialError::Unsupported => locale.t("live-serial-unsupported"),
-            SerialError::NotChosen(detail) => locale.t_args(
+            SerialError::Unsupported => Message::new("live-serial-unsupported"),
+            SerialError::NotChosen(detail) => Message::with(
                 "live-serial-not-chosen",
-                &[("detail", Value::from(detail.as_str()))],
+                &[("detail", Arg::from(detail.as_str()))],
             ),
             SerialError::Failed { step, detail } => {
-                locale.t_args(step, &[("detail", Value::from(detail.as_str()))])
+                Message::with(step, &[("detail", Arg::from(detail.as_str()))])
             }
         }
     }
@@ -205,13 +205,13 @@ impl ExoPort {
     /// (when it has them) and the baud rate.
     pub fn description(&self, locale: Locale) -> String {
         // Ids and the baud rate as the device's documentation writes them, not as numbers.
-        let baud = Value::from(self.chosen.baud.to_string());
+        let baud = Arg::from(self.chosen.baud.to_string());
         match self.usb {
             Some((vendor, product)) => locale.t_args(
                 "live-serial-usb",
                 &[
-                    ("vendor", Value::from(format!("{vendor:04x}"))),
-                    ("product", Value::from(format!("{product:04x}"))),
+                    ("vendor", Arg::from(format!("{vendor:04x}"))),
+                    ("product", Arg::from(format!("{product:04x}"))),
                     ("baud", baud),
                 ],
             ),

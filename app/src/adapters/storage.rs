@@ -13,7 +13,7 @@
 //! When a write fails, for example because the disk quota is used up (`QuotaExceededError`),
 //! the error says so and the caller keeps the file in memory only.
 
-use handscope_locale::{Locale, Localize, Value};
+use handscope_locale::{Arg, Locale, Localize, Message};
 use idb::{Database, DatabaseEvent as _, Factory, ObjectStore, TransactionMode};
 use wasm_bindgen::{JsCast as _, JsValue};
 use wasm_bindgen_futures::JsFuture;
@@ -71,8 +71,9 @@ pub fn key(kind: &str, name: &str) -> String {
 /// language ([`Localize`]); its `Display` is the English text.
 #[derive(Clone, Debug)]
 pub enum StorageError {
-    /// The browser has no IndexedDB or refuses it (private windows, blocked storage).
-    Unavailable(String),
+    /// The browser has no IndexedDB or refuses it (private windows, blocked storage): the
+    /// browser's words, or the page's own note on why storage is not open.
+    Unavailable(Arg),
     /// The database could not be opened.
     NotOpened(String),
     /// The disk quota is used up (`QuotaExceededError`).
@@ -88,22 +89,23 @@ pub enum StorageError {
 }
 
 impl Localize for StorageError {
-    fn localize(&self, locale: Locale) -> String {
-        let with = |id: &str, detail: &str| locale.t_args(id, &[("detail", Value::from(detail))]);
+    fn message(&self) -> Message {
+        let with = |id: &str, detail: Arg| Message::with(id, &[("detail", detail)]);
+        let text = |detail: &String| Arg::from(detail.as_str());
         match self {
-            StorageError::Unavailable(detail) => with("review-storage-unavailable", detail),
-            StorageError::NotOpened(detail) => with("review-storage-not-opened", detail),
-            StorageError::Full(detail) => with("review-storage-full", detail),
-            StorageError::WriteFailed(detail) => with("review-storage-write-failed", detail),
+            StorageError::Unavailable(detail) => with("review-storage-unavailable", detail.clone()),
+            StorageError::NotOpened(detail) => with("review-storage-not-opened", text(detail)),
+            StorageError::Full(detail) => with("review-storage-full", text(detail)),
+            StorageError::WriteFailed(detail) => with("review-storage-write-failed", text(detail)),
             StorageError::NotBuilt => with(
                 "review-storage-write-failed",
-                &locale.t("review-storage-not-built"),
+                Message::new("review-storage-not-built").into(),
             ),
             StorageError::Aborted => with(
                 "review-storage-write-failed",
-                &locale.t("review-storage-aborted"),
+                Message::new("review-storage-aborted").into(),
             ),
-            StorageError::ReadFailed(detail) => with("review-storage-read-failed", detail),
+            StorageError::ReadFailed(detail) => with("review-storage-read-failed", text(detail)),
         }
     }
 }
@@ -127,7 +129,7 @@ impl Storage {
     ///
     /// Errors when the browser has no IndexedDB or refuses it (private windows, blocked storage).
     pub async fn open() -> Result<Storage, StorageError> {
-        let unavailable = |error: idb::Error| StorageError::Unavailable(error.to_string());
+        let unavailable = |error: idb::Error| StorageError::Unavailable(error.to_string().into());
         let factory = Factory::new().map_err(unavailable)?;
         let mut request = factory.open(DB_NAME, Some(1)).map_err(unavailable)?;
         request.on_upgrade_needed(|event| {

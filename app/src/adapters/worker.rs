@@ -9,8 +9,8 @@ use std::rc::Rc;
 
 use handscope_domain::format::args;
 use handscope_domain::stream::StreamKind;
-use handscope_domain::worker_protocol::{self as protocol, Envelope, Request};
-use handscope_locale::{Locale, Localize};
+use handscope_domain::worker_protocol::{self as protocol, Request};
+use handscope_locale::{Localize, Message};
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::*;
 
@@ -29,7 +29,7 @@ pub enum Reply {
     /// The model loaded.
     Model {
         /// The worker's one-line description.
-        summary: String,
+        summary: Message,
         /// For a model sent with its weights files, the one self-contained file to keep instead.
         self_contained: Option<Vec<u8>>,
     },
@@ -49,8 +49,8 @@ pub enum Reply {
         /// `[y_o, y_c]` per frame, NaN for a frame with a gap.
         values: Vec<[f32; 2]>,
     },
-    /// The request failed; the message says why.
-    Error(String),
+    /// The request failed; the message says why (worded where it is shown).
+    Error(Message),
 }
 
 type Handler = Box<dyn FnMut(Reply)>;
@@ -89,9 +89,6 @@ struct Inner {
     last_model: RefCell<Option<Rc<Vec<u8>>>>,
     /// Why no worker runs, once a restart could not start one: every request then gets it.
     dead: RefCell<Option<Dead>>,
-    /// The language of the last request, for what the page says later of its own accord (a
-    /// worker that never started, a restart).
-    locale: Cell<Locale>,
 }
 
 /// Why no model worker runs any more.
@@ -104,13 +101,13 @@ enum Dead {
 }
 
 impl Localize for Dead {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         match self {
-            Dead::NeverStarted => locale.t_args(
+            Dead::NeverStarted => Message::with(
                 "error-page-worker-never-started",
-                &[("attempts", args::int(locale, START_ATTEMPTS))],
+                &[("attempts", args::int(START_ATTEMPTS))],
             ),
-            Dead::Refused(error) => error.localize(locale),
+            Dead::Refused(error) => error.message(),
         }
     }
 }
@@ -142,7 +139,6 @@ impl ModelWorker {
                 handlers: RefCell::default(),
                 last_model: RefCell::default(),
                 dead: RefCell::default(),
-                locale: Cell::new(Locale::En),
             }
         });
         inner
@@ -154,11 +150,9 @@ impl ModelWorker {
     }
 
     /// Loads a model in the worker, with the files that hold weights it keeps outside itself
-    /// (none for a self-contained file); `on_reply` gets `Model` or `Error`, in `locale` (the
-    /// page's language, as every request's).
+    /// (none for a self-contained file); `on_reply` gets `Model` or `Error`.
     pub fn load_model(
         &self,
-        locale: Locale,
         bytes: &[u8],
         weights: &[(String, Vec<u8>)],
         mut on_reply: impl FnMut(Reply) + 'static,
@@ -177,43 +171,33 @@ impl ModelWorker {
             on_reply(reply);
         };
         let request = Request::LoadModel { weights: files };
-        self.inner.post(locale, request, &sent, Box::new(remember));
+        self.inner.post(request, &sent, Box::new(remember));
     }
 
     /// Runs the loaded model over the recording file `name`; `on_reply` gets any number of
-    /// `Progress`, then `Estimates` or `Error` (in `locale`).
-    pub fn estimate(
-        &self,
-        locale: Locale,
-        name: &str,
-        bytes: &[u8],
-        on_reply: impl FnMut(Reply) + 'static,
-    ) {
+    /// `Progress`, then `Estimates` or `Error`.
+    pub fn estimate(&self, name: &str, bytes: &[u8], on_reply: impl FnMut(Reply) + 'static) {
         let request = Request::Estimate {
             name: name.to_owned(),
         };
-        self.inner.post(locale, request, bytes, Box::new(on_reply));
+        self.inner.post(request, bytes, Box::new(on_reply));
     }
 
-    /// Starts a live run of the loaded model; `on_reply` gets `LiveStarted` or `Error` (in
-    /// `locale`).
-    pub fn live_start(&self, locale: Locale, on_reply: impl FnMut(Reply) + 'static) {
-        self.inner
-            .post(locale, Request::LiveStart, &[], Box::new(on_reply));
+    /// Starts a live run of the loaded model; `on_reply` gets `LiveStarted` or `Error`.
+    pub fn live_start(&self, on_reply: impl FnMut(Reply) + 'static) {
+        self.inner.post(Request::LiveStart, &[], Box::new(on_reply));
     }
 
     /// Runs the live model over frames from `first_idx` (`FrameBuilder::WIDTH` values each);
-    /// `on_reply` gets `LiveEstimates` or `Error` (in `locale`).
+    /// `on_reply` gets `LiveEstimates` or `Error`.
     pub fn live_frames(
         &self,
-        locale: Locale,
         first_idx: usize,
         values: &[f32],
         on_reply: impl FnMut(Reply) + 'static,
     ) {
         let request = Request::LiveFrames { first_idx };
         self.inner.post(
-            locale,
             request,
             &protocol::frames_to_bytes(values),
             Box::new(on_reply),
@@ -228,8 +212,8 @@ impl ModelWorker {
 pub struct WorkerError(String);
 
 impl Localize for WorkerError {
-    fn localize(&self, locale: Locale) -> String {
-        locale.t_args(
+    fn message(&self) -> Message {
+        Message::with(
             "error-page-worker-refused",
             &[("reason", args::text(&self.0))],
         )
@@ -265,7 +249,7 @@ fn watch_start(inner: &Rc<Inner>) {
         }
         if inner.attempts.get() >= START_ATTEMPTS {
             let dead = Dead::NeverStarted;
-            let message = dead.localize(inner.locale.get());
+            let message = dead.message();
             *inner.dead.borrow_mut() = Some(dead);
             let open = std::mem::take(&mut *inner.handlers.borrow_mut());
             for mut handler in open.into_values() {
@@ -305,14 +289,13 @@ impl Inner {
         };
         let id = id as u32;
         let crashed = get(data, "crashed").as_string();
-        let locale = self.locale.get();
         let reply = match &crashed {
             // worker.js's message (the trap's, English) stays as it is.
-            Some(message) => Reply::Error(locale.t_args(
+            Some(message) => Reply::Error(Message::with(
                 "error-page-worker-crashed",
                 &[("reason", args::text(message))],
             )),
-            None => reply_of(locale, data),
+            None => reply_of(data),
         };
         let last = !matches!(reply, Reply::Progress { .. });
         let handler = self.handlers.borrow_mut().remove(&id);
@@ -332,9 +315,8 @@ impl Inner {
         let open: Vec<Handler> = std::mem::take(&mut *self.handlers.borrow_mut())
             .into_values()
             .collect();
-        let locale = self.locale.get();
         for mut handler in open {
-            handler(Reply::Error(locale.t("error-page-worker-restarted")));
+            handler(Reply::Error(Message::new("error-page-worker-restarted")));
         }
         if self.replace_worker().is_err() {
             return;
@@ -342,7 +324,7 @@ impl Inner {
         let last_model = self.last_model.borrow().clone();
         if let Some(bytes) = last_model {
             let request = Request::LoadModel { weights: vec![] };
-            self.post(locale, request, &bytes, Box::new(|_| {}));
+            self.post(request, &bytes, Box::new(|_| {}));
         }
     }
 
@@ -367,13 +349,11 @@ impl Inner {
         Ok(())
     }
 
-    /// Sends `request` in `locale` (the worker answers failures in it), its bytes transferred.
-    fn post(&self, locale: Locale, request: Request, bytes: &[u8], mut handler: Handler) {
-        self.locale.set(locale);
+    /// Sends `request`, its bytes transferred.
+    fn post(&self, request: Request, bytes: &[u8], mut handler: Handler) {
         if let Some(dead) = self.dead.borrow().clone() {
-            return handler(Reply::Error(dead.localize(locale)));
+            return handler(Reply::Error(dead.message()));
         }
-        let request = Envelope::new(locale, request);
         let id = self.next_id.get();
         self.next_id.set(id + 1);
         let buffer = js_sys::Uint8Array::from(bytes).buffer();
@@ -397,7 +377,7 @@ impl Inner {
             Ok(()) => {
                 self.handlers.borrow_mut().insert(id, handler);
             }
-            Err(error) => handler(Reply::Error(locale.t_args(
+            Err(error) => handler(Reply::Error(Message::with(
                 "error-page-worker-unreachable",
                 &[("reason", args::debug(&error))],
             ))),
@@ -410,8 +390,8 @@ fn get(object: &JsValue, key: &str) -> JsValue {
 }
 
 /// The reply in a message from the worker (`{reply, times?, estimates?, model?}`, see
-/// [`handscope_domain::worker_protocol`]); one that cannot be read is an error in `locale`.
-fn reply_of(locale: Locale, data: &JsValue) -> Reply {
+/// [`handscope_domain::worker_protocol`]); one that cannot be read is an error saying so.
+fn reply_of(data: &JsValue) -> Reply {
     let header = get(data, "reply").as_string().unwrap_or_default();
     match protocol::Reply::from_json(&header) {
         Ok(protocol::Reply::Progress { done, total }) => Reply::Progress { done, total },
@@ -440,6 +420,6 @@ fn reply_of(locale: Locale, data: &JsValue) -> Reply {
             ),
         },
         Ok(protocol::Reply::Failed { message }) => Reply::Error(message),
-        Err(error) => Reply::Error(error.localize(locale)),
+        Err(error) => Reply::Error(error.message()),
     }
 }

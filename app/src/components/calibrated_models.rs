@@ -4,7 +4,7 @@
 use leptos::prelude::*;
 
 use crate::adapters::files;
-use crate::i18n::tr;
+use crate::i18n::{language, tr};
 use crate::library::CalibratedModel;
 use crate::state::AppState;
 
@@ -44,6 +44,7 @@ pub fn ModelChoice() -> impl IntoView {
 #[component]
 pub fn PatientModels(#[prop(into)] patient: Signal<Option<String>>) -> impl IntoView {
     let app = expect_context::<AppState>();
+    let language = language();
     let models = move || {
         let patient = patient.get();
         app.calibrated.with(|all| {
@@ -61,7 +62,7 @@ pub fn PatientModels(#[prop(into)] patient: Signal<Option<String>>) -> impl Into
                     let (use_name, download_name) = (model.name.clone(), model.name.clone());
                     view! {
                         <li class="calibrated-model" data-name=model.name.clone()>
-                            <strong>{model.name.clone()}</strong>" — "{model.note.clone()}" "
+                            <strong>{model.name.clone()}</strong>" — "{move || language.get().word(&model.note)}" "
                             <button class="use-model" on:click=move |_| {
                                 if let Some(model) = find(app, &use_name) {
                                     app.use_model(model.name, model.bytes.to_vec());

@@ -4,13 +4,14 @@ use leptos::prelude::*;
 
 use crate::adapters::files;
 use crate::components::calibrated_models::ModelChoice;
-use crate::i18n::tr;
+use crate::i18n::{language, tr};
 use crate::state::AppState;
 
 /// The drop zone and picker for recordings and models; files stay in the browser.
 #[component]
 pub fn FileLoader() -> impl IntoView {
     let state = expect_context::<AppState>();
+    let language = language();
     let (over, set_over) = signal(false);
     let on_drop = move |event: leptos::ev::DragEvent| {
         event.prevent_default();
@@ -66,7 +67,7 @@ pub fn FileLoader() -> impl IntoView {
                     <li class="problem" data-file=problem.name.clone()>
                         <strong>{problem.name.clone()}</strong>
                         ": "
-                        {problem.message.clone()}
+                        {move || language.get().word(&problem.message)}
                     </li>
                 </For>
                 <button on:click=move |_| state.clear_problems()>{tr("review-problems-dismiss")}</button>

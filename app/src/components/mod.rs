@@ -3,6 +3,7 @@
 pub mod angle_unit;
 pub mod armband;
 pub mod calibrated_models;
+pub mod chart_text;
 pub mod exoskeleton;
 pub mod live_chart;
 pub mod loader;

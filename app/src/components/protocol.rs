@@ -3,7 +3,7 @@
 
 use handscope_domain::live::ProtocolStep;
 use handscope_domain::live::protocol::{PAPER_SEQUENCE_SECS, instruction};
-use handscope_locale::{Value, decimal};
+use handscope_locale::{Arg, decimal};
 use leptos::prelude::*;
 
 use crate::i18n::{language, tr};
@@ -29,8 +29,8 @@ pub fn ProtocolPanel() -> impl IntoView {
                 &[
                     ("number", (idx + 1).into()),
                     ("total", protocol.total().into()),
-                    ("modality", Value::from(modality.label(locale))),
-                    ("instruction", Value::from(instruction(modality, locale))),
+                    ("modality", Arg::from(modality.label(locale))),
+                    ("instruction", Arg::from(instruction(modality, locale))),
                 ],
             ),
             Some(ProtocolStep::Running {
@@ -42,8 +42,8 @@ pub fn ProtocolPanel() -> impl IntoView {
                 &[
                     ("number", (idx + 1).into()),
                     ("total", protocol.total().into()),
-                    ("modality", Value::from(modality.label(locale))),
-                    ("instruction", Value::from(instruction(modality, locale))),
+                    ("modality", Arg::from(modality.label(locale))),
+                    ("instruction", Arg::from(instruction(modality, locale))),
                     ("left", decimal(left_secs, 0)),
                 ],
             ),

@@ -4,7 +4,7 @@
 //! for helping, passive, opposing, and `0` ends the label.
 
 use handscope_domain::recording::Modality;
-use handscope_locale::{Value, decimal};
+use handscope_locale::{Arg, decimal};
 use leptos::prelude::*;
 
 use crate::adapters::keys;
@@ -102,7 +102,7 @@ pub fn RecorderPanel() -> impl IntoView {
                 {move || recorder.recording.get().map(|name| summary.with(|s| language.get().t_args(
                     "live-record-status",
                     &[
-                        ("name", Value::from(name)),
+                        ("name", Arg::from(name)),
                         ("secs", decimal(s.secs, 0)),
                         ("samples", s.samples.into()),
                         ("markers", s.markers.into()),
@@ -128,7 +128,7 @@ fn Unfinished(app: AppState) -> impl IntoView {
                 let name = unfinished.name.clone();
                 let text = {
                     let name = unfinished.name.clone();
-                    move || language.get().t_args("live-unfinished", &[("name", Value::from(name.as_str()))])
+                    move || language.get().t_args("live-unfinished", &[("name", Arg::from(name.as_str()))])
                 };
                 view! {
                     <p class="problem unfinished" data-name=unfinished.name.clone()>

@@ -2,7 +2,7 @@
 //! recording's patient and date can be given (or corrected) here.
 
 use handscope_domain::recording::Metadata;
-use handscope_locale::{Locale, Localize as _, Value};
+use handscope_locale::{Arg, Locale, Localize as _};
 use leptos::prelude::*;
 
 use crate::i18n::{language, tr};
@@ -22,8 +22,8 @@ pub fn RecordingList() -> impl IntoView {
             Some(model) => locale.t_args(
                 "review-model-loaded",
                 &[
-                    ("name", Value::from(model.name.as_str())),
-                    ("summary", Value::from(model.summary.as_str())),
+                    ("name", Arg::from(model.name.as_str())),
+                    ("summary", model.summary.clone().into()),
                 ],
             ),
             None => locale.t("review-model-none"),
@@ -160,12 +160,12 @@ fn FactsEditor(id: u64, name: String) -> impl IntoView {
     // The forms a date is typed in: this language's pattern, or a study's day number.
     let date_hint = move || {
         let locale = language.get();
-        let day = locale.t_args("date-study-day", &[("day", Value::from("N"))]);
+        let day = locale.t_args("date-study-day", &[("day", Arg::from("N"))]);
         locale.t_args(
             "review-facts-date-hint",
             &[
-                ("pattern", Value::from(locale.date_pattern())),
-                ("day", Value::from(day)),
+                ("pattern", Arg::from(locale.date_pattern())),
+                ("day", Arg::from(day)),
             ],
         )
     };

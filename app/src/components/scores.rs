@@ -4,7 +4,7 @@ use handscope_domain::metrics::Scores;
 use handscope_domain::paper;
 use handscope_domain::recording::{Modality, Segment};
 use handscope_domain::units::AngleUnit;
-use handscope_locale::{Value, decimal};
+use handscope_locale::{Arg, decimal};
 use leptos::prelude::*;
 
 use crate::i18n::{language, tr};
@@ -76,7 +76,7 @@ pub fn ScoresTable(
                         &[
                             ("start", decimal(*start, 1)),
                             ("end", decimal(*end, 1)),
-                            ("modality", Value::from(modality.label(locale))),
+                            ("modality", Arg::from(modality.label(locale))),
                         ],
                     ),
                 }
@@ -104,7 +104,7 @@ pub fn ScoresTable(
                             {move || {
                                 language
                                     .get()
-                                    .t_args("review-scores-opening-rmse", &[("unit", Value::from(unit()))])
+                                    .t_args("review-scores-opening-rmse", &[("unit", Arg::from(unit()))])
                             }}
                         </th>
                         <th>{tr("review-scores-compliance-r2")}</th>
@@ -132,14 +132,14 @@ fn ScoreGuide(angles: AngleUnit) -> impl IntoView {
                 ("cv-opening-r2", decimal(cv.opening.0, 2)),
                 (
                     "cv-opening-rmse",
-                    Value::from(angles.format(locale, cv.opening.1)),
+                    Arg::from(angles.format(locale, cv.opening.1)),
                 ),
                 ("cv-compliance-r2", decimal(cv.compliance.0, 2)),
                 ("cv-compliance-rmse", decimal(cv.compliance.1, 2)),
                 ("online-opening-r2", decimal(online.opening.0, 2)),
                 (
                     "online-opening-rmse",
-                    Value::from(angles.format(locale, online.opening.1)),
+                    Arg::from(angles.format(locale, online.opening.1)),
                 ),
                 ("online-compliance-r2", decimal(online.compliance.0, 2)),
                 ("online-compliance-rmse", decimal(online.compliance.1, 2)),
@@ -151,10 +151,10 @@ fn ScoreGuide(angles: AngleUnit) -> impl IntoView {
         locale.t_args(
             "review-guide-rmse",
             &[
-                ("unit", Value::from(angles.word(locale))),
+                ("unit", Arg::from(angles.word(locale))),
                 (
                     "closed",
-                    Value::from(angles.format(locale, std::f64::consts::FRAC_PI_2)),
+                    Arg::from(angles.format(locale, std::f64::consts::FRAC_PI_2)),
                 ),
             ],
         )

@@ -2,7 +2,7 @@
 //! and deleting everything the app keeps here (with a confirmation naming what goes); and the
 //! page that replaces the app once everything is deleted.
 
-use handscope_locale::{Localize as _, Value};
+use handscope_locale::{Arg, Localize as _};
 use leptos::prelude::*;
 
 use crate::adapters::offline::OfflineStatus;
@@ -28,7 +28,7 @@ pub fn ThisComputerPanel() -> impl IntoView {
             OfflineStatus::UpdateReady => locale.t("app-offline-update-ready"),
             OfflineStatus::Unavailable(why) => locale.t_args(
                 "app-offline-unavailable",
-                &[("reason", Value::from(why.localize(locale)))],
+                &[("reason", Arg::from(why.localize(locale)))],
             ),
         })
     };
@@ -106,7 +106,7 @@ pub fn Erased() -> impl IntoView {
             Erasure::Erased => locale.t("app-erased-done"),
             Erasure::Failed(why) => locale.t_args(
                 "app-erased-failed",
-                &[("reason", Value::from(why.localize(locale)))],
+                &[("reason", Arg::from(why.localize(locale)))],
             ),
         })
     };

@@ -8,7 +8,7 @@ use handscope_domain::chart::{self, ReviewView};
 use handscope_domain::recording::Recording;
 use handscope_domain::stream::{Stream, StreamKind};
 use handscope_domain::tracker::{OpeningSource, align, read_tracker_csv, shifted};
-use handscope_locale::{Locale, Localize as _, Value, decimal};
+use handscope_locale::{Arg, Locale, Localize as _, decimal};
 use leptos::html::Canvas;
 use leptos::prelude::*;
 use leptos::task::spawn_local;
@@ -174,12 +174,12 @@ pub fn TrackerImport(#[prop(into)] patient: Signal<Option<String>>) -> impl Into
                         locale.t_args(
                             id,
                             &[
-                                ("file", Value::from(file.as_str())),
+                                ("file", Arg::from(file.as_str())),
                                 ("samples", samples.into()),
-                                ("source", Value::from(locale.t(source))),
-                                ("clock", Value::from(locale.t(clock))),
+                                ("source", Arg::from(locale.t(source))),
+                                ("clock", Arg::from(locale.t(clock))),
                                 ("skipped", skipped.into()),
-                                ("offset", Value::from(signed(locale, offset_secs))),
+                                ("offset", Arg::from(signed(locale, offset_secs))),
                                 ("correlation", decimal(correlation, 2)),
                             ],
                         )
@@ -219,13 +219,15 @@ pub fn TrackerImport(#[prop(into)] patient: Signal<Option<String>>) -> impl Into
                     locale.t_args(
                         "calibrate-tracker-applied",
                         &[
-                            ("name", Value::from(name.as_str())),
-                            ("offset", Value::from(signed(locale, offset_secs))),
+                            ("name", Arg::from(name.as_str())),
+                            ("offset", Arg::from(signed(locale, offset_secs))),
                         ],
                     )
                 })));
             }
-            Err(message) => set_problem.set(Some(fixed(message))),
+            Err(message) => {
+                set_problem.set(Some(Arc::new(move |locale: Locale| locale.word(&message))))
+            }
         }
     };
 
@@ -240,7 +242,7 @@ pub fn TrackerImport(#[prop(into)] patient: Signal<Option<String>>) -> impl Into
                     {move || recordings().into_iter().map(|(name, has_truth)| {
                         let selected = chosen().as_deref() == Some(name.as_str());
                         let label = if has_truth {
-                            language.get().t_args("calibrate-tracker-has-truth", &[("name", Value::from(name.as_str()))])
+                            language.get().t_args("calibrate-tracker-has-truth", &[("name", Arg::from(name.as_str()))])
                         } else {
                             name.clone()
                         };

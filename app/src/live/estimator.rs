@@ -12,11 +12,10 @@ use std::rc::Rc;
 use handscope_domain::live::{FrameBuilder, LiveEstimates};
 use handscope_domain::stream::{Stream, StreamKind};
 use handscope_domain::sync::SyncConfig;
-use handscope_locale::{Locale, Value};
+use handscope_locale::{Arg, Locale, Message};
 use leptos::prelude::*;
 
 use crate::adapters::worker::{ModelWorker, Reply};
-use crate::i18n::Language;
 
 /// Where the live run stands.
 #[derive(Clone, Debug, PartialEq)]
@@ -30,7 +29,7 @@ pub enum RunState {
     /// Frames are estimated as they come due.
     Running,
     /// The run failed; the message says why.
-    Failed(String),
+    Failed(Message),
     /// The run failed: the worker answered other frames than were sent.
     Mismatched,
 }
@@ -49,9 +48,8 @@ impl RunState {
 
     /// The state as the page says it, in `locale`.
     pub fn text(&self, locale: Locale) -> String {
-        let failed = |message: String| {
-            locale.t_args("live-run-failed", &[("message", Value::from(message))])
-        };
+        let failed =
+            |message: String| locale.t_args("live-run-failed", &[("message", Arg::from(message))]);
         match self {
             RunState::NoModel => locale.t("live-run-no-model"),
             RunState::Starting => locale.t("live-run-starting"),
@@ -64,11 +62,11 @@ impl RunState {
                 let and = format!(" {} ", locale.t("live-run-waiting-and"));
                 locale.t_args(
                     "live-run-waiting",
-                    &[("devices", Value::from(names.join(&and)))],
+                    &[("devices", Arg::from(names.join(&and)))],
                 )
             }
             RunState::Running => locale.t("live-run-running"),
-            RunState::Failed(message) => failed(message.clone()),
+            RunState::Failed(message) => failed(locale.word(message)),
             RunState::Mismatched => failed(locale.t("live-run-mismatched")),
         }
     }
@@ -103,8 +101,6 @@ pub struct Estimator {
     /// The counts and latest values, refreshed by [`Estimator::refresh`].
     pub snapshot: RwSignal<EstimateSnapshot>,
     inner: StoredValue<Rc<RefCell<Inner>>, LocalStorage>,
-    /// The page's language, which the worker answers in.
-    language: Language,
 }
 
 #[derive(Default)]
@@ -127,13 +123,12 @@ impl Inner {
 }
 
 impl Estimator {
-    /// No run yet; the worker will answer in `language`.
-    pub fn new(language: Language) -> Estimator {
+    /// No run yet.
+    pub fn new() -> Estimator {
         Estimator {
             state: RwSignal::new(RunState::NoModel),
             snapshot: RwSignal::new(EstimateSnapshot::default()),
             inner: StoredValue::new_local(Rc::default()),
-            language,
         }
     }
 
@@ -151,7 +146,7 @@ impl Estimator {
         };
         self.state.set(RunState::Starting);
         let state = self.state;
-        worker.live_start(self.language.now(), move |reply| {
+        worker.live_start(move |reply| {
             if inner.borrow().generation != generation {
                 return;
             }
@@ -200,40 +195,35 @@ impl Estimator {
         let first_idx = frames.first_idx;
         let times = frames.times;
         let newest_inputs = frames.newest_inputs;
-        worker.live_frames(
-            self.language.now(),
-            first_idx,
-            &frames.values,
-            move |reply| {
-                let mut guard = inner.borrow_mut();
-                if guard.generation != generation {
-                    return;
+        worker.live_frames(first_idx, &frames.values, move |reply| {
+            let mut guard = inner.borrow_mut();
+            if guard.generation != generation {
+                return;
+            }
+            guard.in_flight = false;
+            match reply {
+                Reply::LiveEstimates {
+                    first_idx: answered,
+                    values,
+                } if answered == first_idx && values.len() == times.len() => {
+                    let first = guard.estimates.estimated() == 0;
+                    guard.estimates.push(&times, &newest_inputs, &values);
+                    // The readouts show a run's first estimate at once, not at the next refresh.
+                    if first {
+                        snapshot.try_set(guard.snapshot());
+                    }
                 }
-                guard.in_flight = false;
-                match reply {
-                    Reply::LiveEstimates {
-                        first_idx: answered,
-                        values,
-                    } if answered == first_idx && values.len() == times.len() => {
-                        let first = guard.estimates.estimated() == 0;
-                        guard.estimates.push(&times, &newest_inputs, &values);
-                        // The readouts show a run's first estimate at once, not at the next refresh.
-                        if first {
-                            snapshot.try_set(guard.snapshot());
-                        }
-                    }
-                    Reply::LiveEstimates { .. } => {
-                        guard.builder = None;
-                        state.set(RunState::Mismatched);
-                    }
-                    Reply::Error(message) => {
-                        guard.builder = None;
-                        state.set(RunState::Failed(message));
-                    }
-                    _ => {}
+                Reply::LiveEstimates { .. } => {
+                    guard.builder = None;
+                    state.set(RunState::Mismatched);
                 }
-            },
-        );
+                Reply::Error(message) => {
+                    guard.builder = None;
+                    state.set(RunState::Failed(message));
+                }
+                _ => {}
+            }
+        });
     }
 
     /// Adds ground truth (a simulated patient's) to draw beside the estimates.

@@ -14,7 +14,7 @@ use handscope_domain::stream::{Stream, StreamKind};
 use leptos::prelude::*;
 use leptos::task::spawn_local;
 
-use handscope_locale::{Localize as _, Value};
+use handscope_locale::{Arg, Localize as _};
 
 use super::{Connection, DeviceError, LostReason, StreamSnapshot, reconnect};
 use crate::adapters::clock::now_secs;
@@ -249,7 +249,7 @@ impl ExoLive {
             note.set(Some(match port.send(command.bytes()).await {
                 Ok(()) => locale.t_args(
                     "live-exo-note-sent",
-                    &[("command", Value::from(command.describe(locale)))],
+                    &[("command", Arg::from(command.describe(locale)))],
                 ),
                 Err(error) => error.localize(locale),
             }));

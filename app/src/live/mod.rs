@@ -20,7 +20,7 @@ use handscope_domain::format::native::{Limits, read_recording, write_recording};
 use handscope_domain::live::{Counts, GapLog, LIVE_MEMORY_SECS, SimulatedPatient};
 use handscope_domain::recording::{Device, Metadata, Modality, Recording};
 use handscope_domain::stream::{Stream, StreamKind};
-use handscope_locale::{Locale, Localize, Value, decimal};
+use handscope_locale::{Arg, Locale, Localize, Message, decimal};
 use leptos::prelude::*;
 use leptos::task::spawn_local;
 
@@ -99,7 +99,7 @@ impl LostReason {
             LostReason::PortGone(None) => Some(locale.t("live-lost-port-gone")),
             LostReason::PortGone(Some(reason)) => Some(locale.t_args(
                 "live-lost-port-gone-after",
-                &[("reason", Value::from(reason.as_str()))],
+                &[("reason", Arg::from(reason.as_str()))],
             )),
         }
     }
@@ -115,10 +115,10 @@ pub enum DeviceError {
 }
 
 impl Localize for DeviceError {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         match self {
-            DeviceError::Armband(error) => error.localize(locale),
-            DeviceError::Exo(error) => error.localize(locale),
+            DeviceError::Armband(error) => error.message(),
+            DeviceError::Exo(error) => error.message(),
         }
     }
 }
@@ -145,8 +145,8 @@ impl Connection {
                 Some(firmware) => locale.t_args(
                     "live-connection-firmware",
                     &[
-                        ("name", Value::from(name.as_str())),
-                        ("firmware", Value::from(firmware.as_str())),
+                        ("name", Arg::from(name.as_str())),
+                        ("firmware", Arg::from(firmware.as_str())),
                     ],
                 ),
                 None => name.clone(),
@@ -158,7 +158,7 @@ impl Connection {
             Connection::Lost(reason) => match reason.text(locale) {
                 Some(reason) => locale.t_args(
                     "live-connection-lost-because",
-                    &[("reason", Value::from(reason))],
+                    &[("reason", Arg::from(reason))],
                 ),
                 None => locale.t("live-connection-lost"),
             },
@@ -266,7 +266,7 @@ impl LiveState {
         let live = LiveState {
             armband: ArmbandLive::new(Rc::clone(&gaps), language),
             exo: ExoLive::new(Rc::clone(&gaps), language),
-            estimator: Estimator::new(language),
+            estimator: Estimator::new(),
             recorder: RecorderLive::new(language),
             export_error: RwSignal::new(None),
             demo_problem: RwSignal::new(None),
@@ -372,7 +372,7 @@ impl LiveState {
             None => self.demo_problem.set(Some(
                 self.language
                     .now()
-                    .t_args("live-replay-gone", &[("name", Value::from(name))]),
+                    .t_args("live-replay-gone", &[("name", Arg::from(name))]),
             )),
         }
     }
@@ -536,7 +536,7 @@ impl LiveState {
             Ok(()) => files::download_bytes("live-estimates.csv", &csv),
             Err(error) => self.export_error.set(Some(self.language.now().t_args(
                 "live-export-estimates-failed",
-                &[("error", Value::from(error.to_string()))],
+                &[("error", Arg::from(error.to_string()))],
             ))),
         }
     }
@@ -565,7 +565,7 @@ impl LiveState {
             }
             Err(error) => self.export_error.set(Some(self.language.now().t_args(
                 "live-export-recording-failed",
-                &[("error", Value::from(error.localize(self.language.now())))],
+                &[("error", Arg::from(error.localize(self.language.now())))],
             ))),
         }
     }

@@ -14,7 +14,7 @@ use handscope_domain::format::native::end_chunk;
 use handscope_domain::live::{LiveRecorder, Part, RecorderSummary};
 use handscope_domain::recording::{Device, Marker, Metadata, Modality};
 use handscope_domain::stream::{Stream, StreamKind};
-use handscope_locale::{Locale, Localize as _, Value};
+use handscope_locale::{Arg, Locale, Localize as _};
 use leptos::prelude::*;
 use leptos::task::spawn_local;
 
@@ -193,7 +193,7 @@ impl RecorderLive {
                 Ok(bytes) => files::download_bytes(&name, &bytes),
                 Err(problem) => storage_problem.set(Some(locale.t_args(
                     "live-record-export-failed",
-                    &[("problem", Value::from(problem))],
+                    &[("problem", Arg::from(problem))],
                 ))),
             }
         });
@@ -213,7 +213,7 @@ impl RecorderLive {
             Err(error) => {
                 storage_problem.set(Some(locale.t_args(
                     "live-record-finish-failed",
-                    &[("error", Value::from(error.to_string()))],
+                    &[("error", Arg::from(error.to_string()))],
                 )));
                 return;
             }
@@ -231,7 +231,7 @@ impl RecorderLive {
                 }
                 Err(problem) => storage_problem.set(Some(locale.t_args(
                     "live-record-assemble-failed",
-                    &[("problem", Value::from(problem))],
+                    &[("problem", Arg::from(problem))],
                 ))),
             }
         });
@@ -270,7 +270,7 @@ fn keep(
             in_memory.borrow_mut().push(part);
             storage_problem.try_set(Some(language.now().t_args(
                 "live-record-in-memory",
-                &[("error", Value::from(error.localize(language.now())))],
+                &[("error", Arg::from(error.localize(language.now())))],
             )));
         },
     );

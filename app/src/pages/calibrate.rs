@@ -4,10 +4,12 @@
 use std::sync::Arc;
 
 use handscope_domain::calibration_protocol::{Calibration, HeldOut, ValidationRow};
-use handscope_domain::chart::{self, HandStateView, LossesView, Trace, TraceRole};
+use handscope_domain::chart::{
+    self, ChartTable, FitLosses, HandStateView, LossesView, Trace, TraceRole,
+};
 use handscope_domain::features::FeatureSet;
 use handscope_domain::units::AngleUnit;
-use handscope_locale::{Locale, Localize as _, Value, decimal};
+use handscope_locale::{Arg, Locale, Localize as _, decimal};
 use leptos::html::Canvas;
 use leptos::prelude::*;
 use plotters::prelude::IntoDrawingArea as _;
@@ -16,6 +18,7 @@ use plotters_canvas::CanvasBackend;
 use crate::adapters::canvas_fit::fitted_canvas;
 use crate::calibrate::{CalibrateState, CalibrationState, table_label};
 use crate::components::calibrated_models::PatientModels;
+use crate::components::chart_text::{ChartAsText, ChartTextToggle};
 use crate::components::tracker_import::TrackerImport;
 use crate::i18n::{language, tr};
 use crate::library;
@@ -91,9 +94,9 @@ pub fn CalibratePage() -> impl IntoView {
                     locale.t_args(
                         id,
                         &[
-                            ("name", Value::from(entry.name.as_str())),
-                            ("date", Value::from(locale.date(&metadata.date))),
-                            ("segments", Value::from(segments)),
+                            ("name", Arg::from(entry.name.as_str())),
+                            ("date", Arg::from(locale.date(&metadata.date))),
+                            ("segments", Arg::from(segments)),
                         ],
                     )
                 })
@@ -185,7 +188,7 @@ fn Status() -> impl IntoView {
                     Some(label) => locale.t_args(
                         "calibrate-status-training",
                         &[
-                            ("fit", Value::from(label.as_str())),
+                            ("fit", label.clone().into()),
                             ("epoch", epochs.into()),
                             ("max", max_epochs.into()),
                         ],
@@ -196,7 +199,7 @@ fn Status() -> impl IntoView {
             CalibrationState::Done(_) => locale.t("calibrate-status-done"),
             CalibrationState::Failed(failure) => locale.t_args(
                 "calibrate-status-failed",
-                &[("reason", Value::from(failure.localize(locale)))],
+                &[("reason", Arg::from(failure.localize(locale)))],
             ),
             CalibrationState::Cancelled => locale.t("calibrate-status-cancelled"),
         }
@@ -218,7 +221,11 @@ fn Status() -> impl IntoView {
         </p>
         <progress id="calibrate-progress" max="1" prop:value=move || calibrate.progress().0></progress>
         <ul class="calibrate-notes">
-            {move || calibrate.plan.with(|plan| plan.notes.clone()).into_iter().map(|note| view! { <li>{note}</li> }).collect_view()}
+            {move || {
+                let locale = language.get();
+                calibrate.plan.with(|plan| plan.notes.iter().map(|note| locale.word(note)).collect::<Vec<_>>())
+                    .into_iter().map(|note| view! { <li>{note}</li> }).collect_view()
+            }}
         </ul>
     }
 }
@@ -233,14 +240,24 @@ fn LossChart() -> impl IntoView {
     Effect::new(move |_| {
         resizes.track();
         let locale = language.get();
-        let max_epochs = calibrate.plan.with(|plan| plan.max_epochs);
-        calibrate.losses.with(|fits| {
+        let (labels, max_epochs) = calibrate
+            .plan
+            .with(|plan| (plan.fits.clone(), plan.max_epochs));
+        calibrate.losses.with(|losses| {
+            let fits: Vec<FitLosses> = losses
+                .iter()
+                .zip(&labels)
+                .map(|(fit, label)| FitLosses {
+                    label: locale.word(label),
+                    ..fit.clone()
+                })
+                .collect();
             let Some(element) = canvas.get() else { return };
             let Some(backend) = CanvasBackend::with_canvas_object(element) else {
                 return;
             };
             let view = LossesView {
-                fits,
+                fits: &fits,
                 max_epochs,
                 locale,
             };
@@ -255,6 +272,9 @@ fn LossChart() -> impl IntoView {
             hidden=move || calibrate.losses.with(Vec::is_empty)></canvas>
     }
 }
+
+/// Rows of the held-out chart's table.
+const TABLE_ROWS: usize = 20;
 
 /// The validation: scores by the paper's protocol, a held-out sequence against its ground
 /// truth, and the choice to use the model.
@@ -274,9 +294,33 @@ fn Results(calibration: Arc<Calibration>) -> impl IntoView {
     let names: Vec<String> = calibration
         .held_out
         .iter()
-        .map(|held| format!("{} ({})", held.recording, table_label(&held.table, locale)))
+        .map(|held| {
+            format!(
+                "{} ({})",
+                held.recording,
+                locale.word(&table_label(&held.table))
+            )
+        })
         .collect();
     let (shown, set_shown) = signal(0usize);
+    let as_text = RwSignal::new(false);
+    let described = RwSignal::new(None::<(String, ChartTable)>);
+    // The held-out sequence in words and as a table, made while they are shown.
+    Effect::new(move |_| {
+        if !as_text.get() {
+            return;
+        }
+        let (idx, angles, locale) = (shown.get(), app.angles.get(), language.get());
+        held_out.with_value(|calibration| {
+            if let Some(held) = calibration.held_out.get(idx) {
+                let view = held_out_view(held, angles, locale);
+                described.set(Some((
+                    chart::hand_state_summary(&view),
+                    chart::hand_state_table(&view, TABLE_ROWS),
+                )));
+            }
+        });
+    });
     let canvas = NodeRef::<Canvas>::new();
     // Drawn in a task of its own, after the table: the page's main thread never holds on to
     // the validation's arrival and its drawing in one long task.
@@ -318,7 +362,7 @@ fn Results(calibration: Arc<Calibration>) -> impl IntoView {
                 <th scope="col">{tr("calibrate-column-opening-r2")}</th>
                 <th scope="col">{move || language.get().t_args(
                     "calibrate-column-opening-error",
-                    &[("unit", Value::from(angles.symbol()))],
+                    &[("unit", Arg::from(angles.symbol()))],
                 )}</th>
                 <th scope="col">{tr("calibrate-column-compliance-r2")}</th>
                 <th scope="col">{tr("calibrate-column-compliance-error")}</th>
@@ -327,7 +371,7 @@ fn Results(calibration: Arc<Calibration>) -> impl IntoView {
         </table>
         <p>{move || language.get().t_args(
             "calibrate-model-to-use",
-            &[("summary", Value::from(calibration.summary.as_str()))],
+            &[("summary", calibration.summary.clone().into())],
         )}</p>
         <label>{tr("calibrate-held-out")} " "
             <select id="calibrate-held-out" on:change=move |event| {
@@ -340,15 +384,19 @@ fn Results(calibration: Arc<Calibration>) -> impl IntoView {
         </label>
         <canvas node_ref=canvas class="chart" id="calibrate-held-out-chart" width=960 height=380
             aria-label=tr("calibrate-held-out-label")></canvas>
+        <ChartTextToggle shown=as_text id="calibrate-chart-as-text" />
+        {move || as_text.get().then(|| view! {
+            <ChartAsText described id="calibrate-as-text" summary_id="calibrate-summary" />
+        })}
         <p>
-            <button id="calibrate-accept" on:click=move |_| calibrate.accept(app, language.now()) disabled=move || calibrate.accepted.with(Option::is_some)>
+            <button id="calibrate-accept" on:click=move |_| calibrate.accept(app) disabled=move || calibrate.accepted.with(Option::is_some)>
                 {tr("calibrate-accept")}
             </button>
             " "
             <button id="calibrate-download" on:click=move |_| calibrate.download()>{tr("calibrate-download")}</button>
             " "
             <span id="calibrate-accepted">{move || calibrate.accepted.get().map(|name| {
-                language.get().t_args("calibrate-accepted", &[("name", Value::from(name))])
+                language.get().t_args("calibrate-accepted", &[("name", Arg::from(name))])
             })}</span>
         </p>
     }
@@ -362,7 +410,7 @@ fn score_row(row: &ValidationRow, angles: AngleUnit) -> impl IntoView + use<> {
     let number = move |x: f64| move || language.get().number(x, 3);
     view! {
         <tr data-table=row.table.clone()>
-            <td>{move || table_label(&table, language.get())}</td>
+            <td>{move || language.get().word(&table_label(&table))}</td>
             <td class="r2-opening">{number(opening.r2)}</td>
             <td>{move || angles.format(language.get(), opening.rmse)}</td>
             <td class="r2-compliance">{number(compliance.r2)}</td>

@@ -6,7 +6,7 @@ use std::f32::consts::FRAC_PI_2;
 use std::time::Duration;
 
 use handscope_domain::live::{Announcer, LIVE_MEMORY_SECS, nearest_modality};
-use handscope_locale::{Locale, Value, decimal};
+use handscope_locale::{Arg, Locale, decimal};
 use leptos::prelude::*;
 
 use crate::adapters::clock::now_secs;
@@ -39,9 +39,10 @@ pub fn LivePage() -> impl IntoView {
     let no_model = move || run.with(|state| *state == RunState::NoModel);
     let language = language();
     let minutes = move |id| {
-        language
-            .get()
-            .t_args(id, &[("minutes", Value::from(KEPT_MINUTES))])
+        language.get().t_args(
+            id,
+            &[("minutes", handscope_locale::decimal(KEPT_MINUTES, 0))],
+        )
     };
     view! {
         <section class="page">
@@ -60,7 +61,7 @@ pub fn LivePage() -> impl IntoView {
                 {move || app.model.with(|model| model.as_ref().map(|m| {
                     let model = language.get().t_args(
                         "live-model-in-use",
-                        &[("name", Value::from(m.name.as_str())), ("summary", Value::from(m.summary.as_str()))],
+                        &[("name", Arg::from(m.name.as_str())), ("summary", m.summary.clone().into())],
                     );
                     // The space after the sentence, which Fluent would trim.
                     format!("{model} ")
@@ -115,7 +116,7 @@ fn Readouts(live: LiveState, app: AppState) -> impl IntoView {
                 &[
                     (
                         "opening",
-                        Value::from(app.angles.get().format(locale, f64::from(y_o))),
+                        Arg::from(app.angles.get().format(locale, f64::from(y_o))),
                     ),
                     (
                         "closed",
@@ -150,8 +151,8 @@ fn Readouts(live: LiveState, app: AppState) -> impl IntoView {
             announcement.set(locale.t_args(
                 "live-announcement",
                 &[
-                    ("word", Value::from(modality.label(locale))),
-                    ("opening", Value::from(opening)),
+                    ("word", Arg::from(modality.label(locale))),
+                    ("opening", Arg::from(opening)),
                 ],
             ));
         }

@@ -3,7 +3,7 @@
 
 use handscope_domain::chart;
 use handscope_domain::progress::{self, ProgressConfig, SessionProgress};
-use handscope_locale::{Locale, Value};
+use handscope_locale::{Arg, Locale};
 use leptos::html::Canvas;
 use leptos::prelude::*;
 use plotters::prelude::IntoDrawingArea as _;
@@ -96,7 +96,7 @@ pub fn ProgressPage() -> impl IntoView {
         };
         let question = locale.t_args(
             "progress-delete-question",
-            &[("patient", Value::from(whose)), ("data", Value::from(data))],
+            &[("patient", Arg::from(whose)), ("data", Arg::from(data))],
         );
         if filtered {
             format!("{question} {}", locale.t("progress-delete-filter-note"))
@@ -226,9 +226,9 @@ fn print_heading(locale: Locale, patient: String, from: &str, to: &str) -> Strin
     locale.t_args(
         "progress-print-heading",
         &[
-            ("patient", Value::from(patient)),
-            ("from", Value::from(or(from, "progress-print-first"))),
-            ("to", Value::from(or(to, "progress-print-last"))),
+            ("patient", Arg::from(patient)),
+            ("from", Arg::from(or(from, "progress-print-first"))),
+            ("to", Arg::from(or(to, "progress-print-last"))),
         ],
     )
 }

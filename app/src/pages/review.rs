@@ -51,7 +51,7 @@ pub fn ReviewPage() -> impl IntoView {
                     <summary>
                         {move || language.get().t_args("review-warnings", &[("count", count.into())])}
                     </summary>
-                    <ul>{warnings.into_iter().map(|w| view! { <li>{w}</li> }).collect_view()}</ul>
+                    <ul>{warnings.into_iter().map(|w| view! { <li>{move || language.get().word(&w)}</li> }).collect_view()}</ul>
                 </details>
             })}
             <ReviewChart recording=Rc::clone(&entry.recording) estimated />
@@ -61,7 +61,7 @@ pub fn ReviewPage() -> impl IntoView {
         <section class="page">
             <h2>{tr("review-heading")}</h2>
             <p class="hint">{tr("review-hint")}</p>
-            {move || state.storage_note.get().map(|note| view! { <p class="storage-note" role="status">{note}</p> })}
+            {move || state.storage_note.get().map(|note| view! { <p class="storage-note" role="status">{move || language.get().word(&note)}</p> })}
             <div class="review-layout">
                 <div class="review-side">
                     <FileLoader />

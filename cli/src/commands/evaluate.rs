@@ -4,6 +4,7 @@
 //! The protocols live in `handscope_trainer::evaluate` as independent jobs; this command only
 //! runs them on a thread pool (rayon), shows progress (indicatif) and writes the report.
 
+use handscope_locale::{Locale, Localize as _};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
@@ -69,7 +70,11 @@ pub fn run(args: &Args) -> Result<()> {
     let dataset = EvalDataset::new(&recordings, &config.sync);
     drop(recordings);
     for left_out in &dataset.left_out {
-        eprintln!("left out {}: {}", left_out.name, left_out.reason);
+        eprintln!(
+            "left out {}: {}",
+            left_out.name,
+            left_out.reason.localize(Locale::En)
+        );
     }
     if dataset.patients.is_empty() {
         bail!(
@@ -143,7 +148,11 @@ fn run_stages(
                 let output = job.run(dataset, config);
                 let fit_time = fit_started.elapsed();
                 if let Err(reason) = &output.result {
-                    bar.println(format!("skipped {}: {reason}", job.label(dataset)));
+                    bar.println(format!(
+                        "skipped {}: {}",
+                        job.label(dataset),
+                        reason.localize(Locale::En)
+                    ));
                 }
                 bar.set_message(job.label(dataset));
                 bar.inc(1);
@@ -184,8 +193,8 @@ fn run_stages(
         .into_iter()
         .map(|output| {
             output.unwrap_or_else(|| JobOutput {
-                result: Err("not run".to_owned()),
-                fit_summary: String::new(),
+                result: Err(handscope_locale::Message::plain("not run")),
+                fit_summary: None,
             })
         })
         .collect()

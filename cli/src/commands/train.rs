@@ -1,5 +1,6 @@
 //! `handscope train`: a model trained on every recording under a directory, written as ONNX.
 
+use handscope_locale::{Locale, Localize as _};
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -81,7 +82,7 @@ pub fn run(args: &Args) -> Result<()> {
     let trained_secs = started.elapsed().as_secs_f64();
     let bytes = training.to_onnx().context("exporting the model")?;
     std::fs::write(&args.out, &bytes).with_context(|| format!("writing {}", args.out.display()))?;
-    println!("trained {}", training.summary());
+    println!("trained {}", training.summary().localize(Locale::En));
     if training.n_without_ground_truth > 0 {
         println!(
             "left out {} recordings without ground truth",
@@ -90,7 +91,7 @@ pub fn run(args: &Args) -> Result<()> {
     }
     println!(
         "{} in {trained_secs:.1} s; wrote {} bytes to {}",
-        training.report.summary(),
+        training.report.summary().localize(Locale::En),
         bytes.len(),
         args.out.display()
     );

@@ -1,5 +1,6 @@
 //! `index.html`: the report as one page that opens offline and prints on A4.
 
+use handscope_locale::{Locale, Localize as _};
 use std::fmt::Write as _;
 
 use handscope_trainer::evaluate::Evaluation;
@@ -86,13 +87,14 @@ pub fn notes(evaluation: &Evaluation, stages: &[StageTime]) -> Vec<String> {
             "{}: {} left out: {}",
             skip.table.name(),
             skip.patient,
-            skip.reason
+            skip.reason.localize(Locale::En)
         ));
     }
     for left_out in &evaluation.left_out {
         notes.push(format!(
             "recording {} left out: {}",
-            left_out.name, left_out.reason
+            left_out.name,
+            left_out.reason.localize(Locale::En)
         ));
     }
     for summary in &evaluation.subsampled {

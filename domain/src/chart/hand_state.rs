@@ -6,12 +6,13 @@
 use std::f64::consts::FRAC_PI_2;
 use std::ops::Range;
 
-use handscope_locale::{Locale, Value};
+use handscope_locale::{Arg, Locale};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::decimate::decimate_min_max;
 use super::legend::{LegendEntry, Swatch, with_entries};
+use super::review::{ChartTable, Reading, panel_sentence, reading_label, window_sentence};
 use super::theme;
 use crate::features::FeatureSet;
 use crate::units::AngleUnit;
@@ -87,7 +88,7 @@ pub fn draw_hand_state<DB: DrawingBackend>(
     // A little room beyond the targets' ranges, so that a trace at a limit stays visible.
     let pad = angles.of_radians(0.05);
     let locale = view.locale;
-    let unit = Value::from(angles.symbol());
+    let unit = Arg::from(angles.symbol());
     let opening = Panel {
         y_title: &locale.t_args("chart-hand-opening-axis", &[("unit", unit)]),
         y_range: -pad..angles.of_radians(FRAC_PI_2) + pad,
@@ -204,6 +205,126 @@ fn draw_panel<DB: DrawingBackend>(
         }
     }
     Ok(())
+}
+
+/// The hand-state chart in a few sentences, as [`super::summary`] says the Review chart: the
+/// span shown, and each panel's range of every trace there.
+pub fn hand_state_summary(view: &HandStateView<'_>) -> String {
+    let locale = view.locale;
+    let mut sentences = vec![window_sentence(locale, &view.window_secs)];
+    for (panel, traces, unit, decimals, scale) in text_panels(view) {
+        let ranges = traces.iter().filter_map(|trace| {
+            let (low, high) = visible_values(view, trace, scale)
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                    (lo.min(v), hi.max(v))
+                });
+            (low <= high).then(|| {
+                let reading = |value| Reading {
+                    label: String::new(),
+                    value: Some(value),
+                    unit,
+                    decimals,
+                };
+                (trace.label.clone(), reading(low), reading(high))
+            })
+        });
+        sentences.extend(panel_sentence(locale, &panel, ranges));
+    }
+    sentences.join(" ")
+}
+
+/// The hand-state chart as a table: every trace read at `n_rows` evenly spaced times across
+/// the window (the last point at or before each time, as the Review chart's read-out reads).
+pub fn hand_state_table(view: &HandStateView<'_>, n_rows: usize) -> ChartTable {
+    let locale = view.locale;
+    let window = &view.window_secs;
+    let step = (window.end - window.start) / n_rows.saturating_sub(1).max(1) as f64;
+    let panels = text_panels(view);
+    let columns = panels
+        .iter()
+        .flat_map(|(panel, traces, unit, _, _)| {
+            traces.iter().map(move |trace| {
+                let label = reading_label(locale, panel, &trace.label);
+                match *unit {
+                    "" => label,
+                    unit => format!("{label} ({unit})"),
+                }
+            })
+        })
+        .collect();
+    let rows = (0..n_rows)
+        .map(|idx| {
+            let time = window.start + step * idx as f64;
+            let cells = panels
+                .iter()
+                .flat_map(|(_, traces, unit, decimals, scale)| {
+                    traces.iter().map(move |trace| {
+                        let value = value_at(trace, time).map(|value| value * scale);
+                        let reading = Reading {
+                            label: String::new(),
+                            value,
+                            unit,
+                            decimals: *decimals,
+                        };
+                        reading.text(locale)
+                    })
+                })
+                .collect();
+            (time, cells)
+        })
+        .collect();
+    ChartTable { columns, rows }
+}
+
+/// Each panel as the text says it: its name, traces, unit, decimals and the scale from stored
+/// values to shown ones.
+type TextPanel<'v, 'a> = (String, &'v [Trace<'a>], &'static str, usize, f64);
+
+fn text_panels<'v, 'a>(view: &'v HandStateView<'a>) -> Vec<TextPanel<'v, 'a>> {
+    let locale = view.locale;
+    let angles = view.angles;
+    [
+        (
+            locale.t("chart-hand-opening"),
+            view.opening.as_slice(),
+            angles.symbol(),
+            angles.decimals(),
+            angles.of_radians(1.0),
+        ),
+        (
+            locale.t("chart-compliance"),
+            view.compliance.as_slice(),
+            "",
+            2,
+            1.0,
+        ),
+    ]
+    .into_iter()
+    .filter(|(_, traces, ..)| !traces.is_empty())
+    .collect()
+}
+
+/// The trace's finite values in the window, in the shown unit.
+fn visible_values<'t>(
+    view: &HandStateView<'_>,
+    trace: &'t Trace<'_>,
+    scale: f64,
+) -> impl Iterator<Item = f64> + 't {
+    let window = view.window_secs.clone();
+    trace
+        .points
+        .iter()
+        .filter(move |(t, _)| window.contains(t) || *t == window.end)
+        .map(move |&(_, value)| value * scale)
+        .filter(|value| value.is_finite())
+}
+
+/// The value of the trace's last point at or before `time`; none before its first point or
+/// where it has no value.
+fn value_at(trace: &Trace<'_>, time: f64) -> Option<f64> {
+    let after = trace.points.partition_point(|&(t, _)| t <= time);
+    let (_, value) = trace.points.get(after.checked_sub(1)?)?;
+    value.is_finite().then_some(*value)
 }
 
 #[cfg(test)]
@@ -395,5 +516,52 @@ mod tests {
         let without = render(&view(vec![5.0..6.0]));
         assert_eq!(shaded(&without), 0);
         assert!(!without.contains("device lost"));
+    }
+
+    #[test]
+    fn the_held_out_chart_in_words_and_as_a_table_gives_each_traces_values() {
+        let truth = [(0.0, 0.0), (1.0, FRAC_PI_2), (2.0, f64::NAN), (3.0, 0.5)];
+        let estimate = [(0.0, 0.1), (1.0, 1.4), (2.0, 1.0), (3.0, 0.6)];
+        let compliance = [(0.0, -1.0), (3.0, 1.0)];
+        let view = |locale| HandStateView {
+            window_secs: 0.0..3.0,
+            opening: vec![
+                Trace {
+                    label: "truth".to_owned(),
+                    role: TraceRole::Truth,
+                    points: &truth,
+                },
+                Trace {
+                    label: "estimate".to_owned(),
+                    role: TraceRole::Estimate,
+                    points: &estimate,
+                },
+            ],
+            compliance: vec![Trace {
+                label: "label".to_owned(),
+                role: TraceRole::Truth,
+                points: &compliance,
+            }],
+            gaps: vec![],
+            angles: AngleUnit::Degrees,
+            locale,
+        };
+        let english = hand_state_summary(&view(Locale::En));
+        assert_eq!(
+            english,
+            "From 00:00.0 to 00:03.0 of the recording. Hand opening: truth 0.0° to 90.0°; \
+             estimate 5.7° to 80.2°. Compliance: label -1.00 to 1.00."
+        );
+        assert!(hand_state_summary(&view(Locale::De)).contains("80,2°"));
+
+        let table = hand_state_table(&view(Locale::En), 4);
+        assert_eq!(table.columns.len(), 3);
+        assert!(table.columns[0].ends_with("(°)"), "{:?}", table.columns);
+        let times: Vec<f64> = table.rows.iter().map(|(t, _)| *t).collect();
+        assert_eq!(times, [0.0, 1.0, 2.0, 3.0]);
+        // At 2 s the truth has no value (tracking lost); the estimate has one.
+        assert_eq!(table.rows[2].1[0], Locale::En.t("chart-no-value"));
+        assert_eq!(table.rows[2].1[1], "57.3°");
+        assert_eq!(table.rows[3].1[2], "1.00");
     }
 }

@@ -15,7 +15,9 @@ mod viewport;
 
 pub use bars::{Bar, BarSeries, BarsView, draw_bars};
 pub use decimate::decimate_min_max;
-pub use hand_state::{HandStateView, Trace, TraceRole, draw_hand_state};
+pub use hand_state::{
+    HandStateView, Trace, TraceRole, draw_hand_state, hand_state_summary, hand_state_table,
+};
 pub use losses::{FitLosses, LossesView, draw_losses};
 pub use progress::draw_progress;
 pub use review::{

@@ -3,7 +3,7 @@
 //! Each panel has a legend beside it; the tracker's truth is dashed with hollow points, and each
 //! share has a marker shape of its own, so that nothing tells apart by colour alone.
 
-use handscope_locale::{Locale, Value};
+use handscope_locale::{Arg, Locale};
 use plotters::coord::Shift;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
@@ -67,7 +67,7 @@ pub fn draw_progress<DB: DrawingBackend>(
         .y_label_area_size(56)
         .caption(locale.t("chart-rom-per-cycle"), theme::text(12))
         .build_cartesian_2d(-0.5..(n - 0.5), 0.0..rom_max)?;
-    let unit = Value::from(angles.symbol());
+    let unit = Arg::from(angles.symbol());
     let rom_title = locale.t_args("chart-rom-axis", &[("unit", unit)]);
     let tick = |value: &f64| theme::tick_label(locale, *value);
     theme::mesh(&mut chart, 12)

@@ -12,7 +12,7 @@
 use std::f64::consts::FRAC_PI_2;
 use std::ops::Range;
 
-use handscope_locale::{Locale, Value};
+use handscope_locale::{Arg, Locale};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -158,13 +158,7 @@ pub fn read_out(view: &ReviewView<'_>, time: f64) -> Vec<Reading> {
     let mut readings = Vec::new();
     for panel in panels(view) {
         for series in &panel.series {
-            let label = view.locale.t_args(
-                "chart-reading",
-                &[
-                    ("panel", Value::from(panel.name.clone())),
-                    ("series", Value::from(series.label.clone())),
-                ],
-            );
+            let label = reading_label(view.locale, &panel.name, &series.label);
             readings.push(Reading {
                 label,
                 value: series.value_at(view, time),
@@ -216,13 +210,7 @@ pub fn table(view: &ReviewView<'_>, n_rows: usize) -> ChartTable {
 pub fn summary(view: &ReviewView<'_>) -> String {
     let window = &view.window_secs;
     let locale = view.locale;
-    let mut sentences = vec![locale.t_args(
-        "chart-summary-window",
-        &[
-            ("start", Value::from(format_clock(window.start))),
-            ("end", Value::from(format_clock(window.end))),
-        ],
-    )];
+    let mut sentences = vec![window_sentence(locale, window)];
     let asked: Vec<String> = Modality::ALL
         .into_iter()
         .filter_map(|modality| {
@@ -233,7 +221,7 @@ pub fn summary(view: &ReviewView<'_>) -> String {
                 .filter(|s| s.modality == modality && s.end > window.start && s.start < window.end)
                 .count();
             (n > 0).then(|| {
-                let modality = Value::from(modality.label(locale));
+                let modality = Arg::from(modality.label(locale));
                 locale.t_args(
                     "chart-summary-asked-count",
                     &[("modality", modality), ("count", n.into())],
@@ -242,51 +230,78 @@ pub fn summary(view: &ReviewView<'_>) -> String {
         })
         .collect();
     if !asked.is_empty() {
-        let modalities = Value::from(asked.join(", "));
+        let modalities = Arg::from(asked.join(", "));
         sentences.push(locale.t_args("chart-summary-asked", &[("modalities", modalities)]));
     }
     for panel in panels(view) {
-        let ranges: Vec<String> = panel
-            .series
-            .iter()
-            .filter_map(|series| {
-                // Min–max decimation keeps every extreme, so a few hundred columns suffice.
-                let lines = series.points(view, SUMMARY_COLUMNS);
-                let (low, high) = lines
-                    .iter()
-                    .flatten()
-                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &(_, v)| {
-                        (lo.min(v), hi.max(v))
-                    });
-                let reading = |value| Reading {
-                    label: String::new(),
-                    value: Some(value),
-                    unit: panel.unit,
-                    decimals: series.decimals,
-                };
-                (low <= high).then(|| {
-                    locale.t_args(
-                        "chart-summary-range",
-                        &[
-                            ("series", Value::from(series.label.clone())),
-                            ("low", Value::from(reading(low).text(locale))),
-                            ("high", Value::from(reading(high).text(locale))),
-                        ],
-                    )
-                })
-            })
-            .collect();
-        if !ranges.is_empty() {
-            sentences.push(locale.t_args(
-                "chart-summary-panel",
-                &[
-                    ("panel", Value::from(capitalised(&panel.name))),
-                    ("ranges", Value::from(ranges.join("; "))),
-                ],
-            ));
-        }
+        let ranges = panel.series.iter().filter_map(|series| {
+            // Min–max decimation keeps every extreme, so a few hundred columns suffice.
+            let lines = series.points(view, SUMMARY_COLUMNS);
+            let (low, high) = lines
+                .iter()
+                .flatten()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &(_, v)| {
+                    (lo.min(v), hi.max(v))
+                });
+            let reading = |value| Reading {
+                label: String::new(),
+                value: Some(value),
+                unit: panel.unit,
+                decimals: series.decimals,
+            };
+            (low <= high).then(|| (series.label.clone(), reading(low), reading(high)))
+        });
+        sentences.extend(panel_sentence(locale, &panel.name, ranges));
     }
     sentences.join(" ")
+}
+
+/// A read-out's or table column's name for a series: its panel's and its own.
+pub(super) fn reading_label(locale: Locale, panel: &str, series: &str) -> String {
+    locale.t_args(
+        "chart-reading",
+        &[("panel", Arg::from(panel)), ("series", Arg::from(series))],
+    )
+}
+
+/// "From 00:12.0 to 00:42.0 of the recording."
+pub(super) fn window_sentence(locale: Locale, window: &Range<f64>) -> String {
+    locale.t_args(
+        "chart-summary-window",
+        &[
+            ("start", Arg::from(format_clock(locale, window.start))),
+            ("end", Arg::from(format_clock(locale, window.end))),
+        ],
+    )
+}
+
+/// A panel's sentence of its series' ranges (`label`, lowest, highest); none without any.
+pub(super) fn panel_sentence(
+    locale: Locale,
+    panel: &str,
+    ranges: impl Iterator<Item = (String, Reading, Reading)>,
+) -> Option<String> {
+    let ranges: Vec<String> = ranges
+        .map(|(series, low, high)| {
+            locale.t_args(
+                "chart-summary-range",
+                &[
+                    ("series", Arg::from(series)),
+                    ("low", Arg::from(low.text(locale))),
+                    ("high", Arg::from(high.text(locale))),
+                ],
+            )
+        })
+        .collect();
+    (!ranges.is_empty()).then(|| {
+        locale.t_args(
+            "chart-summary-panel",
+            &[
+                ("panel", Arg::from(capitalised(panel))),
+                ("ranges", Arg::from(ranges.join("; "))),
+            ],
+        )
+    })
 }
 
 /// Columns the summary decimates a series to.
@@ -451,7 +466,7 @@ impl Panel {
                     let band = theme::modality_fill(modality);
                     // The band's colour, opaque enough to read beside its label.
                     let color = RGBAColor(band.0, band.1, band.2, (band.3 * 3.0).min(1.0));
-                    let modality = Value::from(modality.label(view.locale));
+                    let modality = Arg::from(modality.label(view.locale));
                     let label = view.locale.t_args("chart-asked", &[("modality", modality)]);
                     entries.push(LegendEntry::new(label, color, Swatch::Band));
                 }
@@ -468,7 +483,7 @@ fn panels(view: &ReviewView<'_>) -> Vec<Panel> {
     let t = |id| view.locale.t(id);
     let unit = |id, symbol: &str| {
         view.locale
-            .t_args(id, &[("unit", Value::from(symbol.to_owned()))])
+            .t_args(id, &[("unit", Arg::from(symbol.to_owned()))])
     };
     let angle_scale = angles.of_radians(1.0);
     let estimate = |target, scale, decimals| Series {

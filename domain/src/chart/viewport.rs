@@ -3,6 +3,8 @@
 
 use std::ops::Range;
 
+use handscope_locale::Locale;
+
 /// The shortest window a zoom reaches: a fifth of a second, ten frames at 50 Hz.
 pub const MIN_WINDOW_SECS: f64 = 0.2;
 
@@ -140,17 +142,19 @@ impl Playback {
 }
 
 /// A time on the recording's clock as `h:mm:ss.s` (hours only when there are any), the way the
-/// page shows the playhead and the cursor; negative times get a minus sign.
-pub fn format_clock(time_secs: f64) -> String {
+/// page shows the playhead and the cursor, the tenths after `locale`'s decimal mark (`00:09,9`
+/// in Italian); negative times get a minus sign.
+pub fn format_clock(locale: Locale, time_secs: f64) -> String {
+    let mark = locale.decimal_mark();
     let sign = if time_secs < 0.0 { "-" } else { "" };
     let tenths = (time_secs.abs() * 10.0).round() as u64;
     let (hours, minutes) = (tenths / 36_000, tenths / 600 % 60);
     let seconds = tenths % 600;
     let (whole, tenth) = (seconds / 10, seconds % 10);
     if hours > 0 {
-        format!("{sign}{hours}:{minutes:02}:{whole:02}.{tenth}")
+        format!("{sign}{hours}:{minutes:02}:{whole:02}{mark}{tenth}")
     } else {
-        format!("{sign}{minutes:02}:{whole:02}.{tenth}")
+        format!("{sign}{minutes:02}:{whole:02}{mark}{tenth}")
     }
 }
 
@@ -234,9 +238,11 @@ mod tests {
 
     #[test]
     fn clock_shows_minutes_seconds_and_tenths() {
-        assert_eq!(format_clock(0.0), "00:00.0");
-        assert_eq!(format_clock(83.44), "01:23.4");
-        assert_eq!(format_clock(3725.06), "1:02:05.1");
-        assert_eq!(format_clock(-1.5), "-00:01.5");
+        assert_eq!(format_clock(Locale::En, 0.0), "00:00.0");
+        assert_eq!(format_clock(Locale::En, 83.44), "01:23.4");
+        assert_eq!(format_clock(Locale::En, 3725.06), "1:02:05.1");
+        assert_eq!(format_clock(Locale::En, -1.5), "-00:01.5");
+        assert_eq!(format_clock(Locale::It, 9.94), "00:09,9");
+        assert_eq!(format_clock(Locale::De, 3725.06), "1:02:05,1");
     }
 }

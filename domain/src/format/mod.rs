@@ -5,13 +5,10 @@
 //! comes back as an [`ImportWarning`] that says where it was. Errors that stop an import say where
 //! too; the caller adds the file's name.
 
-use std::fmt;
-
-use handscope_locale::{Locale, Localize};
+use handscope_locale::{Localize, Message};
 
 use crate::format::args as say;
 use crate::recording::Recording;
-use crate::stream::SampleError;
 
 /// Where in a file something was found.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -25,119 +22,17 @@ pub enum Location {
 }
 
 impl Localize for Location {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         match self {
             Location::Line(line) => {
-                locale.t_args("error-import-line", &[("line", say::int(locale, *line))])
+                Message::with("error-import-line", &[("line", say::int(*line))])
             }
-            Location::Byte(offset) => locale.t_args(
-                "error-import-byte",
-                &[("offset", say::int(locale, *offset))],
-            ),
+            Location::Byte(offset) => {
+                Message::with("error-import-byte", &[("offset", say::int(*offset))])
+            }
             Location::Stream(name) => {
-                locale.t_args("error-import-stream", &[("stream", say::debug(name))])
+                Message::with("error-import-stream", &[("stream", say::debug(name))])
             }
-        }
-    }
-}
-
-/// What an importer found wrong, said in each language: a catalogue message and its arguments
-/// (`error-import-…` in `errors.ftl`), or a sample's own error. Its `Display` is the English text.
-#[derive(Clone, Debug, PartialEq)]
-pub enum ImportMessage {
-    /// A catalogue message by id, with its arguments by name.
-    Said {
-        /// The message's id.
-        id: &'static str,
-        /// Its arguments.
-        args: Vec<(&'static str, Arg)>,
-    },
-    /// A sample that could not join its stream.
-    Sample(SampleError),
-}
-
-/// An argument of an [`ImportMessage`], written in the reader's language when it is said.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Arg {
-    /// A whole number: plain digits in English, the locale's number otherwise.
-    Int(u64),
-    /// A number as Rust's `{}` writes it in English, the locale's number otherwise.
-    Float(f64),
-    /// Text the same in every language (a name, a quoted value, a library's message).
-    Text(String),
-    /// Another message, said in the same language.
-    Message(Box<ImportMessage>),
-}
-
-impl Arg {
-    /// A count or index.
-    pub fn count(n: usize) -> Arg {
-        Arg::Int(n as u64)
-    }
-
-    /// Any value as its `Display` writes it.
-    pub fn text(value: impl fmt::Display) -> Arg {
-        Arg::Text(value.to_string())
-    }
-
-    /// A value as `{:?}` writes it: a quoted name.
-    pub fn debug(value: impl fmt::Debug) -> Arg {
-        Arg::Text(format!("{value:?}"))
-    }
-
-    fn value(&self, locale: Locale) -> handscope_locale::Value<'static> {
-        match self {
-            Arg::Int(n) => say::int(locale, *n),
-            Arg::Float(x) => say::float(locale, *x),
-            Arg::Text(text) => say::text(text),
-            Arg::Message(message) => say::text(message.localize(locale)),
-        }
-    }
-}
-
-impl From<ImportMessage> for Arg {
-    fn from(message: ImportMessage) -> Arg {
-        Arg::Message(Box::new(message))
-    }
-}
-
-impl ImportMessage {
-    /// Message `id` with no arguments yet.
-    pub fn new(id: &'static str) -> ImportMessage {
-        ImportMessage::Said {
-            id,
-            args: Vec::new(),
-        }
-    }
-
-    /// The message with one more argument.
-    pub fn with(mut self, name: &'static str, arg: impl Into<Arg>) -> ImportMessage {
-        if let ImportMessage::Said { args, .. } = &mut self {
-            args.push((name, arg.into()));
-        }
-        self
-    }
-
-    /// The catalogue id, if it is a catalogue message.
-    pub fn id(&self) -> Option<&'static str> {
-        match self {
-            ImportMessage::Said { id, .. } => Some(id),
-            ImportMessage::Sample(_) => None,
-        }
-    }
-}
-
-impl Localize for ImportMessage {
-    fn localize(&self, locale: Locale) -> String {
-        match self {
-            ImportMessage::Said { id, args } => {
-                let values: Vec<(&str, handscope_locale::Value)> = args
-                    .iter()
-                    .map(|(name, arg)| (*name, arg.value(locale)))
-                    .collect();
-                locale.t_args(id, &values)
-            }
-            ImportMessage::Sample(error) => error.localize(locale),
         }
     }
 }
@@ -147,23 +42,23 @@ impl Localize for ImportMessage {
 pub struct ImportWarning {
     /// Where the problem is.
     pub location: Location,
-    /// What was wrong and what was done about it.
-    pub message: ImportMessage,
+    /// What was wrong and what was done about it (an `error-import-…` message of `errors.ftl`).
+    pub message: Message,
 }
 
 impl Localize for ImportWarning {
-    fn localize(&self, locale: Locale) -> String {
-        locale.t_args(
+    fn message(&self) -> Message {
+        Message::with(
             "error-import-warning",
             &[
-                ("location", say::text(self.location.localize(locale))),
-                ("message", say::text(self.message.localize(locale))),
+                ("location", say::message(&self.location)),
+                ("message", say::message(&self.message)),
             ],
         )
     }
 }
 
-handscope_locale::english_display!(Location, ImportMessage, ImportWarning);
+handscope_locale::english_display!(Location, ImportWarning);
 
 /// A recording read from a file, and what was skipped on the way.
 #[derive(Clone, Debug, PartialEq, Default)]
@@ -173,6 +68,7 @@ pub struct Imported {
     /// What could not, in file order.
     pub warnings: Vec<ImportWarning>,
 }
+
 /// The arguments of error texts, from the catalogues' crate (where the other crates find them too).
 pub use handscope_locale::args;
 pub mod csv;

@@ -2,7 +2,7 @@
 //! app's page, its worker and the CLI, so all three accept the same files and say the same thing
 //! about the ones they refuse.
 
-use handscope_locale::{Locale, Localize};
+use handscope_locale::{Locale, Localize, Message};
 use std::io::Read;
 
 use super::Imported;
@@ -63,24 +63,24 @@ pub enum ReadError {
 }
 
 impl Localize for ReadError {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         match self {
             ReadError::UnknownFormat { extension } => {
                 let why = match extension {
-                    Some(ext) => locale.t_args(
+                    Some(ext) => Message::with(
                         "error-read-extension",
                         &[("extension", super::args::text(ext))],
                     ),
-                    None => locale.t("error-read-no-extension"),
+                    None => Message::new("error-read-no-extension"),
                 };
-                locale.t_args("error-read-unknown-format", &[("why", why.into())])
+                Message::with("error-read-unknown-format", &[("why", why.into())])
             }
-            ReadError::Native(error) => error.localize(locale),
-            ReadError::Xdf(error) => error.localize(locale),
-            ReadError::Csv(error) => error.localize(locale),
+            ReadError::Native(error) => error.message(),
+            ReadError::Xdf(error) => error.message(),
+            ReadError::Csv(error) => error.message(),
             // The system's own message stays as it is.
             ReadError::Io(error) => {
-                locale.t_args("error-read-io", &[("error", super::args::text(error))])
+                Message::with("error-read-io", &[("error", super::args::text(error))])
             }
         }
     }

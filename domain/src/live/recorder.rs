@@ -12,12 +12,13 @@
 use std::collections::BTreeMap;
 use std::io;
 
+use crate::format::ImportWarning;
 use crate::format::native::{
     Limits, NO_END, NativeError, RecordingWriter, WriteError, read_recording, write_recording,
 };
-use crate::format::{ImportMessage, ImportWarning};
 use crate::recording::{Marker, Metadata, Modality, Recording};
 use crate::stream::{Stream, StreamKind, Timestamp};
+use handscope_locale::Localize;
 
 /// A recording being made.
 pub struct LiveRecorder {
@@ -182,12 +183,12 @@ pub fn recover(parts: &[Vec<u8>]) -> Result<Recovered, NativeError> {
     let warnings = imported
         .warnings
         .into_iter()
-        .filter(|warning| warning.message.id() != Some(NO_END))
+        .filter(|warning| warning.message.id != NO_END)
         .collect();
     let bytes = write_recording(&imported.recording, Vec::new()).map_err(|error| match error {
         WriteError::Sample(error) => NativeError::Corrupt {
             offset: 0,
-            problem: ImportMessage::Sample(error),
+            problem: error.message(),
         },
         WriteError::Io(error) => NativeError::Io(error),
     })?;

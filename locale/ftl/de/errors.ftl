@@ -370,3 +370,25 @@ error-import-xdf-no-duration = das Segment { $modality } bei { $start } s hat ke
 error-import-xdf-no-modality = der Marker { $label } bei { $time } s nennt keine Modalität (helping, passive, opposing, none)
 error-import-xdf-cut = der Block hier ist abgeschnitten oder seine Länge ist fehlerhaft; { $bytes } Bytes ignoriert
 error-import-xdf-clock-short = der Block mit dem Uhrenabgleich hier ist zu kurz; ignoriert
+
+## The trainer's evaluation (Calibrate, handscope evaluate): why a recording, a fold or a table is left out.
+# $patient is a pseudonym.
+error-eval-no-truth = keine Referenz (ein Tracker-Datenstrom und Modalitätssegmente)
+error-eval-nothing-to-cross-validate = { $patient } hat keine Kalibrierungssequenzen für die Kreuzvalidierung
+# $count is 0 or 1; $modality is helping, passive or opposing.
+error-eval-too-few-sequences = { $patient } hat { $count } Kalibrierungssequenz { $modality }: die Kreuzvalidierung braucht mindestens 2 je Modalität
+error-eval-no-other-patient = kein anderer Patient zum Trainieren
+error-eval-nothing-to-test = { $patient } hat keine Kalibrierungssequenzen zum Testen
+error-eval-no-online-run = { $patient } hat keine Online-Sitzung
+error-eval-nothing-to-train = { $patient } hat keine Kalibrierungssequenzen zum Trainieren
+error-eval-training-failed = Training fehlgeschlagen: { $error }
+error-eval-predicting = Schätzung von { $name }: { $error }
+error-eval-diverged = die Schätzungen des Modells für { $name } sind keine endlichen Zahlen (die Anpassung ist divergiert)
+# $target is y_o or y_c.
+error-eval-no-score = kein Wert für { $target }: { $error }
+error-eval-no-later-day = { $patient } hat keine Sequenzen eines späteren Tages
+error-eval-fold-failed = ein Durchgang der Kreuzvalidierung ist fehlgeschlagen
+# One fit: $kind is lstm, mlp, linear…; $used of $total frames.
+train-fit-summary = { $kind } trainiert mit { $used } von { $total } Frames
+# A model: $kind, its $seed, its $features (f, f_emg, f_exo), its frame $rate, and the patients' pseudonyms.
+train-summary = { $kind } (Startwert { $seed }) mit den Merkmalen { $features } bei { $rate } Hz: { $n_recordings } Aufnahmen, { $n_frames } Frames der Patienten { $patients }

@@ -370,3 +370,25 @@ error-import-xdf-no-duration = the { $modality } segment at { $start } s has no 
 error-import-xdf-no-modality = marker { $label } at { $time } s names no modality (helping, passive, opposing, none)
 error-import-xdf-cut = the chunk here is cut short or its length is malformed; { $bytes } bytes ignored
 error-import-xdf-clock-short = the clock offset chunk here is too short; ignored
+
+## The trainer's evaluation (Calibrate, handscope evaluate): why a recording, a fold or a table is left out.
+# $patient is a pseudonym.
+error-eval-no-truth = no ground truth (a tracker stream and modality segments)
+error-eval-nothing-to-cross-validate = { $patient } has no calibration sequences to cross-validate
+# $count is 0 or 1; $modality is helping, passive or opposing.
+error-eval-too-few-sequences = { $patient } has { $count } { $modality } calibration sequence: cross-validation needs at least 2 of each modality
+error-eval-no-other-patient = no other patient to train on
+error-eval-nothing-to-test = { $patient } has no calibration sequences to test on
+error-eval-no-online-run = { $patient } has no online run
+error-eval-nothing-to-train = { $patient } has no calibration sequences to train on
+error-eval-training-failed = training failed: { $error }
+error-eval-predicting = predicting { $name }: { $error }
+error-eval-diverged = the model's estimates of { $name } are not finite numbers (the fit diverged)
+# $target is y_o or y_c.
+error-eval-no-score = no score for { $target }: { $error }
+error-eval-no-later-day = { $patient } has no later-day sequences
+error-eval-fold-failed = a cross-validation fold failed
+# One fit: $kind is lstm, mlp, linear…; $used of $total frames.
+train-fit-summary = { $kind } trained on { $used } of { $total } frames
+# A model: $kind, its $seed, its $features (f, f_emg, f_exo), its frame $rate, and the patients' pseudonyms.
+train-summary = { $kind } (seed { $seed }) on features { $features } at { $rate } Hz: { $n_recordings } recordings, { $n_frames } frames of patients { $patients }

@@ -370,3 +370,25 @@ error-import-xdf-no-duration = le segment { $modality } à { $start } s n'a pas 
 error-import-xdf-no-modality = le marqueur { $label } à { $time } s ne nomme aucune modalité (helping, passive, opposing, none)
 error-import-xdf-cut = le bloc ici est coupé ou sa longueur est mal formée ; { $bytes } octets ignorés
 error-import-xdf-clock-short = le bloc de correction d'horloge ici est trop court ; ignoré
+
+## The trainer's evaluation (Calibrate, handscope evaluate): why a recording, a fold or a table is left out.
+# $patient is a pseudonym.
+error-eval-no-truth = pas de vérité terrain (un flux du tracker et des segments de modalité)
+error-eval-nothing-to-cross-validate = { $patient } n'a aucune séquence de calibration à valider de façon croisée
+# $count is 0 or 1; $modality is helping, passive or opposing.
+error-eval-too-few-sequences = { $patient } a { $count } séquence de calibration { $modality } : la validation croisée en demande au moins 2 par modalité
+error-eval-no-other-patient = aucun autre patient sur lequel entraîner
+error-eval-nothing-to-test = { $patient } n'a aucune séquence de calibration sur laquelle tester
+error-eval-no-online-run = { $patient } n'a pas de séance en ligne
+error-eval-nothing-to-train = { $patient } n'a aucune séquence de calibration sur laquelle entraîner
+error-eval-training-failed = l'entraînement a échoué : { $error }
+error-eval-predicting = estimation de { $name } : { $error }
+error-eval-diverged = les estimations du modèle pour { $name } ne sont pas des nombres finis (l'ajustement a divergé)
+# $target is y_o or y_c.
+error-eval-no-score = pas de score pour { $target } : { $error }
+error-eval-no-later-day = { $patient } n'a pas de séquences d'un jour ultérieur
+error-eval-fold-failed = un pli de la validation croisée a échoué
+# One fit: $kind is lstm, mlp, linear…; $used of $total frames.
+train-fit-summary = { $kind } entraîné sur { $used } de { $total } trames
+# A model: $kind, its $seed, its $features (f, f_emg, f_exo), its frame $rate, and the patients' pseudonyms.
+train-summary = { $kind } (graine { $seed }) sur les caractéristiques { $features } à { $rate } Hz : { $n_recordings } enregistrements, { $n_frames } trames des patients { $patients }

@@ -370,3 +370,25 @@ error-import-xdf-no-duration = il segmento { $modality } a { $start } s non ha d
 error-import-xdf-no-modality = il marcatore { $label } a { $time } s non indica una modalità (helping, passive, opposing, none)
 error-import-xdf-cut = il blocco qui è interrotto o la sua lunghezza è malformata; { $bytes } byte ignorati
 error-import-xdf-clock-short = il blocco di correzione dell'orologio qui è troppo corto; ignorato
+
+## The trainer's evaluation (Calibrate, handscope evaluate): why a recording, a fold or a table is left out.
+# $patient is a pseudonym.
+error-eval-no-truth = nessun riferimento (un flusso del tracker e i segmenti di modalità)
+error-eval-nothing-to-cross-validate = { $patient } non ha sequenze di calibrazione da convalidare in modo incrociato
+# $count is 0 or 1; $modality is helping, passive or opposing.
+error-eval-too-few-sequences = { $patient } ha { $count } sequenza di calibrazione { $modality }: la convalida incrociata ne richiede almeno 2 per ogni modalità
+error-eval-no-other-patient = nessun altro paziente su cui addestrare
+error-eval-nothing-to-test = { $patient } non ha sequenze di calibrazione su cui verificare
+error-eval-no-online-run = { $patient } non ha una sessione online
+error-eval-nothing-to-train = { $patient } non ha sequenze di calibrazione su cui addestrare
+error-eval-training-failed = addestramento non riuscito: { $error }
+error-eval-predicting = stima di { $name }: { $error }
+error-eval-diverged = le stime del modello per { $name } non sono numeri finiti (l'addestramento è divergente)
+# $target is y_o or y_c.
+error-eval-no-score = nessun punteggio per { $target }: { $error }
+error-eval-no-later-day = { $patient } non ha sequenze di un giorno successivo
+error-eval-fold-failed = una partizione della convalida incrociata non è riuscita
+# One fit: $kind is lstm, mlp, linear…; $used of $total frames.
+train-fit-summary = { $kind } addestrato su { $used } di { $total } fotogrammi
+# A model: $kind, its $seed, its $features (f, f_emg, f_exo), its frame $rate, and the patients' pseudonyms.
+train-summary = { $kind } (seme { $seed }) sulle caratteristiche { $features } a { $rate } Hz: { $n_recordings } registrazioni, { $n_frames } fotogrammi dei pazienti { $patients }

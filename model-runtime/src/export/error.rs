@@ -1,6 +1,6 @@
 //! Why a model cannot be written, each with the layer, tensor or metadata key at fault.
 
-use handscope_locale::{Locale, Localize};
+use handscope_locale::{Locale, Localize, Message};
 
 use crate::metadata::MetadataError;
 use handscope_locale::args;
@@ -105,7 +105,7 @@ pub enum ExportError {
 }
 
 impl Localize for ExportError {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         // Layers, tensors and sizes are named as in the graph (English), as the docs name them.
         match self {
             ExportError::WeightLength {
@@ -116,14 +116,14 @@ impl Localize for ExportError {
                 found,
             } => {
                 let dims: Vec<String> = shape.iter().map(usize::to_string).collect();
-                locale.t_args(
+                Message::with(
                     "error-export-weight-length",
                     &[
                         ("layer", args::text(layer)),
                         ("tensor", args::text(tensor)),
-                        ("found", args::count(locale, *found)),
+                        ("found", args::count(*found)),
                         ("shape", args::text(format!("[{}]", dims.join(" × ")))),
-                        ("expected", args::count(locale, *expected)),
+                        ("expected", args::count(*expected)),
                     ],
                 )
             }
@@ -132,20 +132,20 @@ impl Localize for ExportError {
                 tensor,
                 idx,
                 value,
-            } => locale.t_args(
+            } => Message::with(
                 "error-export-non-finite-weight",
                 &[
                     ("layer", args::text(layer)),
                     ("tensor", args::text(tensor)),
-                    ("idx", args::count(locale, *idx)),
-                    ("value", args::float32(locale, *value)),
+                    ("idx", args::count(*idx)),
+                    ("value", args::float32(*value)),
                 ],
             ),
-            ExportError::ZeroSize { layer, size } => locale.t_args(
+            ExportError::ZeroSize { layer, size } => Message::with(
                 "error-export-zero-size",
                 &[("layer", args::text(layer)), ("size", args::text(size))],
             ),
-            ExportError::NoLayers { architecture } => locale.t_args(
+            ExportError::NoLayers { architecture } => Message::with(
                 "error-export-no-layers",
                 &[("architecture", args::text(architecture))],
             ),
@@ -153,12 +153,12 @@ impl Localize for ExportError {
                 layer,
                 n_in,
                 n_features,
-            } => locale.t_args(
+            } => Message::with(
                 "error-export-feature-count",
                 &[
-                    ("n_features", args::count(locale, *n_features)),
+                    ("n_features", args::count(*n_features)),
                     ("layer", args::text(layer)),
-                    ("n_in", args::count(locale, *n_in)),
+                    ("n_in", args::count(*n_in)),
                 ],
             ),
             ExportError::LayerInput {
@@ -166,32 +166,29 @@ impl Localize for ExportError {
                 n_in,
                 previous,
                 n_previous,
-            } => locale.t_args(
+            } => Message::with(
                 "error-export-layer-input",
                 &[
                     ("layer", args::text(layer)),
-                    ("n_in", args::count(locale, *n_in)),
+                    ("n_in", args::count(*n_in)),
                     ("previous", args::text(previous)),
-                    ("n_previous", args::count(locale, *n_previous)),
+                    ("n_previous", args::count(*n_previous)),
                 ],
             ),
-            ExportError::OutputCount { layer, n_out } => locale.t_args(
+            ExportError::OutputCount { layer, n_out } => Message::with(
                 "error-export-output-count",
-                &[
-                    ("layer", args::text(layer)),
-                    ("n_out", args::count(locale, *n_out)),
-                ],
+                &[("layer", args::text(layer)), ("n_out", args::count(*n_out))],
             ),
-            ExportError::NoFeatures => locale.t("error-export-no-features"),
-            ExportError::TargetCount { targets } => locale.t_args(
+            ExportError::NoFeatures => Message::new("error-export-no-features"),
+            ExportError::TargetCount { targets } => Message::with(
                 "error-export-target-count",
                 &[("targets", args::debug(targets))],
             ),
-            ExportError::BadName { key, name } => locale.t_args(
+            ExportError::BadName { key, name } => Message::with(
                 "error-export-bad-name",
                 &[("key", args::debug(key)), ("name", args::debug(name))],
             ),
-            ExportError::Metadata(error) => error.localize(locale),
+            ExportError::Metadata(error) => error.message(),
         }
     }
 }

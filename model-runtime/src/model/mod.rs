@@ -1,5 +1,6 @@
 //! Loading and validating a hand-state model, and running it over a whole recording.
 
+use handscope_locale::Localize as _;
 use tract_onnx::prelude::*;
 
 use crate::error::{GraphProblem, ModelError};
@@ -170,7 +171,9 @@ impl HandStateModel {
                 (Err(error), Some(traced)) => {
                     return Err(ModelError::TracedLength {
                         frames: traced.frames,
-                        reason: error.to_string(),
+                        // Its message, not its text: worded where it is shown (the model
+                        // worker words nothing, and links no catalogue).
+                        reason: error.message(),
                     });
                 }
                 (Err(error), None) => return Err(error),

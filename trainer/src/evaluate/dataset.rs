@@ -17,6 +17,7 @@ use std::collections::BTreeMap;
 use handscope_domain::recording::Modality;
 use handscope_domain::session_date;
 use handscope_domain::sync::SyncConfig;
+use handscope_locale::{Localize, Message, args};
 
 use crate::pipeline::{Framed, NamedRecording, has_ground_truth};
 
@@ -61,7 +62,7 @@ pub struct LeftOut {
     /// The recording's name.
     pub name: String,
     /// Why it was left out.
-    pub reason: String,
+    pub reason: Message,
 }
 
 /// Recordings sorted into patients and roles.
@@ -84,7 +85,7 @@ impl EvalDataset {
             if !has_ground_truth(&named.recording) {
                 left_out.push(LeftOut {
                     name: named.name.clone(),
-                    reason: "no ground truth (a tracker stream and modality segments)".to_owned(),
+                    reason: Message::new("error-eval-no-truth"),
                 });
                 continue;
             }
@@ -92,7 +93,7 @@ impl EvalDataset {
                 Ok(framed) => candidates.push((named, framed)),
                 Err(error) => left_out.push(LeftOut {
                     name: named.name.clone(),
-                    reason: error.to_string(),
+                    reason: error.message(),
                 }),
             }
         }
@@ -206,7 +207,7 @@ impl EvalDataset {
     ///
     /// Errors, saying what is missing, when a modality has fewer than 2 calibration sequences
     /// or the patient has none.
-    pub fn folds(&self, patient: &Patient, n_folds: usize) -> Result<Vec<Vec<usize>>, String> {
+    pub fn folds(&self, patient: &Patient, n_folds: usize) -> Result<Vec<Vec<usize>>, Message> {
         let mut by_modality: BTreeMap<Modality, Vec<usize>> = BTreeMap::new();
         for &idx in &patient.calibration {
             if let Some(modality) = self.modality(idx) {
@@ -215,17 +216,19 @@ impl EvalDataset {
         }
         let fewest = by_modality.iter().min_by_key(|(_, indices)| indices.len());
         let Some((&modality, fewest)) = fewest else {
-            return Err(format!(
-                "{} has no calibration sequences to cross-validate",
-                patient.id
+            return Err(Message::with(
+                "error-eval-nothing-to-cross-validate",
+                &[("patient", args::text(&patient.id))],
             ));
         };
         if fewest.len() < 2 {
-            return Err(format!(
-                "{} has {} {} calibration sequence: cross-validation needs at least 2 of each modality",
-                patient.id,
-                fewest.len(),
-                modality.name()
+            return Err(Message::with(
+                "error-eval-too-few-sequences",
+                &[
+                    ("patient", args::text(&patient.id)),
+                    ("count", args::count(fewest.len())),
+                    ("modality", args::text(modality.name())),
+                ],
             ));
         }
         let k = n_folds.min(fewest.len());

@@ -7,6 +7,7 @@
 
 use handscope_domain::features::FeatureSet;
 use handscope_domain::sync::SyncConfig;
+use handscope_locale::{Message, args};
 
 use super::dataset::EvalDataset;
 use super::results::Table;
@@ -142,9 +143,10 @@ pub type RecordingEstimates = (usize, Vec<[f32; 2]>);
 #[derive(Clone, Debug, PartialEq)]
 pub struct JobOutput {
     /// `(recording index, estimate per frame)`, or the reason the fit or a prediction failed.
-    pub result: Result<Vec<RecordingEstimates>, String>,
-    /// One line on the fit, e.g. `svr trained on 3000 of 18000 frames`.
-    pub fit_summary: String,
+    pub result: Result<Vec<RecordingEstimates>, Message>,
+    /// One line on the fit, e.g. `svr trained on 3000 of 18000 frames`; none for a fit that
+    /// failed.
+    pub fit_summary: Option<Message>,
 }
 
 /// A table's entry left out for a patient, and why.
@@ -155,7 +157,7 @@ pub struct Skip {
     /// The patient's pseudonym.
     pub patient: String,
     /// Why.
-    pub reason: String,
+    pub reason: Message,
 }
 
 /// Every job of the evaluation, and the steps that cannot run.
@@ -171,7 +173,7 @@ pub struct Plan {
 pub fn plan(dataset: &EvalDataset, config: &EvalConfig) -> Plan {
     let mut jobs = Vec::new();
     let mut skips = Vec::new();
-    let mut skip = |table, patient: &str, reason: String| {
+    let mut skip = |table, patient: &str, reason: Message| {
         skips.push(Skip {
             table,
             patient: patient.to_owned(),
@@ -219,9 +221,12 @@ pub fn plan(dataset: &EvalDataset, config: &EvalConfig) -> Plan {
             .collect();
         if others.is_empty() || patient.calibration.is_empty() {
             let reason = if others.is_empty() {
-                "no other patient to train on".to_owned()
+                Message::new("error-eval-no-other-patient")
             } else {
-                format!("{} has no calibration sequences to test on", patient.id)
+                Message::with(
+                    "error-eval-nothing-to-test",
+                    &[("patient", args::text(&patient.id))],
+                )
             };
             skip(Table::AcrossUsers, &patient.id, reason);
             continue;
@@ -240,11 +245,12 @@ pub fn plan(dataset: &EvalDataset, config: &EvalConfig) -> Plan {
     }
     for (patient_idx, patient) in dataset.patients.iter().enumerate() {
         if patient.online.is_empty() || patient.calibration.is_empty() {
-            let reason = if patient.online.is_empty() {
-                format!("{} has no online run", patient.id)
+            let id = if patient.online.is_empty() {
+                "error-eval-no-online-run"
             } else {
-                format!("{} has no calibration sequences to train on", patient.id)
+                "error-eval-nothing-to-train"
             };
+            let reason = Message::with(id, &[("patient", args::text(&patient.id))]);
             skip(Table::Online, &patient.id, reason);
             continue;
         }
@@ -317,8 +323,11 @@ impl Job {
             Ok(training) => training,
             Err(error) => {
                 return JobOutput {
-                    result: Err(format!("training failed: {error}")),
-                    fit_summary: String::new(),
+                    result: Err(Message::with(
+                        "error-eval-training-failed",
+                        &[("error", args::message(&error))],
+                    )),
+                    fit_summary: None,
                 };
             }
         };
@@ -327,13 +336,19 @@ impl Job {
             .iter()
             .map(|&idx| {
                 let framed = &dataset.recordings[idx].framed;
-                let estimates = training
-                    .predict(framed)
-                    .map_err(|error| format!("predicting {}: {error}", framed.name))?;
+                let estimates = training.predict(framed).map_err(|error| {
+                    Message::with(
+                        "error-eval-predicting",
+                        &[
+                            ("name", args::text(&framed.name)),
+                            ("error", args::message(&error)),
+                        ],
+                    )
+                })?;
                 if estimates.iter().flatten().any(|value| !value.is_finite()) {
-                    return Err(format!(
-                        "the model's estimates of {} are not finite numbers (the fit diverged)",
-                        framed.name
+                    return Err(Message::with(
+                        "error-eval-diverged",
+                        &[("name", args::text(&framed.name))],
                     ));
                 }
                 Ok((idx, estimates))
@@ -341,7 +356,7 @@ impl Job {
             .collect();
         JobOutput {
             result,
-            fit_summary: training.report.summary(),
+            fit_summary: Some(training.report.summary()),
         }
     }
 

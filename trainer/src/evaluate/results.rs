@@ -16,6 +16,7 @@ use std::collections::BTreeMap;
 use handscope_domain::features::{FeatureSet, targets};
 use handscope_domain::metrics::{MeanInterval, Scores, mean_interval, scores};
 use handscope_domain::recording::Modality;
+use handscope_locale::{Locale, Localize as _, Message, args};
 
 use super::dataset::{EvalDataset, LeftOut, Role};
 use super::plan::{EvalConfig, Job, JobOutput, Plan, Protocol, Skip};
@@ -142,7 +143,7 @@ impl Evaluation {
 }
 
 /// Per row key, per patient index: the pooled frames, or why the patient has none.
-type Pools = BTreeMap<RowKey, BTreeMap<usize, Result<Pool, String>>>;
+type Pools = BTreeMap<RowKey, BTreeMap<usize, Result<Pool, Message>>>;
 
 /// A row's identity.
 type RowKey = (Table, ModelKind, FeatureSet);
@@ -160,7 +161,7 @@ impl Pool {
         self.estimates.extend_from_slice(estimates);
     }
 
-    fn scores(&self) -> Result<[Scores; 2], String> {
+    fn scores(&self) -> Result<[Scores; 2], Message> {
         let score = |target: usize| {
             let (y_true, y_pred): (Vec<f64>, Vec<f64>) = self
                 .truth
@@ -169,8 +170,15 @@ impl Pool {
                 .map(|(t, p)| (f64::from(t[target]), f64::from(p[target])))
                 .filter(|(t, _)| t.is_finite())
                 .unzip();
-            scores(&y_true, &y_pred)
-                .map_err(|error| format!("no score for {}: {error}", TARGETS[target]))
+            scores(&y_true, &y_pred).map_err(|error| {
+                Message::with(
+                    "error-eval-no-score",
+                    &[
+                        ("target", args::text(TARGETS[target])),
+                        ("error", args::message(&error)),
+                    ],
+                )
+            })
         };
         Ok([score(0)?, score(1)?])
     }
@@ -268,8 +276,7 @@ pub fn assemble(
         .iter()
         .zip(outputs)
         .filter(|(job, _)| job.kind == ModelKind::Svr)
-        .map(|(_, output)| output.fit_summary.clone())
-        .filter(|summary| !summary.is_empty())
+        .filter_map(|(_, output)| output.fit_summary.as_ref().map(|s| s.localize(Locale::En)))
         .collect();
     subsampled.sort();
     subsampled.dedup();
@@ -285,8 +292,14 @@ pub fn assemble(
 }
 
 /// Why a job's row has no score for its patient.
-fn describe(job: &Job, reason: &str) -> String {
-    format!("{} {}: {reason}", job.kind.name(), job.features)
+fn describe(job: &Job, reason: &Message) -> Message {
+    Message::joined(
+        [
+            args::text(format!("{} {}", job.kind.name(), job.features)),
+            reason.clone().into(),
+        ],
+        ": ",
+    )
 }
 
 /// The later-day estimates averaged over the fold models, where every fold of the patient ran.
@@ -340,7 +353,10 @@ fn add_later_day_pools(
                 skips.push(Skip {
                     table: Table::LaterDay,
                     patient: patient.id.clone(),
-                    reason: format!("{} has no later-day sequences", patient.id),
+                    reason: Message::with(
+                        "error-eval-no-later-day",
+                        &[("patient", args::text(&patient.id))],
+                    ),
                 });
                 continue;
             }
@@ -353,9 +369,12 @@ fn add_later_day_pools(
                 }
                 Ok(pool)
             } else {
-                Err(format!(
-                    "{} {features}: a cross-validation fold failed",
-                    kind.name()
+                Err(Message::joined(
+                    [
+                        args::text(format!("{} {features}", kind.name())),
+                        Message::new("error-eval-fold-failed").into(),
+                    ],
+                    ": ",
                 ))
             };
             pools

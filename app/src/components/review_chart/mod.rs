@@ -25,6 +25,7 @@ use crate::adapters::animation::use_animation_frame;
 use crate::adapters::canvas_fit::fit_canvas;
 use crate::adapters::pointer;
 use crate::components::angle_unit::AngleUnitChoice;
+use crate::components::chart_text::{ChartAsText, ChartTextToggle};
 use crate::i18n::{language, tr};
 use crate::library::Estimated;
 use crate::state::{AppState, mark_first_draw};
@@ -50,7 +51,7 @@ pub fn ReviewChart(
     let chart = Rc::new(RefCell::new(ChartState::new(recording, estimated)));
     let canvas = NodeRef::<Canvas>::new();
     let readings = RwSignal::new(Vec::<Reading>::new());
-    let clock = RwSignal::new(format_clock(chart.borrow().playhead_secs()));
+    let clock = RwSignal::new(format_clock(language.now(), chart.borrow().playhead_secs()));
     let playing = RwSignal::new(false);
     let speed = RwSignal::new(1.0);
     // The chart in words and as a table, for whoever cannot see it: made while it is shown,
@@ -85,7 +86,7 @@ pub fn ReviewChart(
                     )));
                 }
             }
-            clock.set(format_clock(state.playhead_secs()));
+            clock.set(format_clock(state.locale, state.playhead_secs()));
             playing.set(state.playing());
         })
     };
@@ -183,15 +184,8 @@ pub fn ReviewChart(
             on:mouseup=move |_| act(ChartAction::PointerUp)
             on:mouseleave=move |_| act(ChartAction::PointerLeave)
         ></canvas>
-        <button id="chart-as-text" type="button" aria-expanded=move || as_text.get().to_string()
-            on:click=move |_| as_text.update(|shown| *shown = !*shown)>
-            {move || {
-                language
-                    .get()
-                    .t(if as_text.get() { "review-chart-hide-text" } else { "review-chart-as-text" })
-            }}
-        </button>
-        {move || as_text.get().then(|| view! { <ChartAsText described /> })}
+        <ChartTextToggle shown=as_text id="chart-as-text" />
+        {move || as_text.get().then(|| view! { <ChartAsText described id="review-as-text" summary_id="review-summary" /> })}
         <dl class="readout" id="readout">
             {move || {
                 readings
@@ -209,51 +203,6 @@ pub fn ReviewChart(
                     .collect_view()
             }}
         </dl>
-    }
-}
-
-/// The chart in words, then as a table of every series at evenly spaced times across the window
-/// shown; both follow the window as it moves.
-#[component]
-fn ChartAsText(described: RwSignal<Option<(String, ChartTable)>>) -> impl IntoView {
-    let summary = move || described.with(|d| d.as_ref().map(|(summary, _)| summary.clone()));
-    let header = move || {
-        described.with(|d| {
-            d.as_ref().map(|(_, table)| {
-                table
-                    .columns
-                    .iter()
-                    .map(|column| view! { <th scope="col">{column.clone()}</th> })
-                    .collect_view()
-            })
-        })
-    };
-    let rows = move || {
-        described.with(|d| {
-            d.as_ref().map(|(_, table)| {
-                table
-                    .rows
-                    .iter()
-                    .map(|(time, cells)| {
-                        view! {
-                            <tr>
-                                <th scope="row">{format_clock(*time)}</th>
-                                {cells.iter().map(|cell| view! { <td>{cell.clone()}</td> }).collect_view()}
-                            </tr>
-                        }
-                    })
-                    .collect_view()
-            })
-        })
-    };
-    view! {
-        <section class="chart-as-text" id="review-as-text" aria-label=tr("review-chart-text-label") tabindex="0">
-            <p id="review-summary">{summary}</p>
-            <table class="scores">
-                <thead><tr><th scope="col">{tr("review-chart-time")}</th>{header}</tr></thead>
-                <tbody>{rows}</tbody>
-            </table>
-        </section>
     }
 }
 

@@ -6,12 +6,12 @@
 //! cannot be read does not stop the others: it comes back in [`CsvDir::failed`], and each caller
 //! decides whether that fails the directory (the CLI) or is shown beside what was read (the page).
 
-use handscope_locale::{Locale, Localize};
+use handscope_locale::{Localize, Message};
 use std::fmt;
 use std::io::Read;
 
 use super::{CsvError, read_markers_csv, read_segments_csv, read_session_csv, read_stream_csv};
-use crate::format::{Arg, ImportMessage, ImportWarning, Imported};
+use crate::format::{ImportWarning, Imported, args};
 use crate::stream::StreamKind;
 
 /// The role of one file in a directory, which its name gives.
@@ -73,12 +73,12 @@ pub struct DirFileError {
 }
 
 impl Localize for DirFileError {
-    fn localize(&self, locale: Locale) -> String {
-        locale.t_args(
+    fn message(&self) -> Message {
+        Message::with(
             "error-csv-dir-file",
             &[
                 ("file", crate::format::args::text(self.file)),
-                ("error", self.error.localize(locale).into()),
+                ("error", crate::format::args::message(&self.error)),
             ],
         )
     }
@@ -106,16 +106,16 @@ pub enum CsvDirError {
 }
 
 impl Localize for CsvDirError {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         match self {
-            CsvDirError::File(failed) => locale.t_args(
+            CsvDirError::File(failed) => Message::with(
                 "error-csv-dir-reading",
                 &[
                     ("file", crate::format::args::text(failed.file)),
-                    ("error", failed.error.localize(locale).into()),
+                    ("error", crate::format::args::message(&failed.error)),
                 ],
             ),
-            CsvDirError::NoStream => locale.t("error-csv-dir-no-stream"),
+            CsvDirError::NoStream => Message::new("error-csv-dir-no-stream"),
         }
     }
 }
@@ -167,9 +167,9 @@ pub fn read_csv_dir<R: Read>(files: impl IntoIterator<Item = (DirFile, R)>) -> C
                     .warnings
                     .extend(warnings.into_iter().map(|warning| {
                         ImportWarning {
-                            message: ImportMessage::new("error-import-in-file")
-                                .with("message", warning.message)
-                                .with("file", Arg::text(file)),
+                            message: Message::new("error-import-in-file")
+                                .arg("message", warning.message)
+                                .arg("file", args::text(file)),
                             ..warning
                         }
                     }));

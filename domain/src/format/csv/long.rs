@@ -7,9 +7,10 @@ use super::rows::{
     Warnings, field_count, for_each_row, parse_finite, parse_modality, push_marker, push_segment,
 };
 use super::{CsvError, LONG_HEADER, LONG_MARKER, LONG_SEGMENT, MAX_ROWS};
-use crate::format::{Arg, ImportMessage, Imported};
+use crate::format::{Imported, args};
 use crate::recording::{Marker, Recording, Segment};
 use crate::stream::{Stream, StreamKind, Timestamp};
+use handscope_locale::{Arg, Localize, Message};
 
 /// Reads a whole recording from one long table with the header `time_s,stream,channel,value`.
 ///
@@ -50,12 +51,7 @@ struct LongTable {
 }
 
 impl LongTable {
-    fn row(
-        &mut self,
-        line: u64,
-        fields: &[&str],
-        warnings: &mut Warnings,
-    ) -> Result<(), ImportMessage> {
+    fn row(&mut self, line: u64, fields: &[&str], warnings: &mut Warnings) -> Result<(), Message> {
         let &[time, stream, channel, value] = fields else {
             return Err(field_count(fields.len(), &LONG_HEADER, false));
         };
@@ -73,22 +69,21 @@ impl LongTable {
             }
             LONG_MARKER if value.is_empty() => push_marker(&mut self.markers, time, channel),
             LONG_MARKER => {
-                Err(ImportMessage::new("error-import-marker-value")
-                    .with("value", Arg::debug(value)))
+                Err(Message::new("error-import-marker-value").arg("value", args::debug(value)))
             }
             name => {
                 let Some(kind) = StreamKind::from_name(name) else {
-                    return Err(ImportMessage::new("error-import-long-stream")
-                        .with("name", Arg::debug(name))
-                        .with("segment", Arg::text(LONG_SEGMENT))
-                        .with("marker", Arg::text(LONG_MARKER)));
+                    return Err(Message::new("error-import-long-stream")
+                        .arg("name", args::debug(name))
+                        .arg("segment", args::text(LONG_SEGMENT))
+                        .arg("marker", args::text(LONG_MARKER)));
                 };
                 let Some(channel_idx) = kind.channels().iter().position(|&c| c == channel) else {
                     let channels = kind.channels().join(", ");
-                    return Err(ImportMessage::new("error-import-long-channel")
-                        .with("channel", Arg::debug(channel))
-                        .with("kind", Arg::text(kind))
-                        .with("channels", Arg::Text(channels)));
+                    return Err(Message::new("error-import-long-channel")
+                        .arg("channel", args::debug(channel))
+                        .arg("kind", args::text(kind))
+                        .arg("channels", Arg::Text(channels)));
                 };
                 let value = parse_finite::<f32>(LONG_HEADER[3], value)?;
                 let assembler = self
@@ -182,7 +177,7 @@ impl Assembler {
             Some(values) => self
                 .stream
                 .push(pending.time, &values)
-                .map_err(ImportMessage::Sample),
+                .map_err(|error| error.message()),
             None => {
                 let missing: Vec<&str> = kind
                     .channels()
@@ -191,15 +186,14 @@ impl Assembler {
                     .filter(|(_, value)| value.is_none())
                     .map(|(&channel, _)| channel)
                     .collect();
-                Err(ImportMessage::new("error-import-sample-lacks")
-                    .with("kind", Arg::text(kind))
-                    .with("time", Arg::Float(pending.time))
-                    .with("channels", Arg::Text(missing.join(", "))))
+                Err(Message::new("error-import-sample-lacks")
+                    .arg("kind", args::text(kind))
+                    .arg("time", args::float(pending.time))
+                    .arg("channels", Arg::Text(missing.join(", "))))
             }
         };
         if let Err(message) = result {
-            let message =
-                ImportMessage::new("error-import-sample-dropped").with("problem", message);
+            let message = Message::new("error-import-sample-dropped").arg("problem", message);
             warnings.push(pending.line, message);
         }
     }

@@ -32,7 +32,7 @@ pub use stream::{read_markers_csv, read_segments_csv, read_stream_csv, stream_he
 
 use crate::format::ImportWarning;
 use crate::format::args;
-use handscope_locale::{Locale, Localize};
+use handscope_locale::{Localize, Message};
 
 /// The most data rows (lines after the header, comments and blank lines aside) an import reads.
 ///
@@ -120,12 +120,12 @@ pub enum CsvError {
 }
 
 impl Localize for CsvError {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         match self {
             CsvError::Empty { expected } => {
-                locale.t_args("error-csv-empty", &[("expected", args::debug(expected))])
+                Message::with("error-csv-empty", &[("expected", args::debug(expected))])
             }
-            CsvError::MissingColumn { column, expected } => locale.t_args(
+            CsvError::MissingColumn { column, expected } => Message::with(
                 "error-csv-missing-column",
                 &[
                     ("column", args::debug(column)),
@@ -137,25 +137,25 @@ impl Localize for CsvError {
                 found,
                 column,
                 expected,
-            } => locale.t_args(
+            } => Message::with(
                 "error-csv-wrong-column",
                 &[
-                    ("position", args::count(locale, *position)),
+                    ("position", args::count(*position)),
                     ("found", args::debug(found)),
                     ("column", args::debug(column)),
                     ("expected", args::debug(expected)),
                 ],
             ),
-            CsvError::ExtraColumn { found, expected } => locale.t_args(
+            CsvError::ExtraColumn { found, expected } => Message::with(
                 "error-csv-extra-column",
                 &[
                     ("found", args::debug(found)),
                     ("expected", args::debug(expected)),
                 ],
             ),
-            CsvError::TooManyRows { max_rows } => locale.t_args(
+            CsvError::TooManyRows { max_rows } => Message::with(
                 "error-csv-too-many-rows",
-                &[("max_rows", args::int(locale, *max_rows))],
+                &[("max_rows", args::int(*max_rows))],
             ),
             CsvError::NoValidRows {
                 what,
@@ -163,31 +163,31 @@ impl Localize for CsvError {
                 first,
             } => {
                 let what = match *what {
-                    "emg samples" => locale.t("error-csv-what-emg"),
-                    "exo samples" => locale.t("error-csv-what-exo"),
-                    "tracker samples" => locale.t("error-csv-what-tracker"),
-                    "segments" => locale.t("error-csv-what-segments"),
-                    "markers" => locale.t("error-csv-what-markers"),
-                    other => other.to_owned(),
+                    "emg samples" => Message::new("error-csv-what-emg"),
+                    "exo samples" => Message::new("error-csv-what-exo"),
+                    "tracker samples" => Message::new("error-csv-what-tracker"),
+                    "segments" => Message::new("error-csv-what-segments"),
+                    "markers" => Message::new("error-csv-what-markers"),
+                    other => Message::plain(other),
                 };
                 let arguments = [
-                    ("what", args::text(what)),
-                    ("n_warnings", args::int(locale, *n_warnings)),
+                    ("what", what.into()),
+                    ("n_warnings", args::int(*n_warnings)),
                 ];
                 match first {
-                    Some(first) => locale.t_args(
+                    Some(first) => Message::with(
                         "error-csv-no-valid-rows-first",
                         &[
                             arguments[0].clone(),
                             arguments[1].clone(),
-                            ("first", args::text(first.localize(locale))),
+                            ("first", args::message(first)),
                         ],
                     ),
-                    None => locale.t_args("error-csv-no-valid-rows", &arguments),
+                    None => Message::with("error-csv-no-valid-rows", &arguments),
                 }
             }
             CsvError::Read { line, .. } => {
-                locale.t_args("error-csv-read", &[("line", args::int(locale, *line))])
+                Message::with("error-csv-read", &[("line", args::int(*line))])
             }
         }
     }

@@ -4,9 +4,10 @@ use std::io::{self, Read};
 use std::str::FromStr;
 
 use super::{CsvError, MAX_WARNINGS};
-use crate::format::{Arg, ImportMessage, ImportWarning, Location};
+use crate::format::{ImportWarning, Location, args};
 use crate::recording::{Marker, Modality, Segment};
 use crate::stream::Timestamp;
+use handscope_locale::Message;
 
 /// The warnings of one import: the first [`MAX_WARNINGS`], and how many there were.
 #[derive(Debug, Default)]
@@ -17,7 +18,7 @@ pub(super) struct Warnings {
 }
 
 impl Warnings {
-    pub(super) fn push(&mut self, line: u64, message: ImportMessage) {
+    pub(super) fn push(&mut self, line: u64, message: Message) {
         self.n_total += 1;
         if self.listed.len() < MAX_WARNINGS {
             self.listed.push(ImportWarning {
@@ -39,8 +40,8 @@ impl Warnings {
         if let Some(line) = self.first_unlisted_line {
             self.listed.push(ImportWarning {
                 location: Location::Line(line),
-                message: ImportMessage::new("error-import-not-listed")
-                    .with("count", Arg::Int(n_unlisted)),
+                message: Message::new("error-import-not-listed")
+                    .arg("count", args::int(n_unlisted)),
             });
         }
         self.listed
@@ -78,7 +79,7 @@ pub(super) fn for_each_row<R: Read>(
     reader: R,
     header: &[&'static str],
     max_rows: u64,
-    mut on_row: impl FnMut(u64, &[&str], &mut Warnings) -> Result<(), ImportMessage>,
+    mut on_row: impl FnMut(u64, &[&str], &mut Warnings) -> Result<(), Message>,
 ) -> Result<Warnings, CsvError> {
     let mut csv = csv::ReaderBuilder::new()
         .has_headers(false)
@@ -172,76 +173,71 @@ fn check_header(record: &csv::ByteRecord, header: &[&'static str]) -> Result<(),
 }
 
 /// `problem`, and that its row was skipped.
-fn row_skipped(problem: ImportMessage) -> ImportMessage {
-    ImportMessage::new("error-import-row-skipped").with("problem", problem)
+fn row_skipped(problem: Message) -> Message {
+    Message::new("error-import-row-skipped").arg("problem", problem)
 }
 
-pub(super) fn field_count(n_fields: usize, header: &[&str], cut_short: bool) -> ImportMessage {
-    let counts = ImportMessage::new("error-import-field-count")
-        .with("found", Arg::count(n_fields))
-        .with("expected", Arg::count(header.len()))
-        .with("header", Arg::text(header.join(",")));
+pub(super) fn field_count(n_fields: usize, header: &[&str], cut_short: bool) -> Message {
+    let counts = Message::new("error-import-field-count")
+        .arg("found", args::count(n_fields))
+        .arg("expected", args::count(header.len()))
+        .arg("header", args::text(header.join(",")));
     if cut_short {
-        row_skipped(ImportMessage::new("error-import-cut-short").with("counts", counts))
+        row_skipped(Message::new("error-import-cut-short").arg("counts", counts))
     } else {
         row_skipped(counts)
     }
 }
 
-fn not_utf8(record: &csv::ByteRecord, header: &[&str]) -> ImportMessage {
+fn not_utf8(record: &csv::ByteRecord, header: &[&str]) -> Message {
     let column = record
         .iter()
         .zip(header)
         .find(|(field, _)| std::str::from_utf8(field).is_err())
         .map(|(_, column)| column);
     match column {
-        Some(column) => {
-            ImportMessage::new("error-import-not-utf8").with("column", Arg::text(column))
-        }
-        None => ImportMessage::new("error-import-field-not-utf8"),
+        Some(column) => Message::new("error-import-not-utf8").arg("column", args::text(column)),
+        None => Message::new("error-import-field-not-utf8"),
     }
 }
 
 pub(super) fn parse_finite<T: FromStr + Into<f64> + Copy>(
     column: &str,
     text: &str,
-) -> Result<T, ImportMessage> {
+) -> Result<T, Message> {
     if text.is_empty() {
-        return Err(ImportMessage::new("error-import-empty").with("column", Arg::text(column)));
+        return Err(Message::new("error-import-empty").arg("column", args::text(column)));
     }
     match text.parse::<T>() {
         Ok(value) if value.into().is_finite() => Ok(value),
-        _ => Err(ImportMessage::new("error-import-not-finite")
-            .with("column", Arg::text(column))
-            .with("text", Arg::debug(text))),
+        _ => Err(Message::new("error-import-not-finite")
+            .arg("column", args::text(column))
+            .arg("text", args::debug(text))),
     }
 }
 
-pub(super) fn parse_modality(column: &str, text: &str) -> Result<Modality, ImportMessage> {
+pub(super) fn parse_modality(column: &str, text: &str) -> Result<Modality, Message> {
     Modality::from_name(text).ok_or_else(|| {
-        ImportMessage::new("error-import-modality")
-            .with("column", Arg::text(column))
-            .with("text", Arg::debug(text))
+        Message::new("error-import-modality")
+            .arg("column", args::text(column))
+            .arg("text", args::debug(text))
     })
 }
 
-pub(super) fn push_segment(
-    segments: &mut Vec<Segment>,
-    segment: Segment,
-) -> Result<(), ImportMessage> {
+pub(super) fn push_segment(segments: &mut Vec<Segment>, segment: Segment) -> Result<(), Message> {
     let Segment { start, end, .. } = segment;
     if end <= start {
-        return Err(ImportMessage::new("error-import-segment-backwards")
-            .with("end", Arg::Float(end))
-            .with("start", Arg::Float(start)));
+        return Err(Message::new("error-import-segment-backwards")
+            .arg("end", args::float(end))
+            .arg("start", args::float(start)));
     }
     if let Some(previous) = segments.last()
         && start < previous.end
     {
         let previous_end = previous.end;
-        return Err(ImportMessage::new("error-import-segment-overlap")
-            .with("start", Arg::Float(start))
-            .with("previous", Arg::Float(previous_end)));
+        return Err(Message::new("error-import-segment-overlap")
+            .arg("start", args::float(start))
+            .arg("previous", args::float(previous_end)));
     }
     segments.push(segment);
     Ok(())
@@ -251,17 +247,17 @@ pub(super) fn push_marker(
     markers: &mut Vec<Marker>,
     time: Timestamp,
     label: &str,
-) -> Result<(), ImportMessage> {
+) -> Result<(), Message> {
     if label.is_empty() {
-        return Err(ImportMessage::new("error-import-label-empty"));
+        return Err(Message::new("error-import-label-empty"));
     }
     if let Some(previous) = markers.last()
         && time < previous.time
     {
         let previous_time = previous.time;
-        return Err(ImportMessage::new("error-import-marker-backwards")
-            .with("time", Arg::Float(time))
-            .with("previous", Arg::Float(previous_time)));
+        return Err(Message::new("error-import-marker-backwards")
+            .arg("time", args::float(time))
+            .arg("previous", args::float(previous_time)));
     }
     markers.push(Marker {
         time,

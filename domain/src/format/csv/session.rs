@@ -9,10 +9,11 @@ use std::io::Read;
 
 use super::rows::{Warnings, field_count, for_each_row};
 use super::{CsvError, MAX_ROWS};
-use crate::format::{Arg, ImportMessage, ImportWarning};
+use crate::format::{ImportWarning, args};
 use crate::recording::{Hand, Metadata};
 use crate::session_date::SessionDate;
 use crate::stream::StreamKind;
+use handscope_locale::{Arg, Message};
 
 /// The header of a session file.
 pub const SESSION_HEADER: [&str; 2] = ["key", "value"];
@@ -47,9 +48,7 @@ pub fn read_session_csv(reader: impl Read) -> Result<(Metadata, Vec<ImportWarnin
                 return Err(field_count(fields.len(), &SESSION_HEADER, false));
             };
             if seen.iter().any(|k| k == key) {
-                return Err(
-                    ImportMessage::new("error-import-key-twice").with("key", Arg::debug(key))
-                );
+                return Err(Message::new("error-import-key-twice").arg("key", args::debug(key)));
             }
             set(&mut metadata, key, value)?;
             seen.push(key.to_owned());
@@ -62,7 +61,7 @@ pub fn read_session_csv(reader: impl Read) -> Result<(Metadata, Vec<ImportWarnin
     Ok((metadata, warnings.finish()))
 }
 
-fn set(metadata: &mut Metadata, key: &str, value: &str) -> Result<(), ImportMessage> {
+fn set(metadata: &mut Metadata, key: &str, value: &str) -> Result<(), Message> {
     match key {
         "patient" => metadata.patient = value.to_owned(),
         "session" => metadata.session = value.to_owned(),
@@ -70,14 +69,15 @@ fn set(metadata: &mut Metadata, key: &str, value: &str) -> Result<(), ImportMess
         "date" => {
             let date = SessionDate::parse(value);
             if !date.is_known() {
-                return Err(ImportMessage::new("error-import-session-date")
-                    .with("value", Arg::debug(value)));
+                return Err(
+                    Message::new("error-import-session-date").arg("value", args::debug(value))
+                );
             }
             metadata.date = date.canonical();
         }
         "hand" => {
             metadata.hand = Some(Hand::from_name(value).ok_or_else(|| {
-                ImportMessage::new("error-import-session-hand").with("value", Arg::debug(value))
+                Message::new("error-import-session-hand").arg("value", args::debug(value))
             })?);
         }
         _ => {
@@ -95,9 +95,9 @@ fn set(metadata: &mut Metadata, key: &str, value: &str) -> Result<(), ImportMess
                     metadata.devices.entry(kind).or_default().firmware = value.to_owned();
                 }
                 _ => {
-                    return Err(ImportMessage::new("error-import-session-key")
-                        .with("key", Arg::debug(key))
-                        .with("keys", Arg::Text(SESSION_KEYS.join(", "))));
+                    return Err(Message::new("error-import-session-key")
+                        .arg("key", args::debug(key))
+                        .arg("keys", Arg::Text(SESSION_KEYS.join(", "))));
                 }
             }
         }

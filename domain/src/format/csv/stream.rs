@@ -6,9 +6,10 @@ use super::rows::{
     field_count, for_each_row, parse_finite, parse_modality, push_marker, push_segment,
 };
 use super::{CsvError, MARKERS_HEADER, MAX_ROWS, SEGMENTS_HEADER, TIME_COLUMN};
-use crate::format::{ImportMessage, ImportWarning};
+use crate::format::ImportWarning;
 use crate::recording::{Marker, Segment};
 use crate::stream::{Stream, StreamKind};
+use handscope_locale::{Localize, Message};
 
 /// Reads one stream from a file with the header `time_s` and the channel names of `kind`.
 ///
@@ -26,13 +27,13 @@ pub fn read_stream_csv(
     let warnings = for_each_row(reader, &header, MAX_ROWS, |_, fields, _| {
         let (time, channels) = fields
             .split_first()
-            .ok_or_else(|| ImportMessage::new("error-import-row-empty"))?;
+            .ok_or_else(|| Message::new("error-import-row-empty"))?;
         let time = parse_finite::<f64>(TIME_COLUMN, time)?;
         values.clear();
         for (text, column) in channels.iter().zip(kind.channels()) {
             values.push(parse_finite::<f32>(column, text)?);
         }
-        stream.push(time, &values).map_err(ImportMessage::Sample)
+        stream.push(time, &values).map_err(|error| error.message())
     })?;
     if stream.is_empty() {
         return Err(warnings.nothing_valid(match kind {

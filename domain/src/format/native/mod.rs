@@ -5,8 +5,8 @@
 //! at least every second and a crash loses at most the chunk being written; the reader keeps
 //! everything before a torn chunk and says what it dropped.
 
-use crate::format::{ImportMessage, args};
-use handscope_locale::{Locale, Localize};
+use crate::format::args;
+use handscope_locale::{Locale, Localize, Message};
 use std::io;
 
 use serde::{Deserialize, Serialize};
@@ -74,7 +74,7 @@ pub enum NativeError {
         /// Offset of the chunk.
         offset: u64,
         /// What is wrong.
-        problem: ImportMessage,
+        problem: Message,
     },
     /// The file holds more samples than [`Limits::max_samples`].
     #[error("{}", self.localize(Locale::En))]
@@ -90,40 +90,40 @@ pub enum NativeError {
 }
 
 impl Localize for NativeError {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         match self {
-            NativeError::NotARecording { found } => locale.t_args(
+            NativeError::NotARecording { found } => Message::with(
                 "error-native-not-a-recording",
                 &[
                     ("found", args::text(format!("{found:02x?}"))),
                     ("expected", args::text(format!("{MAGIC:02x?}"))),
                 ],
             ),
-            NativeError::Version { found } => locale.t_args(
+            NativeError::Version { found } => Message::with(
                 "error-native-version",
                 &[
-                    ("found", args::int(locale, *found)),
-                    ("version", args::int(locale, VERSION)),
+                    ("found", args::int(*found)),
+                    ("version", args::int(VERSION)),
                 ],
             ),
-            NativeError::Corrupt { offset, problem } => locale.t_args(
+            NativeError::Corrupt { offset, problem } => Message::with(
                 "error-native-corrupt",
                 &[
-                    ("offset", args::int(locale, *offset)),
-                    ("problem", args::text(problem.localize(locale))),
+                    ("offset", args::int(*offset)),
+                    ("problem", args::message(problem)),
                 ],
             ),
             NativeError::TooLarge {
                 offset,
                 max_samples,
-            } => locale.t_args(
+            } => Message::with(
                 "error-native-too-large",
                 &[
-                    ("offset", args::int(locale, *offset)),
-                    ("max_samples", args::count(locale, *max_samples)),
+                    ("offset", args::int(*offset)),
+                    ("max_samples", args::count(*max_samples)),
                 ],
             ),
-            NativeError::Io(error) => error.to_string(),
+            NativeError::Io(error) => Message::plain(error),
         }
     }
 }
@@ -140,10 +140,10 @@ pub enum WriteError {
 }
 
 impl Localize for WriteError {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         match self {
-            WriteError::Sample(error) => error.localize(locale),
-            WriteError::Io(error) => error.to_string(),
+            WriteError::Sample(error) => error.message(),
+            WriteError::Io(error) => Message::plain(error),
         }
     }
 }

@@ -6,9 +6,10 @@ use super::{
     HEADER_BYTES, Limits, MAGIC, MAX_CHUNK_BYTES, MetadataJson, NO_MODALITY, NativeError, TAG_END,
     TAG_MARKER, TAG_METADATA, TAG_MODALITY, TAG_SAMPLES, VERSION, modality_from_code,
 };
-use crate::format::{Arg, ImportMessage, ImportWarning, Imported, Location};
+use crate::format::{ImportWarning, Imported, Location, args};
 use crate::recording::{Marker, Modality, Segment};
 use crate::stream::{Stream, StreamKind, Timestamp};
+use handscope_locale::{Localize, Message};
 
 /// The id of the warning that a file has no end chunk (a recording still being written, or cut).
 pub const NO_END: &str = "error-import-no-end";
@@ -36,13 +37,13 @@ pub fn read_recording(reader: impl Read, limits: &Limits) -> Result<Imported, Na
         let offset = reader.offset;
         match reader.next_chunk()? {
             Chunk::Eof => {
-                state.warn(Location::Byte(offset), ImportMessage::new(NO_END));
+                state.warn(Location::Byte(offset), Message::new(NO_END));
                 break;
             }
             Chunk::Torn(problem) => {
                 state.warn(
                     Location::Byte(offset),
-                    ImportMessage::new("error-import-torn").with("problem", problem),
+                    Message::new("error-import-torn").arg("problem", problem),
                 );
                 break;
             }
@@ -55,7 +56,7 @@ pub fn read_recording(reader: impl Read, limits: &Limits) -> Result<Imported, Na
 
 enum Chunk {
     Whole { tag: u8, payload: Vec<u8> },
-    Torn(ImportMessage),
+    Torn(Message),
     Eof,
 }
 
@@ -88,7 +89,7 @@ impl<R: Read> ChunkReader<R> {
             5 => {}
             n => {
                 return Ok(Chunk::Torn(
-                    ImportMessage::new("error-import-header-cut").with("n", Arg::count(n)),
+                    Message::new("error-import-header-cut").arg("n", args::count(n)),
                 ));
             }
         }
@@ -96,9 +97,9 @@ impl<R: Read> ChunkReader<R> {
         if len > MAX_CHUNK_BYTES {
             return Err(NativeError::Corrupt {
                 offset: start,
-                problem: ImportMessage::new("error-import-chunk-too-long")
-                    .with("len", Arg::Int(len.into()))
-                    .with("limit", Arg::Int(MAX_CHUNK_BYTES.into())),
+                problem: Message::new("error-import-chunk-too-long")
+                    .arg("len", args::int(len))
+                    .arg("limit", args::int(MAX_CHUNK_BYTES)),
             });
         }
         // Read through `take` so a lying length allocates only what the input really has.
@@ -109,9 +110,9 @@ impl<R: Read> ChunkReader<R> {
         self.offset += payload.len() as u64;
         if payload.len() < len as usize + 4 {
             return Ok(Chunk::Torn(
-                ImportMessage::new("error-import-chunk-cut")
-                    .with("n", Arg::count(payload.len()))
-                    .with("len", Arg::Int(u64::from(len) + 4)),
+                Message::new("error-import-chunk-cut")
+                    .arg("n", args::count(payload.len()))
+                    .arg("len", args::int(u64::from(len) + 4)),
             ));
         }
         let crc_bytes = payload.split_off(len as usize);
@@ -123,12 +124,10 @@ impl<R: Read> ChunkReader<R> {
             // A torn write at the very end is expected after a crash; in the middle it is damage.
             let mut probe = [0u8; 1];
             return match self.reader.read(&mut probe)? {
-                0 => Ok(Chunk::Torn(ImportMessage::new(
-                    "error-import-last-checksum",
-                ))),
+                0 => Ok(Chunk::Torn(Message::new("error-import-last-checksum"))),
                 _ => Err(NativeError::Corrupt {
                     offset: start,
-                    problem: ImportMessage::new("error-import-checksum"),
+                    problem: Message::new("error-import-checksum"),
                 }),
             };
         }
@@ -156,7 +155,7 @@ impl ReadState {
         }
     }
 
-    fn warn(&mut self, location: Location, message: ImportMessage) {
+    fn warn(&mut self, location: Location, message: Message) {
         self.imported
             .warnings
             .push(ImportWarning { location, message });
@@ -165,15 +164,14 @@ impl ReadState {
     fn apply(&mut self, offset: u64, tag: u8, payload: &[u8]) -> Result<(), NativeError> {
         let corrupt = |id: &'static str| NativeError::Corrupt {
             offset,
-            problem: ImportMessage::new(id),
+            problem: Message::new(id),
         };
         match tag {
             TAG_METADATA => match serde_json::from_slice::<MetadataJson>(payload) {
                 Ok(json) => self.imported.recording.metadata = json.into_metadata(),
                 Err(error) => self.warn(
                     Location::Byte(offset),
-                    ImportMessage::new("error-import-metadata-skipped")
-                        .with("reason", Arg::text(error)),
+                    Message::new("error-import-metadata-skipped").arg("reason", args::text(error)),
                 ),
             },
             TAG_SAMPLES => self.apply_samples(offset, payload)?,
@@ -185,8 +183,7 @@ impl ReadState {
                 if modality.is_none() && code != NO_MODALITY {
                     self.warn(
                         Location::Byte(offset),
-                        ImportMessage::new("error-import-unknown-modality")
-                            .with("code", Arg::Int(code.into())),
+                        Message::new("error-import-unknown-modality").arg("code", args::int(code)),
                     );
                 }
                 self.modality_changes.push((time, modality));
@@ -200,44 +197,42 @@ impl ReadState {
             }
             unknown => self.warn(
                 Location::Byte(offset),
-                ImportMessage::new("error-import-unknown-tag")
-                    .with("tag", Arg::Int(unknown.into())),
+                Message::new("error-import-unknown-tag").arg("tag", args::int(unknown)),
             ),
         }
         Ok(())
     }
 
     fn apply_samples(&mut self, offset: u64, payload: &[u8]) -> Result<(), NativeError> {
-        let corrupt = |problem: ImportMessage| NativeError::Corrupt { offset, problem };
+        let corrupt = |problem: Message| NativeError::Corrupt { offset, problem };
         let (Some(&stream_code), Some(&n_channels), Some(count)) =
             (payload.first(), payload.get(1), payload.get(2..6))
         else {
-            return Err(corrupt(ImportMessage::new("error-import-samples-short")));
+            return Err(corrupt(Message::new("error-import-samples-short")));
         };
         let Some(kind) = StreamKind::ALL.get(usize::from(stream_code)).copied() else {
             self.warn(
                 Location::Byte(offset),
-                ImportMessage::new("error-import-unknown-stream")
-                    .with("code", Arg::Int(stream_code.into())),
+                Message::new("error-import-unknown-stream").arg("code", args::int(stream_code)),
             );
             return Ok(());
         };
         if usize::from(n_channels) != kind.n_channels() {
             return Err(corrupt(
-                ImportMessage::new("error-import-channel-count")
-                    .with("kind", Arg::text(kind))
-                    .with("found", Arg::Int(n_channels.into()))
-                    .with("expected", Arg::count(kind.n_channels())),
+                Message::new("error-import-channel-count")
+                    .arg("kind", args::text(kind))
+                    .arg("found", args::int(n_channels))
+                    .arg("expected", args::count(kind.n_channels())),
             ));
         }
         let n_samples = u32::from_le_bytes([count[0], count[1], count[2], count[3]]) as usize;
         let row_bytes = 8 + 4 * kind.n_channels();
         if payload.len() != 6 + n_samples * row_bytes {
             return Err(corrupt(
-                ImportMessage::new("error-import-samples-size")
-                    .with("kind", Arg::text(kind))
-                    .with("n_samples", Arg::count(n_samples))
-                    .with("bytes", Arg::count(payload.len())),
+                Message::new("error-import-samples-size")
+                    .arg("kind", args::text(kind))
+                    .arg("n_samples", args::count(n_samples))
+                    .arg("bytes", args::count(payload.len())),
             ));
         }
         self.n_samples += n_samples;
@@ -267,8 +262,7 @@ impl ReadState {
         for error in rejected {
             self.warn(
                 Location::Byte(offset),
-                ImportMessage::new("error-import-sample-skipped")
-                    .with("error", ImportMessage::Sample(error)),
+                Message::new("error-import-sample-skipped").arg("error", error.message()),
             );
         }
         Ok(())

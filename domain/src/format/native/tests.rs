@@ -125,7 +125,7 @@ fn a_crash_loses_at_most_the_last_second() {
         .1;
     assert!(kept >= 9.98 - FLUSH_INTERVAL_SECS, "kept until {kept} s");
     assert_eq!(
-        imported.warnings[0].message.to_string(),
+        imported.warnings[0].message.localize(Locale::En),
         "no end chunk: the recorder did not close the file"
     );
 }

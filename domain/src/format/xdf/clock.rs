@@ -4,7 +4,8 @@
 use std::collections::BTreeMap;
 
 use super::XdfError;
-use crate::format::{Arg, ImportMessage, ImportWarning, Location};
+use crate::format::{ImportWarning, Location, args};
+use handscope_locale::Message;
 
 /// The file without its clock offset chunks, the offsets of each stream in file order, and
 /// warnings about a broken end.
@@ -34,8 +35,7 @@ pub(super) fn split_clock_offsets(bytes: &[u8]) -> Result<SplitFile, XdfError> {
         let Some((chunk, content, after)) = next_chunk(rest) else {
             split.warnings.push(ImportWarning {
                 location: Location::Byte(offset),
-                message: ImportMessage::new("error-import-xdf-cut")
-                    .with("bytes", Arg::count(rest.len())),
+                message: Message::new("error-import-xdf-cut").arg("bytes", args::count(rest.len())),
             });
             break;
         };
@@ -49,7 +49,7 @@ pub(super) fn split_clock_offsets(bytes: &[u8]) -> Result<SplitFile, XdfError> {
                 }
                 None => split.warnings.push(ImportWarning {
                     location: Location::Byte(offset),
-                    message: ImportMessage::new("error-import-xdf-clock-short"),
+                    message: Message::new("error-import-xdf-clock-short"),
                 }),
             }
         } else {

@@ -39,7 +39,7 @@ pub use write::write_xdf;
 
 use crate::format::args;
 use crate::stream::{StreamKind, Timestamp};
-use handscope_locale::{Locale, Localize};
+use handscope_locale::{Localize, Message};
 
 /// What a marker label starts with when it sets the modality, e.g. `modality:passive`.
 pub const MODALITY_PREFIX: &str = "modality:";
@@ -142,23 +142,23 @@ pub enum XdfError {
 }
 
 impl Localize for XdfError {
-    fn localize(&self, locale: Locale) -> String {
+    fn message(&self) -> Message {
         match self {
-            XdfError::NotXdf => locale.t("error-xdf-not-xdf"),
+            XdfError::NotXdf => Message::new("error-xdf-not-xdf"),
             XdfError::Parse { reason } => {
-                locale.t_args("error-xdf-parse", &[("reason", args::text(reason))])
+                Message::with("error-xdf-parse", &[("reason", args::text(reason))])
             }
             XdfError::ChannelCount {
                 stream,
                 found,
                 expected,
                 target,
-            } => locale.t_args(
+            } => Message::with(
                 "error-xdf-channel-count",
                 &[
                     ("stream", args::debug(stream)),
-                    ("found", args::count(locale, *found)),
-                    ("expected", args::count(locale, *expected)),
+                    ("found", args::count(*found)),
+                    ("expected", args::count(*expected)),
                     ("target", args::text(target)),
                 ],
             ),
@@ -167,12 +167,12 @@ impl Localize for XdfError {
                 found,
                 expected,
                 target,
-            } => locale.t_args(
+            } => Message::with(
                 "error-xdf-rule-channel-count",
                 &[
                     ("stream", args::debug(stream)),
-                    ("found", args::count(locale, *found)),
-                    ("expected", args::count(locale, *expected)),
+                    ("found", args::count(*found)),
+                    ("expected", args::count(*expected)),
                     ("target", args::text(target)),
                 ],
             ),
@@ -180,15 +180,15 @@ impl Localize for XdfError {
                 stream,
                 channel,
                 n_channels,
-            } => locale.t_args(
+            } => Message::with(
                 "error-xdf-channel-index",
                 &[
                     ("stream", args::debug(stream)),
-                    ("channel", args::count(locale, *channel)),
-                    ("n_channels", args::count(locale, *n_channels)),
+                    ("channel", args::count(*channel)),
+                    ("n_channels", args::count(*n_channels)),
                 ],
             ),
-            XdfError::NotNumeric { stream, kind } => locale.t_args(
+            XdfError::NotNumeric { stream, kind } => Message::with(
                 "error-xdf-not-numeric",
                 &[("stream", args::debug(stream)), ("kind", args::text(kind))],
             ),
@@ -196,7 +196,7 @@ impl Localize for XdfError {
                 kind,
                 first,
                 second,
-            } => locale.t_args(
+            } => Message::with(
                 "error-xdf-ambiguous",
                 &[
                     ("kind", args::text(kind)),
@@ -204,9 +204,9 @@ impl Localize for XdfError {
                     ("second", args::debug(second)),
                 ],
             ),
-            XdfError::NothingMapped { n_streams } => locale.t_args(
+            XdfError::NothingMapped { n_streams } => Message::with(
                 "error-xdf-nothing-mapped",
-                &[("n_streams", args::count(locale, *n_streams))],
+                &[("n_streams", args::count(*n_streams))],
             ),
         }
     }

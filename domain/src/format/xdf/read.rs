@@ -8,9 +8,10 @@ use xdf::Values;
 use super::XdfMapping;
 use super::clock::{Clock, split_clock_offsets};
 use super::{MODALITY_NONE, MODALITY_PREFIX, XdfError, XdfRule, XdfStreamInfo, XdfTarget};
-use crate::format::{Arg, ImportMessage, ImportWarning, Imported, Location};
+use crate::format::{ImportWarning, Imported, Location, args};
 use crate::recording::{Marker, Modality, Recording, Segment};
 use crate::stream::{Stream, StreamKind, Timestamp};
+use handscope_locale::{Localize, Message};
 
 /// Lists the file's streams, in the order of their ids, with their synchronised time spans.
 ///
@@ -37,13 +38,13 @@ pub fn read_xdf(bytes: &[u8], mapping: &XdfMapping) -> Result<Imported, XdfError
         let label = stream.info.label();
         let Some(rule) = mapping.rule_for(&stream.info) else {
             let info = &stream.info;
-            let message = ImportMessage::new("error-import-xdf-no-rule")
-                .with(
+            let message = Message::new("error-import-xdf-no-rule")
+                .arg(
                     "type",
-                    Arg::debug(info.stream_type.as_deref().unwrap_or("")),
+                    args::debug(info.stream_type.as_deref().unwrap_or("")),
                 )
-                .with("n_channels", Arg::count(info.n_channels))
-                .with("format", Arg::text(info.format));
+                .arg("n_channels", args::count(info.n_channels))
+                .arg("format", args::text(info.format));
             warnings.push(warning(&label, message));
             continue;
         };
@@ -58,15 +59,14 @@ pub fn read_xdf(bytes: &[u8], mapping: &XdfMapping) -> Result<Imported, XdfError
             });
         }
         if stream.n_untimed > 0 {
-            let message = ImportMessage::new("error-import-xdf-untimed")
-                .with("count", Arg::count(stream.n_untimed));
+            let message = Message::new("error-import-xdf-untimed")
+                .arg("count", args::count(stream.n_untimed));
             warnings.push(warning(&label, message));
         }
         if stream.samples.is_empty() {
             warnings.push(warning(
                 &label,
-                ImportMessage::new("error-import-xdf-no-samples")
-                    .with("target", Arg::text(rule.target)),
+                Message::new("error-import-xdf-no-samples").arg("target", args::text(rule.target)),
             ));
             continue;
         }
@@ -120,7 +120,7 @@ struct SyncedStream {
     n_untimed: usize,
 }
 
-fn warning(stream: &str, message: ImportMessage) -> ImportWarning {
+fn warning(stream: &str, message: Message) -> ImportWarning {
     ImportWarning {
         location: Location::Stream(stream.to_owned()),
         message,
@@ -241,7 +241,7 @@ fn to_stream(
     kind: StreamKind,
     stream: &SyncedStream,
     channels: &[usize],
-) -> (Stream, Option<ImportMessage>) {
+) -> (Stream, Option<Message>) {
     let mut converted = Stream::with_capacity(kind, stream.samples.len());
     let mut n_skipped = 0;
     let mut first_problem = None;
@@ -250,9 +250,10 @@ fn to_stream(
         let result = match picked.collect::<Option<Vec<f32>>>() {
             Some(values) => converted
                 .push(*time, &values)
-                .map_err(ImportMessage::Sample),
-            None => Err(ImportMessage::new("error-import-xdf-lacks-channel")
-                .with("time", Arg::Float(*time))),
+                .map_err(|error| error.message()),
+            None => {
+                Err(Message::new("error-import-xdf-lacks-channel").arg("time", args::float(*time)))
+            }
         };
         if let Err(problem) = result {
             n_skipped += 1;
@@ -261,10 +262,10 @@ fn to_stream(
     }
     let skipped = first_problem.map(|first| {
         let n_samples = stream.samples.len();
-        ImportMessage::new("error-import-xdf-samples-skipped")
-            .with("n_skipped", Arg::count(n_skipped))
-            .with("n_samples", Arg::count(n_samples))
-            .with("first", first)
+        Message::new("error-import-xdf-samples-skipped")
+            .arg("n_skipped", args::count(n_skipped))
+            .arg("n_samples", args::count(n_samples))
+            .arg("first", first)
     });
     (converted, skipped)
 }
@@ -275,7 +276,7 @@ fn to_markers(
     channels: &[usize],
     label: &str,
     markers: &mut Vec<(Marker, String)>,
-) -> Option<ImportMessage> {
+) -> Option<Message> {
     let channel = channels.first().copied().unwrap_or(0);
     let mut n_skipped = 0;
     for (time, sample) in &stream.samples {
@@ -292,9 +293,9 @@ fn to_markers(
     }
     (n_skipped > 0).then(|| {
         let n_samples = stream.samples.len();
-        ImportMessage::new("error-import-xdf-markers-skipped")
-            .with("n_skipped", Arg::count(n_skipped))
-            .with("n_samples", Arg::count(n_samples))
+        Message::new("error-import-xdf-markers-skipped")
+            .arg("n_skipped", args::count(n_skipped))
+            .arg("n_samples", args::count(n_samples))
     })
 }
 
@@ -349,9 +350,9 @@ pub(super) fn split_modalities(
                     modality,
                 });
             } else {
-                let message = ImportMessage::new("error-import-xdf-no-duration")
-                    .with("modality", Arg::text(modality))
-                    .with("start", Arg::Float(start));
+                let message = Message::new("error-import-xdf-no-duration")
+                    .arg("modality", args::text(modality))
+                    .arg("start", args::float(start));
                 warnings.push(warning(&source, message));
             }
         };
@@ -365,9 +366,9 @@ pub(super) fn split_modalities(
             Some(modality) => Some(modality),
             None if name == MODALITY_NONE => None,
             None => {
-                let message = ImportMessage::new("error-import-xdf-no-modality")
-                    .with("label", Arg::debug(&marker.label))
-                    .with("time", Arg::Float(marker.time));
+                let message = Message::new("error-import-xdf-no-modality")
+                    .arg("label", args::debug(&marker.label))
+                    .arg("time", args::float(marker.time));
                 warnings.push(warning(&source, message));
                 plain.push(marker);
                 continue;

@@ -6,6 +6,7 @@ use super::read::split_modalities;
 use super::*;
 use crate::format::{ImportWarning, Imported, Location};
 use crate::recording::{Marker, Modality, Segment};
+use handscope_locale::Locale;
 
 const MINIMAL: &[u8] = include_bytes!("../../../tests/data/xdf/minimal.xdf");
 const CLOCK_RESETS: &[u8] = include_bytes!("../../../tests/data/xdf/clock_resets.xdf");
@@ -296,7 +297,7 @@ fn a_cut_short_file_loads_what_it_has() {
     assert!(
         cut[0]
             .message
-            .to_string()
+            .localize(Locale::En)
             .starts_with("the chunk here is cut short"),
         "{}",
         cut[0]

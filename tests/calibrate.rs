@@ -172,11 +172,37 @@ fn a_patients_model_is_calibrated_validated_like_the_cli_and_used() {
         }
     }
 
+    // The loss chart as a table, one row per fit, each with its epochs and losses; the held-out
+    // chart as text and a table.
+    let fits = browser
+        .eval(
+            "[...document.querySelectorAll('#calibrate-losses-table tbody tr')].map((tr) => \
+             [...tr.children].map((cell) => cell.textContent))",
+        )
+        .unwrap();
+    let fits = fits.as_array().unwrap();
+    assert!(fits.len() >= 2, "the folds and the final model: {fits:?}");
+    for fit in fits {
+        let epochs: f64 = fit[1].as_str().unwrap().parse().unwrap();
+        let best: f64 = fit[3].as_str().unwrap().parse().unwrap();
+        assert!(epochs >= 1.0 && best.is_finite() && best > 0.0, "{fit:?}");
+    }
+    assert_eq!(fits.last().unwrap()[0], "final model");
+    browser
+        .eval("document.querySelector('#calibrate-chart-as-text').click()")
+        .unwrap();
+    browser
+        .wait_for(
+            "document.querySelector('#calibrate-summary')?.textContent.includes('Hand opening:') \
+             && document.querySelectorAll('#calibrate-as-text tbody tr').length === 20",
+        )
+        .unwrap();
+
     let violations = handscope_e2e::axe::violations(&mut browser).unwrap();
     assert!(
         violations.is_empty(),
         "axe-core, {}: {violations:#?}",
-        "the validation's results"
+        "the validation's results, its charts as text"
     );
 
     // Accepted, the model is the one in use; downloaded, `handscope predict` with it gives the

@@ -254,6 +254,9 @@ fn the_model_workers_answer_is_worded_by_the_page_in_the_language_of_the_moment(
     // A file that is no model, given in Italian: the worker's refusal reads in Italian, and in
     // German once German is chosen, without loading the file again.
     let (_server, mut browser) = open_app("languages-worker");
+    browser
+        .wait_for("document.querySelector('.app-nav a')")
+        .unwrap();
     open_page(&mut browser, "review");
     choose(&mut browser, Locale::It);
     let file = std::env::temp_dir().join(format!("not-a-model-{}.onnx", std::process::id()));

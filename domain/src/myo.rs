@@ -128,7 +128,7 @@ impl Localize for PacketError {
 
 handscope_locale::english_display!(PacketError);
 
-/// A packet's name (`PacketError::what`) in `locale`.
+/// A packet's name (`PacketError::what`) as a message argument.
 fn packet_name(what: &str) -> Arg {
     let id = match what {
         "firmware version" => "error-myo-packet-firmware",

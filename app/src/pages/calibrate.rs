@@ -268,8 +268,61 @@ fn LossChart() -> impl IntoView {
     });
     view! {
         <canvas node_ref=canvas class="chart" id="calibrate-losses" width=960 height=280
-            aria-label=tr("calibrate-losses-label")
+            aria-label=tr("calibrate-losses-label") aria-describedby="calibrate-losses-table"
             hidden=move || calibrate.losses.with(Vec::is_empty)></canvas>
+        <LossTable />
+    }
+}
+
+/// The loss chart as a table: each fit's epochs so far, its last training loss and its best
+/// validation loss (what early stopping keeps).
+#[component]
+fn LossTable() -> impl IntoView {
+    let calibrate = expect_context::<CalibrateState>();
+    let language = language();
+    let rows = move || {
+        let locale = language.get();
+        let labels = calibrate.plan.with(|plan| plan.fits.clone());
+        calibrate.losses.with(|losses| {
+            losses
+                .iter()
+                .zip(&labels)
+                .filter(|(fit, _)| !fit.validation.is_empty())
+                .map(|(fit, label)| {
+                    let number = |loss: Option<f64>| {
+                        loss.map_or_else(
+                            || locale.t("chart-no-value"),
+                            |loss| locale.number(loss, 4),
+                        )
+                    };
+                    let best = fit
+                        .validation
+                        .iter()
+                        .copied()
+                        .filter(|loss| loss.is_finite())
+                        .reduce(f64::min);
+                    view! {
+                        <tr>
+                            <th scope="row">{locale.word(label)}</th>
+                            <td>{locale.number(fit.validation.len() as f64, 0)}</td>
+                            <td>{number(fit.train.last().copied())}</td>
+                            <td>{number(best)}</td>
+                        </tr>
+                    }
+                })
+                .collect_view()
+        })
+    };
+    view! {
+        <table class="scores" id="calibrate-losses-table" hidden=move || calibrate.losses.with(|losses| losses.iter().all(|fit| fit.validation.is_empty()))>
+            <thead><tr>
+                <th scope="col">{tr("calibrate-losses-fit")}</th>
+                <th scope="col">{tr("calibrate-losses-epochs")}</th>
+                <th scope="col">{tr("calibrate-losses-train")}</th>
+                <th scope="col">{tr("calibrate-losses-best")}</th>
+            </tr></thead>
+            <tbody>{rows}</tbody>
+        </table>
     }
 }
 

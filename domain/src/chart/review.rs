@@ -884,7 +884,7 @@ mod tests {
             !svg.contains("hand opening"),
             "English left in the German chart"
         );
-        assert!(summary(&view).starts_with("Von 00:00.0 bis 00:09.9 der Aufzeichnung."));
+        assert!(summary(&view).starts_with("Von 00:00,0 bis 00:09,9 der Aufzeichnung."));
         assert_eq!(
             table(&view, 3).rows[0].1,
             ["14,3°", "-1,00", "0,0°", "0,500 A"]

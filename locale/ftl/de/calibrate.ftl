@@ -32,6 +32,11 @@ calibrate-status-failed = die Kalibrierung lief nicht: { $reason }
 calibrate-status-cancelled = abgebrochen: nichts wurde behalten
 calibrate-time-left = noch etwa { $secs } s
 calibrate-losses-label = Trainings- und Validierungsverlust pro Epoche
+# The loss chart as a table: its column titles (a fit is a fold's model or the final model).
+calibrate-losses-fit = Anpassung
+calibrate-losses-epochs = Epochen
+calibrate-losses-train = letzter Trainingsverlust
+calibrate-losses-best = bester Validierungsverlust
 
 ## Why a calibration did not run ($detail is the browser's or the worker's message)
 

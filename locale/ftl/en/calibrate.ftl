@@ -42,6 +42,11 @@ calibrate-status-cancelled = cancelled: nothing was kept
 calibrate-time-left = about { $secs } s left
 # The loss chart, for screen readers.
 calibrate-losses-label = training and validation loss per epoch
+# The loss chart as a table: its column titles (a fit is a fold's model or the final model).
+calibrate-losses-fit = fit
+calibrate-losses-epochs = epochs
+calibrate-losses-train = last training loss
+calibrate-losses-best = best validation loss
 
 ## Why a calibration did not run ($detail is the browser's or the worker's message)
 

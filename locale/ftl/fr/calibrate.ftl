@@ -32,6 +32,11 @@ calibrate-status-failed = le calibrage n'a pas pu s'exécuter : { $reason }
 calibrate-status-cancelled = annulé : rien n'a été conservé
 calibrate-time-left = environ { $secs } s restantes
 calibrate-losses-label = perte d'entraînement et de validation par époque
+# The loss chart as a table: its column titles (a fit is a fold's model or the final model).
+calibrate-losses-fit = ajustement
+calibrate-losses-epochs = époques
+calibrate-losses-train = dernière perte d'entraînement
+calibrate-losses-best = meilleure perte de validation
 
 ## Why a calibration did not run ($detail is the browser's or the worker's message)
 

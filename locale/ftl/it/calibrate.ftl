@@ -32,6 +32,11 @@ calibrate-status-failed = la calibrazione non è stata eseguita: { $reason }
 calibrate-status-cancelled = annullata: non è stato conservato nulla
 calibrate-time-left = circa { $secs } s rimanenti
 calibrate-losses-label = perdita di addestramento e di validazione per epoca
+# The loss chart as a table: its column titles (a fit is a fold's model or the final model).
+calibrate-losses-fit = addestramento
+calibrate-losses-epochs = epoche
+calibrate-losses-train = ultima perdita di addestramento
+calibrate-losses-best = migliore perdita di validazione
 
 ## Why a calibration did not run ($detail is the browser's or the worker's message)
 

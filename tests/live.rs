@@ -1,6 +1,6 @@
 //! The Live page's armband over Chromium's WebDriver BiDi Bluetooth emulation (issue #14): a
 //! simulated Myo with its services; the test answers the chooser and the connection, checks the
-//! exact command bytes the page writes and its subscriptions, then streams 30 s of EMG packets
+//! exact command bytes the page writes and its subscriptions, then streams 20 s of EMG packets
 //! (with some of the wrong length) and checks the page's counts and the exported recording value
 //! for value. A dropped connection is shown with the samples kept and tried again; the armband
 //! comes back as a fresh simulation, is connected again with its mode set again, and the stream
@@ -21,8 +21,11 @@ const ADDRESS: &str = "09:09:09:01:02:03";
 const CCCD: &str = "00002902-0000-1000-8000-00805f9b34fb";
 const BATTERY_SERVICE: &str = "0000180f-0000-1000-8000-00805f9b34fb";
 const BATTERY_LEVEL: &str = "00002a19-0000-1000-8000-00805f9b34fb";
-/// 50 packets a second for 30 s.
-const N_PACKETS: usize = 1_500;
+/// 50 packets a second for 20 s. Each reaches the page as one answered read, stamped when it
+/// arrives, and the export holds what arrived in the last `LIVE_MEMORY_SECS` (120 s): on a
+/// loaded 2-core machine 1,600 reads once took longer than that, and the first packets had left
+/// the export, so the test sends fewer.
+const N_PACKETS: usize = 1_000;
 /// Packets of 16 bytes instead of 17, sent among the others: counted, never stored.
 const N_MALFORMED: usize = 5;
 /// Packets sent after the armband came back.
@@ -334,11 +337,11 @@ fn the_armband_connects_streams_and_its_recording_holds_exactly_the_samples_sent
         "axe-core, the armband connected: {violations:#?}"
     );
 
-    // 30 s of EMG, one read answered at a time; a few packets of the wrong length among them.
+    // 20 s of EMG, one read answered at a time; a few packets of the wrong length among them.
     let mut sent = Vec::new();
     let mut packets = Vec::new();
     for idx in 0..N_PACKETS + N_MALFORMED {
-        let malformed = idx % 300 == 150 && idx / 300 < N_MALFORMED;
+        let malformed = idx % 200 == 100 && idx / 200 < N_MALFORMED;
         if malformed {
             packets.push(vec![7; 16]);
         } else {

@@ -295,18 +295,12 @@ fn LossTable() -> impl IntoView {
                             |loss| locale.number(loss, 4),
                         )
                     };
-                    let best = fit
-                        .validation
-                        .iter()
-                        .copied()
-                        .filter(|loss| loss.is_finite())
-                        .reduce(f64::min);
                     view! {
                         <tr>
                             <th scope="row">{locale.word(label)}</th>
                             <td>{locale.number(fit.validation.len() as f64, 0)}</td>
-                            <td>{number(fit.train.last().copied())}</td>
-                            <td>{number(best)}</td>
+                            <td>{number(fit.last_train())}</td>
+                            <td>{number(fit.best_validation())}</td>
                         </tr>
                     }
                 })

@@ -18,6 +18,22 @@ pub struct FitLosses {
     pub validation: Vec<f64>,
 }
 
+impl FitLosses {
+    /// The last epoch's training loss, once an epoch has ended.
+    pub fn last_train(&self) -> Option<f64> {
+        self.train.last().copied()
+    }
+
+    /// The lowest finite validation loss so far: what early stopping keeps.
+    pub fn best_validation(&self) -> Option<f64> {
+        self.validation
+            .iter()
+            .copied()
+            .filter(|loss| loss.is_finite())
+            .reduce(f64::min)
+    }
+}
+
 /// What the training chart shows.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LossesView<'a> {
@@ -130,5 +146,17 @@ mod tests {
         // The first fit's two lines; the second's training line (its NaN validation has none).
         assert_eq!(lines(theme::channel_color(0)), 2);
         assert_eq!(lines(theme::channel_color(1)), 1);
+    }
+
+    #[test]
+    fn a_fits_best_validation_loss_is_its_lowest_finite_one() {
+        let fit = FitLosses {
+            label: String::new(),
+            train: vec![0.5, 0.3],
+            validation: vec![0.6, f64::NAN, 0.4, 0.45],
+        };
+        assert_eq!(fit.best_validation(), Some(0.4));
+        assert_eq!(fit.last_train(), Some(0.3));
+        assert_eq!(FitLosses::default().best_validation(), None);
     }
 }

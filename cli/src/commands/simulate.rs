@@ -34,8 +34,8 @@ pub struct Args {
     #[arg(long, default_value_t = SimConfig::default().online_secs)]
     online_secs: f64,
     /// Effects to switch off, comma-separated (docs/simulator.md, Effects): spasticity, tremor,
-    /// weakness, effort_habits, range_of_motion, inconsistency, fat_layer, fatigue, sweat,
-    /// band_sliding, motion_artefacts, contact_spikes, lift_off, mains_hum, backlash,
+    /// weakness, effort_habits, range_of_motion, inconsistency, timing, fat_layer, fatigue, sweat,
+    /// band_sliding, motion_artefacts, contact_spikes, lift_off, mains_hum, backlash, glove_play,
     /// fitting_drift, occlusion, tracker_jitter, tracker_latency; `all` switches every one off.
     #[arg(long, value_delimiter = ',')]
     without: Vec<String>,

@@ -60,6 +60,10 @@ pub struct BehaviourParams {
     /// help or oppose, or helps at a third of their effort while asked to stay passive.
     /// Range 0.05–0.25.
     pub astray_probability: f64,
+    /// How much a helping user's timing varies from cycle to cycle: each cycle they anticipate
+    /// the exoskeleton by their lead plus a normal error of this standard deviation, s.
+    /// Range 0.15–0.40 (1.5–4 % of the 10 s cycle).
+    pub timing_variability_secs: f64,
 }
 
 impl BehaviourParams {
@@ -80,6 +84,7 @@ impl BehaviourParams {
             helping_effort: uniform(rng, (0.35, 1.0)),
             opposing_effort: uniform(rng, (0.45, 1.0)),
             astray_probability: uniform(rng, (0.05, 0.25)),
+            timing_variability_secs: uniform(rng, (0.15, 0.40)),
         }
     }
 
@@ -104,6 +109,13 @@ impl BehaviourParams {
             ..self.clone()
         }
     }
+}
+
+/// How far a helping user's timing in one cycle errs from their usual lead, s: normal with the
+/// user's `timing_variability_secs`, within two standard deviations.
+pub(crate) fn draw_timing_error(params: &BehaviourParams, rng: &mut SimRng) -> f64 {
+    let sigma = params.timing_variability_secs;
+    (sigma * normal(rng)).clamp(-2.0 * sigma, 2.0 * sigma)
 }
 
 /// One cycle's effort: a scale on co-contraction and overshoot, and a shift of the held posture.

@@ -26,6 +26,8 @@ pub struct Effects {
     /// Within a session: cycles in which the user does not do what was asked (relaxes while
     /// asked to help or oppose, helps a little while asked to stay passive).
     pub inconsistency: bool,
+    /// Within a session: a helping user's timing varying from cycle to cycle.
+    pub timing: bool,
     /// Between users: subcutaneous fat, which attenuates and spreads each muscle's field.
     pub fat_layer: bool,
     /// Within a session: muscle fatigue (more drive for the same torque, a slower EMG).
@@ -44,6 +46,8 @@ pub struct Effects {
     pub mains_hum: bool,
     /// The exoskeleton: backlash in the gearbox between encoder and spool.
     pub backlash: bool,
+    /// The exoskeleton: play between the glove and the fingers inside it.
+    pub glove_play: bool,
     /// The exoskeleton: the fitting (tendon slack, the glove's position) drifting between sequences.
     pub fitting_drift: bool,
     /// The tracker: flexion underestimated and noisier as the fingers hide each other.
@@ -73,6 +77,7 @@ impl Effects {
             effort_habits: false,
             range_of_motion: false,
             inconsistency: false,
+            timing: false,
             fat_layer: false,
             fatigue: false,
             sweat: false,
@@ -82,6 +87,7 @@ impl Effects {
             lift_off: false,
             mains_hum: false,
             backlash: false,
+            glove_play: false,
             fitting_drift: false,
             occlusion: false,
             tracker_jitter: false,
@@ -90,12 +96,12 @@ impl Effects {
     }
 
     /// Every effect's name, as the CLI's `--without` takes it, in the order of the fields.
-    pub fn names() -> [&'static str; 19] {
+    pub fn names() -> [&'static str; 21] {
         Effects::none().switches_mut().map(|(name, _)| name)
     }
 
     /// Each effect's name with its switch, in the order of the fields: the one list of them.
-    fn switches_mut(&mut self) -> [(&'static str, &mut bool); 19] {
+    fn switches_mut(&mut self) -> [(&'static str, &mut bool); 21] {
         [
             ("spasticity", &mut self.spasticity),
             ("tremor", &mut self.tremor),
@@ -103,6 +109,7 @@ impl Effects {
             ("effort_habits", &mut self.effort_habits),
             ("range_of_motion", &mut self.range_of_motion),
             ("inconsistency", &mut self.inconsistency),
+            ("timing", &mut self.timing),
             ("fat_layer", &mut self.fat_layer),
             ("fatigue", &mut self.fatigue),
             ("sweat", &mut self.sweat),
@@ -112,6 +119,7 @@ impl Effects {
             ("lift_off", &mut self.lift_off),
             ("mains_hum", &mut self.mains_hum),
             ("backlash", &mut self.backlash),
+            ("glove_play", &mut self.glove_play),
             ("fitting_drift", &mut self.fitting_drift),
             ("occlusion", &mut self.occlusion),
             ("tracker_jitter", &mut self.tracker_jitter),

@@ -10,7 +10,7 @@ use crate::recording::{Modality, Recording, Segment};
 
 /// The fingerprint of [`reference_sequence`]: what every build, native or wasm32, must
 /// simulate. Any change to the simulator changes it (the tests that assert it print the new one).
-pub const REFERENCE_FINGERPRINT: u64 = 0xf7b0_5603_0241_3f6e;
+pub const REFERENCE_FINGERPRINT: u64 = 0x79ba_5513_d8ae_b6f6;
 
 /// A short reference sequence (the default dataset's first user, 5 s helping then 5 s opposing,
 /// seed 7) for checking that a build simulates the same bytes as another: compare its

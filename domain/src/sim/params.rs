@@ -117,6 +117,11 @@ pub struct ExoFitting {
     /// Offset of the current reading, A (the sensor's zero drifts with temperature).
     /// Range −0.01–0.01.
     pub current_offset_a: f64,
+    /// Play between each tendon's attachment on the glove and the fingers inside it (the soft
+    /// glove's fabric and straps wrinkle and slide on the skin before they move the finger), on
+    /// either side, m. Range 0.001–0.0035, drawn anew at every fitting; it adds to the tendon's own
+    /// slack where the `glove_play` effect is on.
+    pub glove_play_m: [f64; 2],
 }
 
 impl ExoFitting {
@@ -128,6 +133,7 @@ impl ExoFitting {
             slack_open_m: [uniform(rng, SLACK_M), uniform(rng, SLACK_M)],
             neutral_offset_rad: uniform(rng, (-0.15, 0.15)),
             current_offset_a: uniform(rng, (-0.01, 0.01)),
+            glove_play_m: [uniform(rng, SLACK_M), uniform(rng, SLACK_M)],
         }
     }
 
@@ -141,14 +147,21 @@ impl ExoFitting {
             slack_open_m: self.slack_open_m.map(&mut drift_slack),
             neutral_offset_rad: self.neutral_offset_rad + 0.03 * normal(rng),
             current_offset_a: self.current_offset_a,
+            glove_play_m: self.glove_play_m,
         }
     }
 
-    /// The play of tendon `pair_idx`.
-    pub(crate) fn slack(&self, pair_idx: usize) -> Slack {
+    /// The play of tendon `pair_idx`: its own slack, and the glove's play on either side where
+    /// `glove_play` is on.
+    pub(crate) fn slack(&self, pair_idx: usize, glove_play: bool) -> Slack {
+        let glove = if glove_play {
+            self.glove_play_m[pair_idx]
+        } else {
+            0.0
+        };
         Slack {
-            close_m: self.slack_close_m[pair_idx],
-            open_m: self.slack_open_m[pair_idx],
+            close_m: self.slack_close_m[pair_idx] + glove,
+            open_m: self.slack_open_m[pair_idx] + glove,
         }
     }
 }

@@ -89,6 +89,8 @@ struct World<'a> {
     effort: Effort,
     astray: bool,
     astray_rng: SimRng,
+    timing_error_secs: f64,
+    timing_rng: SimRng,
     behaviour_rng: SimRng,
     exo_clock: Clock,
     exo_rng: SimRng,
@@ -113,6 +115,7 @@ impl<'a> World<'a> {
             speed_rad_s: 0.0,
         };
         let mut behaviour_rng = sub_rng(seed, &[tag::BEHAVIOUR]);
+        let mut timing_rng = sub_rng(seed, &[tag::BEHAVIOUR, 2]);
         let mut exo_rng = sub_rng(seed, &[tag::EXO]);
         let exo_clock = Clock::new(
             &devices.exo_sampling.clock,
@@ -134,6 +137,8 @@ impl<'a> World<'a> {
             effort: Effort::draw(&user.behaviour, &mut behaviour_rng),
             astray: false,
             astray_rng: sub_rng(seed, &[tag::BEHAVIOUR, 1]),
+            timing_error_secs: behaviour::draw_timing_error(&user.behaviour, &mut timing_rng),
+            timing_rng,
             behaviour_rng,
             exo_clock,
             exo_rng,
@@ -172,8 +177,16 @@ impl<'a> World<'a> {
             self.cycle_idx = cycle_idx;
             self.effort = Effort::draw(&user.behaviour, &mut self.behaviour_rng);
             self.astray = chance(&mut self.astray_rng, user.behaviour.astray_probability);
+            self.timing_error_secs =
+                behaviour::draw_timing_error(&user.behaviour, &mut self.timing_rng);
         }
         let effects = &session.effects;
+        let lead_secs = user.behaviour.helping_lead_secs
+            + if effects.timing {
+                self.timing_error_secs
+            } else {
+                0.0
+            };
         let (modality, effort) = if effects.inconsistency && self.astray {
             behaviour::astray(modality)
         } else {
@@ -182,7 +195,7 @@ impl<'a> World<'a> {
         let [first, second] = &self.pairs;
         let situation = Situation {
             modality,
-            closure: protocol.closure(time + user.behaviour.helping_lead_secs),
+            closure: protocol.closure(time + lead_secs),
             flexion: (
                 (first.flexion_rad + second.flexion_rad) / 2.0,
                 (first.speed_rad_s + second.speed_rad_s) / 2.0,
@@ -238,7 +251,12 @@ impl<'a> World<'a> {
             let pair = &mut self.pairs[pair_idx];
             let stretch = spool_travel - arm * pair.flexion_rad;
             let stretch_rate = spool_speed - arm * pair.speed_rad_s;
-            let tension = tension_n(tendon, session.exo.slack(pair_idx), stretch, stretch_rate);
+            let tension = tension_n(
+                tendon,
+                session.exo.slack(pair_idx, effects.glove_play),
+                stretch,
+                stretch_rate,
+            );
             load_nm += spool * tension;
             let torque = user.anatomy.share(pair_idx) * command.torque_nm + arm * tension;
             pair.step(&user.anatomy, torque, dt);

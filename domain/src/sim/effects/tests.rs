@@ -444,6 +444,34 @@ fn backlash_leaves_a_passive_hand_less_closed() {
 }
 
 #[test]
+fn the_gloves_play_narrows_a_passive_hands_range_and_eases_an_opposing_ones_load() {
+    // The motor travels the same; more of it goes into the play before a tendon moves the hand
+    // or stretches against it.
+    let mut case = Case::new(Modality::Passive);
+    case.session.exo.glove_play_m = [0.003, 0.003];
+    let (on, off) = case.on_and_off("glove_play");
+    let range = |recording: &Recording| spread(&opening_values(recording));
+    let (range_on, range_off) = (range(&on), range(&off));
+    case.modality = Modality::Opposing;
+    let (on, off) = case.on_and_off("glove_play");
+    let held_current = |recording: &Recording| {
+        let currents: Vec<f64> = samples(recording, StreamKind::Exo)
+            .into_iter()
+            .filter(|(t, _)| phase(*t) == "closed")
+            .map(|(_, values)| values[1])
+            .collect();
+        mean(&currents)
+    };
+    let (current_on, current_off) = (held_current(&on), held_current(&off));
+    eprintln!(
+        "glove play 3 mm: passive range {range_on:.2} rad against {range_off:.2}; opposing, the \
+         current with the hand held closed {current_on:.3} A against {current_off:.3}"
+    );
+    assert!(range_on < range_off - 0.1, "{range_on} {range_off}");
+    assert!(current_on < 0.9 * current_off, "{current_on} {current_off}");
+}
+
+#[test]
 fn occlusion_hides_flexion_of_a_closed_hand_only() {
     let case = Case::new(Modality::Helping);
     let (on, off) = case.on_and_off("occlusion");
@@ -474,6 +502,44 @@ fn an_inconsistent_user_sometimes_does_not_do_what_was_asked() {
     assert!((first - 1.0).abs() < 0.02, "{first}");
     assert!(relaxed < 0.5, "{relaxed}");
     assert!(helped > 1.1, "{helped}");
+}
+
+/// Per cycle (10 s), when the opening first crosses `level` in its closing phase, s from the
+/// cycle's start; cycles in which it does not are left out.
+fn closing_crossings(recording: &Recording, level: f64) -> Vec<f64> {
+    let openings = openings(recording);
+    let mut crossings = Vec::new();
+    for cycle in 0..(SECS / 10.0) as usize {
+        let start = cycle as f64 * 10.0;
+        let crossing = openings
+            .windows(2)
+            .filter(|w| (start - 1.0..start + 6.0).contains(&w[1].0))
+            .find(|w| w[0].1 < level && w[1].1 >= level)
+            .map(|w| w[1].0 - start);
+        crossings.extend(crossing);
+    }
+    crossings
+}
+
+#[test]
+fn a_helping_users_timing_varies_from_cycle_to_cycle() {
+    let mut case = Case::new(Modality::Helping);
+    case.user.behaviour.timing_variability_secs = 0.3;
+    let (on, off) = case.on_and_off("timing");
+    // Mid-way between open and closed, where the hand moves fastest.
+    let level = 0.75;
+    let (on, off) = (
+        closing_crossings(&on, level),
+        closing_crossings(&off, level),
+    );
+    let (spread_on, spread_off) = (standard_deviation(&on), standard_deviation(&off));
+    eprintln!(
+        "timing: the hand passes {level} rad closing at {on:.2?} s into each cycle, against \
+         {off:.2?}; spread {spread_on:.3} s against {spread_off:.3} s"
+    );
+    assert_eq!((on.len(), off.len()), (6, 6));
+    assert!(spread_on > 0.12, "{spread_on}");
+    assert!(spread_off < 0.05, "{spread_off}");
 }
 
 #[test]

@@ -26,7 +26,8 @@ use handscope_trainer::evaluate::{
 };
 use handscope_trainer::lstm::LstmReport;
 use handscope_trainer::{
-    Framed, ModelKind, NamedRecording, TrainConfig, Training, train_framed_observed,
+    Framed, ModelKind, NamedRecording, TrainConfig, Training, UnusableEstimates,
+    train_framed_observed,
 };
 
 // The browser's entry point: only the wasm32 build has it (and wasm-bindgen), so the native
@@ -311,18 +312,18 @@ fn final_model(
         )
     })?;
     for &recording in &framed {
-        let estimates = training.predict(recording).map_err(|error| {
-            Message::with(
-                "error-calibration-final-cannot-run",
-                &[
-                    ("name", args::text(&recording.name)),
-                    ("error", args::message(&error)),
-                ],
-            )
-        })?;
-        if estimates.iter().flatten().any(|value| !value.is_finite()) {
-            return Err(Message::new("error-calibration-diverged"));
-        }
+        training
+            .predict_finite(recording)
+            .map_err(|unusable| match unusable {
+                UnusableEstimates::Failed(error) => Message::with(
+                    "error-calibration-final-cannot-run",
+                    &[
+                        ("name", args::text(&recording.name)),
+                        ("error", args::message(&error)),
+                    ],
+                ),
+                UnusableEstimates::NotFinite => Message::new("error-calibration-diverged"),
+            })?;
     }
     Ok(training)
 }

@@ -34,6 +34,6 @@ pub use error::TrainError;
 pub use export::{OnnxError, to_onnx};
 pub use model::{FitConfig, FitDetail, FitReport, Model, ModelKind, Trained};
 pub use pipeline::{
-    Framed, NamedRecording, PipelineError, TrainConfig, Training, train, train_framed,
-    train_framed_observed,
+    Framed, NamedRecording, PipelineError, TrainConfig, Training, UnusableEstimates, train,
+    train_framed, train_framed_observed,
 };

@@ -43,6 +43,15 @@ pub struct TrainConfig {
     pub patients: Vec<String>,
 }
 
+/// Why a trained model's estimates of a recording are of no use.
+#[derive(Debug, PartialEq)]
+pub enum UnusableEstimates {
+    /// The model could not run over the recording.
+    Failed(PipelineError),
+    /// An estimate is not a finite number: the fit diverged.
+    NotFinite,
+}
+
 /// Why training did not happen.
 #[derive(Debug, thiserror::Error, PartialEq)]
 pub enum PipelineError {
@@ -272,6 +281,16 @@ impl Training {
         let sequence =
             Sequence::from_matrix(&matrix, &self.normaliser, vec![[f32::NAN; 2]; n_frames])?;
         Ok(self.model.predict(&sequence)?)
+    }
+
+    /// [`Training::predict`], refused when an estimate is not a finite number (the fit diverged),
+    /// so that no score or model is made of it.
+    pub fn predict_finite(&self, framed: &Framed) -> Result<Vec<[f32; 2]>, UnusableEstimates> {
+        let estimates = self.predict(framed).map_err(UnusableEstimates::Failed)?;
+        if estimates.iter().flatten().any(|value| !value.is_finite()) {
+            return Err(UnusableEstimates::NotFinite);
+        }
+        Ok(estimates)
     }
 
     /// What the model file says about the model's inputs and outputs.

@@ -2,11 +2,14 @@
 
 use handscope_domain::features::FeatureSet;
 use handscope_domain::sim::{SessionKind, SimConfig, simulate_dataset};
+use handscope_domain::stream::StreamKind;
 use handscope_domain::sync::SyncConfig;
 use handscope_estimate::estimate;
 use handscope_locale::{Locale, Localize as _};
 use handscope_model_runtime::HandStateModel;
-use handscope_trainer::{ModelKind, NamedRecording, PipelineError, TrainConfig, train};
+use handscope_trainer::{
+    Framed, ModelKind, NamedRecording, PipelineError, TrainConfig, UnusableEstimates, train,
+};
 
 use crate::util::quick;
 
@@ -75,5 +78,24 @@ fn an_unknown_patient_is_refused_with_the_known_ones() {
     assert_eq!(
         error.to_string(),
         "no recording of patient \"sim-user-9\": the recordings are of \"sim-user-1\", \"sim-user-2\""
+    );
+}
+
+#[test]
+fn estimates_of_a_recording_the_model_cannot_run_over_are_refused() {
+    let all = recordings(10.0);
+    let training = train(&all, &config(ModelKind::Linear, &["sim-user-1"])).unwrap();
+    let sync = SyncConfig::default();
+    let framed = Framed::new(&all[0], &sync).unwrap();
+    assert!(training.predict_finite(&framed).is_ok());
+
+    let mut without_emg = all[0].clone();
+    without_emg.recording.streams.remove(&StreamKind::Emg);
+    let unusable = training
+        .predict_finite(&Framed::new(&without_emg, &sync).unwrap())
+        .unwrap_err();
+    assert!(
+        matches!(unusable, UnusableEstimates::Failed(_)),
+        "{unusable:?}"
     );
 }

@@ -12,7 +12,7 @@ use handscope_locale::{Message, args};
 use super::dataset::EvalDataset;
 use super::results::Table;
 use crate::lstm::LstmReport;
-use crate::pipeline::{Framed, TrainConfig, train_framed_observed};
+use crate::pipeline::{Framed, TrainConfig, UnusableEstimates, train_framed_observed};
 use crate::{FitConfig, ModelKind};
 
 /// What to evaluate and how; [`EvalConfig::paper`] is the paper's protocol.
@@ -336,21 +336,19 @@ impl Job {
             .iter()
             .map(|&idx| {
                 let framed = &dataset.recordings[idx].framed;
-                let estimates = training.predict(framed).map_err(|error| {
-                    Message::with(
-                        "error-eval-predicting",
-                        &[
-                            ("name", args::text(&framed.name)),
-                            ("error", args::message(&error)),
-                        ],
-                    )
-                })?;
-                if estimates.iter().flatten().any(|value| !value.is_finite()) {
-                    return Err(Message::with(
-                        "error-eval-diverged",
-                        &[("name", args::text(&framed.name))],
-                    ));
-                }
+                let name = ("name", args::text(&framed.name));
+                let estimates =
+                    training
+                        .predict_finite(framed)
+                        .map_err(|unusable| match unusable {
+                            UnusableEstimates::Failed(error) => Message::with(
+                                "error-eval-predicting",
+                                &[name, ("error", args::message(&error))],
+                            ),
+                            UnusableEstimates::NotFinite => {
+                                Message::with("error-eval-diverged", &[name])
+                            }
+                        })?;
                 Ok((idx, estimates))
             })
             .collect();

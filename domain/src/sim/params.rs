@@ -128,12 +128,13 @@ impl ExoFitting {
     /// A fitting drawn from the documented ranges.
     fn draw(rng: &mut SimRng) -> ExoFitting {
         const SLACK_M: (f64, f64) = (0.001, 0.0035);
+        const GLOVE_PLAY_M: (f64, f64) = (0.001, 0.0035);
         ExoFitting {
             slack_close_m: [uniform(rng, SLACK_M), uniform(rng, SLACK_M)],
             slack_open_m: [uniform(rng, SLACK_M), uniform(rng, SLACK_M)],
             neutral_offset_rad: uniform(rng, (-0.15, 0.15)),
             current_offset_a: uniform(rng, (-0.01, 0.01)),
-            glove_play_m: [uniform(rng, SLACK_M), uniform(rng, SLACK_M)],
+            glove_play_m: [uniform(rng, GLOVE_PLAY_M), uniform(rng, GLOVE_PLAY_M)],
         }
     }
 

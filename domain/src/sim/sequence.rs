@@ -8,8 +8,9 @@
 //!
 //! The session's [`Effects`](super::Effects) decide what is simulated on top of that: the user's
 //! parameters as their impairments and habits change them (`UserParams::as_simulated`), cycles
-//! not done as asked, fatigue, the involuntary drive of spasticity, tremor and co-activation, the
-//! gearbox's backlash, and in the armband and the tracker their own effects.
+//! not done as asked or not on time, fatigue, the involuntary drive of spasticity, tremor and
+//! co-activation, the gearbox's backlash, the glove's play, and in the armband and the tracker
+//! their own effects.
 
 use super::armband::{Armband, Surroundings};
 use super::behaviour::{self, Effort, Situation};
